@@ -1,0 +1,68 @@
+# liftvib: vertical vibration of traction lifts caused by the drive machine.
+cmake_minimum_required(VERSION 3.18)
+project(liftvib VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(LIFTVIB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LIFTVIB_TESTS "Build the test suite" ON)
+option(LIFTVIB_BENCH "Build the benchmarks" ON)
+
+# Warnings are errors. -Wconversion is left out on purpose: numeric code converts
+# between size_t, int and double constantly and the noise would hide real warnings.
+set(LIFTVIB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
+    -Wmissing-prototypes -Wundef -Wdouble-promotion -Werror)
+if(LIFTVIB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET
+  lapacke openblas fftw3 gsl yaml-0.1 plplot)
+find_library(SUNDIALS_CVODE sundials_cvode REQUIRED)
+find_library(SUNDIALS_ARKODE sundials_arkode REQUIRED)
+find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)
+find_library(MATH_LIB m REQUIRED)
+
+# One library: every src/<module>/*.c belongs to it (see docs/architecture.md).
+file(GLOB LIFTVIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.c)
+add_library(liftvib STATIC ${LIFTVIB_SOURCES})
+target_include_directories(liftvib
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
+target_compile_options(liftvib PRIVATE ${LIFTVIB_WARNINGS})
+target_link_libraries(liftvib PUBLIC PkgConfig::DEPS ${SUNDIALS_ARKODE} ${SUNDIALS_CVODE}
+  ${SUNDIALS_NVECSERIAL} ${MATH_LIB})
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/liftvib_version.h @ONLY)
+
+file(GLOB LIFTVIB_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)
+add_executable(liftvib_cli ${LIFTVIB_CLI_SOURCES})
+set_target_properties(liftvib_cli PROPERTIES OUTPUT_NAME liftvib)
+target_include_directories(liftvib_cli PRIVATE ${PROJECT_SOURCE_DIR}/cli ${PROJECT_SOURCE_DIR}/src
+  ${PROJECT_BINARY_DIR}/generated)
+target_compile_options(liftvib_cli PRIVATE ${LIFTVIB_WARNINGS})
+target_link_libraries(liftvib_cli PRIVATE liftvib)
+
+include(GNUInstallDirs)
+install(TARGETS liftvib liftvib_cli
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/liftvib DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+configure_file(cmake/liftvib.pc.in ${PROJECT_BINARY_DIR}/liftvib.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/liftvib.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/liftvib/examples)
+
+if(LIFTVIB_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LIFTVIB_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,9 @@
+/* One entry point per subcommand, each in cli/cmd_<name>.c. */
+#ifndef LIFTVIB_COMMANDS_H
+#define LIFTVIB_COMMANDS_H
+
+int cmd_modes(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
+int cmd_check(int argc, char **argv);
+
+#endif

@@ -1,0 +1,46 @@
+/* liftvib command line: dispatches to one subcommand per file (cli/cmd_*.c). */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "liftvib_version.h"
+
+static const cli_command commands[] = {
+    {"check", "validate an installation file and print its derived quantities", cmd_check},
+    {"modes", "natural frequencies and mode shapes at one position", cmd_modes},
+    {"sweep", "natural frequencies against position over the travel, with plots", cmd_sweep},
+};
+
+static void usage(FILE *out) {
+  fprintf(out,
+          "liftvib %s: machine-generated vertical vibration of traction lifts\n\n"
+          "usage: liftvib COMMAND [options]      (liftvib COMMAND --help for details)\n\n"
+          "commands:\n",
+          LIFTVIB_VERSION_STRING);
+  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    fprintf(out, "  %-12s %s\n", commands[i].name, commands[i].summary);
+  fprintf(out, "\nWithout an installation FILE, commands use the built-in default: the 1:1\n"
+               "laboratory rig of the reference thesis (car 70.5 kg, rope 8.6 m).\n"
+               "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n");
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) {
+    usage(stderr);
+    return CLI_BAD_INPUT;
+  }
+  if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 ||
+      strcmp(argv[1], "help") == 0) {
+    usage(stdout);
+    return CLI_OK;
+  }
+  if (strcmp(argv[1], "--version") == 0) {
+    printf("liftvib %s\n", LIFTVIB_VERSION_STRING);
+    return CLI_OK;
+  }
+  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    if (strcmp(argv[1], commands[i].name) == 0) return commands[i].run(argc - 1, argv + 1);
+  fprintf(stderr, "liftvib: error: unknown command '%s' (liftvib --help lists them)\n", argv[1]);
+  return CLI_BAD_INPUT;
+}

@@ -1,0 +1,9 @@
+/* liftvib: the whole public API. */
+#ifndef LIFTVIB_LIFTVIB_H
+#define LIFTVIB_LIFTVIB_H
+
+#include "liftvib/status.h"
+#include "liftvib/io.h"
+#include "liftvib/model.h"
+
+#endif

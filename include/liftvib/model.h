@@ -1,0 +1,156 @@
+/* Installation model: the validated, SI-unit description of one lift, loaded
+ * from an installation file (YAML, keys fixed by docs/interfaces.md) or taken
+ * from the built-in default (the 1:1 laboratory rig of the reference thesis).
+ *
+ * Everything here is plain data. Loading validates completely: once
+ * lv_installation_load returns LV_OK every field is finite and physical, so
+ * the solvers need not check again. */
+#ifndef LIFTVIB_MODEL_H
+#define LIFTVIB_MODEL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "liftvib/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum { LV_ROPING_1TO1 = 1, LV_ROPING_2TO1 = 2 } lv_roping;
+
+typedef struct {
+  double radius;  /* m */
+  double inertia; /* kg m^2 */
+} lv_pulley;
+
+typedef struct {
+  double mass;      /* kg */
+  bool has_pulley;  /* 2:1 only (required there) */
+  lv_pulley pulley;
+} lv_suspended;
+
+typedef enum { LV_RIPPLE_ELECTRICAL, LV_RIPPLE_MECHANICAL } lv_ripple_reference;
+
+/* One torque harmonic: tau = A * sin(order * theta_ref + phase), with
+ * A = amplitude (N m) or A = per_ampere * i_q (N m/A), theta_ref the
+ * electrical angle (p * theta_m) or the shaft angle theta_m. */
+typedef struct {
+  double order;
+  lv_ripple_reference reference;
+  bool proportional_to_iq; /* true: per_ampere given; false: amplitude given */
+  double amplitude;        /* N m, when !proportional_to_iq */
+  double per_ampere;       /* N m/A, when proportional_to_iq */
+  double phase;            /* rad */
+} lv_ripple_term;
+
+#define LV_RIPPLE_MAX 64
+
+typedef struct {
+  char name[256];
+  lv_roping roping;
+  double gravity; /* m/s^2, default 9.81 */
+
+  struct {
+    double linear_density;  /* kg/m, all parallel ropes together */
+    double axial_stiffness; /* EA, N, all parallel ropes together */
+    double length;          /* m, total between the two terminations */
+  } rope;
+
+  lv_suspended car;
+  lv_suspended counterweight;
+
+  struct {
+    double radius;               /* m */
+    double inertia;              /* kg m^2, all that turns with the sheave */
+    double height_above_anchors; /* m, 2:1 only */
+  } sheave;
+
+  struct {
+    double modal_ratio;          /* DPM modal damping ratio, - */
+    double car_guides;           /* kg/s */
+    double counterweight_guides; /* kg/s */
+    double sheave;               /* kg/s at the sheave rim */
+  } damping;
+
+  bool has_motor;
+  struct {
+    int pole_pairs;
+    int slots;              /* 0 when not given */
+    double resistance;      /* ohm */
+    double inductance_d;    /* H */
+    double inductance_q;    /* H */
+    double torque_constant; /* N m/A (derived from flux when only that is given) */
+    double flux_linkage_rms;/* Wb rms (derived from torque constant when only that is given) */
+    bool torque_constant_given;
+    bool flux_linkage_given;
+    double dc_link_voltage; /* V; 0 = no voltage limit */
+  } motor;
+
+  bool has_control;
+  struct {
+    double speed_bandwidth;   /* Hz; used when explicit gains absent */
+    double current_bandwidth; /* Hz */
+    bool speed_gains_given, current_gains_given;
+    double speed_kp, speed_ki;     /* N m s/rad, N m/rad */
+    double current_kp, current_ki; /* V/A, V/(A s) */
+    double sample_rate;            /* Hz; 0 = continuous-time */
+  } control;
+
+  size_t n_ripple;
+  lv_ripple_term ripple[LV_RIPPLE_MAX];
+
+  bool has_travel;
+  struct {
+    double from_car_rope; /* m */
+    double to_car_rope;   /* m */
+    double speed;         /* m/s, car speed at the constant-speed stage */
+    double acceleration;  /* m/s^2 */
+    double jerk;          /* m/s^3 */
+    double dwell;         /* s */
+  } travel;
+
+  /* Warnings found while loading (e.g. torque constant and flux disagree).
+   * Not errors: the CLI prints them to stderr. */
+  size_t n_warnings;
+  char warnings[8][512];
+} lv_installation;
+
+/* Fills inst with the built-in default: the 1:1 laboratory rig of the
+ * reference thesis (car 70.5 kg; values of docs/model-notes section 2). */
+void lv_installation_default(lv_installation *inst);
+
+/* Loads and validates an installation file. On failure err names the file,
+ * line, key and valid range and LV_ERR_INPUT (or LV_ERR_IO) is returned. */
+lv_status lv_installation_load(const char *path, lv_installation *inst, lv_error *err);
+
+/* Same, from a YAML text in memory; `name` is used as the file name in messages. */
+lv_status lv_installation_load_string(const char *yaml, size_t len, const char *name,
+                                      lv_installation *inst, lv_error *err);
+
+/* Rope lengths at a position. For 1:1: car_rope = l_c, counterweight_rope =
+ * l_w = rope.length - l_c. For 2:1: car_rope = l1, counterweight_rope = l2
+ * with l1 + l2 given by lv_installation_hoist_sum. */
+typedef struct {
+  double car_rope;
+  double counterweight_rope;
+} lv_position;
+
+/* Sum of the two position-defining rope lengths (1:1: rope length; 2:1: see
+ * docs/model-2to1.md). */
+double lv_installation_hoist_sum(const lv_installation *inst);
+
+/* Builds a position from either length (the other given as a negative value),
+ * rejecting positions outside the rope. `what` names the option in messages. */
+lv_status lv_position_from_car_rope(const lv_installation *inst, double car_rope,
+                                    lv_position *pos, lv_error *err);
+lv_status lv_position_from_counterweight_rope(const lv_installation *inst, double cw_rope,
+                                              lv_position *pos, lv_error *err);
+
+/* Equivalent translational mass of the sheave, I / r^2 (kg). */
+double lv_installation_sheave_mass(const lv_installation *inst);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

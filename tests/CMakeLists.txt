@@ -1,0 +1,22 @@
+# Every tests/test_*.c is one cmocka executable; every tests/cli/*.sh one CLI test
+# that receives the liftvib binary, the source dir and a scratch dir as arguments.
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+file(GLOB UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+foreach(src ${UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.c)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_options(${name} PRIVATE ${LIFTVIB_WARNINGS})
+  target_compile_definitions(${name} PRIVATE LIFTVIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LIFTVIB_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+  target_link_libraries(${name} PRIVATE liftvib PkgConfig::CMOCKA)
+  add_test(NAME ${name} COMMAND ${name})
+endforeach()
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:liftvib_cli>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_${name})
+endforeach()
