@@ -46,6 +46,10 @@ typedef struct {
 
 #define LV_RIPPLE_MAX 64
 
+/* Defaults of optional keys (docs/installation-file.md). */
+#define LV_GRAVITY_DEFAULT 9.81     /* m/s^2 */
+#define LV_TRAVEL_DWELL_DEFAULT 0.5 /* s */
+
 typedef struct {
   char name[256];
   lv_roping roping;
@@ -121,7 +125,8 @@ typedef struct {
 void lv_installation_default(lv_installation *inst);
 
 /* Loads and validates an installation file. On failure err names the file,
- * line, key and valid range and LV_ERR_INPUT (or LV_ERR_IO) is returned. */
+ * line, key and valid range and LV_ERR_INPUT (or LV_ERR_IO when the file
+ * cannot be opened or read) is returned; *inst is then left unchanged. */
 lv_status lv_installation_load(const char *path, lv_installation *inst, lv_error *err);
 
 /* Same, from a YAML text in memory; `name` is used as the file name in messages. */
@@ -136,12 +141,15 @@ typedef struct {
   double counterweight_rope;
 } lv_position;
 
-/* Sum of the two position-defining rope lengths (1:1: rope length; 2:1: see
- * docs/model-2to1.md). */
+/* Sum of the two position-defining rope lengths. 1:1: rope.length. 2:1:
+ * (rope.length - 2 * sheave.height_above_anchors) / 2, from the rope path
+ * anchor -l1- car pulley -(l1+h)- sheave -(l2+h)- cw pulley -l2- anchor with
+ * wrap arcs neglected (docs/installation-file.md). */
 double lv_installation_hoist_sum(const lv_installation *inst);
 
-/* Builds a position from either length (the other given as a negative value),
- * rejecting positions outside the rope. `what` names the option in messages. */
+/* Builds a position from the car-side or the counterweight-side length,
+ * rejecting lengths outside the open interval (0, hoist sum) with LV_ERR_INPUT;
+ * err->key is "car_rope" or "counterweight_rope". */
 lv_status lv_position_from_car_rope(const lv_installation *inst, double car_rope,
                                     lv_position *pos, lv_error *err);
 lv_status lv_position_from_counterweight_rope(const lv_installation *inst, double cw_rope,
@@ -149,6 +157,10 @@ lv_status lv_position_from_counterweight_rope(const lv_installation *inst, doubl
 
 /* Equivalent translational mass of the sheave, I / r^2 (kg). */
 double lv_installation_sheave_mass(const lv_installation *inst);
+
+/* "1:1" / "2:1", and "electrical" / "mechanical": the file spellings. */
+const char *lv_installation_roping_str(lv_roping roping);
+const char *lv_installation_ripple_reference_str(lv_ripple_reference ref);
 
 #ifdef __cplusplus
 }
