@@ -21,7 +21,8 @@ if(LIFTVIB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-add_compile_definitions(_POSIX_C_SOURCE=200809L)
+# POSIX 2008 and the glibc extras (M_PI, ...) on top of strict C11.
+add_compile_definitions(_DEFAULT_SOURCE)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET

@@ -5,5 +5,8 @@
 #include "liftvib/status.h"
 #include "liftvib/io.h"
 #include "liftvib/model.h"
+#include "liftvib/drive.h"
+#include "liftvib/network.h"
+#include "liftvib/modal.h"
 
 #endif
