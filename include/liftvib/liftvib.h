@@ -8,5 +8,6 @@
 #include "liftvib/drive.h"
 #include "liftvib/network.h"
 #include "liftvib/modal.h"
+#include "liftvib/signal.h"
 
 #endif
