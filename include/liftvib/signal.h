@@ -127,7 +127,7 @@ lv_status lv_signal_decimate(const double *x, size_t n, int factor, double **y, 
 
 /* Automatic decimation factor for analysing the band [0, fmax] of a signal
  * sampled at fs: the largest q >= 1 with fs / q >= 4 fmax. With the anti-alias
- * filter above, the band is passed within 0.003 dB and whatever could fold
+ * filter above, the band is passed within 0.005 dB and whatever could fold
  * into it is attenuated by more than 80 dB. 16384 Hz and 128 Hz give q = 32
  * (512 Hz). */
 int lv_signal_decimation_factor(double fs, double fmax);

@@ -62,8 +62,9 @@ lv_status lv_signal_welch_plan_create(const lv_signal_welch_opts *opts,
   p->in = fftw_malloc(p->nfft * sizeof *p->in);
   p->out = fftw_malloc(p->nfreq * sizeof *p->out);
   if (!p->win || !p->in || !p->out) {
+    size_t nfft = p->nfft;
     lv_signal_welch_plan_free(p);
-    return lv_error_set(err, LV_ERR_NOMEM, "welch: out of memory (nfft %zu)", p->nfft);
+    return lv_error_set(err, LV_ERR_NOMEM, "welch: out of memory (nfft %zu)", nfft);
   }
   lv_status st = lv_signal_window_fill(opts->window, opts->periodic, p->seg, p->win, err);
   if (st != LV_OK) {
@@ -73,15 +74,17 @@ lv_status lv_signal_welch_plan_create(const lv_signal_welch_opts *opts,
   p->wss = 0.0;
   for (size_t i = 0; i < p->seg; i++) p->wss += p->win[i] * p->win[i];
   if (!(p->wss > 0.0)) {
+    size_t seg = p->seg;
     lv_signal_welch_plan_free(p);
-    return lv_error_set(err, LV_ERR_INPUT, "welch: window of %zu samples is all zero", p->seg);
+    return lv_error_set(err, LV_ERR_INPUT, "welch: window of %zu samples is all zero", seg);
   }
   /* FFTW_ESTIMATE: planning in microseconds; MEASURE would cost more than a
    * typical analysis saves. */
   p->plan = fftw_plan_dft_r2c_1d((int)p->nfft, p->in, p->out, FFTW_ESTIMATE);
   if (!p->plan) {
+    size_t nfft = p->nfft;
     lv_signal_welch_plan_free(p);
-    return lv_error_set(err, LV_ERR_NUMERIC, "welch: FFTW could not plan size %zu", p->nfft);
+    return lv_error_set(err, LV_ERR_NUMERIC, "welch: FFTW could not plan size %zu", nfft);
   }
   *plan = p;
   return LV_OK;
