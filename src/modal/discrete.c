@@ -168,6 +168,38 @@ static double node_value(const double *z, node_expr e) {
   return v;
 }
 
+/* Rayleigh quotient U / T of a computed eigenvector, with the strain energy
+ * summed element by element from end-displacement differences. dsbgvx's
+ * eigenvalues carry an absolute error of about eps * lambda_max, which for
+ * fine meshes (lambda_max ~ N^2) swamps the discretisation error of the low
+ * modes; the quotient's error is quadratic in the eigenvector error and so
+ * restores the discrete model's own eigenvalue to near machine precision. */
+static double rayleigh_quotient(const lv_network *net, const lv_modal_options *opt,
+                                const dof_map *map, const double *z) {
+  double U = 0.0, T = 0.0;
+  for (size_t k = 0; k < net->n_coords; k++) {
+    double q = z[map->coord_dof[k]];
+    T += net->coords[k].mass * q * q;
+  }
+  for (size_t s = 0; s < net->n_spans; s++) {
+    const lv_network_span *sp = &net->spans[s];
+    size_t n_seg = map->n_interior[s] + 1;
+    double h = sp->length / (double)n_seg;
+    double prev = node_value(z, span_node(net, map, s, 0));
+    for (size_t j = 1; j <= n_seg; j++) {
+      double cur = node_value(z, span_node(net, map, s, j));
+      double du = cur - prev;
+      U += sp->axial_stiffness / h * du * du;
+      if (opt->model == LV_MODAL_FE)
+        T += sp->linear_density * h / 3.0 * (prev * prev + prev * cur + cur * cur);
+      else if (j < n_seg)
+        T += sp->linear_density * sp->length / (double)opt->elements * cur * cur;
+      prev = cur;
+    }
+  }
+  return U / T;
+}
+
 lv_status lv_discrete_solve(const lv_network *net, const lv_modal_options *opt, lv_modes *out,
                             lv_error *err) {
   dof_map map;
@@ -179,7 +211,9 @@ lv_status lv_discrete_solve(const lv_network *net, const lv_modal_options *opt, 
     return st;
   }
   const lapack_int n = (lapack_int)b.n, kd = (lapack_int)b.kd, ld = (lapack_int)b.ld;
-  char jobz = opt->shapes ? 'V' : 'N', range, uplo = 'U';
+  /* Eigenvectors are always computed: each eigenvalue is refined by its
+   * Rayleigh quotient (see rayleigh_quotient), which needs them. */
+  char jobz = 'V', range, uplo = 'U';
   lapack_int il = 1, iu = 1, m = 0, info = 0;
   double vl = 0.0, vu = 0.0, abstol = 0.0;
   if (opt->count > 0) {
@@ -190,20 +224,17 @@ lv_status lv_discrete_solve(const lv_network *net, const lv_modal_options *opt, 
     vu = pow(2.0 * M_PI * opt->fmax_hz, 2.0);
     vl = -vu; /* rigid-body eigenvalues are zero up to rounding, of either sign */
   }
-  size_t nz = opt->shapes ? b.n : 1;
   size_t ncols = opt->count > 0 ? (size_t)iu : b.n;
   double *W = malloc(b.n * sizeof *W);
-  double *Z = opt->shapes ? malloc(nz * ncols * sizeof *Z) : malloc(sizeof *Z);
-  double *Q = opt->shapes ? malloc(b.n * b.n * sizeof *Q) : malloc(sizeof *Q);
+  double *Z = malloc(b.n * ncols * sizeof *Z);
+  double *Q = malloc(b.n * b.n * sizeof *Q);
   double *work = malloc(7 * b.n * sizeof *work);
   lapack_int *iwork = malloc(5 * b.n * sizeof *iwork), *ifail = malloc(b.n * sizeof *ifail);
   if (!W || !Z || !Q || !work || !iwork || !ifail) {
     st = lv_error_set(err, LV_ERR_NOMEM, "out of memory for the %zu-DOF eigenproblem", b.n);
     goto done;
   }
-  lapack_int ldq = opt->shapes ? n : 1, ldz = opt->shapes ? n : 1;
-  /* Z must hold as many columns as eigenvalues found; with range 'V' that is
-   * at most n, which the allocation above covers. */
+  lapack_int ldq = n, ldz = n;
   LAPACK_dsbgvx(&jobz, &range, &uplo, &n, &kd, &kd, b.K, &ld, b.M, &ld, Q, &ldq, &vl, &vu, &il,
                 &iu, &abstol, &m, W, Z, &ldz, work, iwork, ifail, &info);
   if (info != 0) {
@@ -224,10 +255,21 @@ lv_status lv_discrete_solve(const lv_network *net, const lv_modal_options *opt, 
                               &n_rigid, NULL);
     out->n_rigid = n_rigid < n_modes ? n_rigid : n_modes;
     const size_t nc = net->n_coords;
+    size_t order[n_modes ? n_modes : 1];
     for (size_t i = 0; i < n_modes; i++) {
-      out->frequency_hz[i] = i < n_rigid ? 0.0 : sqrt(fmax(W[i], 0.0)) / (2.0 * M_PI);
+      if (i >= n_rigid) W[i] = rayleigh_quotient(net, opt, &map, Z + i * b.n);
+      order[i] = i;
+    }
+    for (size_t i = n_rigid; i < n_modes; i++) /* refinement may swap near-equal pairs */
+      for (size_t j = i; j > n_rigid && W[order[j]] < W[order[j - 1]]; j--) {
+        size_t t = order[j];
+        order[j] = order[j - 1];
+        order[j - 1] = t;
+      }
+    for (size_t i = 0; i < n_modes; i++) {
+      out->frequency_hz[i] = i < n_rigid ? 0.0 : sqrt(fmax(W[order[i]], 0.0)) / (2.0 * M_PI);
       if (!opt->shapes) continue;
-      double *z = Z + i * b.n;
+      double *z = Z + order[i] * b.n;
       double qtmp[LV_NETWORK_MAX_COORDS];
       for (size_t k = 0; k < nc; k++) qtmp[k] = z[map.coord_dof[k]];
       double sgn = lv_modal_sign_factor(net, qtmp);
