@@ -176,8 +176,22 @@ yaml_node_t *lv_yr_get(lv_yr *r, const yaml_node_t *map, const char *key, int *k
   return NULL;
 }
 
+/* Line of the key that owns a map ("car:" for the car block), found by
+ * scanning the document (error path only); the map's own line when it has no
+ * owning key (the top level, list items). A block map starts at its first
+ * key, which is not where a reader looks for the block. */
+static int owner_line(lv_yr *r, const yaml_node_t *map) {
+  for (yaml_node_t *n = r->doc->nodes.start; n < r->doc->nodes.top; n++) {
+    if (n->type != YAML_MAPPING_NODE) continue;
+    for (yaml_node_pair_t *p = n->data.mapping.pairs.start; p < n->data.mapping.pairs.top; p++)
+      if (yaml_document_get_node(r->doc, p->value) == map)
+        return lv_yr_line(yaml_document_get_node(r->doc, p->key));
+  }
+  return lv_yr_line(map);
+}
+
 lv_status lv_yr_missing(lv_yr *r, const yaml_node_t *map, const char *path, const char *what) {
-  return lv_error_at(r->err, LV_ERR_INPUT, r->file, lv_yr_line(map), path,
+  return lv_error_at(r->err, LV_ERR_INPUT, r->file, owner_line(r, map), path,
                      "missing required key%s%s", what && what[0] ? " " : "", what ? what : "");
 }
 

@@ -50,7 +50,8 @@ lv_status lv_yr_check_keys(lv_yr *r, const yaml_node_t *map, const char *path,
 /* Value of key in map, NULL when absent; *key_line gets the key's line. */
 yaml_node_t *lv_yr_get(lv_yr *r, const yaml_node_t *map, const char *key, int *key_line);
 
-/* Error for a required key that is absent: reported at the line of the map. */
+/* Error for a required key that is absent: reported at the line of the key
+ * that owns the map ("car:"), or of the map itself at the top level. */
 lv_status lv_yr_missing(lv_yr *r, const yaml_node_t *map, const char *path, const char *what);
 
 /* A finite number in range; `unit` (may be "") is quoted in messages. */
