@@ -1,0 +1,627 @@
+/* Drawing a recorded figure with PLplot (device "pngcairo"): the only file that calls PLplot.
+ *
+ * Layout is computed in pixels (fonts have a fixed pixel height, so a figure stays legible at
+ * any size) and converted to PLplot's normalised coordinates. Each save makes a private plot
+ * stream (plmkstrm) and ends it with plend1, restoring the caller's current stream, so several
+ * figures can be made one after another in one process. */
+#include <math.h>
+#include <plplot.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/plot_internal.h"
+
+/* Pixels per inch told to PLplot; only used to convert our pixel sizes to its millimetres. */
+#define DPI 90.0
+#define MM_PER_PX (25.4 / DPI)
+#define BASE_FONT_PX 17.0
+
+/* cmap0 layout. */
+enum {
+  C_BG = 0,
+  C_BLACK = 1,
+  C_PAL0 = 2,   /* 2..11: the ten palette colours */
+  C_WHITE = 12,
+  C_GRID = 13,
+  C_LEGEND_BOX = 14,
+  C_LEGEND_DARK = 15, /* legend background over heat maps: white and black lines both show */
+  C_BAND0 = 16, /* 16..25: palette colours, translucent; 26: light grey */
+  C_BAND_GREY = 26,
+  C_COUNT = 32
+};
+
+static const int k_palette[10][3] = {
+    {31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},  {148, 103, 189},
+    {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
+
+static int color_index(lv_color c) {
+  if (c >= LV_COLOR_BLUE && c <= LV_COLOR_CYAN) return C_PAL0 + (int)c - 1;
+  if (c == LV_COLOR_WHITE) return C_WHITE;
+  return C_BLACK;
+}
+
+static int band_index(lv_color c) {
+  if (c >= LV_COLOR_BLUE && c <= LV_COLOR_CYAN) return C_BAND0 + (int)c - 1;
+  return C_BAND_GREY;
+}
+
+static void setup_colors(void) {
+  plscmap0n(C_COUNT);
+  plscol0(C_BG, 255, 255, 255);
+  plscol0(C_BLACK, 0, 0, 0);
+  for (int i = 0; i < 10; i++) {
+    plscol0(C_PAL0 + i, k_palette[i][0], k_palette[i][1], k_palette[i][2]);
+    plscol0a(C_BAND0 + i, k_palette[i][0], k_palette[i][1], k_palette[i][2], 0.16);
+  }
+  plscol0(C_WHITE, 255, 255, 255);
+  plscol0(C_GRID, 215, 215, 215);
+  plscol0(C_LEGEND_BOX, 150, 150, 150);
+  plscol0(C_LEGEND_DARK, 170, 170, 170);
+  plscol0a(C_BAND_GREY, 128, 128, 128, 0.16);
+}
+
+static void setup_colormap(lv_colormap cmap) {
+  /* Viridis sampled at 9 points (the matplotlib colour map, CC0), linear in between. */
+  static const double vpos[9] = {0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1};
+  static const double vr[9] = {68, 72, 62, 49, 38, 31, 53, 110, 253};
+  static const double vg[9] = {1, 40, 73, 104, 130, 158, 183, 206, 231};
+  static const double vb[9] = {84, 120, 137, 142, 142, 137, 121, 88, 37};
+  static const double jpos[6] = {0, 0.125, 0.375, 0.625, 0.875, 1};
+  static const double jr[6] = {0, 0, 0, 1, 1, 0.5};
+  static const double jg[6] = {0, 0, 1, 1, 0, 0};
+  static const double jb[6] = {0.5, 1, 1, 0, 0, 0};
+  static const double gpos[2] = {0, 1};
+  static const double gv[2] = {1, 0};
+  plscmap1n(256);
+  if (cmap == LV_CMAP_JET) {
+    plscmap1l(1, 6, jpos, jr, jg, jb, NULL);
+  } else if (cmap == LV_CMAP_GREY) {
+    plscmap1l(1, 2, gpos, gv, gv, gv, NULL);
+  } else {
+    double r[9], g[9], b[9];
+    for (int i = 0; i < 9; i++) {
+      r[i] = vr[i] / 255;
+      g[i] = vg[i] / 255;
+      b[i] = vb[i] / 255;
+    }
+    plscmap1l(1, 9, vpos, r, g, b, NULL);
+  }
+}
+
+/* World limits of a panel, after automatic ranging; y in log10 units when logy. */
+typedef struct {
+  double x0, x1, y0, y1;
+} limits;
+
+static int y_ok(const lv_panel *p, double y) { return isfinite(y) && (!p->logy || y > 0); }
+static double ty(const lv_panel *p, double y) { return p->logy ? log10(y) : y; }
+
+static void grow(double *lo, double *hi, double v) {
+  if (!isfinite(v)) return;
+  if (v < *lo) *lo = v;
+  if (v > *hi) *hi = v;
+}
+
+static void auto_range(double *lo, double *hi, double dlo, double dhi, double margin,
+                       double set_lo, double set_hi) {
+  if (!(dlo <= dhi)) { /* no data */
+    dlo = 0;
+    dhi = 1;
+  }
+  if (dhi == dlo) {
+    double d = dlo != 0 ? 0.1 * fabs(dlo) : 1.0;
+    dlo -= d;
+    dhi += d;
+  }
+  double span = dhi - dlo;
+  *lo = isnan(set_lo) ? dlo - margin * span : set_lo;
+  *hi = isnan(set_hi) ? dhi + margin * span : set_hi;
+  if (!(*hi > *lo)) { /* one end set beyond the data */
+    if (isnan(set_hi))
+      *hi = *lo + span;
+    else
+      *lo = *hi - span;
+  }
+}
+
+static limits panel_limits(const lv_panel *p) {
+  double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
+  double bxlo = HUGE_VAL, bxhi = -HUGE_VAL; /* extents that take no margin */
+  int have_data = 0;
+  for (size_t k = 0; k < p->n_items; k++) {
+    const plot_item *it = &p->items[k];
+    switch (it->kind) {
+    case PLOT_LINE:
+      for (size_t i = 0; i < it->n; i++)
+        if (isfinite(it->x[i]) && y_ok(p, it->y[i])) {
+          grow(&xlo, &xhi, it->x[i]);
+          grow(&ylo, &yhi, ty(p, it->y[i]));
+          have_data = 1;
+        }
+      break;
+    case PLOT_POINT:
+      if (y_ok(p, it->b)) {
+        grow(&xlo, &xhi, it->a);
+        grow(&ylo, &yhi, ty(p, it->b));
+        have_data = 1;
+      }
+      break;
+    case PLOT_VLINE: grow(&xlo, &xhi, it->a); break;
+    case PLOT_HLINE:
+      if (y_ok(p, it->a)) grow(&ylo, &yhi, ty(p, it->a));
+      break;
+    case PLOT_BAND:
+      grow(&bxlo, &bxhi, it->a);
+      grow(&bxlo, &bxhi, it->b);
+      break;
+    default: break;
+    }
+  }
+  double ymargin = 0.05, xmargin = 0.02;
+  if (p->has_heatmap) {
+    double dx = (p->hx[p->hnx - 1] - p->hx[0]) / (double)(p->hnx - 1);
+    double dy = (p->hy[p->hny - 1] - p->hy[0]) / (double)(p->hny - 1);
+    grow(&bxlo, &bxhi, p->hx[0] - dx / 2);
+    grow(&bxlo, &bxhi, p->hx[p->hnx - 1] + dx / 2);
+    /* The image fills the frame: lines on top do not widen the axes. */
+    xlo = bxlo;
+    xhi = bxhi;
+    ylo = ty(p, p->hy[0] - dy / 2 > 0 || !p->logy ? p->hy[0] - dy / 2 : p->hy[0]);
+    yhi = ty(p, p->hy[p->hny - 1] + dy / 2);
+    xmargin = ymargin = 0;
+  } else if (!have_data && bxlo <= bxhi) {
+    xmargin = 0;
+  }
+  if (!p->has_heatmap) {
+    grow(&xlo, &xhi, bxlo);
+    grow(&xlo, &xhi, bxhi);
+  }
+  limits L;
+  auto_range(&L.x0, &L.x1, xlo, xhi, xmargin, p->xmin, p->xmax);
+  double sy0 = p->ymin, sy1 = p->ymax;
+  if (p->logy) {
+    sy0 = sy0 > 0 ? log10(sy0) : (double)NAN;
+    sy1 = sy1 > 0 ? log10(sy1) : (double)NAN;
+  }
+  auto_range(&L.y0, &L.y1, ylo, yhi, ymargin, sy0, sy1);
+  return L;
+}
+
+/* Rough width in characters of PLplot's y tick labels, to size the left margin. */
+static double ytick_chars(const limits *L, int logy) {
+  if (logy) return 4.5; /* 10^n */
+  double span = L->y1 - L->y0;
+  double step = pow(10, floor(log10(span / 5)));
+  int decimals = step < 1 ? (int)ceil(-log10(step) - 1e-9) : 0;
+  double amax = fmax(fabs(L->y0), fabs(L->y1));
+  int intd = amax >= 1 ? (int)floor(log10(amax)) + 1 : 1;
+  if (intd > 5 || decimals > 4) return 6.0; /* PLplot switches to a scaled axis */
+  double n = intd + (decimals ? decimals + 1 : 0) + ((L->y0 < 0) ? 1 : 0);
+  return n < 2 ? 2 : n;
+}
+
+typedef struct {
+  double x0, x1, y0, y1; /* viewport in pixels, y downwards from the top */
+} px_box;
+
+static const char *marker_glyph(lv_marker m) {
+  switch (m) {
+  case LV_MARKER_CIRCLE: return "●";
+  case LV_MARKER_SQUARE: return "■";
+  case LV_MARKER_TRIANGLE: return "▲";
+  case LV_MARKER_CROSS: return "×";
+  case LV_MARKER_PLUS: return "+";
+  case LV_MARKER_DOT: return "•";
+  default: return "";
+  }
+}
+
+static int line_style_code(lv_linestyle s) {
+  switch (s) {
+  case LV_LINE_DASHED: return 3;
+  case LV_LINE_DOTTED: return 2;
+  default: return 1;
+  }
+}
+
+/* PLplot pen widths are in "pixels" of a 90 dpi page for cairo: the same unit we use. */
+static void set_pen(const lv_line_style *s) {
+  plcol0(color_index(s->color));
+  plwidth(s->width);
+  pllsty(line_style_code(s->line));
+}
+
+static lv_status draw_line(const lv_panel *p, const plot_item *it, double ch_mm) {
+  PLFLT *xs = malloc(it->n * sizeof *xs), *ys = malloc(it->n * sizeof *ys);
+  if (!xs || !ys) {
+    free(xs);
+    free(ys);
+    return LV_ERR_NOMEM;
+  }
+  set_pen(&it->style);
+  if (it->style.line != LV_LINE_NONE) {
+    size_t i = 0;
+    while (i < it->n) {
+      size_t m = 0;
+      while (i < it->n && isfinite(it->x[i]) && y_ok(p, it->y[i])) {
+        xs[m] = it->x[i];
+        ys[m] = ty(p, it->y[i]);
+        m++;
+        i++;
+      }
+      if (m >= 2) plline((PLINT)m, xs, ys);
+      i++; /* skip the gap point */
+    }
+  }
+  if (it->style.marker != LV_MARKER_NONE) {
+    size_t m = 0;
+    for (size_t i = 0; i < it->n; i++)
+      if (isfinite(it->x[i]) && y_ok(p, it->y[i])) {
+        xs[m] = it->x[i];
+        ys[m] = ty(p, it->y[i]);
+        m++;
+      }
+    pllsty(1);
+    plschr(ch_mm * 0.8 * it->style.marker_size, 1.0);
+    if (m) plstring((PLINT)m, xs, ys, marker_glyph(it->style.marker));
+    plschr(ch_mm, 1.0);
+  }
+  free(xs);
+  free(ys);
+  pllsty(1);
+  return LV_OK;
+}
+
+/* Count of data points inside a corner rectangle (fractions of the viewport). */
+static size_t points_in(const lv_panel *p, const limits *L, double fx0, double fx1,
+                        double fy0, double fy1) {
+  size_t count = 0;
+  for (size_t k = 0; k < p->n_items; k++) {
+    const plot_item *it = &p->items[k];
+    if (it->kind != PLOT_LINE) continue;
+    size_t stride = it->n > 4000 ? it->n / 4000 : 1;
+    for (size_t i = 0; i < it->n; i += stride) {
+      if (!isfinite(it->x[i]) || !y_ok(p, it->y[i])) continue;
+      double fx = (it->x[i] - L->x0) / (L->x1 - L->x0);
+      double fy = (ty(p, it->y[i]) - L->y0) / (L->y1 - L->y0);
+      if (fx >= fx0 && fx <= fx1 && fy >= fy0 && fy <= fy1) count += stride;
+    }
+  }
+  return count;
+}
+
+static void draw_legend(const lv_panel *p, const limits *L, const px_box *vp, double ch_px) {
+  int n = 0;
+  size_t maxlen = 0;
+  for (size_t k = 0; k < p->n_items; k++)
+    if (p->items[k].label) {
+      n++;
+      size_t len = strlen(p->items[k].label);
+      if (len > maxlen) maxlen = len;
+    }
+  if (n == 0 || p->legend == LV_LEGEND_NONE) return;
+  PLINT *opt = calloc((size_t)n, sizeof *opt), *tcol = calloc((size_t)n, sizeof *tcol);
+  PLINT *lcol = calloc((size_t)n, sizeof *lcol), *lsty = calloc((size_t)n, sizeof *lsty);
+  PLINT *scol = calloc((size_t)n, sizeof *scol), *snum = calloc((size_t)n, sizeof *snum);
+  PLFLT *lw = calloc((size_t)n, sizeof *lw), *ssc = calloc((size_t)n, sizeof *ssc);
+  const char **text = calloc((size_t)n, sizeof *text), **sym = calloc((size_t)n, sizeof *sym);
+  if (opt && tcol && lcol && lsty && scol && snum && lw && ssc && text && sym) {
+    int e = 0;
+    for (size_t k = 0; k < p->n_items; k++) {
+      const plot_item *it = &p->items[k];
+      if (!it->label) continue;
+      const lv_line_style *s = &it->style;
+      opt[e] = 0;
+      if (s->line != LV_LINE_NONE && it->kind != PLOT_POINT) opt[e] |= PL_LEGEND_LINE;
+      if (s->marker != LV_MARKER_NONE || it->kind == PLOT_POINT) opt[e] |= PL_LEGEND_SYMBOL;
+      if (!opt[e]) opt[e] = PL_LEGEND_LINE;
+      tcol[e] = C_BLACK;
+      text[e] = it->label;
+      lcol[e] = color_index(s->color);
+      lsty[e] = line_style_code(s->line);
+      lw[e] = s->width;
+      scol[e] = color_index(s->color);
+      ssc[e] = 0.8 * s->marker_size;
+      snum[e] = (opt[e] & PL_LEGEND_LINE) ? 2 : 1;
+      sym[e] = marker_glyph(s->marker != LV_MARKER_NONE ? s->marker : LV_MARKER_CIRCLE);
+      e++;
+    }
+    double vw = vp->x1 - vp->x0, vh = vp->y1 - vp->y0;
+    double sample_px = 3.2 * ch_px;
+    /* Size estimate for the choice of corner: entries at 2 character heights each. */
+    double fw = (sample_px + 2.0 * ch_px + 0.55 * 0.9 * ch_px * (double)maxlen) / vw;
+    double fh = (2.0 * 0.9 * ch_px * n + ch_px) / vh;
+    lv_legend_pos pos = p->legend;
+    if (pos == LV_LEGEND_AUTO) {
+      static const lv_legend_pos order[4] = {LV_LEGEND_TOP_RIGHT, LV_LEGEND_TOP_LEFT,
+                                             LV_LEGEND_BOTTOM_RIGHT, LV_LEGEND_BOTTOM_LEFT};
+      size_t best = (size_t)-1;
+      for (int c = 0; c < 4; c++) {
+        int right = order[c] == LV_LEGEND_TOP_RIGHT || order[c] == LV_LEGEND_BOTTOM_RIGHT;
+        int top = order[c] == LV_LEGEND_TOP_RIGHT || order[c] == LV_LEGEND_TOP_LEFT;
+        size_t cnt = points_in(p, L, right ? 1 - fw : 0, right ? 1 : fw, top ? 1 - fh : 0,
+                               top ? 1 : fh);
+        if (cnt < best) {
+          best = cnt;
+          pos = order[c];
+        }
+      }
+    }
+    PLINT position = PL_POSITION_INSIDE | PL_POSITION_VIEWPORT;
+    position |= (pos == LV_LEGEND_TOP_RIGHT || pos == LV_LEGEND_BOTTOM_RIGHT) ? PL_POSITION_RIGHT
+                                                                              : PL_POSITION_LEFT;
+    position |= (pos == LV_LEGEND_TOP_RIGHT || pos == LV_LEGEND_TOP_LEFT) ? PL_POSITION_TOP
+                                                                          : PL_POSITION_BOTTOM;
+    PLFLT w, h;
+    pllsty(1);
+    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position, 8.0 / vw,
+             8.0 / vh, sample_px / vw, p->has_heatmap ? C_LEGEND_DARK : C_BG, C_LEGEND_BOX, 1, 0,
+             0, n, opt, 0.8, 0.95, 2.0, 0.0,
+             tcol, text, NULL, NULL, NULL, NULL, lcol, lsty, lw, scol, ssc, snum, sym);
+    pllsty(1);
+  }
+  free(opt);
+  free(tcol);
+  free(lcol);
+  free(lsty);
+  free(scol);
+  free(snum);
+  free(lw);
+  free(ssc);
+  free(text);
+  free(sym);
+}
+
+/* Heat map with cells max-pooled to at most one per pixel (narrow ridges survive). */
+static lv_status draw_heatmap(const lv_panel *p, const px_box *vp, double *zlo, double *zhi) {
+  size_t nx = p->hnx, ny = p->hny;
+  size_t wx = (size_t)fmax(2, vp->x1 - vp->x0), wy = (size_t)fmax(2, vp->y1 - vp->y0);
+  size_t fx = (nx + wx - 1) / wx, fy = (ny + wy - 1) / wy;
+  size_t mx = (nx + fx - 1) / fx, my = (ny + fy - 1) / fy;
+  double zmin = p->zmin, zmax = p->zmax;
+  if (isnan(zmin) || isnan(zmax)) {
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (size_t i = 0; i < nx * ny; i++) grow(&lo, &hi, p->hz[i]);
+    if (!(lo <= hi)) lo = 0, hi = 1;
+    if (isnan(zmin)) zmin = lo;
+    if (isnan(zmax)) zmax = hi;
+    if (!(zmax > zmin)) {
+      if (isnan(p->zmax))
+        zmax = zmin + 1;
+      else
+        zmin = zmax - 1;
+    }
+  }
+  PLFLT **img = malloc(mx * sizeof *img);
+  PLFLT *data = malloc(mx * my * sizeof *data);
+  if (!img || !data) {
+    free(img);
+    free(data);
+    return LV_ERR_NOMEM;
+  }
+  double below = zmin - (zmax - zmin); /* NaN cells: outside the plotted range, left blank */
+  for (size_t i = 0; i < mx; i++) {
+    img[i] = data + i * my;
+    for (size_t j = 0; j < my; j++) {
+      double v = -HUGE_VAL;
+      for (size_t a = i * fx; a < (i + 1) * fx && a < nx; a++)
+        for (size_t b = j * fy; b < (j + 1) * fy && b < ny; b++) {
+          double z = p->hz[a * ny + b];
+          if (z > v) v = z; /* NaN never wins */
+        }
+      if (v == -HUGE_VAL) v = isnan(p->hz[i * fx * ny + j * fy]) ? below : zmin;
+      else if (v < zmin) v = zmin;
+      else if (v > zmax) v = zmax;
+      img[i][j] = v;
+    }
+  }
+  double dx = (p->hx[nx - 1] - p->hx[0]) / (double)(nx - 1);
+  double dy = (p->hy[ny - 1] - p->hy[0]) / (double)(ny - 1);
+  double x0 = p->hx[0] - dx / 2, x1 = x0 + dx * (double)(mx * fx);
+  double y0 = p->hy[0] - dy / 2, y1 = y0 + dy * (double)(my * fy);
+  if (p->logy) {
+    y0 = y0 > 0 ? log10(y0) : log10(p->hy[0]);
+    y1 = log10(y1);
+  }
+  setup_colormap(p->cmap);
+  plimagefr((PLFLT_MATRIX)img, (PLINT)mx, (PLINT)my, x0, x1, y0, y1, zmin, zmax, zmin, zmax,
+            NULL, NULL);
+  free(img);
+  free(data);
+  *zlo = zmin;
+  *zhi = zmax;
+  return LV_OK;
+}
+
+static void draw_colorbar(const lv_panel *p, const px_box *vp, double zlo, double zhi,
+                          double ch_px) {
+  double vw = vp->x1 - vp->x0;
+  PLINT label_opts[1] = {PL_COLORBAR_LABEL_RIGHT};
+  const char *labels[1] = {p->cblabel ? p->cblabel : ""};
+  const char *axis_opts[1] = {"bcvtm"};
+  PLFLT ticks[1] = {0.0};
+  PLINT sub_ticks[1] = {0};
+  PLINT n_values[1] = {2};
+  PLFLT vals[2] = {zlo, zhi};
+  const PLFLT *values[1] = {vals};
+  PLFLT w, h;
+  plcol0(C_BLACK);
+  plwidth(1.0);
+  plcolorbar(&w, &h, PL_COLORBAR_GRADIENT | PL_COLORBAR_LABEL_RIGHT,
+             PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT,
+             0.8 * ch_px / vw, 0.0, 1.2 * ch_px / vw, 1.0, C_BG, C_BLACK, 1, 0.0, 0.0, 0, 0.0,
+             p->cblabel ? 1 : 0, label_opts, labels, 1, axis_opts, ticks, sub_ticks, n_values,
+             values);
+}
+
+/* Space around a panel's plot area, in pixels. */
+typedef struct {
+  double left, right, top, bottom, tick_w;
+} margins;
+
+static margins panel_margins(const lv_panel *p, const limits *L, double ch_px) {
+  margins m;
+  m.tick_w = ytick_chars(L, p->logy) * 0.62 * ch_px;
+  m.left = 0.6 * ch_px + (p->ylabel ? 1.6 * ch_px : 0) + m.tick_w + 0.8 * ch_px;
+  m.right = p->has_heatmap ? 6.5 * ch_px + (p->cblabel ? 2.0 * ch_px : 0) : 1.5 * ch_px;
+  m.top = p->title ? 2.4 * ch_px : 1.0 * ch_px;
+  m.bottom = 1.9 * ch_px + (p->xlabel ? 2.0 * ch_px : 0) + 0.5 * ch_px;
+  return m;
+}
+
+static void draw_panel(const lv_figure *fig, const lv_panel *p, px_box vp, const limits *Lp,
+                       double tick_w, double ch_px) {
+  double ch_mm = ch_px * MM_PER_PX;
+  double W = fig->width, H = fig->height;
+  limits L = *Lp;
+  if (vp.x1 - vp.x0 < 20) vp.x1 = vp.x0 + 20;
+  if (vp.y1 - vp.y0 < 20) vp.y1 = vp.y0 + 20;
+  plvpor(vp.x0 / W, vp.x1 / W, 1 - vp.y1 / H, 1 - vp.y0 / H);
+  plwind(L.x0, L.x1, L.y0, L.y1);
+  plschr(ch_mm, 1.0);
+
+  double zlo = 0, zhi = 1;
+  int heat_ok = p->has_heatmap && draw_heatmap(p, &vp, &zlo, &zhi) == LV_OK;
+
+  /* Bands under everything else drawn on top of the image. */
+  for (size_t k = 0; k < p->n_items; k++) {
+    const plot_item *it = &p->items[k];
+    if (it->kind != PLOT_BAND) continue;
+    double a = fmax(it->a, fmin(L.x0, L.x1)), b = fmin(it->b, fmax(L.x0, L.x1));
+    if (!(b > a)) continue;
+    PLFLT bx[4] = {a, b, b, a}, by[4] = {L.y0, L.y0, L.y1, L.y1};
+    plcol0(band_index(it->color));
+    plfill(4, bx, by);
+  }
+  if (p->grid && !p->has_heatmap) {
+    plcol0(C_GRID);
+    plwidth(1.0);
+    plbox("g", 0, 0, p->logy ? "gl" : "g", 0, 0);
+  }
+  plwidth(1.0);
+  for (size_t k = 0; k < p->n_items; k++) {
+    const plot_item *it = &p->items[k];
+    switch (it->kind) {
+    case PLOT_LINE: draw_line(p, it, ch_mm); break;
+    case PLOT_VLINE: {
+      PLFLT xs[2] = {it->a, it->a}, ys[2] = {L.y0, L.y1};
+      set_pen(&it->style);
+      plline(2, xs, ys);
+      break;
+    }
+    case PLOT_HLINE: {
+      if (!y_ok(p, it->a)) break;
+      PLFLT xs[2] = {L.x0, L.x1}, ys[2] = {ty(p, it->a), ty(p, it->a)};
+      set_pen(&it->style);
+      plline(2, xs, ys);
+      break;
+    }
+    case PLOT_POINT: {
+      if (!y_ok(p, it->b)) break;
+      PLFLT x = it->a, y = ty(p, it->b);
+      plcol0(color_index(it->style.color));
+      plschr(ch_mm * 1.1 * it->style.marker_size, 1.0);
+      plstring(1, &x, &y, marker_glyph(it->style.marker));
+      plschr(ch_mm, 1.0);
+      break;
+    }
+    default: break;
+    }
+    pllsty(1);
+  }
+  plwidth(1.0);
+  /* Text above the data. */
+  plcol0(C_BLACK);
+  plschr(ch_mm * 0.9, 1.0);
+  for (size_t k = 0; k < p->n_items; k++) {
+    const plot_item *it = &p->items[k];
+    if (it->kind == PLOT_TEXT && y_ok(p, it->b)) {
+      plptex(it->a, ty(p, it->b), 1, 0, it->just, it->text);
+    } else if (it->kind == PLOT_NOTE) {
+      plptex(L.x0 + it->a * (L.x1 - L.x0), L.y0 + it->b * (L.y1 - L.y0), 1, 0, it->just,
+             it->text);
+    } else if (it->kind == PLOT_BAND && it->text) {
+      double a = fmax(it->a, L.x0), b = fmin(it->b, L.x1);
+      if (b > a) plmtex("t", -1.3, ((a + b) / 2 - L.x0) / (L.x1 - L.x0), 0.5, it->text);
+    }
+  }
+  plschr(ch_mm, 1.0);
+
+  /* Frame, ticks and labels. */
+  plcol0(C_BLACK);
+  plwidth(1.2);
+  plbox("bcnst", 0, 0, p->logy ? "bcnstvl" : "bcnstv", 0, 0);
+  plwidth(1.0);
+  if (p->xlabel) plmtex("b", 3.3, 0.5, 0.5, p->xlabel);
+  if (p->ylabel) plmtex("l", (tick_w + 1.2 * ch_px) / ch_px + 0.6, 0.5, 0.5, p->ylabel);
+  if (p->title) {
+    plschr(ch_mm * 1.08, 1.0);
+    plmtex("t", 0.9, 0.5, 0.5, p->title);
+    plschr(ch_mm, 1.0);
+  }
+  if (heat_ok) draw_colorbar(p, &vp, zlo, zhi, ch_px);
+  draw_legend(p, &L, &vp, ch_px);
+}
+
+lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_error *err) {
+  PLINT prev = 0, strm = -1;
+  plgstrm(&prev);
+  plmkstrm(&strm);
+  if (strm < 0) return lv_error_set(err, LV_ERR_IO, "plot: PLplot cannot create a stream");
+  plsdev("pngcairo");
+  plsfnam(file);
+  plspage(DPI, DPI, fig->width, fig->height, 0, 0);
+  plspause(0);
+  setup_colors();
+  plinit();
+  pladv(0);
+  plvpor(0, 1, 0, 1);
+  plwind(0, 1, 0, 1);
+  PLFLT page[4] = {0, 1, 0, 1};
+  plcol0(C_BG);
+  {
+    PLFLT bx[4] = {page[0], page[1], page[1], page[0]}, by[4] = {page[2], page[2], page[3],
+                                                                  page[3]};
+    plfill(4, bx, by);
+  }
+  double ch_px = BASE_FONT_PX * fig->font_scale;
+  double top = 0;
+  if (fig->title) {
+    plcol0(C_BLACK);
+    plschr(ch_px * 1.25 * MM_PER_PX, 1.0);
+    plmtex("t", -1.4, 0.5, 0.5, fig->title);
+    top = 2.4 * ch_px;
+  }
+  double cw = (double)fig->width / fig->cols, chh = ((double)fig->height - top) / fig->rows;
+  /* Common margins per column and per row, so that stacked panels share their axes' edges. */
+  limits L[LV_FIGURE_MAX_PANELS];
+  margins M[LV_FIGURE_MAX_PANELS];
+  int np = fig->rows * fig->cols;
+  for (int i = 0; i < np; i++) {
+    L[i] = panel_limits(&fig->panels[i]);
+    M[i] = panel_margins(&fig->panels[i], &L[i], ch_px);
+  }
+  for (int r = 0; r < fig->rows; r++)
+    for (int c = 0; c < fig->cols; c++) {
+      margins m = M[r * fig->cols + c];
+      for (int k = 0; k < fig->rows; k++) {
+        const margins *o = &M[k * fig->cols + c];
+        m.left = fmax(m.left, o->left);
+        m.right = fmax(m.right, o->right);
+        m.tick_w = fmax(m.tick_w, o->tick_w);
+      }
+      for (int k = 0; k < fig->cols; k++) {
+        const margins *o = &M[r * fig->cols + k];
+        m.top = fmax(m.top, o->top);
+        m.bottom = fmax(m.bottom, o->bottom);
+      }
+      px_box vp = {c * cw + m.left, (c + 1) * cw - m.right, top + r * chh + m.top,
+                   top + (r + 1) * chh - m.bottom};
+      draw_panel(fig, &fig->panels[r * fig->cols + c], vp, &L[r * fig->cols + c], m.tick_w,
+                 ch_px);
+    }
+  plend1();
+  plsstrm(prev);
+  return LV_OK;
+}

@@ -1,0 +1,269 @@
+/* Figures (include/liftvib/plot.h): line, multi-panel and heat-map PNGs are written, are valid
+ * PNG files of the requested size (signature and IHDR read back), are not blank, and failed
+ * saves leave nothing behind. The images are also meant to be looked at: they stay in the
+ * test scratch directory (plot_*.png). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "liftvib/plot.h"
+#include "test_support.h"
+
+static const double PI = 3.14159265358979323846;
+
+static unsigned long be32(const unsigned char *b) {
+  return ((unsigned long)b[0] << 24) | ((unsigned long)b[1] << 16) | ((unsigned long)b[2] << 8) |
+         (unsigned long)b[3];
+}
+
+/* Asserts that path is a PNG of w x h pixels, at least min_bytes long. The signature and the
+ * IHDR chunk (always first) come from the PNG specification. */
+static void assert_png(const char *path, int w, int h, long min_bytes) {
+  FILE *f = fopen(path, "rb");
+  assert_non_null(f);
+  unsigned char b[33];
+  assert_int_equal(fread(b, 1, sizeof b, f), sizeof b);
+  fseek(f, 0, SEEK_END);
+  long size = ftell(f);
+  fclose(f);
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  assert_memory_equal(b, sig, 8);
+  assert_int_equal(be32(b + 8), 13); /* IHDR length */
+  assert_memory_equal(b + 12, "IHDR", 4);
+  assert_int_equal(be32(b + 16), (unsigned long)w);
+  assert_int_equal(be32(b + 20), (unsigned long)h);
+  /* A blank white 1200x800 PNG compresses to ~5 kB; text, lines and fills give far more. */
+  if (size < min_bytes) fail_msg("%s: only %ld bytes, the image looks blank", path, size);
+}
+
+static void test_line_figure(void **state) {
+  (void)state;
+  enum { N = 2000 };
+  double *t = malloc(N * sizeof *t), *a = malloc(N * sizeof *a), *b = malloc(N * sizeof *b);
+  for (int i = 0; i < N; i++) {
+    t[i] = 10.0 * i / (N - 1);
+    a[i] = 0.3 * sin(2 * PI * 1.3 * t[i]) * exp(-0.1 * t[i]);
+    b[i] = 0.2 * cos(2 * PI * 0.7 * t[i]);
+  }
+  for (int i = 900; i < 950; i++) b[i] = NAN; /* a gap in the line */
+  lv_error err;
+  lv_figure *fig = lv_figure_create(1, 1, 0, 0, &err);
+  assert_non_null(fig);
+  lv_panel *p = lv_figure_panel(fig, 0);
+  assert_non_null(p);
+  assert_int_equal(lv_panel_set_labels(p, "time (s)", "acceleration (m/s²)", "Car acceleration"),
+                   LV_OK);
+  assert_int_equal(lv_panel_plot(p, t, a, N, "a_car"), LV_OK);
+  lv_line_style dashed = {.color = LV_COLOR_ORANGE, .line = LV_LINE_DASHED, .label = "a_cw (gap)"};
+  assert_int_equal(lv_panel_line(p, t, b, N, &dashed), LV_OK);
+  lv_line_style dots = {.color = LV_COLOR_GREEN, .line = LV_LINE_NONE, .marker = LV_MARKER_SQUARE,
+                        .label = "samples"};
+  double sx[5] = {1, 3, 5, 7, 9}, sy[5] = {-0.25, -0.2, -0.22, -0.18, -0.24};
+  assert_int_equal(lv_panel_line(p, sx, sy, 5, &dots), LV_OK);
+  lv_line_style lim = {.color = LV_COLOR_RED, .line = LV_LINE_DOTTED, .label = "limit 0.25"};
+  assert_int_equal(lv_panel_hline(p, 0.25, &lim), LV_OK);
+  assert_int_equal(lv_panel_vline(p, 5.0, NULL), LV_OK);
+  lv_line_style pk = {.color = LV_COLOR_RED, .marker = LV_MARKER_CIRCLE, .label = "max pk-pk"};
+  assert_int_equal(lv_panel_point(p, t[96], a[96], &pk), LV_OK);
+  assert_int_equal(lv_panel_text(p, t[96] + 0.15, a[96], 0.0, "0.57 m/s² pk-pk"), LV_OK);
+  assert_int_equal(lv_panel_note(p, 0.02, 0.06, 0.0, "note at the bottom left"), LV_OK);
+  const char *path = test_scratch_path("plot_line.png");
+  remove(path);
+  lv_status st = lv_figure_save_png(fig, path, &err);
+  if (st != LV_OK) fail_msg("%s", err.message);
+  lv_figure_free(fig);
+  assert_png(path, LV_FIGURE_DEFAULT_WIDTH, LV_FIGURE_DEFAULT_HEIGHT, 20000);
+  free(t);
+  free(a);
+  free(b);
+}
+
+static void test_multi_panel_bands(void **state) {
+  (void)state;
+  enum { N = 3000 };
+  double t[N], v[N], acc[N], jerk[N], pos[N];
+  for (int i = 0; i < N; i++) {
+    t[i] = 12.0 * i / (N - 1);
+    double s = t[i] < 2 ? t[i] / 2 : (t[i] > 10 ? (12 - t[i]) / 2 : 1);
+    v[i] = 1.6 * s;
+    acc[i] = (t[i] < 2 ? 0.8 : (t[i] > 10 ? -0.8 : 0)) + 0.02 * sin(2 * PI * 9.25 * t[i]);
+    jerk[i] = 5 * cos(2 * PI * 3 * t[i]);
+    pos[i] = 1e-3 * (1 + t[i]) * (1 + t[i]); /* positive: log axis */
+  }
+  lv_error err;
+  lv_figure *fig = lv_figure_create(4, 1, 1200, 1400, &err);
+  assert_non_null(fig);
+  assert_int_equal(lv_figure_set_title(fig, "Travel 6.6 m → 2.0 m, 1:1 laboratory rig"), LV_OK);
+  const char *names[4] = {"speed (m/s)", "acceleration (m/s²)", "jerk (m/s³)", "position (m)"};
+  const double *ys[4] = {v, acc, jerk, pos};
+  for (int k = 0; k < 4; k++) {
+    lv_panel *p = lv_figure_panel(fig, k);
+    assert_non_null(p);
+    lv_panel_set_labels(p, k == 3 ? "time (s)" : NULL, names[k], k == 0 ? "Ride quality" : NULL);
+    lv_panel_band(p, 0, 2, LV_COLOR_GREEN, "acceleration");
+    lv_panel_band(p, 2, 10, LV_COLOR_AUTO, "constant speed");
+    lv_panel_band(p, 10, 12, LV_COLOR_RED, "deceleration");
+    lv_panel_plot(p, t, ys[k], N, k == 1 ? "a_car" : NULL);
+  }
+  lv_panel_set_logy(lv_figure_panel(fig, 3), 1);
+  lv_panel_set_ylim(lv_figure_panel(fig, 0), 0, NAN);
+  const char *path = test_scratch_path("plot_bands.png");
+  remove(path);
+  lv_status st = lv_figure_save_png(fig, path, &err);
+  if (st != LV_OK) fail_msg("%s", err.message);
+  lv_figure_free(fig);
+  assert_png(path, 1200, 1400, 30000);
+}
+
+static void test_heatmap(void **state) {
+  (void)state;
+  enum { NX = 300, NY = 200 };
+  double *x = malloc(NX * sizeof *x), *y = malloc(NY * sizeof *y);
+  double *z = malloc(NX * NY * sizeof *z);
+  double ridge[NX], exc[NX];
+  for (int i = 0; i < NX; i++) x[i] = 15.0 * i / (NX - 1);
+  for (int j = 0; j < NY; j++) y[j] = 100.0 * j / (NY - 1);
+  for (int i = 0; i < NX; i++) {
+    ridge[i] = 20 + 2 * x[i];
+    exc[i] = 4 * x[i];
+    for (int j = 0; j < NY; j++) {
+      double d1 = (y[j] - ridge[i]) / 3, d2 = (y[j] - exc[i]) / 2;
+      z[i * NY + j] = -80 + 50 * exp(-d1 * d1) + 35 * exp(-d2 * d2);
+    }
+  }
+  z[5 * NY + 5] = NAN; /* a missing cell */
+  lv_error err;
+  lv_figure *fig = lv_figure_create(1, 1, 1000, 700, &err);
+  assert_non_null(fig);
+  lv_panel *p = lv_figure_panel(fig, 0);
+  lv_panel_set_labels(p, "time (s)", "frequency (Hz)", "Spectrogram of a_car (Burg, order 40)");
+  assert_int_equal(lv_panel_heatmap(p, x, NX, y, NY, z, -80, NAN, "PSD (dB re 1 (m/s²)²/Hz)"),
+                   LV_OK);
+  lv_line_style nat = {.color = LV_COLOR_WHITE, .width = 2, .label = "natural frequency"};
+  lv_panel_line(p, x, ridge, NX, &nat);
+  lv_line_style ex = {.color = LV_COLOR_BLACK, .line = LV_LINE_DASHED, .label = "excitation"};
+  lv_panel_line(p, x, exc, NX, &ex);
+  const char *path = test_scratch_path("plot_heatmap.png");
+  remove(path);
+  lv_status st = lv_figure_save_png(fig, path, &err);
+  if (st != LV_OK) fail_msg("%s", err.message);
+  lv_figure_free(fig);
+  assert_png(path, 1000, 700, 30000);
+  free(x);
+  free(y);
+  free(z);
+}
+
+/* A grid layout with a heat map beside line plots and a jet colour map. */
+static void test_grid_layout(void **state) {
+  (void)state;
+  double x[50], y[50], z[50 * 40], f[40];
+  for (int i = 0; i < 50; i++) {
+    x[i] = i;
+    y[i] = sqrt((double)i);
+  }
+  for (int j = 0; j < 40; j++) f[j] = 1 + j;
+  for (int i = 0; i < 50; i++)
+    for (int j = 0; j < 40; j++) z[i * 40 + j] = sin(0.2 * i) * cos(0.3 * j);
+  lv_error err;
+  lv_figure *fig = lv_figure_create(2, 2, 0, 0, &err);
+  assert_non_null(fig);
+  for (int k = 0; k < 4; k++) {
+    lv_panel *p = lv_figure_panel(fig, k);
+    char title[32];
+    snprintf(title, sizeof title, "panel %d", k);
+    lv_panel_set_labels(p, "x (m)", "y (m)", title);
+    if (k == 3) {
+      lv_panel_set_colormap(p, LV_CMAP_JET);
+      lv_panel_heatmap(p, x, 50, f, 40, z, NAN, NAN, "value (1)");
+    } else {
+      for (int s = 0; s < 3 + k; s++) {
+        double ys[50];
+        char lab[16];
+        for (int i = 0; i < 50; i++) ys[i] = y[i] * (1 + 0.3 * s);
+        snprintf(lab, sizeof lab, "series %d", s);
+        lv_panel_plot(p, x, ys, 50, lab);
+      }
+    }
+  }
+  lv_panel_set_legend(lv_figure_panel(fig, 1), LV_LEGEND_BOTTOM_RIGHT);
+  const char *path = test_scratch_path("plot_grid.png");
+  remove(path);
+  lv_status st = lv_figure_save_png(fig, path, &err);
+  if (st != LV_OK) fail_msg("%s", err.message);
+  lv_figure_free(fig);
+  assert_png(path, LV_FIGURE_DEFAULT_WIDTH, LV_FIGURE_DEFAULT_HEIGHT, 20000);
+}
+
+/* Saving into a directory that does not exist, or cannot be written, fails with LV_ERR_IO and
+ * leaves no file (not even the temporary one). */
+static void test_save_unwritable(void **state) {
+  (void)state;
+  double x[2] = {0, 1}, y[2] = {0, 1};
+  lv_error err;
+  lv_figure *fig = lv_figure_create(1, 1, 400, 300, &err);
+  lv_panel_plot(lv_figure_panel(fig, 0), x, y, 2, NULL);
+  assert_int_equal(lv_figure_save_png(fig, "/nonexistent-dir/plot.png", &err), LV_ERR_IO);
+  assert_non_null(strstr(err.message, "/nonexistent-dir/plot.png"));
+
+  const char *dir = test_scratch_path("plot_readonly");
+  mkdir(dir, 0755);
+  chmod(dir, 0555);
+  char path[4200];
+  snprintf(path, sizeof path, "%s/plot.png", dir);
+  FILE *probe = fopen(path, "wb"); /* root may write anyway: then the check is meaningless */
+  if (probe) {
+    fclose(probe);
+    remove(path);
+  } else {
+    assert_int_equal(lv_figure_save_png(fig, path, &err), LV_ERR_IO);
+    struct stat sb;
+    assert_int_not_equal(stat(path, &sb), 0);
+  }
+  chmod(dir, 0755);
+  lv_figure_free(fig);
+}
+
+/* Building errors are remembered and reported by save; several figures in one process work
+ * (the two saves above and below each used their own PLplot stream). */
+static void test_building_errors(void **state) {
+  (void)state;
+  lv_error err;
+  assert_null(lv_figure_create(0, 1, 0, 0, &err));
+  assert_int_equal(err.status, LV_ERR_INPUT);
+  assert_null(lv_figure_create(4, 4, 0, 0, &err)); /* more than LV_FIGURE_MAX_PANELS */
+  lv_figure *fig = lv_figure_create(1, 1, 0, 0, &err);
+  assert_null(lv_figure_panel(fig, 1));
+  double x[1] = {0};
+  assert_int_equal(lv_panel_line(lv_figure_panel(fig, 0), x, x, 0, NULL), LV_ERR_INPUT);
+  const char *path = test_scratch_path("plot_never.png");
+  remove(path);
+  assert_int_equal(lv_figure_save_png(fig, path, &err), LV_ERR_INPUT);
+  assert_non_null(strstr(err.message, "panel 1 does not exist"));
+  struct stat sb;
+  assert_int_not_equal(stat(path, &sb), 0);
+  lv_figure_free(fig);
+
+  fig = lv_figure_create(1, 1, 0, 0, &err);
+  lv_panel *p = lv_figure_panel(fig, 0);
+  assert_int_equal(lv_panel_set_xlim(p, 2, 1), LV_ERR_INPUT);
+  lv_figure_free(fig);
+
+  /* An empty figure is still a valid image (axes 0..1). */
+  fig = lv_figure_create(1, 1, 300, 200, &err);
+  path = test_scratch_path("plot_empty.png");
+  assert_int_equal(lv_figure_save_png(fig, path, &err), LV_OK);
+  lv_figure_free(fig);
+  assert_png(path, 300, 200, 1000);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_line_figure),     cmocka_unit_test(test_multi_panel_bands),
+      cmocka_unit_test(test_heatmap),         cmocka_unit_test(test_grid_layout),
+      cmocka_unit_test(test_save_unwritable), cmocka_unit_test(test_building_errors),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
