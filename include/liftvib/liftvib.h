@@ -4,6 +4,9 @@
 
 #include "liftvib/status.h"
 #include "liftvib/io.h"
+#include "liftvib/csv.h"
+#include "liftvib/json.h"
+#include "liftvib/plot.h"
 #include "liftvib/model.h"
 #include "liftvib/drive.h"
 #include "liftvib/network.h"
