@@ -132,7 +132,7 @@ static lv_status unknown_key(lv_yr *r, const yaml_node_t *key, const char *path,
   size_t ln = strlen(name), lb = best ? strlen(best) : 0;
   size_t limit = (ln > lb ? ln : lb) / 3;
   if (limit < 2) limit = 2;
-  if (best && best_d <= limit)
+  if (best && best_d <= limit && best_d < ln) /* never "did you mean" a rewrite of all of it */
     return lv_error_at(r->err, LV_ERR_INPUT, r->file, lv_yr_line(key), full,
                        "unknown key '%s' (did you mean '%s'?)", name, best);
   char list[512] = "";
