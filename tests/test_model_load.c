@@ -460,6 +460,15 @@ static void test_control_rules(void **state) {
                "or both speed_kp and speed_ki");
   expect_error(with_control("  current_bandwidth: 500\n", ""), 20, "control.current_bandwidth",
                "missing");
+  /* Gains and a bandwidth for the same loop: gains used, warning. */
+  load_ok(with_control("  speed_bandwidth: 5\n", "  speed_bandwidth: 5\n  speed_kp: 200\n  speed_ki: 0\n"),
+          &in);
+  assert_int_equal(in.n_warnings, 1);
+  assert_non_null(strstr(in.warnings[0], "control.speed_bandwidth: ignored"));
+  /* Current loop only 4x faster than the speed loop: allowed, warning. */
+  load_ok(with_control("current_bandwidth: 500", "current_bandwidth: 20"), &in);
+  assert_int_equal(in.n_warnings, 1);
+  assert_non_null(strstr(in.warnings[0], "t.yaml:22: control.current_bandwidth"));
   /* Control needs a motor. */
   expect_error(append(MIN, CONTROL), 13, "control", "needs a motor block");
 }
