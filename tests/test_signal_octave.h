@@ -116,10 +116,13 @@ static inline double ts_max_rel_err(const double *a, const double *b, size_t n) 
   return s > 0.0 ? e / s : e;
 }
 
-/* max over i of |a_i - b_i| / |b_i| (pointwise relative, for spectra spanning decades). */
+/* max over i of |a_i - b_i| / |b_i| (pointwise relative, for spectra spanning
+ * decades), with |b_i| floored at 1e-12 max|b|: bins that are exactly zero in
+ * exact arithmetic (the DC bin after detrending) hold only rounding noise. */
 static inline double ts_max_pointwise_rel(const double *a, const double *b, size_t n) {
-  double e = 0.0;
-  for (size_t i = 0; i < n; i++) e = fmax(e, fabs(a[i] - b[i]) / fabs(b[i]));
+  double e = 0.0, s = 0.0;
+  for (size_t i = 0; i < n; i++) s = fmax(s, fabs(b[i]));
+  for (size_t i = 0; i < n; i++) e = fmax(e, fabs(a[i] - b[i]) / fmax(fabs(b[i]), 1e-12 * s));
   return e;
 }
 
