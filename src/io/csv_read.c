@@ -261,8 +261,11 @@ static lv_status field_error(parse_ctx *c, lv_table *t, int line, size_t j, cons
     n = 40;
     dots = "...";
   }
-  lv_status st = lv_error_at(c->err, LV_ERR_INPUT, c->name, line, NULL,
-                             "column '%s': %s '%.*s%s'", t->names[j], what, n, fs, dots);
+  lv_status st =
+      n == 0 ? lv_error_at(c->err, LV_ERR_INPUT, c->name, line, NULL, "column '%s': %s",
+                           t->names[j], what)
+             : lv_error_at(c->err, LV_ERR_INPUT, c->name, line, NULL,
+                           "column '%s': %s '%.*s%s'", t->names[j], what, n, fs, dots);
   if (c->err) snprintf(c->err->key, sizeof c->err->key, "%s", t->names[j]);
   return st;
 }
@@ -317,6 +320,9 @@ static lv_status parse_text(parse_ctx *c, const char *text, size_t len,
   lv_table *t = calloc(1, sizeof *t);
   if (!t) return lv_error_set(c->err, LV_ERR_NOMEM, "out of memory reading %s", c->name);
 
+  if (len >= 3 && (unsigned char)p[0] == 0xEF && (unsigned char)p[1] == 0xBB &&
+      (unsigned char)p[2] == 0xBF)
+    p += 3; /* UTF-8 byte-order mark written by spreadsheet programs */
   /* Header: the first line that is not blank or a comment. */
   const char *e = NULL;
   while (p < end) {
@@ -330,9 +336,6 @@ static lv_status parse_text(parse_ctx *c, const char *text, size_t len,
     return lv_error_at(c->err, LV_ERR_INPUT, c->name, 0, NULL,
                        "no header row (the file is empty or only comments)");
   }
-  if (e - p >= 3 && (unsigned char)p[0] == 0xEF && (unsigned char)p[1] == 0xBB &&
-      (unsigned char)p[2] == 0xBF)
-    p += 3; /* UTF-8 byte-order mark written by spreadsheet programs */
   char sep = (opt && opt->separator) ? opt->separator : detect_separator(p, e);
   lv_status st = parse_header(c, p, e, sep, line, t);
   if (st != LV_OK) {

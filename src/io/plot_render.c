@@ -448,7 +448,7 @@ static void draw_colorbar(const lv_panel *p, const px_box *vp, double zlo, doubl
   PLFLT w, h;
   plcol0(C_BLACK);
   plwidth(1.0);
-  plcolorbar(&w, &h, PL_COLORBAR_GRADIENT | PL_COLORBAR_LABEL_RIGHT,
+  plcolorbar(&w, &h, PL_COLORBAR_IMAGE | PL_COLORBAR_LABEL_RIGHT,
              PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT,
              0.8 * ch_px / vw, 0.0, 1.2 * ch_px / vw, 1.0, C_BG, C_BLACK, 1, 0.0, 0.0, 0, 0.0,
              p->cblabel ? 1 : 0, label_opts, labels, 1, axis_opts, ticks, sub_ticks, n_values,
