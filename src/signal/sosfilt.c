@@ -76,8 +76,11 @@ static void reverse(double *v, size_t n) {
   }
 }
 
-lv_status lv_signal_filtfilt(const lv_signal_sos *sos, const double *x, size_t n, double *y,
-                             lv_error *err) {
+/* Forward-backward filtering into a newly allocated extended buffer *v; the
+ * result is v[pad .. pad + n - 1]. */
+static lv_status filtfilt_ext(const lv_signal_sos *sos, const double *x, size_t n, double **vout,
+                              size_t *padout, lv_error *err) {
+  *vout = NULL;
   lv_status st = check_sos(sos, err);
   if (st != LV_OK) return st;
   size_t pad = 3 * (size_t)sos->order;
@@ -105,9 +108,20 @@ lv_status lv_signal_filtfilt(const lv_signal_sos *sos, const double *x, size_t n
   reverse(v, nv);
   cascade(sos, v, nv, zi, v[0], state);
   reverse(v, nv);
-  memmove(y, v + pad, n * sizeof *y);
-  free(v);
   free(zi);
+  *vout = v;
+  *padout = pad;
+  return LV_OK;
+}
+
+lv_status lv_signal_filtfilt(const lv_signal_sos *sos, const double *x, size_t n, double *y,
+                             lv_error *err) {
+  double *v;
+  size_t pad;
+  lv_status st = filtfilt_ext(sos, x, n, &v, &pad, err);
+  if (st != LV_OK) return st;
+  memcpy(y, v + pad, n * sizeof *y);
+  free(v);
   return LV_OK;
 }
 
@@ -135,13 +149,13 @@ lv_status lv_signal_decimate(const double *x, size_t n, int factor, double **y, 
   }
   /* The cut-off is given relative to fs = 1: 0.8 of the new Nyquist. */
   lv_signal_sos aa;
+  double *v = NULL;
+  size_t pad = 0;
   lv_status st = lv_signal_butter(8, LV_SIGNAL_LOWPASS, 0.4 / factor, 0.0, 1.0, &aa, err);
-  double *tmp = st == LV_OK ? malloc(n * sizeof *tmp) : NULL;
-  if (st == LV_OK && !tmp) st = lv_error_set(err, LV_ERR_NOMEM, "decimate: out of memory");
-  if (st == LV_OK) st = lv_signal_filtfilt(&aa, x, n, tmp, err);
+  if (st == LV_OK) st = filtfilt_ext(&aa, x, n, &v, &pad, err);
   if (st == LV_OK)
-    for (size_t i = 0; i < m; i++) out[i] = tmp[i * (size_t)factor];
-  free(tmp);
+    for (size_t i = 0; i < m; i++) out[i] = v[pad + i * (size_t)factor];
+  free(v);
   lv_signal_sos_free(&aa);
   if (st != LV_OK) {
     free(out);
