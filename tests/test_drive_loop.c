@@ -413,12 +413,58 @@ static void test_mean_torque_constant_speed(void **state) {
   free(out);
 }
 
+static double ref_vlim(double t, void *user) {
+  (void)user;
+  return t < 1.5 ? 10.0 : 6.0;
+}
+
+static void test_voltage_limit_recovery(void **state) {
+  (void)state;
+  lv_installation inst;
+  lv_drive_params p;
+  lab_params(&p, &inst);
+  p.voltage_limit = 100.0 / sqrt(3.0); /* a 100 V dc link: 8.3 rad/s at most */
+  lv_drive_rigid_load load = {p.inertia, 0.0, 0.0};
+  const size_t n = 3001;
+  lv_drive_rigid_sample *out = calloc(n, sizeof *out);
+  assert_non_null(out);
+  double w_lim = p.voltage_limit / (p.pole_pairs * p.flux_pm);
+  for (int aw = 1; aw >= 0; aw--) {
+    p.anti_windup = aw;
+    assert_int_equal(lv_drive_rigid_run(&p, &load, ref_vlim, NULL, NULL, 0.0, 1e-3, n, 1e-9, 1e-11,
+                                        out, NULL),
+                     LV_OK);
+    for (size_t k = 0; k < n; k++)
+      assert_true(hypot(out[k].out.v_d, out[k].out.v_q) <= p.voltage_limit * (1 + 1e-12));
+    /* Reference 10 rad/s unreachable: at no load the steady state has
+     * i_d = i_q = 0, so |v| = p w Psi_pm = V_max: w = V_max / (p Psi_pm).
+     * 1e-6: the approach is exponential, well settled by t = 1.45 s. */
+    assert_close(out[1450].omega_m, w_lim, 1e-6, 0);
+    if (aw) {
+      /* The reference drops to 6 rad/s: back-calculation kept the current
+       * integrators at the limit, so the drive follows at once, with the
+       * speed loop's own dynamics (settled to 1e-3 in 1 s, no undershoot
+       * below 6 - 0.01). */
+      double wmin = 1e9;
+      for (size_t k = 1500; k < n; k++) wmin = fmin(wmin, out[k].omega_m);
+      assert_true(wmin >= 6.0 - 0.01);
+      assert_close(out[2500].omega_m, 6.0, 1e-3, 0);
+    } else {
+      /* Wound-up q integrator (thousands of volts): still stuck at the
+       * voltage-limited speed a second after the reference dropped. */
+      assert_close(out[2500].omega_m, w_lim, 1e-3, 0);
+    }
+  }
+  free(out);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_current_loop_bandwidth),
       cmocka_unit_test(test_speed_loop_bandwidth),
       cmocka_unit_test(test_scurve_tracking),
       cmocka_unit_test(test_anti_windup),
+      cmocka_unit_test(test_voltage_limit_recovery),
       cmocka_unit_test(test_discrete_converges),
       cmocka_unit_test(test_mean_torque_constant_speed),
   };
