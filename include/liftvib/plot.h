@@ -28,10 +28,13 @@
  *
  * Layout: panels are stacked in a grid (row-major index: index = row * cols + col). Each panel
  * has its title above, x label below and y label on the left; a heat-map panel keeps room for
- * its colour bar on the right. Axis limits are taken from the data with a 3 % margin unless set;
- * line plots get grid lines. The legend (entries for every item given a label) goes into the
+ * its colour bar on the right. Panels of one column share their left/right plot edges and panels
+ * of one row their top/bottom edges, so stacked time axes line up. Axis limits are taken from
+ * the data with a small margin (2 % in x, 5 % in y) unless set; a heat map fills its panel.
+ * Line plots get grid lines. The legend (entries for every item given a label) goes into the
  * corner chosen with lv_panel_set_legend, by default the corner that covers the fewest data
- * points. Draw order: bands, heat map, grid, lines/reference lines/points, text, legend. */
+ * points. Draw order: heat map, bands, grid, lines/reference lines/points (in the order added),
+ * text, frame and labels, colour bar, legend. See docs/file-formats.md. */
 #ifndef LIFTVIB_PLOT_H
 #define LIFTVIB_PLOT_H
 
