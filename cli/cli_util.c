@@ -36,7 +36,7 @@ bool cli_parse_double(const char *cmd, const char *opt, const char *text, double
                       double *out) {
   char *end = NULL;
   errno = 0;
-  double v = text ? strtod(text, &end) : NAN;
+  double v = text ? strtod(text, &end) : (double)NAN;
   if (!text || end == text || *end != '\0' || errno == ERANGE || !isfinite(v)) {
     cli_error(cmd, "%s: expected a finite number, got '%s'", opt, text ? text : "");
     return false;
@@ -73,7 +73,8 @@ int cli_load_installation(const char *cmd, const char *path, lv_installation *in
     lv_installation_default(inst);
   } else {
     lv_status st = lv_installation_load(path, inst, &err);
-    if (st != LV_OK) return cli_report(cmd, st, &err);
+    /* An unreadable input file is bad input too (exit 2), unlike a failed output. */
+    if (st != LV_OK) return cli_report(cmd, st, &err) == CLI_OK ? CLI_OK : CLI_BAD_INPUT;
   }
   for (size_t i = 0; i < inst->n_warnings; i++) cli_warn(cmd, "%s", inst->warnings[i]);
   return CLI_OK;

@@ -20,3 +20,11 @@ foreach(script ${CLI_TESTS})
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:liftvib_cli>
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_${name})
 endforeach()
+
+# Under the sanitizers every test (unit and CLI) runs with leak detection, third-party
+# font caches suppressed (tests/lsan.supp), and stops at the first UB report.
+if(LIFTVIB_SANITIZE)
+  get_property(all_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()

@@ -343,7 +343,7 @@ static void test_close_pair_found(void **state) {
   lv_dpm_count_below(&net, 2 * M_PI * (f_lo - 0.01 * min_gap), &c_lo, &e);
   lv_dpm_count_below(&net, 2 * M_PI * (f_hi + 0.01 * min_gap), &c_hi, &e);
   assert_int_equal(c_hi - c_lo, 2);
-  lv_modes f = solve(&net, LV_MODAL_FE, 2000, 12, false);
+  lv_modes f = solve(&net, LV_MODAL_FE, 800, 12, false); /* O(h^2) error ~1e-5 here */
   for (size_t i = 1; i < d.n_modes; i++) assert_close(f.frequency_hz[i], d.frequency_hz[i], 2e-5, 0.0);
   lv_modes_free(&d), lv_modes_free(&f);
 }

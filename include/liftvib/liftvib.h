@@ -11,6 +11,7 @@
 #include "liftvib/drive.h"
 #include "liftvib/network.h"
 #include "liftvib/modal.h"
+#include "liftvib/plots.h"
 #include "liftvib/signal.h"
 
 #endif

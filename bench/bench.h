@@ -1,0 +1,12 @@
+/* Benchmarks: each prints its figures; `liftvib_bench [NAME...]` runs some or all. */
+#ifndef LIFTVIB_BENCH_H
+#define LIFTVIB_BENCH_H
+
+/* Monotonic wall-clock seconds. */
+double bench_now(void);
+/* CPU seconds of this process (one core when single-threaded). */
+double bench_cpu(void);
+
+void bench_modal(void);
+
+#endif

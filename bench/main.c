@@ -1,0 +1,47 @@
+/* Benchmark runner: `liftvib_bench` runs every benchmark, `liftvib_bench modal
+ * signal` the named ones. Figures go to standard output; nothing is asserted. */
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "bench.h"
+
+double bench_now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+double bench_cpu(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static const struct {
+  const char *name;
+  void (*run)(void);
+} benches[] = {
+    {"modal", bench_modal},
+};
+
+int main(int argc, char **argv) {
+  size_t n = sizeof benches / sizeof benches[0];
+  int ran = 0;
+  for (size_t i = 0; i < n; i++) {
+    int wanted = argc < 2;
+    for (int a = 1; a < argc; a++) wanted |= strcmp(argv[a], benches[i].name) == 0;
+    if (!wanted) continue;
+    printf("== %s\n", benches[i].name);
+    fflush(stdout);
+    benches[i].run();
+    ran++;
+  }
+  if (!ran) {
+    fprintf(stderr, "no such benchmark; available:");
+    for (size_t i = 0; i < n; i++) fprintf(stderr, " %s", benches[i].name);
+    fprintf(stderr, "\n");
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,147 @@
+/* liftvib modes: natural frequencies and mode shapes at one position. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "liftvib/json.h"
+#include "modal_cli.h"
+
+static const char *HELP =
+    "usage: liftvib modes [FILE] (--car-rope L | --counterweight-rope L) [options]\n"
+    "\n"
+    "Natural frequencies (ascending, rigid-body mode at 0 Hz first) and mode shapes of\n"
+    "the installation FILE (default: the thesis's 1:1 laboratory rig) at one position.\n"
+    "\n"
+    "  --car-rope L            car-side rope length, m (1:1: car to sheave; 2:1: l1)\n"
+    "  --counterweight-rope L  counterweight-side rope length, m\n"
+    "  --model dpm|lpm|fe      exact distributed model (default), lumped masses, finite elements\n"
+    "  --lpm-masses N          lpm: lumped masses per span (default 1: the thesis's 5-DOF\n"
+    "                          model for 1:1); fe: elements per span (default 20)\n"
+    "  --count K               number of modes, rigid-body mode included (default 6)\n"
+    "  --fmax HZ               instead of --count: every mode up to HZ\n"
+    "  --json                  print a JSON object (with mode values at the bodies)\n"
+    "  --plot OUT.png          mode shapes 2-5 along the rope, DPM with the discrete model\n"
+    "                          (--compare, default lpm with --lpm-masses) as markers\n"
+    "  --compare lpm|fe        discrete model drawn with the DPM in --plot\n"
+    "\n"
+    "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
+
+static void print_text(const lv_installation *inst, const lv_position *pos, const lv_network *net,
+                       const lv_modes *m) {
+  printf("%s (%s roping), model %s", inst->name[0] ? inst->name : "installation",
+         inst->roping == LV_ROPING_1TO1 ? "1:1" : "2:1", lv_modal_model_name(m->model));
+  if (m->model != LV_MODAL_DPM) printf(" (%d per span)", m->elements);
+  printf("\ncar rope %.4f m, counterweight rope %.4f m\n\n", pos->car_rope, pos->counterweight_rope);
+  printf("%5s %16s %14s", "mode", "frequency (Hz)", "modal mass(kg)");
+  for (size_t k = 0; k < net->n_coords; k++) printf(" %14s", net->coords[k].name);
+  printf("\n");
+  for (size_t i = 0; i < m->n_modes; i++) {
+    printf("%5zu %16.10g %14.6g", i + 1, m->frequency_hz[i], m->modal_mass[i]);
+    for (size_t k = 0; k < net->n_coords; k++) printf(" %14.6g", m->coord_shape[i * net->n_coords + k]);
+    printf("\n");
+  }
+  printf("\nShapes are mass-normalised (m/sqrt(kg); rotations rad/sqrt(kg m^2)); modal mass\n"
+         "is that of the shape scaled to a unit maximum rope displacement.\n");
+}
+
+static int print_json(const lv_installation *inst, const lv_position *pos, const lv_network *net,
+                      const lv_modes *m) {
+  lv_json j;
+  lv_json_init(&j, stdout, 2);
+  lv_json_begin_object(&j);
+  lv_json_kv_string(&j, "roping", inst->roping == LV_ROPING_1TO1 ? "1:1" : "2:1");
+  lv_json_kv_string(&j, "model", lv_modal_model_name(m->model));
+  if (m->model != LV_MODAL_DPM) lv_json_kv_int(&j, "elements_per_span", m->elements);
+  lv_json_kv_number(&j, "car_rope", pos->car_rope);
+  lv_json_kv_number(&j, "counterweight_rope", pos->counterweight_rope);
+  lv_json_key(&j, "modes");
+  lv_json_begin_array(&j);
+  for (size_t i = 0; i < m->n_modes; i++) {
+    lv_json_begin_object(&j);
+    lv_json_kv_int(&j, "index", (long long)(i + 1));
+    lv_json_kv_number(&j, "frequency_hz", m->frequency_hz[i]);
+    lv_json_kv_bool(&j, "rigid_body", i < m->n_rigid);
+    lv_json_kv_number(&j, "modal_mass_kg", m->modal_mass[i]);
+    lv_json_key(&j, "shape");
+    lv_json_begin_object(&j);
+    for (size_t k = 0; k < net->n_coords; k++)
+      lv_json_kv_number(&j, net->coords[k].name, m->coord_shape[i * net->n_coords + k]);
+    lv_json_end_object(&j);
+    lv_json_end_object(&j);
+  }
+  lv_json_end_array(&j);
+  lv_json_key(&j, "coordinates");
+  lv_json_begin_array(&j);
+  for (size_t k = 0; k < net->n_coords; k++) {
+    lv_json_begin_object(&j);
+    lv_json_kv_string(&j, "name", net->coords[k].name);
+    lv_json_kv_string(&j, "kind", net->coords[k].kind == LV_COORD_ROTATION ? "rotation" : "translation");
+    lv_json_kv_string(&j, "unit", net->coords[k].kind == LV_COORD_ROTATION ? "rad" : "m");
+    lv_json_end_object(&j);
+  }
+  lv_json_end_array(&j);
+  lv_json_end_object(&j);
+  lv_error err;
+  lv_status st = lv_json_finish(&j, &err);
+  return cli_report("modes", st, &err);
+}
+
+int cmd_modes(int argc, char **argv) {
+  if (cli_wants_help(argc, argv)) {
+    fputs(HELP, stdout);
+    return CLI_OK;
+  }
+  modal_cli_args a;
+  modal_cli_args_init(&a);
+  const char *plot = NULL, *compare = "lpm";
+  bool json = false;
+  static const struct option longopts[] = {
+      {"car-rope", required_argument, 0, 'c'},   {"counterweight-rope", required_argument, 0, 'w'},
+      {"model", required_argument, 0, 'm'},      {"lpm-masses", required_argument, 0, 'n'},
+      {"count", required_argument, 0, 'k'},      {"fmax", required_argument, 0, 'f'},
+      {"json", no_argument, 0, 'j'},             {"plot", required_argument, 0, 'p'},
+      {"compare", required_argument, 0, 'C'},    {0, 0, 0, 0}};
+  opterr = 0;
+  optind = 1;
+  int c;
+  while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
+    switch (c) {
+    case 'j': json = true; break;
+    case 'p': plot = optarg; break;
+    case 'C': compare = optarg; break;
+    case '?':
+      cli_error("modes", "unknown or incomplete option '%s' (liftvib modes --help)", argv[optind - 1]);
+      return CLI_BAD_INPUT;
+    default:
+      if (!modal_cli_option("modes", c, optarg, &a)) return CLI_BAD_INPUT;
+    }
+  }
+  if (optind < argc - 1) {
+    cli_error("modes", "more than one installation file given ('%s', '%s')", argv[optind], argv[optind + 1]);
+    return CLI_BAD_INPUT;
+  }
+  lv_modal_model cmp_model;
+  if (plot && (!lv_modal_model_parse(compare, &cmp_model) || cmp_model == LV_MODAL_DPM)) {
+    cli_error("modes", "--compare: expected lpm or fe, got '%s'", compare);
+    return CLI_BAD_INPUT;
+  }
+  lv_installation inst;
+  int rc = cli_load_installation("modes", optind < argc ? argv[optind] : NULL, &inst);
+  if (rc != CLI_OK) return rc;
+  lv_position pos;
+  lv_network net;
+  rc = modal_cli_position("modes", &inst, &a, &pos, &net);
+  if (rc != CLI_OK) return rc;
+  lv_modal_options opt = modal_cli_options(&a, a.model);
+  lv_modes m;
+  lv_error err;
+  lv_status st = lv_modal_solve(&net, &opt, &m, &err);
+  if (st != LV_OK) return cli_report("modes", st, &err);
+  rc = json ? print_json(&inst, &pos, &net, &m) : (print_text(&inst, &pos, &net, &m), CLI_OK);
+  if (rc == CLI_OK && plot) rc = modal_cli_shape_plot("modes", &inst, &net, &pos, &a, cmp_model, plot);
+  lv_modes_free(&m);
+  return rc;
+}

@@ -1,0 +1,212 @@
+/* liftvib sweep: natural frequencies against position over the travel. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "liftvib/csv.h"
+#include "modal_cli.h"
+
+static const char *HELP =
+    "usage: liftvib sweep [FILE] --from L0 --to L1 [options]\n"
+    "\n"
+    "Natural frequencies at evenly spaced positions between rope lengths L0 and L1 (m),\n"
+    "for one or several models, written as CSV and plotted.\n"
+    "\n"
+    "  --from L0, --to L1      rope lengths (of the rope chosen by --by); default: the\n"
+    "                          installation's travel, or 2 % .. 98 % of the hoist length\n"
+    "  --by car-rope|counterweight-rope   which rope length the positions give (default\n"
+    "                          car-rope: 1:1 car to sheave, 2:1 l1)\n"
+    "  --points N              number of positions (default 200)\n"
+    "  --model LIST            comma-separated models: dpm, lpm, fe (default dpm,lpm)\n"
+    "  --lpm-masses N          lpm: masses per span (default 1); fe: elements (default 20)\n"
+    "  --count K               modes per position, rigid-body mode included (default 6)\n"
+    "  --csv OUT               CSV: car_rope, counterweight_rope, <model>_f<i> (Hz, i from 1)\n"
+    "  --plot OUT.png          frequencies against position, the models overlaid\n"
+    "  --shapes-plot OUT.png   mode shapes 2-5 at --shapes-at (DPM with the first discrete\n"
+    "  --shapes-at L           model of --model, or lpm), by default at the start position\n"
+    "\n"
+    "Without --csv and --plot the CSV goes to standard output.\n"
+    "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
+
+#define MAX_MODELS 3
+
+static int parse_models(const char *list, lv_modal_model *models, size_t *n) {
+  char buf[128];
+  snprintf(buf, sizeof buf, "%s", list);
+  *n = 0;
+  for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+    if (*n == MAX_MODELS || !lv_modal_model_parse(tok, &models[*n])) {
+      cli_error("sweep", "--model: expected a comma-separated list of dpm, lpm, fe; got '%s'", list);
+      return CLI_BAD_INPUT;
+    }
+    for (size_t i = 0; i < *n; i++)
+      if (models[i] == models[*n]) {
+        cli_error("sweep", "--model: '%s' is listed twice", tok);
+        return CLI_BAD_INPUT;
+      }
+    (*n)++;
+  }
+  if (*n == 0) {
+    cli_error("sweep", "--model: empty list");
+    return CLI_BAD_INPUT;
+  }
+  return CLI_OK;
+}
+
+static int write_csv(const char *path, const lv_sweep *sw, const lv_modal_model *models, size_t n) {
+  size_t ncols = 2;
+  for (size_t i = 0; i < n; i++) ncols += sw[i].n_modes;
+  const char **names = calloc(ncols, sizeof *names);
+  const double **cols = calloc(ncols, sizeof *cols);
+  char (*buf)[32] = calloc(ncols, sizeof *buf);
+  double *data = malloc((ncols - 2) * sw[0].n_points * sizeof *data);
+  if (!names || !cols || !buf || !data) {
+    free(names), free(cols), free(buf), free(data);
+    cli_error("sweep", "out of memory");
+    return CLI_FAIL;
+  }
+  names[0] = "car_rope";
+  cols[0] = sw[0].car_rope;
+  names[1] = "counterweight_rope";
+  cols[1] = sw[0].counterweight_rope;
+  size_t c = 2;
+  for (size_t i = 0; i < n; i++)
+    for (size_t m = 0; m < sw[i].n_modes; m++, c++) {
+      snprintf(buf[c], sizeof buf[c], "%s_f%zu", lv_modal_model_name(models[i]), m + 1);
+      names[c] = buf[c];
+      double *col = data + (c - 2) * sw[0].n_points;
+      for (size_t p = 0; p < sw[i].n_points; p++) col[p] = sw[i].frequency_hz[p * sw[i].n_modes + m];
+      cols[c] = col;
+    }
+  lv_error err;
+  lv_status st = lv_csv_write_digits(path, names, cols, ncols, sw[0].n_points, 12, &err);
+  free(names), free(cols), free(buf), free(data);
+  return cli_report("sweep", st, &err);
+}
+
+static void default_range(const lv_installation *inst, lv_sweep_axis by, double *from, double *to) {
+  double sum = lv_installation_hoist_sum(inst);
+  if (inst->has_travel) {
+    double a = inst->travel.from_car_rope, b = inst->travel.to_car_rope;
+    *from = by == LV_SWEEP_BY_CAR_ROPE ? a : sum - a;
+    *to = by == LV_SWEEP_BY_CAR_ROPE ? b : sum - b;
+  } else {
+    *from = 0.02 * sum;
+    *to = 0.98 * sum;
+  }
+}
+
+int cmd_sweep(int argc, char **argv) {
+  if (cli_wants_help(argc, argv)) {
+    fputs(HELP, stdout);
+    return CLI_OK;
+  }
+  modal_cli_args a;
+  modal_cli_args_init(&a);
+  const char *csv = NULL, *plot = NULL, *shapes_plot = NULL, *model_list = "dpm,lpm";
+  double from = NAN, to = NAN, shapes_at = NAN;
+  long points = 200;
+  lv_sweep_axis by = LV_SWEEP_BY_CAR_ROPE;
+  static const struct option longopts[] = {
+      {"from", required_argument, 0, 'F'},        {"to", required_argument, 0, 'T'},
+      {"points", required_argument, 0, 'P'},      {"by", required_argument, 0, 'B'},
+      {"model", required_argument, 0, 'M'},       {"lpm-masses", required_argument, 0, 'n'},
+      {"count", required_argument, 0, 'k'},       {"csv", required_argument, 0, 'o'},
+      {"plot", required_argument, 0, 'p'},        {"shapes-plot", required_argument, 0, 's'},
+      {"shapes-at", required_argument, 0, 'a'},   {0, 0, 0, 0}};
+  opterr = 0;
+  optind = 1;
+  int c;
+  while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
+    bool ok = true;
+    switch (c) {
+    case 'F': ok = cli_parse_double("sweep", "--from", optarg, 0.0, 1e5, &from); break;
+    case 'T': ok = cli_parse_double("sweep", "--to", optarg, 0.0, 1e5, &to); break;
+    case 'a': ok = cli_parse_double("sweep", "--shapes-at", optarg, 0.0, 1e5, &shapes_at); break;
+    case 'P': ok = cli_parse_int("sweep", "--points", optarg, 2, 1000000, &points); break;
+    case 'B':
+      if (strcmp(optarg, "car-rope") == 0) by = LV_SWEEP_BY_CAR_ROPE;
+      else if (strcmp(optarg, "counterweight-rope") == 0) by = LV_SWEEP_BY_COUNTERWEIGHT_ROPE;
+      else {
+        cli_error("sweep", "--by: expected car-rope or counterweight-rope, got '%s'", optarg);
+        ok = false;
+      }
+      break;
+    case 'M': model_list = optarg; break;
+    case 'o': csv = optarg; break;
+    case 'p': plot = optarg; break;
+    case 's': shapes_plot = optarg; break;
+    case '?':
+      cli_error("sweep", "unknown or incomplete option '%s' (liftvib sweep --help)", argv[optind - 1]);
+      return CLI_BAD_INPUT;
+    default: ok = modal_cli_option("sweep", c, optarg, &a);
+    }
+    if (!ok) return CLI_BAD_INPUT;
+  }
+  if (optind < argc - 1) {
+    cli_error("sweep", "more than one installation file given ('%s', '%s')", argv[optind], argv[optind + 1]);
+    return CLI_BAD_INPUT;
+  }
+  lv_modal_model models[MAX_MODELS];
+  size_t n_models = 0;
+  int rc = parse_models(model_list, models, &n_models);
+  if (rc != CLI_OK) return rc;
+  lv_installation inst;
+  rc = cli_load_installation("sweep", optind < argc ? argv[optind] : NULL, &inst);
+  if (rc != CLI_OK) return rc;
+  double d_from, d_to;
+  default_range(&inst, by, &d_from, &d_to);
+  if (isnan(from)) from = d_from;
+  if (isnan(to)) to = d_to;
+  if (isnan(shapes_at)) shapes_at = from;
+
+  lv_sweep sw[MAX_MODELS];
+  const lv_sweep *swp[MAX_MODELS];
+  char labels[MAX_MODELS][48];
+  const char *lbl[MAX_MODELS];
+  size_t done = 0;
+  lv_error err;
+  lv_status st = LV_OK;
+  for (; done < n_models && st == LV_OK; done++) {
+    lv_modal_options o = modal_cli_options(&a, models[done]);
+    if (o.count == 0) o.count = 6;
+    st = lv_modal_sweep(&inst, by, from, to, (size_t)points, &o, &sw[done], &err);
+    if (st != LV_OK) break;
+    swp[done] = &sw[done];
+    if (models[done] == LV_MODAL_DPM) snprintf(labels[done], sizeof labels[done], "DPM (exact)");
+    else
+      snprintf(labels[done], sizeof labels[done], "%s N=%d", models[done] == LV_MODAL_FE ? "FE" : "LPM",
+               o.elements);
+    lbl[done] = labels[done];
+  }
+  if (st == LV_OK && (csv || !plot)) rc = write_csv(csv ? csv : "-", sw, models, n_models);
+  else rc = cli_report("sweep", st, &err);
+  if (rc == CLI_OK && plot) {
+    char title[400];
+    snprintf(title, sizeof title, "%s: natural frequencies over the travel",
+             inst.name[0] ? inst.name : "installation");
+    st = lv_plot_sweep(swp, lbl, n_models, by, title, plot, &err);
+    rc = cli_report("sweep", st, &err);
+  }
+  if (rc == CLI_OK && shapes_plot) {
+    modal_cli_args pa = a;
+    pa.car_rope = by == LV_SWEEP_BY_CAR_ROPE ? shapes_at : (double)NAN;
+    pa.counterweight_rope = by == LV_SWEEP_BY_CAR_ROPE ? (double)NAN : shapes_at;
+    lv_position pos;
+    lv_network net;
+    lv_modal_model cmp = LV_MODAL_LPM;
+    for (size_t i = 0; i < n_models; i++)
+      if (models[i] != LV_MODAL_DPM) {
+        cmp = models[i];
+        break;
+      }
+    rc = modal_cli_position("sweep", &inst, &pa, &pos, &net);
+    if (rc == CLI_OK) rc = modal_cli_shape_plot("sweep", &inst, &net, &pos, &pa, cmp, shapes_plot);
+  }
+  for (size_t i = 0; i < done && i < n_models; i++) lv_sweep_free(&sw[i]);
+  return rc;
+}

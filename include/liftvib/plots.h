@@ -1,0 +1,31 @@
+/* Figures of liftvib results (domain plots built on the lv_figure API):
+ * natural frequencies against position, mode shapes along the rope. */
+#ifndef LIFTVIB_PLOTS_H
+#define LIFTVIB_PLOTS_H
+
+#include "liftvib/modal.h"
+#include "liftvib/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Frequencies against position for several models overlaid (thesis Figs
+ * 4.4-4.8): top panel all computed modes, bottom panel the lowest non-zero
+ * ones. labels[i] names sweeps[i] in the legend. */
+lv_status lv_plot_sweep(const lv_sweep *const sweeps[], const char *const labels[], size_t n,
+                        lv_sweep_axis by, const char *title, const char *path, lv_error *err);
+
+/* Mode shapes along the rope path (material coordinate s from the start of the
+ * first span), modes first..first+count-1 (0-based) in a grid of panels, the
+ * exact model as lines and an optional discrete model as markers (thesis Fig
+ * 4.9). Shapes are scaled to a unit maximum and the discrete ones are given
+ * the sign of the exact ones. `discrete` may be NULL. */
+lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
+                              const lv_modes *discrete, const char *discrete_label, size_t first,
+                              size_t count, const char *title, const char *path, lv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

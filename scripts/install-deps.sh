@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the Debian packages liftvib needs to build, run and test (as root).
+#   scripts/install-deps.sh          build and run
+#   scripts/install-deps.sh --test   also the test-suite references (GNU Octave + signal)
+set -euo pipefail
+pkgs=(build-essential cmake pkg-config
+      libyaml-dev liblapacke-dev libopenblas-dev libsundials-dev libfftw3-dev libgsl-dev
+      libplplot-dev plplot-driver-cairo fonts-dejavu-core)
+if [ "${1:-}" = "--test" ]; then
+  pkgs+=(libcmocka-dev octave octave-signal)
+fi
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install-deps: need root to install: ${missing[*]}" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

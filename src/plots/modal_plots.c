@@ -1,0 +1,146 @@
+/* Figures of stationary modal results: frequency sweeps and mode shapes. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "liftvib/plot.h"
+#include "liftvib/plots.h"
+
+static const lv_linestyle model_line[] = {LV_LINE_SOLID, LV_LINE_DASHED, LV_LINE_DOTTED};
+
+/* Draws sweeps[s0 .. n-1], modes first_mode .. last_mode-1; *ymax grows to
+ * the largest frequency drawn. */
+static void plot_sweep_panel(lv_panel *p, const lv_sweep *const sweeps[],
+                             const char *const labels[], size_t s0, size_t n, lv_sweep_axis by,
+                             size_t first_mode, size_t last_mode, double *ymax) {
+  double *y = NULL;
+  for (size_t s = s0; s < n; s++) {
+    const lv_sweep *sw = sweeps[s];
+    const double *x = by == LV_SWEEP_BY_CAR_ROPE ? sw->car_rope : sw->counterweight_rope;
+    y = realloc(y, sw->n_points * sizeof *y);
+    if (!y) return;
+    size_t last = last_mode < sw->n_modes ? last_mode : sw->n_modes;
+    for (size_t m = first_mode; m < last; m++) {
+      for (size_t k = 0; k < sw->n_points; k++) {
+        y[k] = sw->frequency_hz[k * sw->n_modes + m];
+        if (y[k] > *ymax) *ymax = y[k];
+      }
+      lv_line_style st = {LV_PALETTE(s), model_line[s % 3], 2.0, LV_MARKER_NONE, 0.0,
+                          m == first_mode ? labels[s] : NULL};
+      lv_panel_line(p, x, y, sw->n_points, &st);
+    }
+  }
+  free(y);
+}
+
+lv_status lv_plot_sweep(const lv_sweep *const sweeps[], const char *const labels[], size_t n,
+                        lv_sweep_axis by, const char *title, const char *path, lv_error *err) {
+  if (n == 0) return lv_error_set(err, LV_ERR_INPUT, "nothing to plot");
+  lv_figure *fig = lv_figure_create(2, 1, 1200, 1000, err);
+  if (!fig) return err ? err->status : LV_ERR_NOMEM;
+  lv_figure_set_title(fig, title);
+  const char *xl = by == LV_SWEEP_BY_CAR_ROPE ? "car-side rope length (m)"
+                                              : "counterweight-side rope length (m)";
+  lv_panel *top = lv_figure_panel(fig, 0), *bottom = lv_figure_panel(fig, 1);
+  lv_panel_set_labels(top, xl, "natural frequency (Hz)", "All computed modes");
+  double ymax = 0.0, yfirst = 0.0;
+  /* The y range follows the first model (normally the exact one): a coarse
+   * lumped model's top mode can be orders of magnitude off near the ends. */
+  plot_sweep_panel(top, sweeps, labels, 0, 1, by, 0, (size_t)-1, &yfirst);
+  plot_sweep_panel(top, sweeps, labels, 1, n, by, 0, (size_t)-1, &ymax);
+  lv_panel_set_ylim(top, 0.0, yfirst * 1.05);
+  /* Bottom: the first two non-zero modes, where the machine harmonics of a
+   * lift usually are (thesis Fig 4.7). */
+  double ylow = 0.0;
+  plot_sweep_panel(bottom, sweeps, labels, 0, n, by, 0, 3, &ylow);
+  lv_panel_set_labels(bottom, xl, "natural frequency (Hz)", "Modes 1-3 (rigid-body mode at 0 Hz)");
+  lv_panel_set_ylim(bottom, 0.0, ylow * 1.15);
+  lv_status st = lv_figure_save_png(fig, path, err);
+  lv_figure_free(fig);
+  return st;
+}
+
+/* Samples of one mode along the rope path: s (m) and u, scaled by `scale`. */
+static size_t path_samples(const lv_network *net, const lv_modes *m, size_t mode, double scale,
+                           double *s, double *u) {
+  size_t k = 0;
+  for (size_t sp = 0; sp < m->n_spans; sp++) {
+    const lv_span_shape *sh = &m->spans[sp];
+    for (size_t j = 0; j < sh->n_points; j++, k++) {
+      s[k] = net->spans[sp].path_start + sh->x[j];
+      u[k] = scale * sh->u[mode * sh->n_points + j];
+    }
+  }
+  return k;
+}
+
+static double max_abs(const lv_modes *m, size_t mode) {
+  double mx = 0.0;
+  for (size_t sp = 0; sp < m->n_spans; sp++)
+    for (size_t j = 0; j < m->spans[sp].n_points; j++)
+      mx = fmax(mx, fabs(m->spans[sp].u[mode * m->spans[sp].n_points + j]));
+  return mx;
+}
+
+lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
+                              const lv_modes *discrete, const char *discrete_label, size_t first,
+                              size_t count, const char *title, const char *path, lv_error *err) {
+  if (!exact->spans || (discrete && !discrete->spans))
+    return lv_error_set(err, LV_ERR_INPUT, "mode shapes were not computed");
+  if (first >= exact->n_modes) return lv_error_set(err, LV_ERR_INPUT, "no such mode");
+  if (first + count > exact->n_modes) count = exact->n_modes - first;
+  int cols = count > 1 ? 2 : 1, rows = (int)((count + 1) / 2);
+  lv_figure *fig = lv_figure_create(rows, cols, 1200, 380 * rows + 120, err);
+  if (!fig) return err ? err->status : LV_ERR_NOMEM;
+  lv_figure_set_title(fig, title);
+  size_t npts = 0;
+  for (size_t sp = 0; sp < exact->n_spans; sp++) npts += exact->spans[sp].n_points;
+  if (discrete)
+    for (size_t sp = 0; sp < discrete->n_spans; sp++)
+      if (discrete->spans[sp].n_points > npts) npts = discrete->spans[sp].n_points * discrete->n_spans;
+  npts += 4 * exact->n_spans;
+  double *s = malloc(npts * sizeof *s), *u = malloc(npts * sizeof *u);
+  double *s2 = malloc(npts * sizeof *s2), *u2 = malloc(npts * sizeof *u2);
+  lv_status st = (s && u && s2 && u2) ? LV_OK : lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  for (size_t i = 0; st == LV_OK && i < count; i++) {
+    size_t mode = first + i;
+    lv_panel *p = lv_figure_panel(fig, (int)i);
+    char ttl[160];
+    snprintf(ttl, sizeof ttl, "Mode %zu: %.2f Hz", mode + 1, exact->frequency_hz[mode]);
+    lv_panel_set_labels(p, "position along the rope s (m)", "axial displacement (normalised)", ttl);
+    double mx = max_abs(exact, mode);
+    size_t n = path_samples(net, exact, mode, mx > 0 ? 1.0 / mx : 1.0, s, u);
+    lv_line_style ex = {LV_COLOR_BLUE, LV_LINE_SOLID, 2.0, LV_MARKER_NONE, 0.0, "DPM (exact)"};
+    lv_panel_line(p, s, u, n, &ex);
+    if (discrete && mode < discrete->n_modes) {
+      double md = max_abs(discrete, mode);
+      size_t n2 = path_samples(net, discrete, mode, md > 0 ? 1.0 / md : 1.0, s2, u2);
+      /* sign: agree with the exact shape on the path */
+      double dot = 0.0;
+      for (size_t k = 0; k < n2; k++) {
+        size_t sp = 0;
+        while (sp + 1 < net->n_spans && s2[k] > net->spans[sp].path_start + net->spans[sp].length)
+          sp++;
+        double ue = lv_modes_dpm_displacement(exact, net, mode, sp, s2[k] - net->spans[sp].path_start);
+        if (isfinite(ue)) dot += ue * u2[k];
+      }
+      if (dot < 0.0)
+        for (size_t k = 0; k < n2; k++) u2[k] = -u2[k];
+      char lbl[96];
+      snprintf(lbl, sizeof lbl, "%s: %.2f Hz", discrete_label ? discrete_label : "discrete",
+               discrete->frequency_hz[mode]);
+      lv_line_style ds = {LV_COLOR_ORANGE, LV_LINE_DASHED, 1.5, LV_MARKER_CIRCLE, 1.0, lbl};
+      lv_panel_line(p, s2, u2, n2, &ds);
+    }
+    for (size_t sp = 1; sp < net->n_spans; sp++) {
+      lv_line_style vl = {LV_COLOR_GREY, LV_LINE_DOTTED, 1.0, LV_MARKER_NONE, 0.0, NULL};
+      lv_panel_vline(p, net->spans[sp].path_start, &vl);
+    }
+    lv_panel_set_ylim(p, -1.1, 1.1);
+  }
+  if (st == LV_OK) st = lv_figure_save_png(fig, path, err);
+  lv_figure_free(fig);
+  free(s), free(u), free(s2), free(u2);
+  return st;
+}
