@@ -199,19 +199,23 @@ static void test_controller_blocks(void **state) {
   double tau, dx;
   bool lim;
   /* Unsaturated: tau = kp e + x, dx = ki e. */
-  lv_drive_speed_pi(&p, 3.0, 1.0, 0.9, &tau, &dx, &lim);
+  lv_drive_speed_pi(&p, 3.0, 1.0, 0.9, 0.0, &tau, &dx, &lim);
   assert_close(tau, p.speed_kp * 0.1 + 3.0, 1e-15, 0);
   assert_close(dx, p.speed_ki * 0.1, 1e-15, 0);
   assert_false(lim);
+  /* Feed-forward adds to the output, not to the integrator. */
+  lv_drive_speed_pi(&p, 3.0, 1.0, 0.9, 5.0, &tau, &dx, &lim);
+  assert_close(tau, p.speed_kp * 0.1 + 8.0, 1e-15, 0);
+  assert_close(dx, p.speed_ki * 0.1, 1e-15, 0);
   /* Saturated: output on the limit; back-calculation drives the integrator
    * towards the value that leaves the output just on the limit. */
-  lv_drive_speed_pi(&p, 0.0, 100.0, 0.0, &tau, &dx, &lim);
+  lv_drive_speed_pi(&p, 0.0, 100.0, 0.0, 0.0, &tau, &dx, &lim);
   assert_true(lim);
   assert_close(tau, p.torque_limit, 1e-15, 0);
   double u = p.speed_kp * 100.0;
   assert_close(dx, p.speed_ki * 100 + p.speed_ki / p.speed_kp * (p.torque_limit - u), 1e-12, 0);
   p.anti_windup = false;
-  lv_drive_speed_pi(&p, 0.0, 100.0, 0.0, &tau, &dx, &lim);
+  lv_drive_speed_pi(&p, 0.0, 100.0, 0.0, 0.0, &tau, &dx, &lim);
   assert_close(dx, p.speed_ki * 100, 1e-15, 0);
   p.anti_windup = true;
 

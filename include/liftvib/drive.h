@@ -44,7 +44,7 @@ void lv_drive_table_free(lv_drive_table *tab);
 double lv_drive_table_eval(const lv_drive_table *tab, double t);
 double lv_drive_table_deriv(const lv_drive_table *tab, double t);  /* dy/dt */
 double lv_drive_table_deriv2(const lv_drive_table *tab, double t); /* d2y/dt2 (0 for linear) */
-/* Integral of the interpolant from t[0] to t (negative for t < t[0]). */
+/* Signed integral of the interpolant from t[0] to t (held end values outside). */
 double lv_drive_table_integral(const lv_drive_table *tab, double t);
 double lv_drive_table_t_first(const lv_drive_table *tab);
 double lv_drive_table_t_last(const lv_drive_table *tab);
@@ -201,6 +201,8 @@ typedef struct {
   double theta_m;   /* rad, shaft angle (integral of omega_m), car-up positive */
   double omega_m;   /* rad/s */
   double omega_ref; /* rad/s, reference shaft speed */
+  double torque_ff; /* N m, optional feed-forward added to tau* before the limit
+                       (e.g. J * d omega_ref/dt + static unbalance); 0 = plain PI */
 } lv_drive_input;
 
 typedef struct {
@@ -228,9 +230,10 @@ void lv_drive_derivatives(const lv_drive_params *par, const lv_drive_state *st,
  * (forward Euler with back-calculation). */
 void lv_drive_sample(const lv_drive_params *par, lv_drive_state *st, const lv_drive_input *in);
 
-/* Puts the drive at rest in equilibrium with a steady load torque at speed
- * omega_m: i_q = tau / K_t, integrators pre-loaded, holds set. Lets a travel
- * start without the initial sag a zero integrator would cause. */
+/* Puts the drive in equilibrium with a steady load torque at speed
+ * omega_m: i_d = 0, i_q = tau / (1.5 p Psi_pm), integrators pre-loaded (for
+ * torque_ff = 0; with a feed-forward subtract it from x_speed), holds set.
+ * Lets a travel start without the sag a zero integrator would cause. */
 void lv_drive_state_steady(const lv_drive_params *par, double load_torque, double omega_m,
                            lv_drive_state *st);
 
@@ -238,9 +241,11 @@ void lv_drive_state_steady(const lv_drive_params *par, double load_torque, doubl
 /* Building blocks (also used by the tests)                             */
 /* ------------------------------------------------------------------ */
 
-/* Speed PI: tau* and the integrator derivative (continuous form). */
+/* Speed PI: tau* = sat(kp e + x_speed + torque_ff) and the integrator
+ * derivative (continuous form, back-calculation on the whole output). */
 void lv_drive_speed_pi(const lv_drive_params *par, double x_speed, double omega_ref,
-                       double omega_m, double *torque_ref, double *dx_speed, bool *limited);
+                       double omega_m, double torque_ff, double *torque_ref, double *dx_speed,
+                       bool *limited);
 
 /* Current PIs with decoupling and the voltage limit. */
 void lv_drive_current_pi(const lv_drive_params *par, double x_d, double x_q, double i_d_ref,

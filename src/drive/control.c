@@ -48,9 +48,10 @@ static double windup_correction(const lv_drive_params *par, double kp, double ki
 }
 
 void lv_drive_speed_pi(const lv_drive_params *par, double x_speed, double omega_ref,
-                       double omega_m, double *torque_ref, double *dx_speed, bool *limited) {
+                       double omega_m, double torque_ff, double *torque_ref, double *dx_speed,
+                       bool *limited) {
   double e = omega_ref - omega_m;
-  double u = par->speed_kp * e + x_speed;
+  double u = par->speed_kp * e + x_speed + torque_ff;
   double lim = par->torque_limit;
   double us = u > lim ? lim : (u < -lim ? -lim : u);
   *torque_ref = us;
@@ -89,7 +90,8 @@ static void controller(const lv_drive_params *par, const lv_drive_state *st,
                        const lv_drive_input *in, lv_drive_state *dst, lv_drive_output *out) {
   double tau_ref, dxs, vd, vq, dxd, dxq;
   bool tl, vl;
-  lv_drive_speed_pi(par, st->x_speed, in->omega_ref, in->omega_m, &tau_ref, &dxs, &tl);
+  lv_drive_speed_pi(par, st->x_speed, in->omega_ref, in->omega_m, in->torque_ff, &tau_ref, &dxs,
+                    &tl);
   double iq_ref = tau_ref / par->torque_constant, id_ref = 0.0; /* no field weakening */
   lv_drive_current_pi(par, st->x_d, st->x_q, id_ref, iq_ref, st->i_d, st->i_q, in->omega_m, &vd,
                       &vq, &dxd, &dxq, &vl);

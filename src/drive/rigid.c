@@ -26,6 +26,7 @@ typedef struct {
 /* y = [theta, omega, drive ODE states] */
 static void unpack(rigid_ctx *c, double t, const double *y, lv_drive_input *in) {
   lv_drive_state_from_array(c->par, y + 2, &c->st);
+  *in = (lv_drive_input){0};
   in->t = t;
   in->theta_m = y[0];
   in->omega_m = y[1];
