@@ -458,6 +458,47 @@ static void test_voltage_limit_recovery(void **state) {
   free(out);
 }
 
+/* The built-in installation end to end: parameters, profile and a rigid
+ * trip with the measured ripple of the rig. An integration check (no
+ * closed form): it runs, stays inside every limit, and the cruise speed
+ * averages to the reference (integral action: the mean error over the
+ * cruise is (x_w(t1) - x_w(t0)) / (ki T), with x_w oscillating by a few
+ * N m under the ripple: ~1e-3 rad/s against 6.2 rad/s). */
+static void test_default_installation_trip(void **state) {
+  (void)state;
+  lv_installation inst;
+  lv_installation_default(&inst);
+  lv_drive_params p;
+  assert_int_equal(lv_drive_params_from_installation(&inst, lab_inertia(&inst), &p, NULL), LV_OK);
+  assert_true(p.n_ripple == inst.n_ripple && p.n_ripple > 0);
+  lv_drive_profile prof;
+  assert_int_equal(lv_drive_profile_from_installation(&inst, &prof, NULL), LV_OK);
+  const double kcar = lv_drive_shaft_per_car(&p);
+  const double tl = inst.sheave.radius * inst.gravity * (inst.car.mass - inst.counterweight.mass);
+  lv_drive_state st0;
+  lv_drive_state_steady(&p, tl, 0.0, &st0);
+  const double dt = 1e-3;
+  const size_t n = (size_t)(prof.total_time / dt) + 1;
+  lv_drive_rigid_sample *out = calloc(n, sizeof *out);
+  assert_non_null(out);
+  lv_drive_rigid_load load = {p.inertia, tl, 0.0};
+  ref_ctx r = {.prof = &prof, .per_car = kcar};
+  assert_int_equal(
+      lv_drive_rigid_run(&p, &load, ref_fn, &r, &st0, 0.0, dt, n, 1e-8, 1e-10, out, NULL), LV_OK);
+  double esum = 0;
+  size_t cnt = 0;
+  for (size_t k = 0; k < n; k++) {
+    assert_false(out[k].out.torque_limited || out[k].out.voltage_limited);
+    if (out[k].t > prof.t_seg[3] + 1.0 && out[k].t < prof.t_seg[4]) {
+      esum += out[k].omega_ref - out[k].omega_m;
+      cnt++;
+    }
+  }
+  assert_true(cnt > 1000);
+  assert_true(fabs(esum / (double)cnt) <= 1e-3 * prof.speed_peak * kcar);
+  free(out);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_current_loop_bandwidth),
@@ -467,6 +508,7 @@ int main(void) {
       cmocka_unit_test(test_voltage_limit_recovery),
       cmocka_unit_test(test_discrete_converges),
       cmocka_unit_test(test_mean_torque_constant_speed),
+      cmocka_unit_test(test_default_installation_trip),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
