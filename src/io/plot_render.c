@@ -16,6 +16,8 @@
 #define DPI 90.0
 #define MM_PER_PX (25.4 / DPI)
 #define BASE_FONT_PX 17.0
+/* PLplot's plmtex displacement unit, measured on pngcairo output: 0.8 of the font size. */
+#define DISP_EM 0.8
 
 /* cmap0 layout. */
 enum {
@@ -188,17 +190,68 @@ static limits panel_limits(const lv_panel *p) {
   return L;
 }
 
-/* Rough width in characters of PLplot's y tick labels, to size the left margin. */
-static double ytick_chars(const limits *L, int logy) {
-  if (logy) return 4.5; /* 10^n */
-  double span = L->y1 - L->y0;
-  double step = pow(10, floor(log10(span / 5)));
-  int decimals = step < 1 ? (int)ceil(-log10(step) - 1e-9) : 0;
-  double amax = fmax(fabs(L->y0), fabs(L->y1));
-  int intd = amax >= 1 ? (int)floor(log10(amax)) + 1 : 1;
-  if (intd > 5 || decimals > 4) return 6.0; /* PLplot switches to a scaled axis */
-  double n = intd + (decimals ? decimals + 1 : 0) + ((L->y0 < 0) ? 1 : 0);
-  return n < 2 ? 2 : n;
+/* Ticks: our own 1-2-5 steps and labels (PLplot's automatic labels move a "(x10^n)" factor to
+ * the axis end, where it collides with the axis label). Labels are plain decimals when the
+ * magnitudes allow it and "m×10^e" with a common exponent otherwise. */
+typedef struct {
+  double step;  /* tick interval */
+  int decimals; /* digits after the point (of the mantissa when exp10 != 0) */
+  int exp10;    /* common power of ten, 0 for plain decimals */
+} tick_fmt;
+
+typedef struct {
+  tick_fmt x, y;
+} tick_ctx;
+
+static double nice_step(double span, double target) {
+  double raw = span / target;
+  double mag = pow(10, floor(log10(raw)));
+  double r = raw / mag;
+  return (r < 1.5 ? 1 : r < 3.5 ? 2 : r < 7.5 ? 5 : 10) * mag;
+}
+
+static tick_fmt make_ticks(double lo, double hi, double target) {
+  tick_fmt t;
+  t.step = nice_step(hi - lo, target);
+  double amax = fmax(fabs(lo), fabs(hi));
+  int step_e = (int)floor(log10(t.step) + 1e-9);
+  int max_e = amax > 0 ? (int)floor(log10(amax)) : 0;
+  if (max_e >= 5 || max_e <= -4) {
+    t.exp10 = max_e;
+    t.decimals = max_e - step_e > 0 ? max_e - step_e : 0;
+  } else {
+    t.exp10 = 0;
+    t.decimals = step_e < 0 ? -step_e : 0;
+  }
+  return t;
+}
+
+static int format_tick(const tick_fmt *t, double v, char *buf, size_t n) {
+  if (fabs(v) < 1e-9 * t->step) v = 0;
+  if (t->exp10 == 0) return snprintf(buf, n, "%.*f", t->decimals, v);
+  if (v == 0) return snprintf(buf, n, "0");
+  return snprintf(buf, n, "%.*f×10#u%d#d", t->decimals, v / pow(10, t->exp10), t->exp10);
+}
+
+static void label_cb(PLINT axis, PLFLT value, char *label, PLINT length, PLPointer data) {
+  const tick_ctx *c = data;
+  format_tick(axis == PL_X_AXIS ? &c->x : &c->y, value, label, (size_t)length);
+}
+
+/* Width in characters of the widest tick label between lo and hi. */
+static double tick_chars(const tick_fmt *t, double lo, double hi) {
+  double w = 1;
+  double first = ceil(lo / t->step - 1e-9) * t->step;
+  for (int k = 0; k < 40; k++) {
+    double v = first + k * t->step;
+    if (v > hi + 1e-9 * t->step) break;
+    char buf[64];
+    format_tick(t, v, buf, sizeof buf);
+    /* "×10#uN#d": the escapes are not drawn and the exponent is small. */
+    double len = (double)strlen(buf) - (t->exp10 ? 4.0 + 0.4 * 2 : 0);
+    if (len > w) w = len;
+  }
+  return w;
 }
 
 typedef struct {
@@ -460,9 +513,10 @@ typedef struct {
   double left, right, top, bottom, tick_w;
 } margins;
 
-static margins panel_margins(const lv_panel *p, const limits *L, double ch_px) {
+static margins panel_margins(const lv_panel *p, const limits *L, const tick_ctx *tc,
+                             double ch_px) {
   margins m;
-  m.tick_w = ytick_chars(L, p->logy) * 0.62 * ch_px;
+  m.tick_w = (p->logy ? 4.0 : tick_chars(&tc->y, L->y0, L->y1)) * 0.64 * ch_px;
   m.left = 0.6 * ch_px + (p->ylabel ? 1.6 * ch_px : 0) + m.tick_w + 0.8 * ch_px;
   m.right = p->has_heatmap ? 6.5 * ch_px + (p->cblabel ? 2.0 * ch_px : 0) : 1.5 * ch_px;
   m.top = p->title ? 2.4 * ch_px : 1.0 * ch_px;
@@ -471,7 +525,7 @@ static margins panel_margins(const lv_panel *p, const limits *L, double ch_px) {
 }
 
 static void draw_panel(const lv_figure *fig, const lv_panel *p, px_box vp, const limits *Lp,
-                       double tick_w, double ch_px) {
+                       tick_ctx *tc, double tick_w, double ch_px) {
   double ch_mm = ch_px * MM_PER_PX;
   double W = fig->width, H = fig->height;
   limits L = *Lp;
@@ -497,7 +551,7 @@ static void draw_panel(const lv_figure *fig, const lv_panel *p, px_box vp, const
   if (p->grid && !p->has_heatmap) {
     plcol0(C_GRID);
     plwidth(1.0);
-    plbox("g", 0, 0, p->logy ? "gl" : "g", 0, 0);
+    plbox("g", tc->x.step, 0, p->logy ? "gl" : "g", p->logy ? 0 : tc->y.step, 0);
   }
   plwidth(1.0);
   for (size_t k = 0; k < p->n_items; k++) {
@@ -551,10 +605,14 @@ static void draw_panel(const lv_figure *fig, const lv_panel *p, px_box vp, const
   /* Frame, ticks and labels. */
   plcol0(C_BLACK);
   plwidth(1.2);
-  plbox("bcnst", 0, 0, p->logy ? "bcnstvl" : "bcnstv", 0, 0);
+  plslabelfunc(label_cb, tc);
+  plbox("bcnsto", tc->x.step, 0, p->logy ? "bcnstvl" : "bcnstvo", p->logy ? 0 : tc->y.step, 0);
+  plslabelfunc(NULL, NULL);
   plwidth(1.0);
   if (p->xlabel) plmtex("b", 3.3, 0.5, 0.5, p->xlabel);
-  if (p->ylabel) plmtex("l", (tick_w + 1.2 * ch_px) / ch_px + 0.6, 0.5, 0.5, p->ylabel);
+  /* Centre of the y label: past the tick labels (which PLplot sets ~0.5 em off the axis) by a
+   * gap and half a text height. */
+  if (p->ylabel) plmtex("l", (tick_w + 1.5 * ch_px) / (DISP_EM * ch_px), 0.5, 0.5, p->ylabel);
   if (p->title) {
     plschr(ch_mm * 1.08, 1.0);
     plmtex("t", 0.9, 0.5, 0.5, p->title);
@@ -585,7 +643,9 @@ lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_error *err) 
                                                                   page[3]};
     plfill(4, bx, by);
   }
-  double ch_px = BASE_FONT_PX * fig->font_scale;
+  /* Smaller text for small figures, but never below 75 % (legibility). */
+  double shrink = sqrt(fmin(fig->width / 1200.0, fig->height / 800.0));
+  double ch_px = BASE_FONT_PX * fig->font_scale * fmin(1.0, fmax(0.75, shrink));
   double top = 0;
   if (fig->title) {
     plcol0(C_BLACK);
@@ -597,10 +657,16 @@ lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_error *err) 
   /* Common margins per column and per row, so that stacked panels share their axes' edges. */
   limits L[LV_FIGURE_MAX_PANELS];
   margins M[LV_FIGURE_MAX_PANELS];
+  tick_ctx T[LV_FIGURE_MAX_PANELS];
   int np = fig->rows * fig->cols;
   for (int i = 0; i < np; i++) {
     L[i] = panel_limits(&fig->panels[i]);
-    M[i] = panel_margins(&fig->panels[i], &L[i], ch_px);
+    /* About one x tick per 7 characters of width, one y tick per 3.5 lines of height. */
+    double xt = fmin(10, fmax(3, 0.8 * cw / (7 * ch_px)));
+    double yt = fmin(8, fmax(2, 0.7 * chh / (3.5 * ch_px)));
+    T[i].x = make_ticks(L[i].x0, L[i].x1, xt);
+    T[i].y = make_ticks(L[i].y0, L[i].y1, yt);
+    M[i] = panel_margins(&fig->panels[i], &L[i], &T[i], ch_px);
   }
   for (int r = 0; r < fig->rows; r++)
     for (int c = 0; c < fig->cols; c++) {
@@ -618,8 +684,8 @@ lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_error *err) 
       }
       px_box vp = {c * cw + m.left, (c + 1) * cw - m.right, top + r * chh + m.top,
                    top + (r + 1) * chh - m.bottom};
-      draw_panel(fig, &fig->panels[r * fig->cols + c], vp, &L[r * fig->cols + c], m.tick_w,
-                 ch_px);
+      draw_panel(fig, &fig->panels[r * fig->cols + c], vp, &L[r * fig->cols + c],
+                 &T[r * fig->cols + c], m.tick_w, ch_px);
     }
   plend1();
   plsstrm(prev);
