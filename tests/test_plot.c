@@ -189,7 +189,7 @@ static void test_grid_layout(void **state) {
     } else {
       for (int s = 0; s < 3 + k; s++) {
         double ys[50];
-        char lab[16];
+        char lab[32];
         for (int i = 0; i < 50; i++) ys[i] = y[i] * (1 + 0.3 * s);
         snprintf(lab, sizeof lab, "series %d", s);
         lv_panel_plot(p, x, ys, 50, lab);
