@@ -1,0 +1,200 @@
+/* liftvib spectrogram FILE.csv --column NAME [--method burg|stft] [--block N]
+ * [--overlap F] [--order P] [--fmax HZ] [--window W] [--nfft N] [--csv OUT]
+ * [--plot OUT.png] [--installation FILE]: time-frequency PSD of one column.
+ * Defaults are the reference thesis's: Burg, blocks of 200 samples, 90 %
+ * overlap, AR order 150. CSV in long form: t, f, psd, psd_db. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "commands.h"
+#include "liftvib/csv.h"
+#include "liftvib/plot.h"
+#include "liftvib/signal.h"
+#include "signal_cli.h"
+
+static const char *CMD = "spectrogram";
+
+static void usage(FILE *out) {
+  fprintf(out,
+          "usage: liftvib spectrogram FILE.csv --column NAME [--method burg|stft] [--block N]\n"
+          "                   [--overlap F] [--order P] [--fmax HZ] [--window W] [--nfft N]\n"
+          "                   [--csv OUT] [--plot OUT.png] [--installation FILE]\n\n"
+          "Power spectral density of overlapping blocks, one-sided in (unit)^2/Hz.\n\n");
+  signal_cli_usage_common(out);
+  fprintf(out,
+          "method:\n"
+          "  --method burg|stft  Burg AR spectrum per block (default) or windowed FFT\n"
+          "  --block N           samples per block at the analysis rate (default 200)\n"
+          "  --overlap F         overlap fraction in [0, 0.99] (default 0.9)\n"
+          "  --order P           Burg AR order, below the block (default 150)\n"
+          "  --fmax HZ           band 0..HZ (default fs/2). The signal is first decimated by\n"
+          "                      the largest q with fs/q >= 4 HZ (zero-phase 8-pole\n"
+          "                      Butterworth anti-alias filter at 0.4 fs/q); blocks are\n"
+          "                      counted at the decimated rate fs/q. q is printed.\n"
+          "  --window W          STFT window: hann (default), hamming, blackman, rect\n"
+          "  --nfft N            frequency grid k (fs/q)/N (default: the smallest power of\n"
+          "                      two >= 2 N_block with at least 256 bins in the band)\n"
+          "output:\n"
+          "  --csv OUT           long-form CSV, one row per cell: t (s, block centre), f (Hz),\n"
+          "                      psd, psd_db (dB re 1 (unit)^2/Hz); stdout when no --plot\n"
+          "  --plot OUT.png      heat map in dB\n"
+          "  --installation FILE overlay of natural and excitation frequencies: not\n"
+          "                      available yet (needs the travel simulation); ignored\n\n"
+          "Each block's mean is removed first. Exit codes: 0 success, 1 numerical or output\n"
+          "failure, 2 bad input.\n");
+}
+
+int cmd_spectrogram(int argc, char **argv) {
+  if (cli_wants_help(argc, argv)) {
+    usage(stdout);
+    return CLI_OK;
+  }
+  signal_cli_args a;
+  signal_cli_args_init(&a);
+  const char *csv = NULL, *plot = NULL, *method = "burg", *window = "hann", *inst = NULL;
+  long order = 150, block = 200, nfft = 0;
+  double overlap = 0.9, fmax = 0.0;
+  static const struct option longopts[] = {SIGNAL_CLI_LONGOPTS,
+                                           {"method", required_argument, 0, 'm'},
+                                           {"order", required_argument, 0, 'p'},
+                                           {"block", required_argument, 0, 'B'},
+                                           {"overlap", required_argument, 0, 'v'},
+                                           {"window", required_argument, 0, 'w'},
+                                           {"nfft", required_argument, 0, 'N'},
+                                           {"fmax", required_argument, 0, 'f'},
+                                           {"csv", required_argument, 0, 'o'},
+                                           {"plot", required_argument, 0, 'P'},
+                                           {"installation", required_argument, 0, 'I'},
+                                           {0, 0, 0, 0}};
+  opterr = 0;
+  optind = 1;
+  int c;
+  while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
+    bool ok = true;
+    switch (c) {
+    case 'm': method = optarg; break;
+    case 'p': ok = cli_parse_int(CMD, "--order", optarg, 1, 100000, &order); break;
+    case 'B': ok = cli_parse_int(CMD, "--block", optarg, 4, 1L << 24, &block); break;
+    case 'v': ok = cli_parse_double(CMD, "--overlap", optarg, 0.0, 0.99, &overlap); break;
+    case 'w': window = optarg; break;
+    case 'N': ok = cli_parse_int(CMD, "--nfft", optarg, 4, 1L << 24, &nfft); break;
+    case 'f': ok = cli_parse_double(CMD, "--fmax", optarg, 1e-12, 1e12, &fmax); break;
+    case 'o': csv = optarg; break;
+    case 'P': plot = optarg; break;
+    case 'I': inst = optarg; break;
+    case '?':
+      cli_error(CMD, "unknown or incomplete option '%s' (liftvib spectrogram --help)",
+                argv[optind - 1]);
+      return CLI_BAD_INPUT;
+    default: ok = signal_cli_option(CMD, c, optarg, &a);
+    }
+    if (!ok) return CLI_BAD_INPUT;
+  }
+  lv_signal_spec_opts o;
+  lv_signal_spec_opts_default(&o);
+  if (strcmp(method, "burg") == 0) {
+    o.method = LV_SIGNAL_SPEC_BURG;
+  } else if (strcmp(method, "stft") == 0) {
+    o.method = LV_SIGNAL_SPEC_STFT;
+  } else {
+    cli_error(CMD, "--method: expected burg or stft, got '%s'", method);
+    return CLI_BAD_INPUT;
+  }
+  lv_error err;
+  lv_error_clear(&err);
+  if (lv_signal_window_parse(window, &o.window, &err) != LV_OK) {
+    cli_error(CMD, "--window: %s", err.message);
+    return CLI_BAD_INPUT;
+  }
+  if (o.method == LV_SIGNAL_SPEC_BURG && order >= block) {
+    cli_error(CMD, "--order: %ld must be below the block length %ld", order, block);
+    return CLI_BAD_INPUT;
+  }
+  if (!signal_cli_file(CMD, argc, argv, optind, &a)) return CLI_BAD_INPUT;
+  if (inst)
+    cli_warn(CMD, "--installation %s: the overlay of natural and excitation frequencies is not "
+                  "implemented yet; the spectrogram is made without it", inst);
+  signal_cli_input in;
+  int rc = signal_cli_load(CMD, &a, &in);
+  if (rc != CLI_OK) return rc;
+  if (fmax > 0.5 * in.fs) {
+    cli_error(CMD, "--fmax: %g Hz is above fs/2 = %g Hz", fmax, 0.5 * in.fs);
+    signal_cli_input_free(&in);
+    return CLI_BAD_INPUT;
+  }
+  if (!csv && !plot) csv = "-";
+  FILE *info = csv && strcmp(csv, "-") == 0 ? stderr : stdout;
+  o.block = (size_t)block;
+  o.overlap = overlap;
+  o.order = (int)order;
+  o.fmax = fmax;
+  o.nfft = (size_t)nfft;
+  lv_signal_spectrogram s;
+  lv_status st = lv_signal_spectrogram_compute(in.x, in.n, in.fs, &o, &s, &err);
+  double *tt = NULL, *ff = NULL, *db = NULL;
+  if (st == LV_OK) {
+    for (size_t i = 0; i < s.nt; i++) s.t[i] += in.t0; /* times on the file's clock */
+    fprintf(info,
+            "spectrogram: %s, decimation %d (analysis rate %g Hz), %zu blocks of %zu samples "
+            "(%g s), step %zu, %zu bins of %g Hz up to %g Hz\n",
+            method, s.decimation, s.fs_analysis, s.nt, o.block, (double)o.block / s.fs_analysis,
+            s.step, s.nf, s.fs_analysis / (double)s.nfft, s.f[s.nf - 1]);
+    size_t m = s.nt * s.nf;
+    db = malloc(m * sizeof *db);
+    if (!db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
+    for (size_t k = 0; db && k < m; k++) db[k] = lv_signal_db(s.psd[k]);
+    if (st == LV_OK && csv) {
+      tt = malloc(m * sizeof *tt);
+      ff = malloc(m * sizeof *ff);
+      if (!tt || !ff) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
+      for (size_t i = 0; st == LV_OK && i < s.nt; i++)
+        for (size_t j = 0; j < s.nf; j++) tt[i * s.nf + j] = s.t[i], ff[i * s.nf + j] = s.f[j];
+      const char *names[4] = {"t", "f", "psd", "psd_db"};
+      const double *cols[4] = {tt, ff, s.psd, db};
+      if (st == LV_OK) st = lv_csv_write(csv, names, cols, 4, m, &err);
+    }
+    if (st == LV_OK && plot) {
+      if (s.nt < 2) {
+        st = lv_error_set(&err, LV_ERR_INPUT,
+                          "--plot: only %zu block; a heat map needs at least 2 (shorter --block "
+                          "or more --overlap)", s.nt);
+      } else {
+        lv_figure *fig = lv_figure_create(1, 1, 0, 0, &err);
+        if (!fig) {
+          st = err.status;
+        } else {
+          char title[512], cbar[256];
+          snprintf(title, sizeof title, "%s: %s (%s, block %zu, overlap %g)", a.file, a.column,
+                   o.method == LV_SIGNAL_SPEC_BURG ? "Burg" : "STFT", o.block, overlap);
+          snprintf(cbar, sizeof cbar, "PSD (dB re 1 unit²/Hz)");
+          lv_panel *p = lv_figure_panel(fig, 0);
+          lv_panel_set_labels(p, "time (s)", "frequency (Hz)", title);
+          /* colour range: 80 dB below the maximum, so that deep AR troughs do
+           * not compress the scale */
+          double zmax = -INFINITY;
+          for (size_t k = 0; k < m; k++)
+            if (isfinite(db[k]) && db[k] > zmax) zmax = db[k];
+          lv_panel_heatmap(p, s.t, s.nt, s.f, s.nf, db, isfinite(zmax) ? zmax - 80.0 : nan(""),
+                           isfinite(zmax) ? zmax : nan(""), cbar);
+          st = lv_figure_save_png(fig, plot, &err);
+          lv_figure_free(fig);
+        }
+      }
+    }
+    lv_signal_spectrogram_free(&s);
+  }
+  if (st == LV_OK)
+    rc = CLI_OK;
+  else if (st == LV_ERR_INPUT)
+    rc = (cli_report(CMD, st, &err), CLI_BAD_INPUT);
+  else
+    rc = (cli_report(CMD, st, &err), CLI_FAIL);
+  free(tt);
+  free(ff);
+  free(db);
+  signal_cli_input_free(&in);
+  return rc;
+}

@@ -1,0 +1,107 @@
+/* Input handling shared by liftvib filter, psd and spectrogram. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "liftvib/csv.h"
+#include "signal_cli.h"
+
+void signal_cli_args_init(signal_cli_args *a) {
+  memset(a, 0, sizeof *a);
+  a->time_column = "t";
+}
+
+bool signal_cli_option(const char *cmd, int c, const char *arg, signal_cli_args *a) {
+  switch (c) {
+  case SIGCLI_COLUMN: a->column = arg; return true;
+  case SIGCLI_TIME_COLUMN: a->time_column = arg; return true;
+  case SIGCLI_FS: return cli_parse_double(cmd, "--fs", arg, 1e-9, 1e12, &a->fs);
+  default: cli_error(cmd, "internal: unknown option code %d", c); return false;
+  }
+}
+
+bool signal_cli_file(const char *cmd, int argc, char **argv, int optind_, signal_cli_args *a) {
+  if (optind_ >= argc) {
+    cli_error(cmd, "no input FILE.csv given (liftvib %s --help)", cmd);
+    return false;
+  }
+  if (optind_ < argc - 1) {
+    cli_error(cmd, "more than one input file given ('%s', '%s')", argv[optind_], argv[optind_ + 1]);
+    return false;
+  }
+  a->file = argv[optind_];
+  if (!a->column) {
+    cli_error(cmd, "--column NAME is required: the column of %s to analyse", a->file);
+    return false;
+  }
+  return true;
+}
+
+int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input *in) {
+  memset(in, 0, sizeof *in);
+  lv_error err;
+  lv_error_clear(&err);
+  lv_status st = lv_csv_read(a->file, NULL, &in->table, &err);
+  if (st != LV_OK) {
+    cli_report(cmd, st, &err);
+    return CLI_BAD_INPUT; /* an unreadable input is bad input */
+  }
+  st = lv_table_require(in->table, a->column, a->file, &in->x, &err);
+  if (st == LV_OK && a->fs <= 0.0)
+    st = lv_table_require(in->table, a->time_column, a->file, &in->t, &err);
+  if (st != LV_OK) {
+    cli_report(cmd, st, &err);
+    if (a->fs <= 0.0 && !in->t && in->x)
+      fprintf(stderr, "  (give the sampling rate with --fs HZ, or the time column with "
+                      "--time-column NAME)\n");
+    signal_cli_input_free(in);
+    return CLI_BAD_INPUT;
+  }
+  in->n = in->table->n_rows;
+  if (in->n < 2) {
+    cli_error(cmd, "%s: %zu data rows; a time series needs at least 2", a->file, in->n);
+    signal_cli_input_free(in);
+    return CLI_BAD_INPUT;
+  }
+  if (a->fs > 0.0) {
+    in->fs = a->fs;
+    return CLI_OK;
+  }
+  /* The methods assume uniform sampling: the mean step gives fs, and every
+   * step must agree with it to 1 % (time stamps printed with few digits
+   * jitter a little; a missing sample is a 100 % deviation). */
+  const double *t = in->t;
+  double dt = (t[in->n - 1] - t[0]) / (double)(in->n - 1);
+  if (!(dt > 0.0)) {
+    cli_error(cmd, "%s: time column '%s' does not increase (%g to %g)", a->file, a->time_column,
+              t[0], t[in->n - 1]);
+    signal_cli_input_free(in);
+    return CLI_BAD_INPUT;
+  }
+  for (size_t i = 1; i < in->n; i++)
+    if (fabs((t[i] - t[i - 1]) - dt) > 0.01 * dt) {
+      cli_error(cmd,
+                "%s: time column '%s' is not uniformly sampled: step %g s at data row %zu "
+                "(t = %g s), mean step %g s; resample the data or give --fs HZ",
+                a->file, a->time_column, t[i] - t[i - 1], i + 1, t[i], dt);
+      signal_cli_input_free(in);
+      return CLI_BAD_INPUT;
+    }
+  in->fs = 1.0 / dt;
+  in->t0 = t[0];
+  return CLI_OK;
+}
+
+void signal_cli_input_free(signal_cli_input *in) {
+  lv_table_free(in->table);
+  memset(in, 0, sizeof *in);
+}
+
+void signal_cli_usage_common(FILE *out) {
+  fprintf(out,
+          "input (a CSV file with a header row; docs/file-formats.md):\n"
+          "  --column NAME       the column to analyse (required)\n"
+          "  --time-column NAME  uniformly sampled time column in s (default t); fs = 1/step\n"
+          "  --fs HZ             sampling rate instead of a time column\n");
+}

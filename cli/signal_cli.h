@@ -1,0 +1,46 @@
+/* Pieces shared by the analysis commands filter, psd and spectrogram: the
+ * input time series (CSV file, --column, --time-column or --fs) and outputs. */
+#ifndef LIFTVIB_SIGNAL_CLI_H
+#define LIFTVIB_SIGNAL_CLI_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "cli.h"
+
+typedef struct {
+  const char *file;        /* positional FILE.csv */
+  const char *column;      /* --column NAME (required) */
+  const char *time_column; /* --time-column NAME (default "t") */
+  double fs;               /* --fs HZ, 0 when not given */
+} signal_cli_args;
+
+typedef struct {
+  lv_table *table;
+  const double *x; /* the analysed column */
+  size_t n;
+  double fs;       /* given or derived from the time column */
+  const double *t; /* time column, NULL with --fs */
+  double t0;       /* first time stamp (0 with --fs) */
+} signal_cli_input;
+
+/* getopt_long codes of the shared options */
+enum { SIGCLI_COLUMN = 1000, SIGCLI_TIME_COLUMN, SIGCLI_FS };
+#define SIGNAL_CLI_LONGOPTS                                                                      \
+  {"column", required_argument, 0, SIGCLI_COLUMN},                                              \
+      {"time-column", required_argument, 0, SIGCLI_TIME_COLUMN}, {"fs", required_argument, 0, SIGCLI_FS}
+
+void signal_cli_args_init(signal_cli_args *a);
+/* Handles a shared option code; false (message printed) on a bad value. */
+bool signal_cli_option(const char *cmd, int c, const char *arg, signal_cli_args *a);
+/* Takes the positional FILE (exactly one) after getopt; false with a message. */
+bool signal_cli_file(const char *cmd, int argc, char **argv, int optind_, signal_cli_args *a);
+/* Reads the file and resolves the column and sampling rate. Returns CLI_OK or
+ * the exit code (2 for a missing column, a non-uniform time column, ...). */
+int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input *in);
+void signal_cli_input_free(signal_cli_input *in);
+
+/* Prints the options' help text shared by the three commands. */
+void signal_cli_usage_common(FILE *out);
+
+#endif
