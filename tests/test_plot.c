@@ -13,14 +13,6 @@
 
 static const double PI = 3.14159265358979323846;
 
-/* Under LeakSanitizer: fontconfig and cairo keep process-wide caches that are never freed
- * (not leaks of ours; PLplot's cairo driver loads them). The hook is ignored otherwise. */
-const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void) {
-  return "leak:libfontconfig.so\nleak:libcairo.so\nleak:libpango\nleak:libglib\n"
-         "leak:libharfbuzz\nleak:libfreetype\nleak:libgobject\n";
-}
-
 static unsigned long be32(const unsigned char *b) {
   return ((unsigned long)b[0] << 24) | ((unsigned long)b[1] << 16) | ((unsigned long)b[2] << 8) |
          (unsigned long)b[3];

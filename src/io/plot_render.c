@@ -622,6 +622,18 @@ static void draw_panel(const lv_figure *fig, const lv_panel *p, px_box vp, const
   draw_legend(p, &L, &vp, ch_px);
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+/* LeakSanitizer hook, compiled only in sanitizer builds (-DLIFTVIB_SANITIZE=ON): fontconfig,
+ * cairo and pango, loaded by PLplot's cairo driver, keep process-wide caches that are never
+ * freed. They are not our leaks, but would fail every test and CLI run that draws a figure.
+ * Any executable that saves figures links this object and so gets the suppressions. */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void) {
+  return "leak:libfontconfig.so\nleak:libcairo.so\nleak:libpango\nleak:libglib\n"
+         "leak:libharfbuzz\nleak:libfreetype\nleak:libgobject\nleak:libpixman\n";
+}
+#endif
+
 lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_error *err) {
   PLINT prev = 0, strm = -1;
   plgstrm(&prev);
