@@ -23,6 +23,9 @@ static const struct {
   void (*run)(void);
 } benches[] = {
     {"modal", bench_modal},
+    {"drive", bench_drive},
+    {"io", bench_io},
+    {"signal", bench_signal},
 };
 
 int main(int argc, char **argv) {
