@@ -259,11 +259,34 @@ static void test_building_errors(void **state) {
   assert_png(path, 300, 200, 1000);
 }
 
+/* Degenerate data must still give a valid image: a constant series, an all-NaN series, huge
+ * and tiny magnitudes, one-sided limits, log axes with non-positive values. */
+static void test_degenerate_data(void **state) {
+  (void)state;
+  double x[4] = {0, 1, 2, 3}, flat[4] = {2, 2, 2, 2}, nan4[4] = {NAN, NAN, NAN, NAN};
+  double huge[4] = {-1e300, 1e300, 0, 5e299}, tiny[4] = {1e-300, 2e-300, 0, -1e-300};
+  lv_error err;
+  lv_figure *fig = lv_figure_create(2, 2, 800, 600, &err);
+  lv_panel_plot(lv_figure_panel(fig, 0), x, flat, 4, "flat");
+  lv_panel_plot(lv_figure_panel(fig, 0), x, nan4, 4, "all NaN");
+  lv_panel_plot(lv_figure_panel(fig, 1), x, huge, 4, "huge");
+  lv_panel_plot(lv_figure_panel(fig, 2), x, tiny, 4, "tiny");
+  lv_panel_set_xlim(lv_figure_panel(fig, 2), NAN, 10);
+  lv_panel_set_logy(lv_figure_panel(fig, 3), 1);
+  lv_panel_plot(lv_figure_panel(fig, 3), x, tiny, 4, "log of tiny, with 0 and < 0");
+  const char *path = test_scratch_path("plot_degenerate.png");
+  lv_status st = lv_figure_save_png(fig, path, &err);
+  if (st != LV_OK) fail_msg("%s", err.message);
+  lv_figure_free(fig);
+  assert_png(path, 800, 600, 5000);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_line_figure),     cmocka_unit_test(test_multi_panel_bands),
       cmocka_unit_test(test_heatmap),         cmocka_unit_test(test_grid_layout),
       cmocka_unit_test(test_save_unwritable), cmocka_unit_test(test_building_errors),
+      cmocka_unit_test(test_degenerate_data),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

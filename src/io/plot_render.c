@@ -213,6 +213,12 @@ static double nice_step(double span, double target) {
 static tick_fmt make_ticks(double lo, double hi, double target) {
   tick_fmt t;
   t.step = nice_step(hi - lo, target);
+  if (!isfinite(t.step) || !(t.step > 0) || !((hi - lo) / t.step < 100)) {
+    t.step = 0; /* extreme ranges: leave the ticks to PLplot, labels with %.0f */
+    t.decimals = 0;
+    t.exp10 = 0;
+    return t;
+  }
   double amax = fmax(fabs(lo), fabs(hi));
   int step_e = (int)floor(log10(t.step) + 1e-9);
   int max_e = amax > 0 ? (int)floor(log10(amax)) : 0;
