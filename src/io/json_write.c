@@ -2,6 +2,7 @@
  * and indentation, and remembers the first error instead of failing call by call. */
 #include "liftvib/json.h"
 
+#include <langinfo.h>
 #include <locale.h>
 #include <math.h>
 #include <stdarg.h>
@@ -161,7 +162,10 @@ void lv_json_string(lv_json *j, const char *s) {
 
 /* Shortest of %.15g..%.17g that reads back to x; "." whatever the locale. */
 static void format_number(char *buf, size_t n, double x) {
-  locale_t c = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+  /* Switching locales costs about a microsecond: only when the decimal point is not '.'. */
+  const char *radix = nl_langinfo(RADIXCHAR);
+  int dot = radix && radix[0] == '.' && radix[1] == '\0';
+  locale_t c = dot ? (locale_t)0 : newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
   locale_t old = c ? uselocale(c) : (locale_t)0;
   for (int p = 15; p <= 17; p++) {
     snprintf(buf, n, "%.*g", p, x);
