@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "liftvib/csv.h"
 #include "test_support.h"
@@ -341,6 +342,42 @@ static void test_large_file(void **state) {
   for (int j = 0; j < C; j++) free(cols[j]);
 }
 
+/* "-" reads standard input (mapped when it is a regular file, read as a stream when it is a
+ * pipe); messages then name <stdin>. */
+static void test_stdin(void **state) {
+  (void)state;
+  const char *path = test_scratch_path("csv_stdin.csv");
+  FILE *f = fopen(path, "w");
+  assert_non_null(f);
+  fputs("t,x\n0,1\n1,oops\n", f);
+  fclose(f);
+  assert_non_null(freopen(path, "r", stdin));
+  lv_table *t = NULL;
+  lv_error err;
+  assert_int_equal(lv_csv_read("-", NULL, &t, &err), LV_ERR_INPUT);
+  assert_string_equal(err.message, "<stdin>:3: column 'x': not a number 'oops'");
+  f = fopen(path, "w");
+  fputs("t,x\n0,1\n1,2\n", f);
+  fclose(f);
+  assert_non_null(freopen(path, "r", stdin));
+  assert_int_equal(lv_csv_read("-", NULL, &t, &err), LV_OK);
+  assert_int_equal(t->n_rows, 2);
+  assert_true(t->cols[1][1] == 2);
+  lv_table_free(t);
+
+  int fds[2];
+  assert_int_equal(pipe(fds), 0);
+  const char *text = "# from a pipe\na;b\n1;2\n3;4\n";
+  assert_int_equal(write(fds[1], text, strlen(text)), (ssize_t)strlen(text));
+  close(fds[1]);
+  assert_int_not_equal(dup2(fds[0], STDIN_FILENO), -1);
+  close(fds[0]);
+  assert_int_equal(lv_csv_read("-", NULL, &t, &err), LV_OK);
+  assert_int_equal(t->n_rows, 2);
+  assert_true(t->cols[1][1] == 4);
+  lv_table_free(t);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_format_matches_snprintf),
@@ -350,6 +387,7 @@ int main(void) {
       cmocka_unit_test(test_errors),
       cmocka_unit_test(test_write_errors),
       cmocka_unit_test(test_large_file),
+      cmocka_unit_test(test_stdin),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
