@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "liftvib/csv.h"
 #include "liftvib/plot.h"
+#include "liftvib/resonance.h"
 #include "liftvib/signal.h"
 #include "signal_cli.h"
 
@@ -41,10 +42,64 @@ static void usage(FILE *out) {
           "  --csv OUT           long-form CSV, one row per cell: t (s, block centre), f (Hz),\n"
           "                      psd, psd_db (dB re 1 (unit)^2/Hz); stdout when no --plot\n"
           "  --plot OUT.png      heat map in dB\n"
-          "  --installation FILE overlay of natural and excitation frequencies: not\n"
-          "                      available yet (needs the travel simulation); ignored\n\n"
+          "  --installation FILE overlay on the plot the natural frequencies of that lift\n"
+          "                      at each block's rope lengths (exact DPM) and the machine\n"
+          "                      excitation frequencies (each ripple order at the block's\n"
+          "                      speed); needs the columns car_rope and v_car, as in a\n"
+          "                      liftvib simulation\n\n"
           "Each block's mean is removed first. Exit codes: 0 success, 1 numerical or output\n"
           "failure, 2 bad input.\n");
+}
+
+/* Value of a uniformly sampled column at time t (linear interpolation). */
+static double column_at(const signal_cli_input *in, const double *col, double t) {
+  double x = (t - in->t0) * in->fs;
+  if (x <= 0.0) return col[0];
+  size_t i = (size_t)x;
+  if (i + 1 >= in->n) return col[in->n - 1];
+  double f = x - (double)i;
+  return col[i] * (1.0 - f) + col[i + 1] * f;
+}
+
+/* Natural frequencies along the travel (solid white) and the ripple orders'
+ * excitation frequencies (dashed, one colour each) over the heat map. */
+static lv_status overlay_frequencies(lv_panel *p, const lv_installation *inst,
+                                     const signal_cli_input *in, const double *col_rope,
+                                     const double *col_speed, const double *t, size_t nt,
+                                     double fmax, lv_error *err) {
+  double *rope = malloc(nt * sizeof *rope), *speed = malloc(nt * sizeof *speed);
+  double *y = malloc(nt * sizeof *y);
+  lv_status st = rope && speed && y ? LV_OK : lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  for (size_t i = 0; st == LV_OK && i < nt; i++) {
+    rope[i] = column_at(in, col_rope, t[i]);
+    speed[i] = column_at(in, col_speed, t[i]);
+  }
+  lv_travel_frequencies fr;
+  if (st == LV_OK) st = lv_travel_frequencies_compute(inst, t, rope, speed, nt, fmax, &fr, err);
+  if (st == LV_OK) {
+    for (size_t m = 0; m < fr.n_modes; m++) {
+      for (size_t i = 0; i < nt; i++) y[i] = fr.natural_hz[i * fr.n_modes + m];
+      lv_line_style ls = {LV_COLOR_WHITE, LV_LINE_SOLID, 2.0, LV_MARKER_NONE, 0.0,
+                          m == 0 ? "natural frequencies" : NULL};
+      lv_panel_line(p, t, y, nt, &ls);
+    }
+    for (size_t k = 0; k < fr.n_orders; k++) {
+      size_t shown = 0;
+      for (size_t i = 0; i < nt; i++) {
+        double f = fr.excitation_hz[i * fr.n_orders + k];
+        y[i] = f <= fmax ? f : (double)NAN; /* break the line outside the band */
+        shown += f <= fmax;
+      }
+      if (!shown) continue;
+      lv_line_style ls = {LV_PALETTE(k + 1), LV_LINE_DASHED, 1.5, LV_MARKER_NONE, 0.0,
+                          fr.order_label[k]};
+      lv_panel_line(p, t, y, nt, &ls);
+    }
+    lv_panel_set_ylim(p, 0.0, fmax);
+    lv_travel_frequencies_free(&fr);
+  }
+  free(rope), free(speed), free(y);
+  return st;
 }
 
 int cmd_spectrogram(int argc, char **argv) {
@@ -114,12 +169,28 @@ int cmd_spectrogram(int argc, char **argv) {
     return CLI_BAD_INPUT;
   }
   if (!signal_cli_file(CMD, argc, argv, optind, &a)) return CLI_BAD_INPUT;
-  if (inst)
-    cli_warn(CMD, "--installation %s: the overlay of natural and excitation frequencies is not "
-                  "implemented yet; the spectrogram is made without it", inst);
+  lv_installation installation;
+  if (inst && !plot) {
+    cli_error(CMD, "--installation draws an overlay: it needs --plot OUT.png");
+    return CLI_BAD_INPUT;
+  }
+  if (inst) {
+    int irc = cli_load_installation(CMD, inst, &installation);
+    if (irc != CLI_OK) return irc;
+  }
   signal_cli_input in;
   int rc = signal_cli_load(CMD, &a, &in);
   if (rc != CLI_OK) return rc;
+  const double *col_rope = NULL, *col_speed = NULL;
+  if (inst) {
+    lv_status cst = lv_table_require(in.table, "car_rope", a.file, &col_rope, &err);
+    if (cst == LV_OK) cst = lv_table_require(in.table, "v_car", a.file, &col_speed, &err);
+    if (cst != LV_OK) {
+      cli_report(CMD, cst, &err);
+      signal_cli_input_free(&in);
+      return CLI_BAD_INPUT;
+    }
+  }
   if (fmax > 0.5 * in.fs) {
     cli_error(CMD, "--fmax: %g Hz is above fs/2 = %g Hz", fmax, 0.5 * in.fs);
     signal_cli_input_free(&in);
@@ -179,7 +250,10 @@ int cmd_spectrogram(int argc, char **argv) {
             if (isfinite(db[k]) && db[k] > zmax) zmax = db[k];
           lv_panel_heatmap(p, s.t, s.nt, s.f, s.nf, db, isfinite(zmax) ? zmax - 80.0 : nan(""),
                            isfinite(zmax) ? zmax : nan(""), cbar);
-          st = lv_figure_save_png(fig, plot, &err);
+          if (inst)
+            st = overlay_frequencies(p, &installation, &in, col_rope, col_speed, s.t, s.nt,
+                                     s.f[s.nf - 1], &err);
+          if (st == LV_OK) st = lv_figure_save_png(fig, plot, &err);
           lv_figure_free(fig);
         }
       }

@@ -12,6 +12,7 @@
 #include "liftvib/network.h"
 #include "liftvib/modal.h"
 #include "liftvib/plots.h"
+#include "liftvib/resonance.h"
 #include "liftvib/signal.h"
 
 #endif

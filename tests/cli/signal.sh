@@ -61,9 +61,7 @@ awk -F, 'NR == 2 { d = $1 - 99.5 / 512; if (d > 1e-9 || d < -1e-9) exit 1 }' "$s
 head -c 8 "$scratch/spec.png" | grep -q PNG || fail "spectrogram --plot wrote no PNG"
 "$bin" spectrogram "$rec" --column a --method stft --block 256 --overlap 0.5 --csv "$scratch/stft.csv" \
   >/dev/null 2>&1 || fail "spectrogram stft failed"
-"$bin" spectrogram "$rec" --column a --fmax 128 --installation nonexistent.yaml --csv "$scratch/x.csv" \
-  >/dev/null 2>"$scratch/err" || fail "spectrogram --installation should only warn"
-grep -q "not implemented yet" "$scratch/err" || fail "--installation gives no warning"
+# (the --installation overlay is tested in tests/cli/overlay.sh)
 
 # --- filter: low-pass 100 Hz, 8 poles, zero phase: 50 Hz kept (gain |H|^2 =
 # 1/(1+(tan(pi 50/2048)/tan(pi 100/2048))^16) = 0.99998), 300 Hz removed (< 1e-7)
