@@ -65,6 +65,8 @@ lv_status lv_network_build(const lv_installation *inst, const lv_position *pos, 
 /* Builders for each reeving (lv_network_build dispatches on inst->roping). */
 lv_status lv_network_build_1to1(const lv_installation *inst, const lv_position *pos,
                                 lv_network *net, lv_error *err);
+lv_status lv_network_build_2to1(const lv_installation *inst, const lv_position *pos,
+                                lv_network *net, lv_error *err);
 
 /* Low-level construction, used by the builders and by tests of odd networks. */
 void lv_network_init(lv_network *net);

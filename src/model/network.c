@@ -92,8 +92,7 @@ lv_status lv_network_build(const lv_installation *inst, const lv_position *pos, 
                            lv_error *err) {
   switch (inst->roping) {
   case LV_ROPING_1TO1: return lv_network_build_1to1(inst, pos, net, err);
-  case LV_ROPING_2TO1:
-    return lv_error_set(err, LV_ERR_INPUT, "2:1 roping is not supported by this build yet");
+  case LV_ROPING_2TO1: return lv_network_build_2to1(inst, pos, net, err);
   }
   return lv_error_set(err, LV_ERR_INPUT, "unknown roping");
 }
