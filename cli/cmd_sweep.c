@@ -189,7 +189,12 @@ int cmd_sweep(int argc, char **argv) {
     char title[400];
     snprintf(title, sizeof title, "%s: natural frequencies over the travel",
              inst.name[0] ? inst.name : "installation");
-    st = lv_plot_sweep(swp, lbl, n_models, by, title, plot, &err);
+    /* 2:1: the five lowest non-zero modes against l1 (thesis Fig 7.5). */
+    bool two = inst.roping == LV_ROPING_2TO1;
+    const char *xl = !two ? NULL
+                     : by == LV_SWEEP_BY_CAR_ROPE ? "l1: car pulley to its rope anchor (m)"
+                                                  : "l2: counterweight pulley to its rope anchor (m)";
+    st = lv_plot_sweep_lowest(swp, lbl, n_models, by, two ? 5 : 2, xl, title, plot, &err);
     rc = cli_report("sweep", st, &err);
   }
   if (rc == CLI_OK && shapes_plot) {

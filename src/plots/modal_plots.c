@@ -1,5 +1,6 @@
 /* Figures of stationary modal results: frequency sweeps and mode shapes. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,12 +37,20 @@ static void plot_sweep_panel(lv_panel *p, const lv_sweep *const sweeps[],
 
 lv_status lv_plot_sweep(const lv_sweep *const sweeps[], const char *const labels[], size_t n,
                         lv_sweep_axis by, const char *title, const char *path, lv_error *err) {
+  return lv_plot_sweep_lowest(sweeps, labels, n, by, 2, NULL, title, path, err);
+}
+
+lv_status lv_plot_sweep_lowest(const lv_sweep *const sweeps[], const char *const labels[],
+                               size_t n, lv_sweep_axis by, size_t n_low, const char *x_label,
+                               const char *title, const char *path, lv_error *err) {
   if (n == 0) return lv_error_set(err, LV_ERR_INPUT, "nothing to plot");
+  if (n_low == 0) return lv_error_set(err, LV_ERR_INPUT, "the lower panel needs >= 1 mode");
   lv_figure *fig = lv_figure_create(2, 1, 1200, 1000, err);
   if (!fig) return err ? err->status : LV_ERR_NOMEM;
   lv_figure_set_title(fig, title);
-  const char *xl = by == LV_SWEEP_BY_CAR_ROPE ? "car-side rope length (m)"
-                                              : "counterweight-side rope length (m)";
+  const char *xl = x_label ? x_label
+                   : by == LV_SWEEP_BY_CAR_ROPE ? "car-side rope length (m)"
+                                                : "counterweight-side rope length (m)";
   lv_panel *top = lv_figure_panel(fig, 0), *bottom = lv_figure_panel(fig, 1);
   lv_panel_set_labels(top, xl, "natural frequency (Hz)", "All computed modes");
   double ymax = 0.0, yfirst = 0.0;
@@ -50,11 +59,16 @@ lv_status lv_plot_sweep(const lv_sweep *const sweeps[], const char *const labels
   plot_sweep_panel(top, sweeps, labels, 0, 1, by, 0, (size_t)-1, &yfirst);
   plot_sweep_panel(top, sweeps, labels, 1, n, by, 0, (size_t)-1, &ymax);
   lv_panel_set_ylim(top, 0.0, yfirst * 1.05);
-  /* Bottom: the first two non-zero modes, where the machine harmonics of a
-   * lift usually are (thesis Fig 4.7). */
-  double ylow = 0.0;
-  plot_sweep_panel(bottom, sweeps, labels, 0, n, by, 0, 3, &ylow);
-  lv_panel_set_labels(bottom, xl, "natural frequency (Hz)", "Modes 1-3 (rigid-body mode at 0 Hz)");
+  /* Bottom: the rigid-body mode and the lowest n_low non-zero modes, where the
+   * machine harmonics of a lift usually are (thesis Fig 4.7 for 1:1 with two,
+   * Fig 7.5 for 2:1 with five). The range follows the first model too. */
+  double ylow = 0.0, yother = 0.0;
+  plot_sweep_panel(bottom, sweeps, labels, 0, 1, by, 0, n_low + 1, &ylow);
+  plot_sweep_panel(bottom, sweeps, labels, 1, n, by, 0, n_low + 1, &yother);
+  size_t shown = n_low + 1 < sweeps[0]->n_modes ? n_low + 1 : sweeps[0]->n_modes;
+  char sub[96];
+  snprintf(sub, sizeof sub, "Modes 1-%zu (rigid-body mode at 0 Hz)", shown);
+  lv_panel_set_labels(bottom, xl, "natural frequency (Hz)", sub);
   lv_panel_set_ylim(bottom, 0.0, ylow * 1.15);
   lv_status st = lv_figure_save_png(fig, path, err);
   lv_figure_free(fig);
@@ -83,6 +97,30 @@ static double max_abs(const lv_modes *m, size_t mode) {
   return mx;
 }
 
+/* Draws a path sampling span by span: the rope displacement jumps across a
+ * pulley (its wrap arc is not modelled, docs/model-2to1.md), so consecutive
+ * spans are not joined. Only the first span carries the legend label. */
+static void span_lines(lv_panel *p, const lv_modes *m, const double *s, const double *u,
+                       const lv_line_style *style) {
+  lv_line_style st = *style;
+  size_t k = 0;
+  for (size_t sp = 0; sp < m->n_spans; sp++) {
+    lv_panel_line(p, s + k, u + k, m->spans[sp].n_points, &st);
+    k += m->spans[sp].n_points;
+    st.label = NULL;
+  }
+}
+
+/* Name of the body at the start of span sp: its rotation coordinate if it has
+ * one (sheave, pulley), else its first coordinate; NULL at a fixed point. */
+static const char *boundary_body(const lv_network *net, size_t sp) {
+  const lv_span_end *e = &net->spans[sp].end[0];
+  if (e->n_terms == 0) return NULL;
+  for (int t = 0; t < e->n_terms; t++)
+    if (net->coords[e->coord[t]].kind == LV_COORD_ROTATION) return net->coords[e->coord[t]].name;
+  return net->coords[e->coord[0]].name;
+}
+
 lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
                               const lv_modes *discrete, const char *discrete_label, size_t first,
                               size_t count, const char *title, const char *path, lv_error *err) {
@@ -94,44 +132,57 @@ lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
   lv_figure *fig = lv_figure_create(rows, cols, 1200, 380 * rows + 120, err);
   if (!fig) return err ? err->status : LV_ERR_NOMEM;
   lv_figure_set_title(fig, title);
-  size_t npts = 0;
+  /* Buffers for the longer of the two path samplings (the discrete one can
+   * have more points than the exact one, e.g. FE with 200 elements). */
+  size_t npts = 0, npd = 0;
   for (size_t sp = 0; sp < exact->n_spans; sp++) npts += exact->spans[sp].n_points;
   if (discrete)
-    for (size_t sp = 0; sp < discrete->n_spans; sp++)
-      if (discrete->spans[sp].n_points > npts) npts = discrete->spans[sp].n_points * discrete->n_spans;
-  npts += 4 * exact->n_spans;
+    for (size_t sp = 0; sp < discrete->n_spans; sp++) npd += discrete->spans[sp].n_points;
+  if (npd > npts) npts = npd;
   double *s = malloc(npts * sizeof *s), *u = malloc(npts * sizeof *u);
   double *s2 = malloc(npts * sizeof *s2), *u2 = malloc(npts * sizeof *u2);
   lv_status st = (s && u && s2 && u2) ? LV_OK : lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  /* The x label names the bodies at the dotted span boundaries, in path order
+   * (1:1: the sheave; 2:1: car pulley, sheave, counterweight pulley). */
+  char xlabel[256];
+  size_t len = (size_t)snprintf(xlabel, sizeof xlabel, "rope path s (m)");
+  bool named = false;
+  for (size_t sp = 1; sp < net->n_spans && len < sizeof xlabel; sp++) {
+    const char *body = boundary_body(net, sp);
+    if (!body) continue;
+    /* "counterweight" spelled "cw" to fit the label under a half-width panel */
+    bool cw = strncmp(body, "counterweight", 13) == 0;
+    len += (size_t)snprintf(xlabel + len, sizeof xlabel - len, "%s%s%s",
+                            named ? ", " : "; dotted: ", cw ? "cw" : "", cw ? body + 13 : body);
+    named = true;
+  }
   for (size_t i = 0; st == LV_OK && i < count; i++) {
     size_t mode = first + i;
     lv_panel *p = lv_figure_panel(fig, (int)i);
     char ttl[160];
     snprintf(ttl, sizeof ttl, "Mode %zu: %.2f Hz", mode + 1, exact->frequency_hz[mode]);
-    lv_panel_set_labels(p, "position along the rope s (m)", "axial displacement (normalised)", ttl);
+    lv_panel_set_labels(p, xlabel, "axial displacement (normalised)", ttl);
     double mx = max_abs(exact, mode);
-    size_t n = path_samples(net, exact, mode, mx > 0 ? 1.0 / mx : 1.0, s, u);
+    path_samples(net, exact, mode, mx > 0 ? 1.0 / mx : 1.0, s, u);
     lv_line_style ex = {LV_COLOR_BLUE, LV_LINE_SOLID, 2.0, LV_MARKER_NONE, 0.0, "DPM (exact)"};
-    lv_panel_line(p, s, u, n, &ex);
+    span_lines(p, exact, s, u, &ex);
     if (discrete && mode < discrete->n_modes) {
       double md = max_abs(discrete, mode);
       size_t n2 = path_samples(net, discrete, mode, md > 0 ? 1.0 / md : 1.0, s2, u2);
       /* sign: agree with the exact shape on the path */
       double dot = 0.0;
-      for (size_t k = 0; k < n2; k++) {
-        size_t sp = 0;
-        while (sp + 1 < net->n_spans && s2[k] > net->spans[sp].path_start + net->spans[sp].length)
-          sp++;
-        double ue = lv_modes_dpm_displacement(exact, net, mode, sp, s2[k] - net->spans[sp].path_start);
-        if (isfinite(ue)) dot += ue * u2[k];
-      }
+      for (size_t sp = 0, k = 0; sp < discrete->n_spans; sp++)
+        for (size_t j = 0; j < discrete->spans[sp].n_points; j++, k++) {
+          double ue = lv_modes_dpm_displacement(exact, net, mode, sp, discrete->spans[sp].x[j]);
+          if (isfinite(ue)) dot += ue * u2[k];
+        }
       if (dot < 0.0)
         for (size_t k = 0; k < n2; k++) u2[k] = -u2[k];
       char lbl[96];
       snprintf(lbl, sizeof lbl, "%s: %.2f Hz", discrete_label ? discrete_label : "discrete",
                discrete->frequency_hz[mode]);
       lv_line_style ds = {LV_COLOR_ORANGE, LV_LINE_DASHED, 1.5, LV_MARKER_CIRCLE, 1.0, lbl};
-      lv_panel_line(p, s2, u2, n2, &ds);
+      span_lines(p, discrete, s2, u2, &ds);
     }
     for (size_t sp = 1; sp < net->n_spans; sp++) {
       lv_line_style vl = {LV_COLOR_GREY, LV_LINE_DOTTED, 1.0, LV_MARKER_NONE, 0.0, NULL};
