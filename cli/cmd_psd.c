@@ -1,7 +1,9 @@
-/* liftvib psd FILE.csv --column NAME [--method welch|burg] [--order P]
- * [--segment N] [--overlap F] [--window W] [--nfft N] [--fmax HZ] [--csv OUT]
- * [--plot OUT.png]: one-sided power spectral density of one column, by Welch
- * or by Burg's AR method. CSV columns f (Hz), psd ((unit)^2/Hz), psd_db. */
+/* liftvib psd FILE.csv [FILE2.csv ...] --column NAME[,NAME2...] [--method welch|burg]
+ * [--order P] [--segment N] [--overlap F] [--window W] [--nfft N] [--fmax HZ]
+ * [--csv OUT] [--plot OUT.png]: one-sided power spectral density of one or
+ * several series (every column of every file), by Welch or by Burg's AR
+ * method, on one common frequency grid and overlaid in one plot.
+ * CSV columns: one series f, psd, psd_db; several f, psd_<label>, psd_db_<label>. */
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -18,9 +20,9 @@ static const char *CMD = "psd";
 
 static void usage(FILE *out) {
   fprintf(out,
-          "usage: liftvib psd FILE.csv --column NAME [--method welch|burg] [--order P]\n"
-          "                   [--segment N] [--overlap F] [--window W] [--nfft N] [--fmax HZ]\n"
-          "                   [--csv OUT] [--plot OUT.png]\n\n"
+          "usage: liftvib psd FILE.csv [FILE2.csv ...] --column NAME[,NAME2,...]\n"
+          "                   [--method welch|burg] [--order P] [--segment N] [--overlap F]\n"
+          "                   [--window W] [--nfft N] [--fmax HZ] [--csv OUT] [--plot OUT.png]\n\n"
           "One-sided power spectral density in (unit)^2/Hz (its integral over 0..fs/2 is the\n"
           "variance), scaled as GNU Octave's pwelch and pburg.\n\n");
   signal_cli_usage_common(out);
@@ -38,10 +40,156 @@ static void usage(FILE *out) {
           "                       filter); the factor is printed\n"
           "output:\n"
           "  --csv OUT            CSV with columns f, psd, psd_db (default: stdout when no\n"
-          "                       --plot is given)\n"
-          "  --plot OUT.png       PSD in dB re 1 (unit)^2/Hz against frequency\n\n"
+          "                       --plot is given); with several series f, then\n"
+          "                       psd_<label>, psd_db_<label> for each\n"
+          "  --plot OUT.png       PSD in dB re 1 (unit)^2/Hz against frequency, all series\n\n"
+          "Several series: every --column (comma-separated) of every FILE. They must share\n"
+          "the sampling rate; Welch's default segment follows the shortest. Labels are the\n"
+          "column names, prefixed by the file name when several files are given.\n\n"
           "Both methods remove the mean (Welch per segment). Exit codes: 0 success,\n"
           "1 numerical or output failure, 2 bad input.\n");
+}
+
+typedef struct {
+  int burg;
+  long order, segment, nfft;
+  double overlap, fmax;
+  lv_signal_window win;
+  const char *window;
+} psd_settings;
+
+/* PSD of one series on the grid the settings give; f and psd are allocated. */
+static lv_status one_psd(const double *x_in, size_t n_in, double fs_in, const psd_settings *ps,
+                         size_t segment, double **f_out, double **psd_out, size_t *nf_out,
+                         FILE *info, const char *label, lv_error *err) {
+  const double *x = x_in;
+  size_t n = n_in;
+  double fs = fs_in, *xd = NULL;
+  int q = 1;
+  lv_status st = LV_OK;
+  if (ps->fmax > 0.0) {
+    q = lv_signal_decimation_factor(fs_in, ps->fmax);
+    if (q > 1) {
+      st = lv_signal_decimate(x_in, n_in, q, &xd, &n, err);
+      x = xd;
+      fs = fs_in / q;
+    }
+  }
+  double *f = NULL, *psd = NULL;
+  size_t nf = 0;
+  if (st == LV_OK && ps->burg) {
+    if ((size_t)ps->order >= n) {
+      st = lv_error_set(err, LV_ERR_INPUT, "--order %ld must be below the %zu samples analysed",
+                        ps->order, n);
+    } else {
+      size_t grid = ps->nfft ? (size_t)ps->nfft : 4096;
+      if (grid < (size_t)ps->order + 1) grid = (size_t)ps->order + 1;
+      nf = grid / 2 + 1;
+      double *a_ = malloc(((size_t)ps->order + 1) * sizeof *a_), *xc = malloc(n * sizeof *xc), v;
+      f = malloc(nf * sizeof *f);
+      psd = malloc(nf * sizeof *psd);
+      lv_signal_arpsd_plan *plan = NULL;
+      if (!a_ || !xc || !f || !psd) st = lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+      if (st == LV_OK) {
+        memcpy(xc, x, n * sizeof *xc);
+        lv_signal_detrend_apply(LV_SIGNAL_DETREND_MEAN, xc, n);
+        st = lv_signal_burg(xc, n, (int)ps->order, a_, &v, NULL, NULL, err);
+      }
+      if (st == LV_OK) st = lv_signal_arpsd_plan_create(grid, (int)ps->order, &plan, err);
+      if (st == LV_OK) st = lv_signal_arpsd_execute(plan, a_, (int)ps->order, v, fs, nf, psd, err);
+      for (size_t j = 0; f && j < nf; j++) f[j] = (double)j * fs / (double)grid;
+      lv_signal_arpsd_plan_free(plan);
+      free(a_);
+      free(xc);
+      if (st == LV_OK)
+        fprintf(info, "psd %s: Burg AR(%ld) of %zu samples at %g Hz (decimation %d), %zu bins of %g Hz\n",
+                label, ps->order, n, fs, q, nf, fs / (double)grid);
+    }
+  } else if (st == LV_OK) {
+    lv_signal_welch_opts o;
+    lv_signal_welch_opts_default(&o);
+    o.segment = segment;
+    o.overlap = ps->overlap;
+    o.window = ps->win;
+    o.nfft = ps->nfft ? (size_t)ps->nfft : 0;
+    st = lv_signal_welch(x, n, fs, &o, &f, &psd, &nf, err);
+    if (st == LV_OK)
+      fprintf(info,
+              "psd %s: Welch, %zu samples at %g Hz (decimation %d), segment %zu, overlap %g, "
+              "window %s, %zu bins of %g Hz\n",
+              label, n, fs, q, o.segment, ps->overlap, ps->window, nf,
+              fs / (double)(o.nfft ? o.nfft : o.segment));
+  }
+  if (st == LV_OK && ps->fmax > 0.0)
+    while (nf > 1 && f[nf - 1] > ps->fmax * (1.0 + 1e-12)) nf--;
+  free(xd);
+  if (st != LV_OK) {
+    free(f);
+    free(psd);
+    return st;
+  }
+  *f_out = f;
+  *psd_out = psd;
+  *nf_out = nf;
+  return LV_OK;
+}
+
+#define PSD_MAX_SERIES 32
+
+typedef struct {
+  signal_cli_input in;
+  char label[192];
+  double *f, *psd, *db;
+  size_t nf;
+} psd_series;
+
+/* Splits --column into names (modifies the copy in buf). */
+static size_t split_columns(char *buf, const char **names, size_t max) {
+  size_t n = 0;
+  for (char *tok = strtok(buf, ","); tok && n < max; tok = strtok(NULL, ",")) names[n++] = tok;
+  return n;
+}
+
+static lv_status write_series_csv(const char *path, psd_series *sr, size_t ns, lv_error *err) {
+  if (ns == 1) {
+    const char *names[3] = {"f", "psd", "psd_db"};
+    const double *cols[3] = {sr[0].f, sr[0].psd, sr[0].db};
+    return lv_csv_write(path, names, cols, 3, sr[0].nf, err);
+  }
+  const char *names[1 + 2 * PSD_MAX_SERIES];
+  const double *cols[1 + 2 * PSD_MAX_SERIES];
+  char buf[2 * PSD_MAX_SERIES][224];
+  names[0] = "f";
+  cols[0] = sr[0].f;
+  for (size_t i = 0; i < ns; i++) {
+    snprintf(buf[2 * i], sizeof buf[0], "psd_%s", sr[i].label);
+    snprintf(buf[2 * i + 1], sizeof buf[0], "psd_db_%s", sr[i].label);
+    names[1 + 2 * i] = buf[2 * i];
+    names[2 + 2 * i] = buf[2 * i + 1];
+    cols[1 + 2 * i] = sr[i].psd;
+    cols[2 + 2 * i] = sr[i].db;
+  }
+  return lv_csv_write(path, names, cols, 1 + 2 * ns, sr[0].nf, err);
+}
+
+static lv_status plot_series(const char *path, psd_series *sr, size_t ns, const char *method,
+                             lv_error *err) {
+  lv_figure *fig = lv_figure_create(1, 1, 0, 0, err);
+  if (!fig) return err->status;
+  char title[512], ylab[256];
+  if (ns == 1) {
+    snprintf(title, sizeof title, "%s (%s)", sr[0].label, method);
+    snprintf(ylab, sizeof ylab, "PSD of %s (dB re 1 unit²/Hz)", sr[0].label);
+  } else {
+    snprintf(title, sizeof title, "Power spectral densities (%s)", method);
+    snprintf(ylab, sizeof ylab, "PSD (dB re 1 unit²/Hz)");
+  }
+  lv_panel *p = lv_figure_panel(fig, 0);
+  lv_panel_set_labels(p, "frequency (Hz)", ylab, title);
+  for (size_t i = 0; i < ns; i++) lv_panel_plot(p, sr[i].f, sr[i].db, sr[i].nf, ns > 1 ? sr[i].label : NULL);
+  lv_status st = lv_figure_save_png(fig, path, err);
+  lv_figure_free(fig);
+  return st;
 }
 
 int cmd_psd(int argc, char **argv) {
@@ -51,9 +199,8 @@ int cmd_psd(int argc, char **argv) {
   }
   signal_cli_args a;
   signal_cli_args_init(&a);
-  const char *csv = NULL, *plot = NULL, *method = "welch", *window = "hann";
-  long order = 150, segment = 0, nfft = 0;
-  double overlap = 0.5, fmax = 0.0;
+  const char *csv = NULL, *plot = NULL, *method = "welch";
+  psd_settings ps = {0, 150, 0, 0, 0.5, 0.0, LV_SIGNAL_WINDOW_HANN, "hann"};
   static const struct option longopts[] = {SIGNAL_CLI_LONGOPTS,
                                            {"method", required_argument, 0, 'm'},
                                            {"order", required_argument, 0, 'p'},
@@ -72,12 +219,12 @@ int cmd_psd(int argc, char **argv) {
     bool ok = true;
     switch (c) {
     case 'm': method = optarg; break;
-    case 'p': ok = cli_parse_int(CMD, "--order", optarg, 1, 100000, &order); break;
-    case 's': ok = cli_parse_int(CMD, "--segment", optarg, 2, 1L << 30, &segment); break;
-    case 'v': ok = cli_parse_double(CMD, "--overlap", optarg, 0.0, 0.95, &overlap); break;
-    case 'w': window = optarg; break;
-    case 'N': ok = cli_parse_int(CMD, "--nfft", optarg, 2, 1L << 30, &nfft); break;
-    case 'f': ok = cli_parse_double(CMD, "--fmax", optarg, 1e-12, 1e12, &fmax); break;
+    case 'p': ok = cli_parse_int(CMD, "--order", optarg, 1, 100000, &ps.order); break;
+    case 's': ok = cli_parse_int(CMD, "--segment", optarg, 2, 1L << 30, &ps.segment); break;
+    case 'v': ok = cli_parse_double(CMD, "--overlap", optarg, 0.0, 0.95, &ps.overlap); break;
+    case 'w': ps.window = optarg; break;
+    case 'N': ok = cli_parse_int(CMD, "--nfft", optarg, 2, 1L << 30, &ps.nfft); break;
+    case 'f': ok = cli_parse_double(CMD, "--fmax", optarg, 1e-12, 1e12, &ps.fmax); break;
     case 'o': csv = optarg; break;
     case 'P': plot = optarg; break;
     case '?':
@@ -87,131 +234,103 @@ int cmd_psd(int argc, char **argv) {
     }
     if (!ok) return CLI_BAD_INPUT;
   }
-  int burg = strcmp(method, "burg") == 0;
-  if (!burg && strcmp(method, "welch") != 0) {
+  ps.burg = strcmp(method, "burg") == 0;
+  if (!ps.burg && strcmp(method, "welch") != 0) {
     cli_error(CMD, "--method: expected welch or burg, got '%s'", method);
     return CLI_BAD_INPUT;
   }
   lv_error err;
   lv_error_clear(&err);
-  lv_signal_window win;
-  if (lv_signal_window_parse(window, &win, &err) != LV_OK) {
+  if (lv_signal_window_parse(ps.window, &ps.win, &err) != LV_OK) {
     cli_error(CMD, "--window: %s", err.message);
     return CLI_BAD_INPUT;
   }
-  if (!signal_cli_file(CMD, argc, argv, optind, &a)) return CLI_BAD_INPUT;
-  signal_cli_input in;
-  int rc = signal_cli_load(CMD, &a, &in);
-  if (rc != CLI_OK) return rc;
+  if (optind >= argc) {
+    cli_error(CMD, "no input FILE.csv given (liftvib %s --help)", CMD);
+    return CLI_BAD_INPUT;
+  }
+  if (!a.column) {
+    cli_error(CMD, "--column NAME is required: the column(s) of %s to analyse", argv[optind]);
+    return CLI_BAD_INPUT;
+  }
+  char colbuf[1024];
+  snprintf(colbuf, sizeof colbuf, "%s", a.column);
+  const char *columns[PSD_MAX_SERIES];
+  size_t ncol = split_columns(colbuf, columns, PSD_MAX_SERIES);
+  size_t nfiles = (size_t)(argc - optind);
+  if (ncol == 0 || ncol * nfiles > PSD_MAX_SERIES) {
+    cli_error(CMD, "--column: between 1 and %d series in all (got %zu columns x %zu files)",
+              PSD_MAX_SERIES, ncol, nfiles);
+    return CLI_BAD_INPUT;
+  }
+  size_t ns = ncol * nfiles;
+  psd_series *sr = calloc(ns, sizeof *sr);
+  if (!sr) {
+    cli_error(CMD, "out of memory");
+    return CLI_FAIL;
+  }
+  int rc = CLI_OK;
+  size_t loaded = 0;
+  for (size_t fi = 0; rc == CLI_OK && fi < nfiles; fi++)
+    for (size_t ci = 0; rc == CLI_OK && ci < ncol; ci++, loaded++) {
+      signal_cli_args one = a;
+      one.file = argv[optind + (int)fi];
+      one.column = columns[ci];
+      rc = signal_cli_load(CMD, &one, &sr[loaded].in);
+      const char *base = strrchr(one.file, '/');
+      base = base ? base + 1 : one.file;
+      if (nfiles > 1) snprintf(sr[loaded].label, sizeof sr[loaded].label, "%s:%s", base, columns[ci]);
+      else snprintf(sr[loaded].label, sizeof sr[loaded].label, "%s", columns[ci]);
+      if (rc == CLI_OK && loaded > 0 && fabs(sr[loaded].in.fs - sr[0].in.fs) > 1e-9 * sr[0].in.fs) {
+        cli_error(CMD, "%s has %g Hz but %s has %g Hz: series on one grid need one sampling rate "
+                       "(resample with liftvib filter, or analyse them separately)",
+                  sr[loaded].label, sr[loaded].in.fs, sr[0].label, sr[0].in.fs);
+        rc = CLI_BAD_INPUT;
+      }
+    }
+  if (rc == CLI_OK && ps.fmax > 0.5 * sr[0].in.fs) {
+    cli_error(CMD, "--fmax: %g Hz is above fs/2 = %g Hz", ps.fmax, 0.5 * sr[0].in.fs);
+    rc = CLI_BAD_INPUT;
+  }
   if (!csv && !plot) csv = "-";
   FILE *info = csv && strcmp(csv, "-") == 0 ? stderr : stdout;
-
-  /* band selection: decimate first, as the spectrogram does */
-  const double *x = in.x;
-  size_t n = in.n;
-  double fs = in.fs, *xd = NULL;
-  int q = 1;
   lv_status st = LV_OK;
-  if (fmax > 0.0) {
-    if (fmax > 0.5 * in.fs) {
-      cli_error(CMD, "--fmax: %g Hz is above fs/2 = %g Hz", fmax, 0.5 * in.fs);
-      signal_cli_input_free(&in);
-      return CLI_BAD_INPUT;
+  if (rc == CLI_OK) {
+    /* One Welch segment for all series (from the shortest, after decimation),
+     * so that they share the frequency grid. */
+    size_t nmin = (size_t)-1;
+    for (size_t i = 0; i < ns; i++) nmin = sr[i].in.n < nmin ? sr[i].in.n : nmin;
+    int q = ps.fmax > 0.0 ? lv_signal_decimation_factor(sr[0].in.fs, ps.fmax) : 1;
+    size_t nd = q > 1 ? nmin / (size_t)q : nmin;
+    size_t segment = (size_t)ps.segment;
+    if (!segment) {
+      size_t s2 = 2;
+      while (s2 * 2 <= nd / 4 && s2 * 2 <= 65536) s2 *= 2;
+      segment = nd / 4 >= 2 ? s2 : nd;
     }
-    q = lv_signal_decimation_factor(in.fs, fmax);
-    if (q > 1) {
-      st = lv_signal_decimate(in.x, in.n, q, &xd, &n, &err);
-      x = xd;
-      fs = in.fs / q;
-    }
-  }
-  double *f = NULL, *psd = NULL;
-  size_t nf = 0;
-  if (st == LV_OK && burg) {
-    if ((size_t)order >= n) {
-      st = lv_error_set(&err, LV_ERR_INPUT, "--order %ld must be below the %zu samples analysed",
-                        order, n);
-    } else {
-      size_t grid = nfft ? (size_t)nfft : 4096;
-      if (grid < (size_t)order + 1) grid = (size_t)order + 1;
-      nf = grid / 2 + 1;
-      double *a_ = malloc(((size_t)order + 1) * sizeof *a_), *xc = malloc(n * sizeof *xc), v;
-      f = malloc(nf * sizeof *f);
-      psd = malloc(nf * sizeof *psd);
-      lv_signal_arpsd_plan *plan = NULL;
-      if (!a_ || !xc || !f || !psd) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
+    for (size_t i = 0; st == LV_OK && i < ns; i++) {
+      st = one_psd(sr[i].in.x, sr[i].in.n, sr[i].in.fs, &ps, segment, &sr[i].f, &sr[i].psd,
+                   &sr[i].nf, info, sr[i].label, &err);
+      if (st == LV_OK && sr[i].nf != sr[0].nf)
+        st = lv_error_set(&err, LV_ERR_INPUT, "%s: %zu frequency bins, %s has %zu", sr[i].label,
+                          sr[i].nf, sr[0].label, sr[0].nf);
       if (st == LV_OK) {
-        memcpy(xc, x, n * sizeof *xc);
-        lv_signal_detrend_apply(LV_SIGNAL_DETREND_MEAN, xc, n);
-        st = lv_signal_burg(xc, n, (int)order, a_, &v, NULL, NULL, &err);
+        sr[i].db = malloc(sr[i].nf * sizeof *sr[i].db);
+        if (!sr[i].db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
+        for (size_t j = 0; sr[i].db && j < sr[i].nf; j++) sr[i].db[j] = lv_signal_db(sr[i].psd[j]);
       }
-      if (st == LV_OK) st = lv_signal_arpsd_plan_create(grid, (int)order, &plan, &err);
-      if (st == LV_OK) st = lv_signal_arpsd_execute(plan, a_, (int)order, v, fs, nf, psd, &err);
-      for (size_t j = 0; f && j < nf; j++) f[j] = (double)j * fs / (double)grid;
-      lv_signal_arpsd_plan_free(plan);
-      free(a_);
-      free(xc);
-      if (st == LV_OK)
-        fprintf(info, "psd: Burg AR(%ld) of %zu samples at %g Hz (decimation %d), %zu bins of %g Hz\n",
-                order, n, fs, q, nf, fs / (double)grid);
     }
-  } else if (st == LV_OK) {
-    lv_signal_welch_opts o;
-    lv_signal_welch_opts_default(&o);
-    if (segment) {
-      o.segment = (size_t)segment;
-    } else {
-      size_t s = 2;
-      while (s * 2 <= n / 4 && s * 2 <= 65536) s *= 2;
-      o.segment = n / 4 >= 2 ? s : n;
-    }
-    o.overlap = overlap;
-    o.window = win;
-    o.nfft = nfft ? (size_t)nfft : 0;
-    st = lv_signal_welch(x, n, fs, &o, &f, &psd, &nf, &err);
-    if (st == LV_OK)
-      fprintf(info,
-              "psd: Welch, %zu samples at %g Hz (decimation %d), segment %zu, overlap %g, "
-              "window %s, %zu bins of %g Hz\n",
-              n, fs, q, o.segment, overlap, window, nf, fs / (double)(o.nfft ? o.nfft : o.segment));
+    if (st == LV_OK && csv) st = write_series_csv(csv, sr, ns, &err);
+    if (st == LV_OK && plot) st = plot_series(plot, sr, ns, ps.burg ? "Burg" : "Welch", &err);
+    if (st == LV_ERR_INPUT) rc = (cli_report(CMD, st, &err), CLI_BAD_INPUT);
+    else if (st != LV_OK) rc = (cli_report(CMD, st, &err), CLI_FAIL);
   }
-  if (st == LV_OK && fmax > 0.0)
-    while (nf > 1 && f[nf - 1] > fmax * (1.0 + 1e-12)) nf--;
-  double *db = st == LV_OK ? malloc(nf * sizeof *db) : NULL;
-  if (st == LV_OK && !db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
-  if (st == LV_OK) {
-    for (size_t j = 0; j < nf; j++) db[j] = lv_signal_db(psd[j]);
-    if (csv) {
-      const char *names[3] = {"f", "psd", "psd_db"};
-      const double *cols[3] = {f, psd, db};
-      st = lv_csv_write(csv, names, cols, 3, nf, &err);
-    }
+  for (size_t i = 0; i < ns; i++) {
+    free(sr[i].f);
+    free(sr[i].psd);
+    free(sr[i].db);
+    signal_cli_input_free(&sr[i].in);
   }
-  if (st == LV_OK && plot) {
-    lv_figure *fig = lv_figure_create(1, 1, 0, 0, &err);
-    if (!fig) {
-      st = err.status;
-    } else {
-      char title[512], ylab[256];
-      snprintf(title, sizeof title, "%s: %s (%s)", a.file, a.column, burg ? "Burg" : "Welch");
-      snprintf(ylab, sizeof ylab, "PSD of %s (dB re 1 unit²/Hz)", a.column);
-      lv_panel *p = lv_figure_panel(fig, 0);
-      lv_panel_set_labels(p, "frequency (Hz)", ylab, title);
-      lv_panel_plot(p, f, db, nf, NULL);
-      st = lv_figure_save_png(fig, plot, &err);
-      lv_figure_free(fig);
-    }
-  }
-  if (st == LV_OK)
-    rc = CLI_OK;
-  else if (st == LV_ERR_INPUT)
-    rc = (cli_report(CMD, st, &err), CLI_BAD_INPUT);
-  else
-    rc = (cli_report(CMD, st, &err), CLI_FAIL);
-  free(f);
-  free(psd);
-  free(db);
-  free(xd);
-  signal_cli_input_free(&in);
+  free(sr);
   return rc;
 }
