@@ -61,10 +61,56 @@ static void test_modes_leaving_the_band_are_nan(void **state) {
   assert_non_null(strstr(e.message, "t = 1 s"));
 }
 
+
+/* The thesis (section 5.3.3) finds the 12 Hz radial-force order (2x electrical)
+ * close to the second natural frequency of the lab rig during the constant
+ * speed stage: the map must show that near approach. Every crossing must be a
+ * real one: the natural frequency recomputed at its rope length and the
+ * excitation frequency at its speed agree with the reported value to the
+ * interpolation error between the 400 samples. */
+static void test_resonance_map_lab(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  lv_resonance_map map;
+  lv_error e;
+  assert_int_equal(lv_resonance_map_compute(&in, 400, 0.0, 0.1, &map, &e), LV_OK);
+  int found = 0;
+  lv_drive_params par;
+  assert_int_equal(lv_drive_params_from_installation(&in, 1.0, &par, &e), LV_OK);
+  for (size_t i = 0; i < map.n_resonances; i++) {
+    const lv_resonance *r = &map.resonances[i];
+    if (i > 0) assert_true(r->time >= map.resonances[i - 1].time);
+    if (!r->crossing && r->order == 2.0 && r->reference == LV_RIPPLE_ELECTRICAL && r->mode == 2) {
+      assert_true(r->separation < 0.1);
+      assert_close(r->car_speed, 0.4, 1e-9, 0.0); /* constant-speed stage */
+      found = 1;
+    }
+    if (!r->crossing) continue;
+    lv_position p;
+    lv_network net;
+    lv_modes m;
+    lv_modal_options o = lv_modal_options_default();
+    o.count = r->mode;
+    o.shapes = false;
+    assert_int_equal(lv_position_from_car_rope(&in, r->car_rope, &p, &e), LV_OK);
+    lv_network_build(&in, &p, &net, &e);
+    lv_modal_solve(&net, &o, &m, &e);
+    assert_close(r->natural_hz, m.frequency_hz[r->mode - 1], 2e-3, 0.0);
+    assert_close(r->excitation_hz, lv_drive_ripple_frequency(&par, r->order_index, r->car_speed), 1e-12, 0.0);
+    lv_modes_free(&m);
+  }
+  assert_true(found);
+  lv_resonance_map_free(&map);
+  in.has_motor = false;
+  assert_int_equal(lv_resonance_map_compute(&in, 400, 0.0, 0.1, &map, &e), LV_ERR_INPUT);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_frequencies_along_travel),
       cmocka_unit_test(test_modes_leaving_the_band_are_nan),
+      cmocka_unit_test(test_resonance_map_lab),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -4,6 +4,7 @@
 #define LIFTVIB_PLOTS_H
 
 #include "liftvib/modal.h"
+#include "liftvib/resonance.h"
 #include "liftvib/status.h"
 
 #ifdef __cplusplus
@@ -31,6 +32,13 @@ lv_status lv_plot_sweep_lowest(const lv_sweep *const sweeps[], const char *const
 lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
                               const lv_modes *discrete, const char *discrete_label, size_t first,
                               size_t count, const char *title, const char *path, lv_error *err);
+
+/* Resonance (Campbell) map: natural frequencies (solid) and the excitation
+ * frequency of each ripple order (dashed) against the car-side rope length
+ * over the reference travel, crossings (circles) and near approaches
+ * (triangles) marked. */
+lv_status lv_plot_resonance_map(const lv_resonance_map *map, const char *title, const char *path,
+                                lv_error *err);
 
 #ifdef __cplusplus
 }

@@ -35,6 +35,38 @@ lv_status lv_travel_frequencies_compute(const lv_installation *inst, const doubl
                                         lv_error *err);
 void lv_travel_frequencies_free(lv_travel_frequencies *f);
 
+/* ---- resonance (Campbell) map of the reference travel ------------------ */
+
+/* One crossing (or near approach) of a ripple order with a natural frequency. */
+typedef struct {
+  size_t order_index;  /* into the installation's ripple list */
+  double order;        /* ripple order */
+  lv_ripple_reference reference;
+  size_t mode;         /* mode index as in `modes` (1 = rigid-body mode), so >= 2 */
+  double time;         /* s, on the reference travel's clock (dwell included) */
+  double car_rope;     /* m */
+  double car_speed;    /* m/s, up positive */
+  double excitation_hz, natural_hz;
+  int crossing;        /* 1: the frequencies cross; 0: nearest approach within the margin */
+  double separation;   /* |excitation - natural| / natural at that point (0 for a crossing) */
+} lv_resonance;
+
+typedef struct {
+  lv_travel_frequencies freq; /* along the reference travel (motion only) */
+  size_t n_resonances;
+  lv_resonance *resonances;   /* in time order */
+  double margin;              /* relative margin used for near approaches */
+  double fmax_hz;             /* band analysed */
+} lv_resonance_map;
+
+/* The reference travel of the installation's travel block (motor and travel
+ * blocks required) sampled at n_points instants of motion; natural
+ * frequencies up to fmax_hz (<= 0: 1.25 times the highest ripple frequency
+ * at rated speed); crossings and near approaches within `margin` (e.g. 0.1). */
+lv_status lv_resonance_map_compute(const lv_installation *inst, size_t n_points, double fmax_hz,
+                                   double margin, lv_resonance_map *out, lv_error *err);
+void lv_resonance_map_free(lv_resonance_map *map);
+
 #ifdef __cplusplus
 }
 #endif
