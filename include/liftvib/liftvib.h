@@ -14,5 +14,6 @@
 #include "liftvib/plots.h"
 #include "liftvib/resonance.h"
 #include "liftvib/signal.h"
+#include "liftvib/travel.h"
 
 #endif

@@ -1,0 +1,135 @@
+/* Travel simulation of a 1:1 roped lift: the drive (include/liftvib/drive.h)
+ * coupled to a non-stationary discrete rope model whose side lengths, rope
+ * masses and stiffnesses follow the ACTUAL sheave rotation.
+ *
+ * Mechanics (derivation: docs/model-travel.md). Generalised coordinates:
+ * rho = r theta (sheave rim displacement, > 0 lifts the car) and, on each
+ * rope side, the elongation field e(sigma, t) along the unstretched distance
+ * sigma from the sheave contact, interpolated by N + 1 linear elements
+ * (N interior nodes, the last node is the car or the counterweight):
+ * e = sum_i w_i phi_i(sigma / l). Side lengths l_c = l_c0 - rho, l_w = l_w0 +
+ * rho. Lagrange's equations of the exact kinetic energy of the moving rope
+ * (consistent, not lumped, mass integrals), gravity, strain energy, motor
+ * torque, sheave and guide dampers. The model is autonomous, so
+ * d(T + V)/dt = tau omega_m - dissipation holds exactly; the simulation
+ * integrates motor work and dissipation alongside and reports the residual.
+ * N = 1 has the 5 degrees of freedom of the thesis's 5-DOF LPM.
+ *
+ * Signs: coordinates and accelerations up positive, torque and omega_m > 0
+ * when they lift the car (docs/interfaces.md). */
+#ifndef LIFTVIB_TRAVEL_H
+#define LIFTVIB_TRAVEL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "liftvib/drive.h"
+#include "liftvib/json.h"
+#include "liftvib/model.h"
+#include "liftvib/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define LV_TRAVEL_DEFAULT_RATE 2048.0 /* Hz, output sampling */
+#define LV_TRAVEL_DEFAULT_RTOL 1e-8   /* CVODE relative tolerance */
+#define LV_TRAVEL_MAX_STEP 0.01       /* s, so that no change of the input is stepped over */
+#define LV_TRAVEL_MAX_MASSES 1000     /* upper limit of N (interior nodes per side) */
+
+typedef struct {
+  int masses;    /* N >= 0: interior rope nodes per side (N + 1 elements); default 1 */
+  double rate;   /* Hz, output sampling rate (dense output); default 2048 */
+  double rtol;   /* relative tolerance; default LV_TRAVEL_DEFAULT_RTOL */
+  bool ripple;   /* include the installation's torque ripple; default true */
+  double t_end;  /* s; <= 0: the whole profile (dwell, travel, dwell) */
+  bool energy;   /* keep the energy columns (always computed for the summary); default true */
+} lv_travel_options;
+
+lv_travel_options lv_travel_options_default(void);
+
+typedef struct {
+  /* travel */
+  double travel_time;      /* s, start to stop of the reference motion */
+  double t_start, t_stop;  /* s, start and stop of the reference motion */
+  double t_cruise0, t_cruise1; /* s, constant-speed stage (empty when t1 <= t0) */
+  double speed_peak;       /* m/s, reached reference speed */
+  double max_speed_error;  /* m/s, max |v_car - v_ref| over the run */
+  /* constant-speed stage, car and counterweight acceleration minus the
+   * reference (transport) acceleration, which is zero there */
+  double a_car_max, a_car_rms; /* m/s^2 */
+  double a_cw_max, a_cw_rms;   /* m/s^2 */
+  double torque_static_start;  /* N m, static torque holding the lift at the start */
+  /* energy balance at the end: work = d_kinetic + d_gravity + d_strain + dissipated */
+  double work_motor;       /* J, integral of torque * omega_m */
+  double d_kinetic, d_gravity, d_strain; /* J */
+  double dissipated;       /* J, guide and sheave dampers */
+  double energy_residual;  /* J, max over the samples of |work - dE - dissipated| */
+  double energy_scale;     /* J, max |work| + max kinetic + final dissipated */
+  double energy_residual_rel; /* energy_residual / energy_scale */
+  /* solver */
+  long steps, rhs_evals, jac_evals, newton_iters, newton_fails, error_test_fails;
+  double last_step;        /* s */
+  size_t n_states;
+} lv_travel_summary;
+
+/* Time series, struct of arrays, one entry per output sample. */
+typedef struct {
+  size_t n;        /* samples */
+  double rate;     /* Hz */
+  int masses;      /* N */
+  /* interface columns (docs/interfaces.md "Simulation time series") */
+  double *t, *car_rope, *counterweight_rope, *v_ref, *v_car, *a_car, *a_cw, *a_sheave;
+  double *torque, *torque_ripple, *i_d, *i_q, *i_a, *i_b, *i_c, *omega_m;
+  /* extra columns */
+  double *a_ref;   /* reference car acceleration, m/s^2 */
+  double *v_cw;    /* counterweight speed, m/s, up positive */
+  double *energy_residual; /* J, work - dE - dissipated (NULL when !energy) */
+  lv_drive_profile profile;
+  lv_travel_summary summary;
+} lv_travel_result;
+
+/* Runs the travel of the installation's travel block (1:1 roping; motor and
+ * travel blocks required). Starts in exact static equilibrium at from_car_rope
+ * with the drive in steady state. res is overwritten; free it with
+ * lv_travel_result_free even on failure. */
+lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_options *opt,
+                             lv_travel_result *res, lv_error *err);
+void lv_travel_result_free(lv_travel_result *res);
+
+/* Column names and arrays in CSV order (interface columns first, then extras);
+ * returns the count (<= LV_TRAVEL_MAX_COLUMNS). */
+#define LV_TRAVEL_MAX_COLUMNS 24
+size_t lv_travel_columns(const lv_travel_result *res, const char *names[],
+                         const double *cols[]);
+/* Writes the CSV atomically ("-" = stdout) with `digits` significant digits. */
+lv_status lv_travel_write_csv(const lv_travel_result *res, const char *path, int digits,
+                              lv_error *err);
+/* Writes the summary as the members of an open JSON object. */
+void lv_travel_summary_json(lv_json *j, const lv_travel_result *res);
+
+/* Figures: PREFIX-speed.png (reference and actual speed, rope lengths),
+ * PREFIX-accel.png (car and counterweight acceleration), PREFIX-torque.png. */
+lv_status lv_travel_plot(const lv_travel_result *res, const char *prefix, lv_error *err);
+
+/* ---- the mechanical model alone (tests, analysis) ------------------- */
+
+/* Static equilibrium at car-side length car_rope: nodal elongations and the
+ * holding torque (N m, > 0 lifts the car). w_car and w_cw get N + 1 values
+ * each (may be NULL). */
+lv_status lv_travel_static(const lv_installation *inst, int masses, double car_rope,
+                           double *torque, double *w_car, double *w_cw, lv_error *err);
+
+/* Small-vibration frequencies (Hz, ascending) of the mechanics linearised
+ * about the static equilibrium at car_rope with the torque held constant
+ * (no controller): 2 (N + 1) + 1 values into freq_hz. A negative value -f
+ * stands for an unstable (real-exponent) mode of rate 2 pi f, e.g. the
+ * rigid-body mode under the rope's own out-of-balance. */
+lv_status lv_travel_linear_frequencies(const lv_installation *inst, int masses, double car_rope,
+                                       double *freq_hz, lv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,94 @@
+/* Travel results out: CSV columns in the order of docs/interfaces.md (then
+ * the extras), and the JSON summary members. */
+#include <string.h>
+
+#include "liftvib/csv.h"
+#include "liftvib/travel.h"
+
+size_t lv_travel_columns(const lv_travel_result *r, const char *names[], const double *cols[]) {
+  const struct {
+    const char *name;
+    const double *col;
+  } c[] = {{"t", r->t},
+           {"car_rope", r->car_rope},
+           {"counterweight_rope", r->counterweight_rope},
+           {"v_ref", r->v_ref},
+           {"v_car", r->v_car},
+           {"a_car", r->a_car},
+           {"a_cw", r->a_cw},
+           {"a_sheave", r->a_sheave},
+           {"torque", r->torque},
+           {"torque_ripple", r->torque_ripple},
+           {"i_d", r->i_d},
+           {"i_q", r->i_q},
+           {"i_a", r->i_a},
+           {"i_b", r->i_b},
+           {"i_c", r->i_c},
+           {"omega_m", r->omega_m},
+           {"a_ref", r->a_ref},
+           {"v_cw", r->v_cw},
+           {"energy_residual", r->energy_residual}};
+  size_t n = 0;
+  for (size_t k = 0; k < sizeof c / sizeof c[0] && n < LV_TRAVEL_MAX_COLUMNS; k++) {
+    if (!c[k].col) continue;
+    names[n] = c[k].name;
+    cols[n] = c[k].col;
+    n++;
+  }
+  return n;
+}
+
+lv_status lv_travel_write_csv(const lv_travel_result *res, const char *path, int digits,
+                              lv_error *err) {
+  if (!res || !res->t) return lv_error_set(err, LV_ERR_INPUT, "travel: no result to write");
+  const char *names[LV_TRAVEL_MAX_COLUMNS];
+  const double *cols[LV_TRAVEL_MAX_COLUMNS];
+  size_t nc = lv_travel_columns(res, names, cols);
+  return lv_csv_write_digits(path, names, cols, nc, res->n, digits, err);
+}
+
+void lv_travel_summary_json(lv_json *j, const lv_travel_result *res) {
+  const lv_travel_summary *s = &res->summary;
+  lv_json_kv_string(j, "roping", "1:1");
+  lv_json_kv_string(j, "model", "lpm");
+  lv_json_kv_int(j, "lpm_masses", res->masses);
+  lv_json_kv_number(j, "rate_hz", res->rate);
+  lv_json_kv_int(j, "samples", (long long)res->n);
+  lv_json_kv_number(j, "duration", res->n ? res->t[res->n - 1] : 0.0);
+  lv_json_kv_number(j, "travel_time", s->travel_time);
+  lv_json_kv_number(j, "t_start", s->t_start);
+  lv_json_kv_number(j, "t_stop", s->t_stop);
+  lv_json_kv_number(j, "constant_speed_from", s->t_cruise0);
+  lv_json_kv_number(j, "constant_speed_to", s->t_cruise1);
+  lv_json_kv_number(j, "speed_peak", s->speed_peak);
+  lv_json_kv_number(j, "max_speed_error", s->max_speed_error);
+  lv_json_kv_number(j, "car_acceleration_max", s->a_car_max);
+  lv_json_kv_number(j, "car_acceleration_rms", s->a_car_rms);
+  lv_json_kv_number(j, "counterweight_acceleration_max", s->a_cw_max);
+  lv_json_kv_number(j, "counterweight_acceleration_rms", s->a_cw_rms);
+  lv_json_kv_number(j, "torque_static_start", s->torque_static_start);
+  lv_json_key(j, "energy");
+  lv_json_begin_object(j);
+  lv_json_kv_number(j, "work_motor", s->work_motor);
+  lv_json_kv_number(j, "delta_kinetic", s->d_kinetic);
+  lv_json_kv_number(j, "delta_gravity", s->d_gravity);
+  lv_json_kv_number(j, "delta_strain", s->d_strain);
+  lv_json_kv_number(j, "dissipated", s->dissipated);
+  lv_json_kv_number(j, "residual_max", s->energy_residual);
+  lv_json_kv_number(j, "scale", s->energy_scale);
+  lv_json_kv_number(j, "residual_relative", s->energy_residual_rel);
+  lv_json_end_object(j);
+  lv_json_kv_number(j, "energy_balance_residual", s->energy_residual_rel);
+  lv_json_key(j, "solver");
+  lv_json_begin_object(j);
+  lv_json_kv_string(j, "method", "CVODE BDF, dense Newton");
+  lv_json_kv_int(j, "states", (long long)s->n_states);
+  lv_json_kv_int(j, "steps", s->steps);
+  lv_json_kv_int(j, "rhs_evals", s->rhs_evals);
+  lv_json_kv_int(j, "jacobian_evals", s->jac_evals);
+  lv_json_kv_int(j, "newton_iters", s->newton_iters);
+  lv_json_kv_int(j, "newton_fails", s->newton_fails);
+  lv_json_kv_int(j, "error_test_fails", s->error_test_fails);
+  lv_json_kv_number(j, "last_step", s->last_step);
+  lv_json_end_object(j);
+}

@@ -1,0 +1,134 @@
+/* Travel figures: speed and rope lengths (thesis Fig 5.8), car and
+ * counterweight accelerations (Figs 5.10-5.11), machine torque. Long series
+ * are reduced to a min/max envelope per pixel-sized bucket so that peaks
+ * survive and the PNG stays quick to draw. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "liftvib/plot.h"
+#include "liftvib/travel.h"
+
+#define MAX_PLOT_POINTS 8000
+
+/* Envelope of y(t): per bucket the min and the max in time order. */
+static size_t envelope(const double *t, const double *y, size_t n, double *tx, double *yx) {
+  if (n <= MAX_PLOT_POINTS) {
+    memcpy(tx, t, n * sizeof *t);
+    memcpy(yx, y, n * sizeof *y);
+    return n;
+  }
+  const size_t buckets = MAX_PLOT_POINTS / 2;
+  size_t m = 0;
+  for (size_t b = 0; b < buckets; b++) {
+    size_t i0 = b * n / buckets, i1 = (b + 1) * n / buckets;
+    size_t imin = i0, imax = i0;
+    for (size_t i = i0; i < i1; i++) {
+      if (y[i] < y[imin]) imin = i;
+      if (y[i] > y[imax]) imax = i;
+    }
+    size_t a = imin < imax ? imin : imax, c = imin < imax ? imax : imin;
+    tx[m] = t[a];
+    yx[m++] = y[a];
+    tx[m] = t[c];
+    yx[m++] = y[c];
+  }
+  return m;
+}
+
+static lv_status add_line(lv_panel *p, const lv_travel_result *r, const double *y, double *tx,
+                          double *yx, lv_color color, lv_linestyle ls, const char *label) {
+  size_t m = envelope(r->t, y, r->n, tx, yx);
+  lv_line_style s = {0};
+  s.color = color;
+  s.line = ls;
+  s.width = 1.5;
+  s.label = label;
+  return lv_panel_line(p, tx, yx, m, &s);
+}
+
+static void stages(lv_panel *p, const lv_travel_result *r) {
+  const lv_travel_summary *s = &r->summary;
+  if (s->t_cruise1 > s->t_cruise0)
+    lv_panel_band(p, s->t_cruise0, s->t_cruise1, LV_COLOR_GREY, "constant speed");
+}
+
+static lv_status save(lv_figure *fig, const char *prefix, const char *what, lv_error *err) {
+  char path[4096];
+  if ((size_t)snprintf(path, sizeof path, "%s-%s.png", prefix, what) >= sizeof path)
+    return lv_error_set(err, LV_ERR_INPUT, "plot prefix too long");
+  return lv_figure_save_png(fig, path, err);
+}
+
+lv_status lv_travel_plot(const lv_travel_result *r, const char *prefix, lv_error *err) {
+  if (!r || !r->t || !prefix) return lv_error_set(err, LV_ERR_INPUT, "travel plot: no data");
+  double *tx = malloc(2 * (r->n > MAX_PLOT_POINTS ? MAX_PLOT_POINTS : r->n) * sizeof *tx);
+  if (!tx) return lv_error_set(err, LV_ERR_NOMEM, "travel plot: out of memory");
+  double *yx = tx + (r->n > MAX_PLOT_POINTS ? MAX_PLOT_POINTS : r->n);
+  lv_status st = LV_OK;
+  char title[128];
+  snprintf(title, sizeof title, "Travel simulation, LPM N = %d", r->masses);
+
+  /* speed and rope lengths */
+  lv_figure *fig = lv_figure_create(2, 1, 1200, 900, err);
+  if (!fig) {
+    free(tx);
+    return err ? err->status : LV_ERR_NOMEM;
+  }
+  lv_figure_set_title(fig, title);
+  lv_panel *p = lv_figure_panel(fig, 0);
+  stages(p, r);
+  lv_panel_set_labels(p, "time (s)", "car speed (m/s)", "a) reference and actual speed");
+  add_line(p, r, r->v_ref, tx, yx, LV_COLOR_BLACK, LV_LINE_DASHED, "reference");
+  add_line(p, r, r->v_car, tx, yx, LV_COLOR_BLUE, LV_LINE_SOLID, "car");
+  p = lv_figure_panel(fig, 1);
+  stages(p, r);
+  lv_panel_set_labels(p, "time (s)", "rope length (m)", "b) rope lengths");
+  add_line(p, r, r->car_rope, tx, yx, LV_COLOR_BLUE, LV_LINE_SOLID, "car side");
+  add_line(p, r, r->counterweight_rope, tx, yx, LV_COLOR_ORANGE, LV_LINE_SOLID,
+           "counterweight side");
+  st = save(fig, prefix, "speed", err);
+  lv_figure_free(fig);
+
+  /* accelerations */
+  if (st == LV_OK) {
+    fig = lv_figure_create(2, 1, 1200, 900, err);
+    if (!fig) {
+      free(tx);
+      return err ? err->status : LV_ERR_NOMEM;
+    }
+    lv_figure_set_title(fig, title);
+    p = lv_figure_panel(fig, 0);
+    stages(p, r);
+    lv_panel_set_labels(p, "time (s)", "acceleration (m/s²)", "a) counterweight");
+    add_line(p, r, r->a_cw, tx, yx, LV_COLOR_GREEN, LV_LINE_SOLID, NULL);
+    p = lv_figure_panel(fig, 1);
+    stages(p, r);
+    lv_panel_set_labels(p, "time (s)", "acceleration (m/s²)", "b) car");
+    add_line(p, r, r->a_car, tx, yx, LV_COLOR_BLUE, LV_LINE_SOLID, NULL);
+    st = save(fig, prefix, "accel", err);
+    lv_figure_free(fig);
+  }
+
+  /* torque */
+  if (st == LV_OK) {
+    fig = lv_figure_create(2, 1, 1200, 900, err);
+    if (!fig) {
+      free(tx);
+      return err ? err->status : LV_ERR_NOMEM;
+    }
+    lv_figure_set_title(fig, title);
+    p = lv_figure_panel(fig, 0);
+    stages(p, r);
+    lv_panel_set_labels(p, "time (s)", "torque (N m)", "a) machine air-gap torque");
+    add_line(p, r, r->torque, tx, yx, LV_COLOR_RED, LV_LINE_SOLID, NULL);
+    p = lv_figure_panel(fig, 1);
+    stages(p, r);
+    lv_panel_set_labels(p, "time (s)", "torque (N m)", "b) ripple part");
+    add_line(p, r, r->torque_ripple, tx, yx, LV_COLOR_PURPLE, LV_LINE_SOLID, NULL);
+    st = save(fig, prefix, "torque", err);
+    lv_figure_free(fig);
+  }
+  free(tx);
+  return st;
+}

@@ -1,0 +1,434 @@
+/* Travel simulation driver: drive + non-stationary rope mechanics integrated
+ * with CVODE (BDF, dense Newton), outputs sampled on a uniform grid by CVODE's
+ * dense output (CVodeGetDky), so the output rate never shrinks the step.
+ * Motor work and dissipated energy are integrated as two extra states so
+ * that the energy balance can be checked sample by sample. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "liftvib/travel.h"
+#include "travel_internal.h"
+
+typedef struct {
+  trv_mech mech;
+  lv_drive_params par;
+  lv_drive_profile prof;
+  lv_drive_state st; /* held outputs (discrete control) live here */
+  size_t nd, ndrive, ny;
+  double spc; /* shaft speed per car speed */
+  double *qdd;
+} sim_ctx;
+
+lv_travel_options lv_travel_options_default(void) {
+  lv_travel_options o = {0};
+  o.masses = 1;
+  o.rate = LV_TRAVEL_DEFAULT_RATE;
+  o.rtol = LV_TRAVEL_DEFAULT_RTOL;
+  o.ripple = true;
+  o.t_end = 0.0;
+  o.energy = true;
+  return o;
+}
+
+/* Drive inputs and outputs at (t, y); fills c->st's ODE fields. */
+static void drive_eval(sim_ctx *c, double t, const double *y, lv_drive_state *dst,
+                       lv_drive_output *out, lv_drive_car_motion *mo) {
+  const double *q = y, *qd = y + c->nd;
+  lv_drive_state_from_array(&c->par, y + 2 * c->nd, &c->st);
+  lv_drive_profile_car(&c->prof, t, mo);
+  lv_drive_input in = {0};
+  in.t = t;
+  in.theta_m = q[0] / c->mech.radius;
+  in.omega_m = qd[0] / c->mech.radius;
+  in.omega_ref = mo->speed * c->spc;
+  lv_drive_derivatives(&c->par, &c->st, &in, dst, out);
+}
+
+static double dissipation_power(const trv_mech *m, const double *qd) {
+  const size_t n = m->n;
+  const double vc = qd[0] - qd[n], vw = -qd[0] - qd[2 * n];
+  return m->c_sheave * qd[0] * qd[0] + m->side[0].damper * vc * vc +
+         m->side[1].damper * vw * vw;
+}
+
+static int rhs(sunrealtype t, N_Vector yv, N_Vector ydv, void *user) {
+  sim_ctx *c = user;
+  const double *y = N_VGetArrayPointer(yv);
+  double *yd = N_VGetArrayPointer(ydv);
+  const size_t nd = c->nd;
+  lv_drive_state dst;
+  lv_drive_output out;
+  lv_drive_car_motion mo;
+  drive_eval(c, t, y, &dst, &out, &mo);
+  if (trv_mech_accel(&c->mech, y, y + nd, out.torque, c->qdd, NULL) != 0) return -1;
+  memcpy(yd, y + nd, nd * sizeof *yd);
+  memcpy(yd + nd, c->qdd, nd * sizeof *yd);
+  lv_drive_state_to_array(&c->par, &dst, yd + 2 * nd);
+  const double omega = y[nd] / c->mech.radius;
+  yd[c->ny - 2] = out.torque * omega;
+  yd[c->ny - 1] = dissipation_power(&c->mech, y + nd);
+  return isfinite(c->qdd[0]) ? 0 : 1;
+}
+
+/* Column storage: the interface columns, then the extras. */
+enum { COL_T, COL_LC, COL_LW, COL_VREF, COL_VCAR, COL_ACAR, COL_ACW, COL_ASH, COL_TQ, COL_TQR,
+       COL_ID, COL_IQ, COL_IA, COL_IB, COL_IC, COL_OM, COL_AREF, COL_VCW, COL_ERES, N_COLS };
+
+static double **col_ptr(lv_travel_result *r, int k) {
+  double **p[N_COLS] = {&r->t,      &r->car_rope, &r->counterweight_rope, &r->v_ref,
+                        &r->v_car,  &r->a_car,    &r->a_cw,               &r->a_sheave,
+                        &r->torque, &r->torque_ripple, &r->i_d,           &r->i_q,
+                        &r->i_a,    &r->i_b,      &r->i_c,                &r->omega_m,
+                        &r->a_ref,  &r->v_cw,     &r->energy_residual};
+  return p[k];
+}
+
+typedef struct {
+  double e0;        /* total mechanical energy at t = 0 */
+  double kin0, grav0, strain0;
+  double res_max, work_max, kin_max;
+} energy_track;
+
+static void record(sim_ctx *c, double t, const double *y, lv_travel_result *r, size_t k,
+                   energy_track *et) {
+  const size_t nd = c->nd, n = c->mech.n;
+  const double rad = c->mech.radius;
+  lv_drive_state dst;
+  lv_drive_output out;
+  lv_drive_car_motion mo;
+  trv_energy en;
+  drive_eval(c, t, y, &dst, &out, &mo);
+  trv_mech_accel(&c->mech, y, y + nd, out.torque, c->qdd, &en);
+  const double *q = y, *qd = y + nd, *a = c->qdd;
+  r->t[k] = t;
+  r->car_rope[k] = c->mech.side[0].l0 - q[0];
+  r->counterweight_rope[k] = c->mech.side[1].l0 + q[0];
+  r->v_ref[k] = mo.speed;
+  r->a_ref[k] = mo.accel;
+  r->v_car[k] = qd[0] - qd[n];
+  r->v_cw[k] = -qd[0] - qd[2 * n];
+  r->a_car[k] = a[0] - a[n];
+  r->a_cw[k] = -a[0] - a[2 * n];
+  r->a_sheave[k] = a[0];
+  r->torque[k] = out.torque;
+  r->torque_ripple[k] = out.torque_ripple;
+  r->i_d[k] = c->st.i_d;
+  r->i_q[k] = c->st.i_q;
+  const double theta_m = q[0] / rad;
+  lv_drive_dq_to_abc(c->par.pole_pairs * theta_m, c->st.i_d, c->st.i_q, &r->i_a[k], &r->i_b[k],
+                     &r->i_c[k]);
+  r->omega_m[k] = qd[0] / rad;
+  const double e = en.kinetic + en.gravity + en.strain;
+  const double work = y[c->ny - 2], diss = y[c->ny - 1];
+  if (k == 0) {
+    et->e0 = e;
+    et->kin0 = en.kinetic;
+    et->grav0 = en.gravity;
+    et->strain0 = en.strain;
+  }
+  const double res = work - diss - (e - et->e0);
+  if (r->energy_residual) r->energy_residual[k] = res;
+  if (fabs(res) > et->res_max) et->res_max = fabs(res);
+  if (fabs(work) > et->work_max) et->work_max = fabs(work);
+  if (en.kinetic > et->kin_max) et->kin_max = en.kinetic;
+  lv_travel_summary *s = &r->summary;
+  s->work_motor = work;
+  s->dissipated = diss;
+  s->d_kinetic = en.kinetic - et->kin0;
+  s->d_gravity = en.gravity - et->grav0;
+  s->d_strain = en.strain - et->strain0;
+}
+
+static void summarise(lv_travel_result *r, const energy_track *et) {
+  lv_travel_summary *s = &r->summary;
+  const lv_drive_profile *p = &r->profile;
+  s->t_start = p->t_seg[0];
+  s->t_stop = p->t_seg[7];
+  s->travel_time = p->t_seg[7] - p->t_seg[0];
+  s->t_cruise0 = p->t_seg[3];
+  s->t_cruise1 = p->t_seg[4];
+  s->speed_peak = p->speed_peak;
+  double sc = 0, sw = 0;
+  size_t nc = 0;
+  for (size_t k = 0; k < r->n; k++) {
+    const double ev = fabs(r->v_car[k] - r->v_ref[k]);
+    if (ev > s->max_speed_error) s->max_speed_error = ev;
+    if (r->t[k] >= s->t_cruise0 && r->t[k] <= s->t_cruise1 && s->t_cruise1 > s->t_cruise0) {
+      const double ac = r->a_car[k] - r->a_ref[k], aw = r->a_cw[k] + r->a_ref[k];
+      if (fabs(ac) > s->a_car_max) s->a_car_max = fabs(ac);
+      if (fabs(aw) > s->a_cw_max) s->a_cw_max = fabs(aw);
+      sc += ac * ac;
+      sw += aw * aw;
+      nc++;
+    }
+  }
+  if (nc) {
+    s->a_car_rms = sqrt(sc / (double)nc);
+    s->a_cw_rms = sqrt(sw / (double)nc);
+  }
+  s->energy_residual = et->res_max;
+  s->energy_scale = et->work_max + et->kin_max + fabs(s->dissipated);
+  s->energy_residual_rel = s->energy_scale > 0.0 ? s->energy_residual / s->energy_scale : 0.0;
+}
+
+void lv_travel_result_free(lv_travel_result *res) {
+  if (!res) return;
+  free(res->t);
+  for (int k = 0; k < N_COLS; k++) *col_ptr(res, k) = NULL;
+  res->n = 0;
+}
+
+static lv_status alloc_result(lv_travel_result *r, size_t n, bool energy, lv_error *err) {
+  double *block = malloc((size_t)N_COLS * n * sizeof *block);
+  if (!block) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory for %zu samples", n);
+  for (int k = 0; k < N_COLS; k++) *col_ptr(r, k) = block + (size_t)k * n;
+  if (!energy) r->energy_residual = NULL;
+  r->n = n;
+  return LV_OK;
+}
+
+/* Absolute tolerances per state: rtol times a scale of each kind. */
+static void set_atol(const sim_ctx *c, double rtol, const double *y0, double torque_scale,
+                     double *atol) {
+  const size_t nd = c->nd;
+  double x = 1e-6; /* m: the static stretch sets the displacement scale */
+  for (size_t i = 1; i < nd; i++) x = fmax(x, fabs(y0[i]));
+  const double v = x * 2.0 * M_PI * 50.0; /* m/s: that stretch vibrating at 50 Hz */
+  const double kt = c->par.torque_constant > 0 ? c->par.torque_constant : 1.0;
+  const double cur = fmax(torque_scale, 1.0) / kt;
+  for (size_t i = 0; i < nd; i++) {
+    atol[i] = rtol * x;
+    atol[nd + i] = rtol * v;
+  }
+  double *ad = atol + 2 * nd;
+  ad[0] = ad[1] = rtol * cur; /* i_d, i_q */
+  if (c->ndrive == 5) {
+    ad[2] = rtol * fmax(torque_scale, 1.0);                  /* x_speed */
+    ad[3] = ad[4] = rtol * fmax(c->par.resistance * cur, 1.0); /* x_d, x_q */
+  }
+  atol[c->ny - 2] = atol[c->ny - 1] = rtol * 1.0; /* J */
+}
+
+/* CVODE's counters restart at every CVodeReInit: add them up. */
+static void add_stats(void *mem, lv_travel_summary *s) {
+  long v;
+  CVodeGetNumSteps(mem, &v);
+  s->steps += v;
+  CVodeGetNumRhsEvals(mem, &v);
+  s->rhs_evals += v;
+  CVodeGetNumLinRhsEvals(mem, &v);
+  s->rhs_evals += v;
+  CVodeGetNumJacEvals(mem, &v);
+  s->jac_evals += v;
+  CVodeGetNumNonlinSolvIters(mem, &v);
+  s->newton_iters += v;
+  CVodeGetNumNonlinSolvConvFails(mem, &v);
+  s->newton_fails += v;
+  CVodeGetNumErrTestFails(mem, &v);
+  s->error_test_fails += v;
+  sunrealtype hl;
+  CVodeGetLastStep(mem, &hl);
+  s->last_step = hl;
+}
+
+lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_options *opt_in,
+                             lv_travel_result *res, lv_error *err) {
+  if (!res) return lv_error_set(err, LV_ERR_INPUT, "travel: no result");
+  memset(res, 0, sizeof *res);
+  if (!inst) return lv_error_set(err, LV_ERR_INPUT, "travel: no installation");
+  lv_travel_options opt = opt_in ? *opt_in : lv_travel_options_default();
+  if (!(opt.rate > 0.0) || !isfinite(opt.rate) || opt.rate > 1e7)
+    return lv_error_at(err, LV_ERR_INPUT, "", 0, "rate", "%g Hz must be in (0, 1e7]", opt.rate);
+  if (!(opt.rtol >= 1e-13 && opt.rtol <= 1e-2))
+    return lv_error_set(err, LV_ERR_INPUT, "travel: rtol %g must be in [1e-13, 1e-2]", opt.rtol);
+  if (!inst->has_travel)
+    return lv_error_at(err, LV_ERR_INPUT, "", 0, "travel",
+                       "the simulation needs a travel block");
+  sim_ctx c;
+  memset(&c, 0, sizeof c);
+  lv_status st = trv_mech_init(&c.mech, inst, opt.masses, inst->travel.from_car_rope, err);
+  if (st != LV_OK) return st;
+  if (!(inst->travel.to_car_rope > 0.0) || !(inst->travel.to_car_rope < inst->rope.length)) {
+    trv_mech_free(&c.mech);
+    return lv_error_at(err, LV_ERR_INPUT, "", 0, "travel.to_car_rope",
+                       "%g m must be in the open interval (0, %g) m", inst->travel.to_car_rope,
+                       inst->rope.length);
+  }
+  const double rad = inst->sheave.radius;
+  const double j_total = inst->sheave.inertia +
+                         rad * rad * (inst->car.mass + inst->counterweight.mass +
+                                      inst->rope.linear_density * inst->rope.length);
+  if ((st = lv_drive_params_from_installation(inst, j_total, &c.par, err)) != LV_OK ||
+      (st = lv_drive_profile_from_installation(inst, &c.prof, err)) != LV_OK) {
+    trv_mech_free(&c.mech);
+    return st;
+  }
+  if (!opt.ripple) {
+    c.par.n_ripple = 0;
+    c.par.ripple_signal = NULL;
+  }
+  c.spc = lv_drive_shaft_per_car(&c.par);
+  c.nd = c.mech.ndof;
+  c.ndrive = lv_drive_ode_size(&c.par);
+  c.ny = 2 * c.nd + c.ndrive + 2;
+  res->profile = c.prof;
+  res->masses = opt.masses;
+  res->rate = opt.rate;
+
+  const double t_total = opt.t_end > 0.0 ? opt.t_end : c.prof.total_time;
+  const size_t n_out = (size_t)floor(t_total * opt.rate + 1e-9) + 1;
+  if (n_out < 2 || n_out > (size_t)1 << 31) {
+    trv_mech_free(&c.mech);
+    return lv_error_set(err, LV_ERR_INPUT, "travel: %g s at %g Hz gives %zu samples", t_total,
+                        opt.rate, n_out);
+  }
+  const double t_end = (double)(n_out - 1) / opt.rate;
+
+  SUNContext sctx = NULL;
+  void *mem = NULL;
+  N_Vector y = NULL, yout = NULL, av = NULL;
+  SUNMatrix A = NULL;
+  SUNLinearSolver LS = NULL;
+  double *y0 = NULL;
+  c.qdd = malloc(c.nd * sizeof *c.qdd);
+  if (!c.qdd || (st = alloc_result(res, n_out, opt.energy, err)) != LV_OK) {
+    if (!c.qdd) st = lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
+    goto done;
+  }
+  if (SUNContext_Create(NULL, &sctx) != 0) {
+    st = lv_error_set(err, LV_ERR_NOMEM, "travel: SUNDIALS context");
+    goto done;
+  }
+  y = N_VNew_Serial((sunindextype)c.ny, sctx);
+  yout = N_VNew_Serial((sunindextype)c.ny, sctx);
+  av = N_VNew_Serial((sunindextype)c.ny, sctx);
+  mem = CVodeCreate(CV_BDF, sctx);
+  if (!y || !yout || !av || !mem) {
+    st = lv_error_set(err, LV_ERR_NOMEM, "travel: CVODE allocation");
+    goto done;
+  }
+  y0 = N_VGetArrayPointer(y);
+  memset(y0, 0, c.ny * sizeof *y0);
+  /* exact static equilibrium, drive in steady state holding it */
+  double tau0 = 0.0;
+  trv_mech_static(&c.mech, 0.0, y0, &tau0);
+  res->summary.torque_static_start = tau0;
+  lv_drive_state_steady(&c.par, tau0, 0.0, &c.st);
+  lv_drive_state_to_array(&c.par, &c.st, y0 + 2 * c.nd);
+  set_atol(&c, opt.rtol, y0, fmax(fabs(tau0), 1.0), N_VGetArrayPointer(av));
+  A = SUNDenseMatrix((sunindextype)c.ny, (sunindextype)c.ny, sctx);
+  LS = SUNLinSol_Dense(y, A, sctx);
+  if (!A || !LS || CVodeInit(mem, rhs, 0.0, y) != CV_SUCCESS ||
+      CVodeSVtolerances(mem, opt.rtol, av) != CV_SUCCESS ||
+      CVodeSetUserData(mem, &c) != CV_SUCCESS ||
+      CVodeSetLinearSolver(mem, LS, A) != CV_SUCCESS ||
+      CVodeSetMaxNumSteps(mem, 100000000L) != CV_SUCCESS) {
+    st = lv_error_set(err, LV_ERR_NUMERIC, "travel: CVODE set-up failed");
+    goto done;
+  }
+  /* The integration stops (and restarts) at the profile's segment
+   * boundaries, where the jerk of the reference jumps, and at the discrete
+   * controller's sample instants, where the held outputs jump. Stopping at
+   * the start of motion also keeps the step, grown huge while the lift rests
+   * in exact equilibrium, from jumping over it. */
+  const double ts = c.par.sample_period;
+  size_t k_out = 0, k_samp = 0, k_seg = 0;
+  energy_track et = {0};
+  double t = 0.0;
+  if (ts > 0.0) {
+    lv_drive_input in = {0};
+    lv_drive_sample(&c.par, &c.st, &in);
+    lv_drive_state_to_array(&c.par, &c.st, y0 + 2 * c.nd);
+    k_samp = 1;
+  }
+  CVodeSetMaxStep(mem, LV_TRAVEL_MAX_STEP);
+  record(&c, 0.0, y0, res, k_out++, &et);
+  for (;;) {
+    /* next stop: segment boundary, sample instant or the end */
+    while (k_seg < 8 && c.prof.t_seg[k_seg] <= t * (1.0 + 1e-14) + 1e-12) k_seg++;
+    double t_stop = t_end;
+    bool is_sample = false;
+    if (k_seg < 8 && c.prof.t_seg[k_seg] < t_stop) t_stop = c.prof.t_seg[k_seg];
+    if (ts > 0.0 && ts * (double)k_samp <= t_stop) {
+      t_stop = ts * (double)k_samp;
+      is_sample = true;
+    }
+    CVodeSetStopTime(mem, t_stop);
+    int flag = CV_SUCCESS;
+    while (flag != CV_TSTOP_RETURN) {
+      double tret = t;
+      flag = CVode(mem, t_stop, y, &tret, CV_ONE_STEP);
+      if (flag < 0) {
+        st = lv_error_set(err, LV_ERR_NUMERIC,
+                          "travel: CVODE failed (flag %d: %s) at t = %.9g s", flag,
+                          CVodeGetReturnFlagName(flag), tret);
+        goto done;
+      }
+      if (flag == CV_TSTOP_RETURN) tret = t_stop;
+      t = tret;
+      while (k_out < n_out) {
+        const double tk = (k_out + 1 == n_out) ? t_end : (double)k_out / opt.rate;
+        if (tk > t) break;
+        double *yo;
+        if (flag == CV_TSTOP_RETURN && tk == t) {
+          yo = N_VGetArrayPointer(y);
+        } else {
+          if (CVodeGetDky(mem, tk, 0, yout) != CV_SUCCESS) {
+            st = lv_error_set(err, LV_ERR_NUMERIC, "travel: dense output failed at t = %g", tk);
+            goto done;
+          }
+          yo = N_VGetArrayPointer(yout);
+        }
+        record(&c, tk, yo, res, k_out++, &et);
+      }
+    }
+    if (k_out >= n_out || t >= t_end) break;
+    double *yp = N_VGetArrayPointer(y);
+    if (is_sample) {
+      /* discrete controller sample: new holds, integrators step */
+      lv_drive_state dst;
+      lv_drive_output out;
+      lv_drive_car_motion mo;
+      drive_eval(&c, t, yp, &dst, &out, &mo);
+      lv_drive_input in = {0};
+      in.t = t;
+      in.theta_m = yp[0] / rad;
+      in.omega_m = yp[c.nd] / rad;
+      in.omega_ref = mo.speed * c.spc;
+      lv_drive_sample(&c.par, &c.st, &in);
+      lv_drive_state_to_array(&c.par, &c.st, yp + 2 * c.nd);
+      k_samp++;
+    }
+    add_stats(mem, &res->summary);
+    if (CVodeReInit(mem, t, y) != CV_SUCCESS) {
+      st = lv_error_set(err, LV_ERR_NUMERIC, "travel: CVODE restart failed at t = %g", t);
+      goto done;
+    }
+  }
+  if (k_out < n_out) {
+    st = lv_error_set(err, LV_ERR_NUMERIC, "travel: %zu of %zu samples written", k_out, n_out);
+    goto done;
+  }
+  summarise(res, &et);
+  lv_travel_summary *s = &res->summary;
+  add_stats(mem, s);
+  s->n_states = c.ny;
+done:
+  if (LS) SUNLinSolFree(LS);
+  if (A) SUNMatDestroy(A);
+  if (y) N_VDestroy(y);
+  if (yout) N_VDestroy(yout);
+  if (av) N_VDestroy(av);
+  if (mem) CVodeFree(&mem);
+  if (sctx) SUNContext_Free(&sctx);
+  free(c.qdd);
+  trv_mech_free(&c.mech);
+  return st;
+}
