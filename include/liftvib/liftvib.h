@@ -13,7 +13,9 @@
 #include "liftvib/modal.h"
 #include "liftvib/plots.h"
 #include "liftvib/resonance.h"
+#include "liftvib/report.h"
 #include "liftvib/signal.h"
+#include "liftvib/identify.h"
 #include "liftvib/travel.h"
 
 #endif
