@@ -7,7 +7,6 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "liftvib/csv.h"
 #include "modal_cli.h"
 
 static const char *HELP =
@@ -55,37 +54,6 @@ static int parse_models(const char *list, lv_modal_model *models, size_t *n) {
     return CLI_BAD_INPUT;
   }
   return CLI_OK;
-}
-
-static int write_csv(const char *path, const lv_sweep *sw, const lv_modal_model *models, size_t n) {
-  size_t ncols = 2;
-  for (size_t i = 0; i < n; i++) ncols += sw[i].n_modes;
-  const char **names = calloc(ncols, sizeof *names);
-  const double **cols = calloc(ncols, sizeof *cols);
-  char (*buf)[32] = calloc(ncols, sizeof *buf);
-  double *data = malloc((ncols - 2) * sw[0].n_points * sizeof *data);
-  if (!names || !cols || !buf || !data) {
-    free(names), free(cols), free(buf), free(data);
-    cli_error("sweep", "out of memory");
-    return CLI_FAIL;
-  }
-  names[0] = "car_rope";
-  cols[0] = sw[0].car_rope;
-  names[1] = "counterweight_rope";
-  cols[1] = sw[0].counterweight_rope;
-  size_t c = 2;
-  for (size_t i = 0; i < n; i++)
-    for (size_t m = 0; m < sw[i].n_modes; m++, c++) {
-      snprintf(buf[c], sizeof buf[c], "%s_f%zu", lv_modal_model_name(models[i]), m + 1);
-      names[c] = buf[c];
-      double *col = data + (c - 2) * sw[0].n_points;
-      for (size_t p = 0; p < sw[i].n_points; p++) col[p] = sw[i].frequency_hz[p * sw[i].n_modes + m];
-      cols[c] = col;
-    }
-  lv_error err;
-  lv_status st = lv_csv_write_digits(path, names, cols, ncols, sw[0].n_points, 12, &err);
-  free(names), free(cols), free(buf), free(data);
-  return cli_report("sweep", st, &err);
 }
 
 static void default_range(const lv_installation *inst, lv_sweep_axis by, double *from, double *to) {
@@ -183,8 +151,8 @@ int cmd_sweep(int argc, char **argv) {
                o.elements);
     lbl[done] = labels[done];
   }
-  if (st == LV_OK && (csv || !plot)) rc = write_csv(csv ? csv : "-", sw, models, n_models);
-  else rc = cli_report("sweep", st, &err);
+  if (st == LV_OK && (csv || !plot)) st = lv_sweep_write_csv(csv ? csv : "-", sw, models, n_models, &err);
+  rc = cli_report("sweep", st, &err);
   if (rc == CLI_OK && plot) {
     char title[400];
     snprintf(title, sizeof title, "%s: natural frequencies over the travel",

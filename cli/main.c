@@ -11,6 +11,7 @@ static const cli_command commands[] = {
     {"modes", "natural frequencies and mode shapes at one position", cmd_modes},
     {"sweep", "natural frequencies against position over the travel, with plots", cmd_sweep},
     {"resonance", "where along the travel machine harmonics meet natural frequencies", cmd_resonance},
+    {"report", "the full analysis of an installation: figures, summary.json, index.html", cmd_report},
     {"filter", "Butterworth low-, high- or band-pass filtering of a CSV column", cmd_filter},
     {"psd", "power spectral density of a CSV column (Welch or Burg)", cmd_psd},
     {"spectrogram", "Burg or short-time FFT spectrogram of a CSV column", cmd_spectrogram},

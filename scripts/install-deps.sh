@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian packages liftvib needs to build, run and test (as root).
 #   scripts/install-deps.sh          build and run
-#   scripts/install-deps.sh --test   also the test-suite references (GNU Octave + signal)
+#   scripts/install-deps.sh --test   also the test references (GNU Octave + signal, Chromium)
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config
       libyaml-dev liblapacke-dev libopenblas-dev libsundials-dev libfftw3-dev libgsl-dev
       libplplot-dev plplot-driver-cairo fonts-dejavu-core)
 if [ "${1:-}" = "--test" ]; then
-  pkgs+=(libcmocka-dev octave octave-signal)
+  pkgs+=(libcmocka-dev octave octave-signal chromium)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

@@ -105,6 +105,12 @@ lv_status lv_modal_sweep(const lv_installation *inst, lv_sweep_axis by, double f
                          lv_error *err);
 void lv_sweep_free(lv_sweep *sweep);
 
+/* Writes sweeps of several models as one CSV (atomically; "-" is stdout):
+ * car_rope, counterweight_rope (m), then <model>_f<i> (Hz) for each model in
+ * order and each mode i from 1. All sweeps must share the positions. */
+lv_status lv_sweep_write_csv(const char *path, const lv_sweep *sweeps, const lv_modal_model *models,
+                             size_t n, lv_error *err);
+
 /* Position of the installation where the chosen rope length is `length`. */
 lv_status lv_position_by(const lv_installation *inst, lv_sweep_axis by, double length,
                          lv_position *pos, lv_error *err);

@@ -1,0 +1,374 @@
+/* liftvib report: the full analysis of one installation in a directory.
+ *
+ * Steps (each a figure or table, each file written atomically):
+ *   1. natural frequencies over the travel, DPM and the thesis LPM overlaid;
+ *   2. mode shapes at the start, middle and end of the travel;
+ *   3. the resonance map of the reference travel;
+ *   4. summary.json with the numbers; 5. index.html, last.
+ * Steps that this build cannot do yet (travel simulation, spectrograms,
+ * ride quality) are listed in the page and in summary.json as gaps. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "html.h"
+#include "liftvib/io.h"
+#include "liftvib/json.h"
+#include "liftvib/modal.h"
+#include "liftvib/plots.h"
+#include "liftvib/report.h"
+#include "liftvib/resonance.h"
+#include "liftvib_version.h"
+
+#define N_STEPS 5
+
+static const char *const GAPS[] = {
+    "travel simulation with the motor and its controllers (LPM and DPM), with the "
+    "spectrograms of car and counterweight acceleration and the torque ripple spectrum",
+    "ISO 18738-1 ride-quality values of the simulated travel",
+    "simulated car acceleration at each resonance of the map",
+};
+#define N_GAPS (sizeof GAPS / sizeof GAPS[0])
+
+void lv_report_options_default(lv_report_options *opt) {
+  memset(opt, 0, sizeof *opt);
+  opt->source = "built-in default";
+  opt->margin = 0.1;
+  opt->sweep_points = 300;
+}
+
+typedef struct {
+  double car_rope, cw_rope;
+  lv_modes dpm, lpm;
+  lv_network net;
+} shape_position;
+
+typedef struct {
+  const lv_installation *inst;
+  const lv_report_options *opt;
+  const char *dir;
+  char path[4096];
+  double from, to; /* car-side rope lengths of the travel */
+  lv_sweep sweep[2];
+  shape_position pos[3];
+  lv_resonance_map map;
+  int have_map;
+} report;
+
+static const char *in_dir(report *r, const char *file) {
+  snprintf(r->path, sizeof r->path, "%s/%s", r->dir, file);
+  return r->path;
+}
+
+static void progress(const report *r, int step, const char *what) {
+  if (r->opt->progress) r->opt->progress(step, N_STEPS, what, r->opt->progress_ctx);
+}
+
+static const char *roping_str(const lv_installation *inst) {
+  return lv_installation_roping_str(inst->roping);
+}
+
+static lv_status make_dir(const char *dir, lv_error *err) {
+  if (mkdir(dir, 0777) == 0 || errno == EEXIST) {
+    struct stat sb;
+    if (stat(dir, &sb) == 0 && S_ISDIR(sb.st_mode)) return LV_OK;
+  }
+  return lv_error_set(err, LV_ERR_IO, "cannot create the report directory %s: %s", dir,
+                      strerror(errno));
+}
+
+static lv_status step_sweep(report *r, lv_error *err) {
+  const lv_modal_model models[2] = {LV_MODAL_DPM, LV_MODAL_LPM};
+  for (int i = 0; i < 2; i++) {
+    lv_modal_options o = lv_modal_options_default();
+    o.model = models[i];
+    o.elements = 1;
+    o.count = r->inst->roping == LV_ROPING_2TO1 ? 7 : 6;
+    lv_status st = lv_modal_sweep(r->inst, LV_SWEEP_BY_CAR_ROPE, r->from, r->to,
+                                  r->opt->sweep_points, &o, &r->sweep[i], err);
+    if (st != LV_OK) return st;
+  }
+  const lv_sweep *sw[2] = {&r->sweep[0], &r->sweep[1]};
+  const char *labels[2] = {"DPM (exact)", "LPM N=1 (thesis)"};
+  char title[400];
+  snprintf(title, sizeof title, "%s: natural frequencies over the travel", r->inst->name);
+  /* 2:1: the five lowest non-zero modes as in thesis Fig 7.5; 1:1: two (Fig 4.7) */
+  size_t n_low = r->inst->roping == LV_ROPING_2TO1 ? 5 : 2;
+  lv_status st = lv_plot_sweep_lowest(sw, labels, 2, LV_SWEEP_BY_CAR_ROPE, n_low, NULL, title,
+                                      in_dir(r, "sweep.png"), err);
+  if (st == LV_OK) st = lv_sweep_write_csv(in_dir(r, "sweep.csv"), r->sweep, models, 2, err);
+  return st;
+}
+
+static lv_status step_shapes(report *r, lv_error *err) {
+  static const char *const names[3] = {"start", "middle", "end"};
+  for (int k = 0; k < 3; k++) {
+    shape_position *p = &r->pos[k];
+    p->car_rope = r->from + (r->to - r->from) * 0.5 * k;
+    lv_position pos;
+    lv_status st = lv_position_from_car_rope(r->inst, p->car_rope, &pos, err);
+    if (st == LV_OK) st = lv_network_build(r->inst, &pos, &p->net, err);
+    if (st != LV_OK) return st;
+    p->cw_rope = pos.counterweight_rope;
+    lv_modal_options o = lv_modal_options_default();
+    o.count = 6;
+    st = lv_modal_solve(&p->net, &o, &p->dpm, err);
+    if (st != LV_OK) return st;
+    o.model = LV_MODAL_LPM;
+    o.elements = 1;
+    st = lv_modal_solve(&p->net, &o, &p->lpm, err);
+    if (st != LV_OK) return st;
+    char file[64], title[400];
+    snprintf(file, sizeof file, "shapes-%s.png", names[k]);
+    snprintf(title, sizeof title, "%s: mode shapes at the %s of the travel (car rope %.3f m)",
+             r->inst->name, names[k], p->car_rope);
+    size_t first = p->dpm.n_rigid;
+    st = lv_plot_mode_shapes(&p->net, &p->dpm, &p->lpm, "LPM N=1", first, 4, title,
+                             in_dir(r, file), err);
+    if (st != LV_OK) return st;
+  }
+  return LV_OK;
+}
+
+static lv_status step_resonance(report *r, lv_error *err) {
+  if (!r->inst->has_motor || !r->inst->has_travel) return LV_OK; /* stated in the page */
+  lv_status st = lv_resonance_map_compute(r->inst, 400, 0.0, r->opt->margin, &r->map, err);
+  if (st != LV_OK) return st;
+  r->have_map = 1;
+  char title[400];
+  snprintf(title, sizeof title, "%s: resonance map", r->inst->name);
+  return lv_plot_resonance_map(&r->map, title, in_dir(r, "resonance.png"), err);
+}
+
+/* ---- summary.json ------------------------------------------------------- */
+
+static void json_installation(lv_json *j, const lv_installation *in, const char *source) {
+  lv_json_key(j, "installation");
+  lv_json_begin_object(j);
+  lv_json_kv_string(j, "source", source);
+  lv_json_kv_string(j, "name", in->name);
+  lv_json_kv_string(j, "roping", roping_str(in));
+  lv_json_kv_number(j, "rope_length", in->rope.length);
+  lv_json_kv_number(j, "linear_density", in->rope.linear_density);
+  lv_json_kv_number(j, "axial_stiffness", in->rope.axial_stiffness);
+  lv_json_kv_number(j, "car_mass", in->car.mass);
+  lv_json_kv_number(j, "counterweight_mass", in->counterweight.mass);
+  lv_json_kv_number(j, "sheave_radius", in->sheave.radius);
+  lv_json_kv_number(j, "sheave_inertia", in->sheave.inertia);
+  lv_json_end_object(j);
+}
+
+static lv_status write_summary(report *r, lv_error *err) {
+  lv_outfile out;
+  lv_status st = lv_outfile_open(&out, in_dir(r, "summary.json"), err);
+  if (st != LV_OK) return st;
+  lv_json j;
+  lv_json_init(&j, out.fp, 2);
+  lv_json_begin_object(&j);
+  lv_json_kv_string(&j, "liftvib_version", LIFTVIB_VERSION_STRING);
+  json_installation(&j, r->inst, r->opt->source);
+  lv_json_key(&j, "modal");
+  lv_json_begin_array(&j);
+  for (int k = 0; k < 3; k++) {
+    const shape_position *p = &r->pos[k];
+    lv_json_begin_object(&j);
+    lv_json_kv_number(&j, "car_rope", p->car_rope);
+    lv_json_kv_number(&j, "counterweight_rope", p->cw_rope);
+    lv_json_key(&j, "dpm_hz");
+    lv_json_number_array(&j, p->dpm.frequency_hz, p->dpm.n_modes);
+    lv_json_key(&j, "lpm_hz");
+    lv_json_number_array(&j, p->lpm.frequency_hz, p->lpm.n_modes);
+    lv_json_end_object(&j);
+  }
+  lv_json_end_array(&j);
+  lv_json_key(&j, "resonances");
+  lv_json_begin_array(&j);
+  for (size_t i = 0; r->have_map && i < r->map.n_resonances; i++) {
+    const lv_resonance *res = &r->map.resonances[i];
+    lv_json_begin_object(&j);
+    lv_json_kv_number(&j, "order", res->order);
+    lv_json_kv_string(&j, "reference", lv_installation_ripple_reference_str(res->reference));
+    lv_json_kv_int(&j, "mode", (long long)res->mode);
+    lv_json_kv_number(&j, "car_rope", res->car_rope);
+    lv_json_kv_number(&j, "time", res->time);
+    lv_json_kv_number(&j, "excitation_hz", res->excitation_hz);
+    lv_json_kv_number(&j, "natural_hz", res->natural_hz);
+    lv_json_kv_bool(&j, "crossing", res->crossing);
+    lv_json_kv_number(&j, "car_speed", res->car_speed);
+    lv_json_end_object(&j);
+  }
+  lv_json_end_array(&j);
+  lv_json_kv_number(&j, "resonance_margin", r->opt->margin);
+  lv_json_key(&j, "gaps");
+  lv_json_begin_array(&j);
+  for (size_t g = 0; g < N_GAPS; g++) lv_json_string(&j, GAPS[g]);
+  if (!r->have_map) lv_json_string(&j, "resonance map: the installation has no motor or travel block");
+  lv_json_end_array(&j);
+  lv_json_end_object(&j);
+  st = lv_json_finish(&j, err);
+  if (st != LV_OK) {
+    lv_outfile_abort(&out);
+    return st;
+  }
+  return lv_outfile_commit(&out, err);
+}
+
+/* ---- index.html --------------------------------------------------------- */
+
+static void html_installation(FILE *fp, const report *r) {
+  const lv_installation *in = r->inst;
+  fputs("<h2>Installation</h2>\n<table>\n", fp);
+  lv_html_row(fp, "source", "%s", r->opt->source);
+  lv_html_row(fp, "name", "%s", in->name);
+  lv_html_row(fp, "roping", "%s", roping_str(in));
+  lv_html_row(fp, "car / counterweight", "%g kg / %g kg", in->car.mass, in->counterweight.mass);
+  lv_html_row(fp, "rope", "%g m, %g kg/m, EA %g N (all ropes)", in->rope.length,
+              in->rope.linear_density, in->rope.axial_stiffness);
+  lv_html_row(fp, "sheave", "r %g m, I %g kg m² (I/r² = %.4g kg)", in->sheave.radius,
+              in->sheave.inertia, lv_installation_sheave_mass(in));
+  if (in->roping == LV_ROPING_2TO1)
+    lv_html_row(fp, "pulleys", "car r %g m, I %g kg m²; counterweight r %g m, I %g kg m²; sheave %g m "
+                "above the anchors", in->car.pulley.radius, in->car.pulley.inertia,
+                in->counterweight.pulley.radius, in->counterweight.pulley.inertia,
+                in->sheave.height_above_anchors);
+  lv_html_row(fp, "damping", "modal %g, guides car %g / counterweight %g kg/s, sheave %g kg/s",
+              in->damping.modal_ratio, in->damping.car_guides, in->damping.counterweight_guides,
+              in->damping.sheave);
+  if (in->has_motor)
+    lv_html_row(fp, "motor", "%d pole pairs, R %g ohm, Ld %g H, Lq %g H, Kt %g N m/A",
+                in->motor.pole_pairs, in->motor.resistance, in->motor.inductance_d,
+                in->motor.inductance_q, in->motor.torque_constant);
+  if (in->has_travel)
+    lv_html_row(fp, "travel", "car rope %g m to %g m at %g m/s, %g m/s², %g m/s³",
+                in->travel.from_car_rope, in->travel.to_car_rope, in->travel.speed,
+                in->travel.acceleration, in->travel.jerk);
+  for (size_t k = 0; k < in->n_ripple; k++) {
+    const lv_ripple_term *t = &in->ripple[k];
+    char key[32];
+    snprintf(key, sizeof key, "ripple %zu", k + 1);
+    if (t->proportional_to_iq)
+      lv_html_row(fp, key, "order %g (%s), %g N m/A × i_q", t->order,
+                  lv_installation_ripple_reference_str(t->reference), t->per_ampere);
+    else
+      lv_html_row(fp, key, "order %g (%s), %g N m", t->order,
+                  lv_installation_ripple_reference_str(t->reference), t->amplitude);
+  }
+  fputs("</table>\n", fp);
+}
+
+static void html_modal(FILE *fp, const report *r) {
+  fputs("<h2>Natural frequencies</h2>\n", fp);
+  lv_html_figure(fp, "sweep.png",
+                 "Natural frequencies against the car-side rope length over the travel: exact "
+                 "distributed-parameter model (DPM) and the thesis's 5-DOF lumped model (LPM)");
+  fputs("<table><tr><th>position</th><th>car rope (m)</th><th>model</th>", fp);
+  for (size_t i = 0; i < r->pos[0].dpm.n_modes; i++) fprintf(fp, "<th>mode %zu (Hz)</th>", i + 1);
+  fputs("</tr>\n", fp);
+  static const char *const names[3] = {"start", "middle", "end"};
+  for (int k = 0; k < 3; k++) {
+    const shape_position *p = &r->pos[k];
+    for (int mdl = 0; mdl < 2; mdl++) {
+      const lv_modes *m = mdl ? &p->lpm : &p->dpm;
+      fprintf(fp, "<tr><td>%s</td><td class=num>%.3f</td><td>%s</td>", names[k], p->car_rope,
+              mdl ? "LPM N=1" : "DPM");
+      for (size_t i = 0; i < p->dpm.n_modes; i++)
+        if (i < m->n_modes) fprintf(fp, "<td class=num>%.3f</td>", m->frequency_hz[i]);
+        else fputs("<td>-</td>", fp);
+      fputs("</tr>\n", fp);
+    }
+  }
+  fputs("</table>\n<h2>Mode shapes</h2>\n", fp);
+  lv_html_figure(fp, "shapes-start.png", "Mode shapes 2-5 at the start of the travel");
+  lv_html_figure(fp, "shapes-middle.png", "Mode shapes 2-5 in the middle of the travel");
+  lv_html_figure(fp, "shapes-end.png", "Mode shapes 2-5 at the end of the travel");
+}
+
+static void html_resonance(FILE *fp, const report *r) {
+  fputs("<h2>Resonance map</h2>\n", fp);
+  if (!r->have_map) {
+    fputs("<p class=gap>No resonance map: the installation has no motor or travel block.</p>\n", fp);
+    return;
+  }
+  lv_html_figure(fp, "resonance.png",
+                 "Natural frequencies (solid) and machine excitation orders at the speed the car "
+                 "has at each position (dashed); crossings and near approaches marked");
+  fprintf(fp, "<p>%zu crossings and near approaches (within %.0f %%) along the reference travel:</p>\n",
+          r->map.n_resonances, 100.0 * r->opt->margin);
+  fputs("<table><tr><th>time (s)</th><th>car rope (m)</th><th>speed (m/s)</th><th>order</th>"
+        "<th>mode</th><th>excitation (Hz)</th><th>natural (Hz)</th><th>kind</th></tr>\n", fp);
+  for (size_t i = 0; i < r->map.n_resonances; i++) {
+    const lv_resonance *res = &r->map.resonances[i];
+    fprintf(fp, "<tr><td class=num>%.3f</td><td class=num>%.3f</td><td class=num>%.3f</td>"
+                "<td>%gx %s</td><td class=num>%zu</td><td class=num>%.3f</td><td class=num>%.3f</td>"
+                "<td>%s</td></tr>\n",
+            res->time, res->car_rope, res->car_speed, res->order,
+            lv_installation_ripple_reference_str(res->reference), res->mode, res->excitation_hz,
+            res->natural_hz, res->crossing ? "crossing" : "near approach");
+  }
+  fputs("</table>\n", fp);
+}
+
+static lv_status write_index(report *r, lv_error *err) {
+  lv_outfile out;
+  lv_status st = lv_outfile_open(&out, in_dir(r, "index.html"), err);
+  if (st != LV_OK) return st;
+  FILE *fp = out.fp;
+  char title[400];
+  snprintf(title, sizeof title, "liftvib report: %s", r->inst->name[0] ? r->inst->name : "installation");
+  lv_html_begin(fp, title);
+  fprintf(fp, "<p>liftvib %s &middot; %s roping &middot; numbers in <a href=\"summary.json\">"
+              "summary.json</a></p>\n",
+          LIFTVIB_VERSION_STRING, roping_str(r->inst));
+  fputs("<div class=gap><b>Not in this report yet</b> (this build of liftvib cannot compute them):<ul>", fp);
+  for (size_t g = 0; g < N_GAPS; g++) {
+    fputs("<li>", fp);
+    lv_html_text(fp, GAPS[g]);
+    fputs("</li>", fp);
+  }
+  fputs("</ul></div>\n", fp);
+  html_installation(fp, r);
+  html_modal(fp, r);
+  html_resonance(fp, r);
+  lv_html_end(fp);
+  return lv_outfile_commit(&out, err);
+}
+
+static void free_report(report *r) {
+  lv_sweep_free(&r->sweep[0]);
+  lv_sweep_free(&r->sweep[1]);
+  for (int k = 0; k < 3; k++) {
+    lv_modes_free(&r->pos[k].dpm);
+    lv_modes_free(&r->pos[k].lpm);
+  }
+  lv_resonance_map_free(&r->map);
+}
+
+lv_status lv_report_write(const lv_installation *inst, const char *out_dir,
+                          const lv_report_options *opt_in, lv_error *err) {
+  lv_report_options defaults;
+  lv_report_options_default(&defaults);
+  report r;
+  memset(&r, 0, sizeof r);
+  r.inst = inst;
+  r.opt = opt_in ? opt_in : &defaults;
+  r.dir = out_dir;
+  double sum = lv_installation_hoist_sum(inst);
+  r.from = inst->has_travel ? inst->travel.from_car_rope : 0.05 * sum;
+  r.to = inst->has_travel ? inst->travel.to_car_rope : 0.95 * sum;
+  lv_status st = make_dir(out_dir, err);
+  if (st == LV_OK) progress(&r, 1, "natural frequencies over the travel (DPM and LPM)");
+  if (st == LV_OK) st = step_sweep(&r, err);
+  if (st == LV_OK) progress(&r, 2, "mode shapes at the start, middle and end");
+  if (st == LV_OK) st = step_shapes(&r, err);
+  if (st == LV_OK) progress(&r, 3, "resonance map");
+  if (st == LV_OK) st = step_resonance(&r, err);
+  if (st == LV_OK) progress(&r, 4, "summary.json");
+  if (st == LV_OK) st = write_summary(&r, err);
+  if (st == LV_OK) progress(&r, 5, "index.html");
+  if (st == LV_OK) st = write_index(&r, err);
+  free_report(&r);
+  return st;
+}

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# liftvib report: files, summary.json fields, and the page rendered by headless Chromium
+# (every figure decoded by the browser, and a screenshot). Chromium is required unless
+# LIFTVIB_NO_BROWSER=1 (then the browser part is skipped with a message).
+# Usage: report.sh LIFTVIB_BINARY SOURCE_DIR SCRATCH_DIR
+set -u
+bin=$1 src=$2 scratch=$3
+rm -rf "$scratch" && mkdir -p "$scratch"
+fails=0
+fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+out="$scratch/lab"
+"$bin" report --out "$out" >"$scratch/stdout" 2>"$scratch/stderr" || fail "report exited $?: $(cat "$scratch/stderr")"
+[ "$(cat "$scratch/stdout")" = "$out/index.html" ] || fail "report does not print the index path"
+grep -q "\[1/5\]" "$scratch/stderr" || fail "no progress shown"
+for f in index.html summary.json sweep.png sweep.csv shapes-start.png shapes-middle.png shapes-end.png resonance.png; do
+  [ -s "$out/$f" ] || fail "missing $f"
+done
+for k in liftvib_version installation modal resonances gaps '"order"' '"reference"' '"mode"' \
+  '"car_rope"' '"time"' '"excitation_hz"' '"natural_hz"'; do
+  grep -q "$k" "$out/summary.json" || fail "summary.json lacks $k"
+done
+if command -v python3 >/dev/null; then
+  python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["resonances"]' "$out/summary.json" ||
+    fail "summary.json does not parse or has no resonances"
+fi
+ls -a "$out" | grep -q "\.tmp\." && fail "temporary files left in the report"
+# 2:1 and a realistic lift work too
+"$bin" report "$src/examples/lab-2to1.yaml" --out "$scratch/lab21" >/dev/null 2>&1 || fail "2:1 report"
+"$bin" report "$src/examples/passenger-1to1.yaml" --out "$scratch/pass" >/dev/null 2>&1 || fail "passenger report"
+# errors
+"$bin" report >/dev/null 2>&1; [ $? -eq 2 ] || fail "no --out: expected exit 2"
+"$bin" report --out /proc/liftvib-cannot >/dev/null 2>&1; [ $? -eq 1 ] || fail "unwritable dir: expected exit 1"
+
+chrome=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$chrome" ]; then
+  if [ "${LIFTVIB_NO_BROWSER:-0}" = 1 ]; then
+    echo "report: browser check skipped (LIFTVIB_NO_BROWSER=1)"
+  else
+    fail "chromium not found (install the Debian package chromium, or set LIFTVIB_NO_BROWSER=1)"
+  fi
+else
+  flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run
+         --disable-background-networking --disable-component-update --disable-sync)
+  dom=$(timeout 120 "$chrome" "${flags[@]}" --user-data-dir="$scratch/profile1" --dump-dom \
+        "file://$out/index.html" 2>/dev/null)
+  loaded=$(grep -o 'data-figures-loaded="[0-9]*"' <<<"$dom" | grep -o '[0-9]*')
+  total=$(grep -o 'data-figures-total="[0-9]*"' <<<"$dom" | grep -o '[0-9]*')
+  imgs=$(grep -o '<img ' "$out/index.html" | wc -l)
+  [ -n "$loaded" ] && [ "$loaded" = "$imgs" ] && [ "$total" = "$imgs" ] ||
+    fail "browser decoded ${loaded:-no} of $imgs figures"
+  timeout 120 "$chrome" "${flags[@]}" --user-data-dir="$scratch/profile2" --window-size=1280,2000 \
+    --screenshot="$scratch/screenshot.png" "file://$out/index.html" >/dev/null 2>&1
+  [ "$(head -c 8 "$scratch/screenshot.png" 2>/dev/null | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] ||
+    fail "no screenshot"
+  [ "$(stat -c %s "$scratch/screenshot.png" 2>/dev/null || echo 0)" -gt 50000 ] || fail "screenshot looks empty"
+fi
+[ "$fails" -eq 0 ] && echo "report: all checks passed"
+exit $((fails > 0))
