@@ -93,7 +93,9 @@ typedef struct {
 void lv_identify_decay_opts_default(lv_identify_decay_opts *o);
 
 typedef struct {
-  double frequency_hz;         /* damped frequency at the Burg spectral peak */
+  double frequency_hz;         /* damped frequency: slope of the analytic signal's phase */
+  double burg_frequency_hz;    /* peak of the Burg spectrum of the window (locates the mode;
+                                  biased by up to a few per cent for a decaying signal) */
   double natural_frequency_hz; /* frequency_hz / sqrt(1 - zeta^2) */
   double peak_frequency_hz;    /* 1 / mean period between the decrement peaks */
   double zeta_logdec;          /* from the log-linear fit over the peaks */
@@ -107,7 +109,10 @@ typedef struct {
   int decimation;              /* factor used before the Burg spectrum */
 } lv_identify_decay_result;
 
-/* Frequency and damping of the dominant mode of a free decay x[0..n-1] sampled at fs. */
+/* Frequency and damping of the dominant mode of a free decay x[0..n-1] sampled at fs: the Burg
+ * spectrum of the window locates the mode, a zero-phase band-pass [f/1.6, 1.6 f] isolates it,
+ * then the decrement over the positive peaks, a line fitted to ln |analytic signal| and one
+ * fitted to its unwrapped phase give zeta and the damped frequency. */
 lv_status lv_identify_decay(const double *x, size_t n, double fs,
                             const lv_identify_decay_opts *opts, lv_identify_decay_result *res,
                             lv_error *err);
