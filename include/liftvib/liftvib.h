@@ -17,5 +17,7 @@
 #include "liftvib/signal.h"
 #include "liftvib/identify.h"
 #include "liftvib/travel.h"
+#include "liftvib/weighting.h"
+#include "liftvib/ride.h"
 
 #endif
