@@ -10,5 +10,6 @@ int cmd_report(int argc, char **argv);
 int cmd_filter(int argc, char **argv);
 int cmd_psd(int argc, char **argv);
 int cmd_spectrogram(int argc, char **argv);
+int cmd_identify(int argc, char **argv);
 
 #endif

@@ -15,6 +15,7 @@ static const cli_command commands[] = {
     {"filter", "Butterworth low-, high- or band-pass filtering of a CSV column", cmd_filter},
     {"psd", "power spectral density of a CSV column (Welch or Burg)", cmd_psd},
     {"spectrogram", "Burg or short-time FFT spectrogram of a CSV column", cmd_spectrogram},
+    {"identify", "EA, damping and sheave friction from measurements (ea, decay, friction)", cmd_identify},
 };
 
 static void usage(FILE *out) {
