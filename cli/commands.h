@@ -11,5 +11,6 @@ int cmd_filter(int argc, char **argv);
 int cmd_psd(int argc, char **argv);
 int cmd_spectrogram(int argc, char **argv);
 int cmd_identify(int argc, char **argv);
+int cmd_torque(int argc, char **argv);
 
 #endif

@@ -16,6 +16,7 @@ static const cli_command commands[] = {
     {"psd", "power spectral density of a CSV column (Welch or Burg)", cmd_psd},
     {"spectrogram", "Burg or short-time FFT spectrogram of a CSV column", cmd_spectrogram},
     {"identify", "EA, damping and sheave friction from measurements (ea, decay, friction)", cmd_identify},
+    {"torque", "machine torque from three phase currents (Clarke/Park) and its ripple harmonics", cmd_torque},
 };
 
 static void usage(FILE *out) {

@@ -179,6 +179,7 @@ typedef struct {
   double fmin, fmax;      /* Hz, band searched (defaults 0 .. fs/2: NAN) */
   double snr;             /* a peak must exceed snr times the median amplitude (default 10) */
   double min_amplitude;   /* absolute threshold (default 0) */
+  double rel_amplitude;   /* and this fraction of the largest peak (default 1e-3: 60 dB) */
   size_t max_harmonics;   /* keep the largest this many (default 30) */
 } lv_identify_harmonic_opts;
 

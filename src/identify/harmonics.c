@@ -13,6 +13,7 @@ void lv_identify_harmonic_opts_default(lv_identify_harmonic_opts *o) {
   o->fmin = o->fmax = (double)NAN;
   o->snr = 10.0;
   o->min_amplitude = 0.0;
+  o->rel_amplitude = 1e-3;
   o->max_harmonics = 30;
 }
 
@@ -79,7 +80,9 @@ lv_status lv_identify_harmonics(const double *x, size_t n, double fs,
     memcpy(srt, A + klo, (khi - klo) * sizeof *srt);
     qsort(srt, khi - klo, sizeof *srt, cmp_double);
     double median = srt[(khi - klo) / 2];
-    double thr = fmax(o.min_amplitude, o.snr * median);
+    double amax = 0.0;
+    for (size_t k = klo; k < khi; k++) amax = fmax(amax, A[k]);
+    double thr = fmax(fmax(o.min_amplitude, o.snr * median), o.rel_amplitude * amax);
     for (size_t k = klo; k < khi; k++) {
       if (!(A[k] > A[k - 1] && A[k] >= A[k + 1] && A[k] > thr)) continue;
       /* side lobe of a stronger peak nearby: the Hann side lobes are <= -31 dB */
