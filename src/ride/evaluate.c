@@ -17,6 +17,8 @@
  * (the zero-phase filter spreads the start over a few 1/(10 Hz)). */
 #define REST_MIN_S 0.25
 #define REST_GUARD_S 0.1
+/* Plateau criterion of step 5 (fraction of the fall of a speed peak). */
+#define PLATEAU_FALL 0.85
 
 void lv_ride_options_default(lv_ride_options *o) {
   memset(o, 0, sizeof *o);
@@ -65,7 +67,9 @@ static double median(const double *x, size_t n, double *work) {
   return n % 2 ? work[n / 2] : 0.5 * (work[n / 2 - 1] + work[n / 2]);
 }
 
-/* Runs of >= 3 equal samples at the largest or smallest value: a saturated sensor. */
+/* A saturated sensor returns to exactly its limit again and again: at least two separate runs
+ * of >= 3 equal samples at the largest (or smallest) value. One run alone is not counted: a
+ * simulated constant acceleration is a single exactly flat stretch. */
 static void check_clipping(const double *a, size_t n, double fs, double t0, lv_ride_warnings *w) {
   double hi = a[0], lo = a[0];
   for (size_t i = 1; i < n; i++) {
@@ -75,17 +79,23 @@ static void check_clipping(const double *a, size_t n, double fs, double t0, lv_r
   if (hi == lo) return;
   for (int side = 0; side < 2; side++) {
     double v = side ? lo : hi;
-    size_t count = 0, run = 0, first = 0;
-    for (size_t i = 0; i < n; i++) {
-      run = a[i] == v ? run + 1 : 0;
-      if (run == 3 && count == 0) first = i - 2;
-      if (run == 3) count += 3;
-      else if (run > 3) count++;
+    size_t count = 0, runs = 0, run = 0, first = 0;
+    for (size_t i = 0; i <= n; i++) {
+      if (i < n && a[i] == v) {
+        run++;
+        continue;
+      }
+      if (run >= 3) {
+        if (runs == 0) first = i - run;
+        runs++;
+        count += run;
+      }
+      run = 0;
     }
-    if (count)
-      lv_ride_warn(w, "clipping: %zu samples sit at the %s value %g in runs of 3 or more (first "
-                   "at t = %.6g s): the sensor may be saturated, values there are unreliable",
-                   count, side ? "smallest" : "largest", v, t0 + (double)first / fs);
+    if (runs >= 2)
+      lv_ride_warn(w, "clipping: %zu samples in %zu runs sit at the %s value %g (first at t = "
+                   "%.6g s): the sensor may be saturated, values there are unreliable",
+                   count, runs, side ? "smallest" : "largest", v, t0 + (double)first / fs);
   }
 }
 
@@ -318,15 +328,18 @@ lv_status lv_ride_evaluate(const double *a_in, size_t n, double fs, const lv_rid
   out->direction = (int)sgn;
   out->speed_max = vmax;
 
-  /* 5. constant-speed region: where |v| >= constant_fraction v_max, if the speed is flat there
-   * (a speed peak is a parabola falling by (1 - fraction) v_max to the region edges; a plateau
-   * falls by much less: the fitted fall must be below half of that) */
+  /* 5. constant-speed region: where |v| >= constant_fraction v_max, if the speed is flat there.
+   * A parabola fitted to |v| over the region falls from its centre to the edges by about
+   * (1 - fraction) v_max for a speed peak (0.047-0.048 v_max at fraction 0.95 for any
+   * jerk-limited profile) and by less the longer a plateau lasts (0.042 v_max for 0.5 s,
+   * 0.035 for 1 s, 0.025 for 2 s): a plateau is declared below 0.85 (1 - fraction) v_max,
+   * i.e. plateaus shorter than about 0.5 s count as a speed peak. */
   size_t c1 = is, c2 = ie;
   while (c1 < ie && fabs(v[c1]) < o.constant_fraction * vmax) c1++;
   while (c2 > is && fabs(v[c2]) < o.constant_fraction * vmax) c2--;
   for (size_t i = c1; i <= c2; i++) work[i] = fabs(v[i]);
   double fall = c2 > c1 + 4 ? -curvature(work, c1, c2) : HUGE_VAL;
-  out->has_constant_speed = fall < 0.5 * (1.0 - o.constant_fraction) * vmax;
+  out->has_constant_speed = fall < PLATEAU_FALL * (1.0 - o.constant_fraction) * vmax;
   lv_ride_regions *r = &out->regions;
   double t0 = o.t0;
   r->start = t0 + (double)is / fs;
