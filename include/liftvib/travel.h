@@ -45,6 +45,7 @@ typedef struct {
   bool ripple;   /* include the installation's torque ripple; default true */
   double t_end;  /* s; <= 0: the whole profile (dwell, travel, dwell) */
   bool energy;   /* keep the energy columns (always computed for the summary); default true */
+  int max_order; /* highest BDF order 1..5; 0 = automatic: 5 for N <= 2, else 2 (A-stable) */
 } lv_travel_options;
 
 lv_travel_options lv_travel_options_default(void);

@@ -34,6 +34,7 @@ lv_travel_options lv_travel_options_default(void) {
   o.ripple = true;
   o.t_end = 0.0;
   o.energy = true;
+  o.max_order = 0;
   return o;
 }
 
@@ -248,6 +249,8 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "rate", "%g Hz must be in (0, 1e7]", opt.rate);
   if (!(opt.rtol >= 1e-13 && opt.rtol <= 1e-2))
     return lv_error_set(err, LV_ERR_INPUT, "travel: rtol %g must be in [1e-13, 1e-2]", opt.rtol);
+  if (opt.max_order < 0 || opt.max_order > 5)
+    return lv_error_set(err, LV_ERR_INPUT, "travel: BDF order %d must be in 0..5", opt.max_order);
   if (!inst->has_travel)
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "travel",
                        "the simulation needs a travel block");
@@ -349,6 +352,13 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
     k_samp = 1;
   }
   CVodeSetMaxStep(mem, LV_TRAVEL_MAX_STEP);
+  /* BDF orders 3-5 are not A-stable: on the lightly damped rope modes
+   * (up to several kHz with many nodes) they are stability-limited to steps
+   * that resolve the highest mode, so the cost grows with N. BDF2 is A-stable
+   * and its step is accuracy-limited by the resolved dynamics only
+   * (docs/model-travel.md, "Time integration", has the measurements). */
+  int max_order = opt.max_order > 0 ? opt.max_order : (opt.masses <= 2 ? 5 : 2);
+  CVodeSetMaxOrd(mem, max_order);
   record(&c, 0.0, y0, res, k_out++, &et);
   for (;;) {
     /* next stop: segment boundary, sample instant or the end */
