@@ -179,15 +179,18 @@ static void test_profile_values(void **state) {
   }
 }
 
-/* Profile plus a sinusoid A sin(2 pi f t) through the whole record, with a 1 s burst of
- * amplitude 3 A in the middle of a 60 s constant-speed stage. Every half-period pair of a
- * steady sinusoid has the peak-to-peak value 2 A |W(f)|, so the maximum is 6 A |W(f)| (the
- * burst) and A95 is 2 A |W(f)| (the burst holds 2.5 % of the values; the first ~2 s of the
- * region, where the weighted profile transient of the 0.4 Hz high-pass (up to 0.11 m/s^2)
- * still tilts or lifts the pairs, another ~3 %, about half of them above: fewer than 5 % lie
- * above the steady value). The burst is 3 A because the transient can join with the tone into
- * one pair of up to ~0.12 m/s^2 at the region start (docs/ride-quality.md, "Profile
- * transient"), which must stay below the burst for the maximum to be known.
+/* Profile plus a sinusoid A sin(2 pi f t) through the whole record (z: on the vertical
+ * travel signal; x: in a horizontal signal, the travel in the vertical one) over a 60 s
+ * constant-speed stage. Every half-period pair of a steady sinusoid has the peak-to-peak value
+ * 2 A |W(f)|.
+ * - Steady tone: A95 = 2 A |W(f)|. On z, the weighted profile transient of the 0.4 Hz
+ *   high-pass (up to 0.11 m/s^2 at the region start, decaying as exp(-1.8 t)) tilts or lifts
+ *   the pairs of the first ~3 s (< 5 % of the values, about half of them above), so A95 is
+ *   still the steady value; the maximum is only checked on x, where there is no transient.
+ * - With a burst of amplitude 3 A (2 s, raised-cosine edges of 1 s, slow enough that the
+ *   sidebands of the envelope are weighted like the tone) in the middle: maximum 6 A |W(f)|.
+ *   (At the z region start the transient can join the tone into one pair of up to ~0.12
+ *   m/s^2, see docs/ride-quality.md, "Profile transient": the burst keeps above that.)
  * Tolerance 1.5 %: the digital weighting is within 1 % of the analog one (test_weighting), and
  * the sampled peaks of a tone up to 25 Hz at 1 kHz lie within 1 - cos(pi f / fs) < 0.31 % of
  * the true ones. */
@@ -195,48 +198,58 @@ static void test_vibration_values(void **state) {
   (void)state;
   double freqs[] = {5.0, 12.5, 25.0};
   profile p = {2.0, 1.0, 1.0, 60.0, 0.8, 1.0};
-  double fs = 1000.0, A = 0.05, tmid = 0.5 * profile_end(&p);
+  double fs = 1000.0, tmid = 0.5 * profile_end(&p);
   for (int axis = 0; axis < 2; axis++)
-    for (int k = 0; k < 3; k++) {
-      double f = freqs[k];
-      size_t n;
-      double *a = make_signal(&p, fs, 9.80665, 0.0, 0.0, &n);
-      for (size_t i = 0; i < n; i++) {
-        /* burst envelope: 1 s at 2 A with raised-cosine edges of 0.25 s (an abrupt change of
-         * amplitude would make the weighting ring) */
-        double t = (double)i / fs, u = fabs(t - tmid), amp = A;
-        if (u < 0.5) amp = 3 * A;
-        else if (u < 0.75) amp = A * (2.0 + cos(PI * (u - 0.5) / 0.25));
-        a[i] += amp * sin(2 * PI * f * t);
+    for (int k = 0; k < 3; k++)
+      for (int burst = 0; burst < 2; burst++) {
+        /* amplitude: 0.05 m/s^2 weighted, ten times the default hysteresis */
+        double f = freqs[k], w = weighting_mag(!axis, f), A = 0.05 / w;
+        size_t n;
+        double *a = make_signal(&p, fs, 9.80665, 0.0, 0.0, &n), *h = malloc(n * sizeof *h);
+        assert_non_null(h);
+        for (size_t i = 0; i < n; i++) {
+          double t = (double)i / fs, u = fabs(t - tmid), amp = A;
+          if (burst && u < 1.0) amp = 3 * A;
+          else if (burst && u < 2.0) amp = A * (2.0 + cos(PI * (u - 1.0)));
+          if (axis) h[i] = 0.3 + amp * sin(2 * PI * f * t); /* with a sensor offset */
+          else a[i] += amp * sin(2 * PI * f * t);
+        }
+        lv_ride_options o;
+        lv_ride_options_default(&o);
+        o.axis = axis ? LV_RIDE_AXIS_X : LV_RIDE_AXIS_Z;
+        o.vertical = axis ? a : NULL;
+        lv_ride_result r;
+        lv_error err;
+        assert_int_equal(lv_ride_evaluate(axis ? h : a, n, fs, &o, &r, &err), LV_OK);
+        if (burst) {
+          if (!test_close(r.vibration_max_pk_pk, 6 * A * w, 0.015, 0.0))
+            fail_msg("axis %d, %g Hz, burst: max %.6g, expected %.6g", axis, f,
+                     r.vibration_max_pk_pk, 6 * A * w);
+          /* the maximum lies in the burst top (the envelope is within 1.5 % of 3 A up to 0.1 s
+           * beyond it; the weighting delays by a few ms) */
+          assert_true(fabs(r.max_pk_pk.t1 - tmid) < 1.15 && fabs(r.max_pk_pk.t2 - tmid) < 1.15);
+        } else {
+          if (!test_close(r.vibration_a95_pk_pk, 2 * A * w, 0.015, 0.0) ||
+              (axis && !test_close(r.vibration_max_pk_pk, 2 * A * w, 0.015, 0.0)))
+            fail_msg("axis %d, %g Hz: max %.6g, A95 %.6g, expected %.6g", axis, f,
+                     r.vibration_max_pk_pk, r.vibration_a95_pk_pk, 2 * A * w);
+          /* two peak-to-peak values per period over the constant-speed region, less 3 (the
+           * half-periods cut at the region edges and the pairs they would form), except (z) in
+           * its first <= 3 s, where the transient lifts the tone so that it does not cross */
+          double len = r.regions.constant_end - r.regions.constant_start;
+          double lost = axis ? 0.05 : 3.0;
+          if (!((double)r.n_pk_pk <= 2 * f * len + 1 && (double)r.n_pk_pk >= 2 * f * (len - lost) - 3))
+            fail_msg("axis %d, %g Hz: %zu peak-to-peak values in %g s", axis, f, r.n_pk_pk, len);
+          /* the maximum acceleration adds the low-passed vibration to am on the hold (1 s,
+           * whole periods); low-pass gain |H|^2 = 1 / (1 + (f/fc)^8), fc = 11.165 Hz */
+          double fc = 10.0 / pow(sqrt(2.0) - 1.0, 1.0 / 8.0), g = 1.0 / (1.0 + pow(f / fc, 8.0));
+          assert_close(r.acceleration_max, p.am + (axis ? 0.0 : g * A), 2e-3, 0.0);
+          assert_close(r.speed_max, p.am * (p.tr + p.ta), 0.01, 0.0);
+        }
+        lv_ride_result_free(&r);
+        free(a);
+        free(h);
       }
-      lv_ride_options o;
-      lv_ride_options_default(&o);
-      o.axis = axis ? LV_RIDE_AXIS_X : LV_RIDE_AXIS_Z;
-      lv_ride_result r;
-      lv_error err;
-      assert_int_equal(lv_ride_evaluate(a, n, fs, &o, &r, &err), LV_OK);
-      double w = weighting_mag(!axis, f);
-      if (!test_close(r.vibration_max_pk_pk, 6 * A * w, 0.015, 0.0) ||
-          !test_close(r.vibration_a95_pk_pk, 2 * A * w, 0.015, 0.0))
-        fail_msg("axis %d, %g Hz: max %.6g (expected %.6g), A95 %.6g (expected %.6g)", axis, f,
-                 r.vibration_max_pk_pk, 6 * A * w, r.vibration_a95_pk_pk, 2 * A * w);
-      /* the maximum lies in the burst (with its edges; the weighting delays a little) */
-      assert_true(fabs(r.max_pk_pk.t1 - tmid) < 0.75 && fabs(r.max_pk_pk.t2 - tmid) < 0.75);
-      /* two peak-to-peak values per period over the constant-speed region, except in its
-       * first <= 3 s, where the weighted profile transient (up to 0.11 m/s^2, decaying as
-       * exp(-1.8 t) after the acceleration ends 0.5 s into the region) lifts the tone
-       * off zero so that it does not cross */
-      double len = r.regions.constant_end - r.regions.constant_start;
-      if (!((double)r.n_pk_pk <= 2 * f * len + 1 && (double)r.n_pk_pk >= 2 * f * (len - 3)))
-        fail_msg("axis %d, %g Hz: %zu peak-to-peak values in %g s", axis, f, r.n_pk_pk, len);
-      /* the maximum acceleration adds the low-passed vibration to am on the hold (1 s, whole
-       * periods); low-pass gain |H|^2 = 1 / (1 + (f/fc)^8) with fc = 11.165 Hz */
-      double fc = 10.0 / pow(sqrt(2.0) - 1.0, 1.0 / 8.0), g = 1.0 / (1.0 + pow(f / fc, 8.0));
-      assert_close(r.acceleration_max, p.am + g * A, 2e-3, 0.0);
-      assert_close(r.speed_max, p.am * (p.tr + p.ta), 0.01, 0.0);
-      lv_ride_result_free(&r);
-      free(a);
-    }
 }
 
 /* A short travel that never holds a constant speed: the speed peaks and the constant-speed

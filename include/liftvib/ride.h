@@ -58,6 +58,10 @@ typedef struct {
   double percentile;        /* 95: the "95" of A95 and V95 */
   double t0;                /* time of the first sample (s): reported times are in this base */
   int keep_signals;         /* nonzero: keep the evaluated signals in the result (for plots) */
+  /* Horizontal axes (x, y): the travel (regions, acceleration, jerk, speed) is found from the
+   * vertical acceleration, n samples at the same fs in the same units, given here; the
+   * evaluated signal a is then only weighted (Wd). Required for x and y, ignored for z. */
+  const double *vertical;
 } lv_ride_options;
 
 void lv_ride_options_default(lv_ride_options *o);
@@ -91,12 +95,14 @@ typedef struct {
   /* how the signal was treated */
   double fs;
   lv_weighting_type weighting;
-  double offset;            /* removed rest level, m/s^2 (0 without remove_offset) */
+  double offset;            /* removed rest level of the travel signal, m/s^2 */
+  double offset_vibration;  /* of the weighted signal (= offset for z) */
   double speed_drift;       /* the integrated speed at stop before the correction, m/s */
   double lowpass_design_hz; /* cut-off of each pass giving -3 dB at lowpass_hz overall */
   lv_ride_warnings warnings;
-  /* keep_signals: n samples at fs from t0: the offset-free acceleration, low-passed
-   * acceleration, jerk, speed and weighted acceleration (malloc'ed, lv_ride_result_free) */
+  /* keep_signals: n samples at fs from t0: the offset-free travel acceleration (vertical), its
+   * low-pass, jerk, speed and the weighted acceleration of the evaluated axis (malloc'ed,
+   * lv_ride_result_free) */
   size_t n;
   double t0;
   double *acc, *acc_lp, *jerk, *speed, *weighted;

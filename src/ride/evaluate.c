@@ -225,15 +225,24 @@ lv_status lv_ride_evaluate(const double *a_in, size_t n, double fs, const lv_rid
     lv_ride_options_default(&o);
   lv_status st = check_options(&o, fs, n, err);
   if (st != LV_OK) return st;
+  int horizontal = o.axis != LV_RIDE_AXIS_Z;
+  if (horizontal && !o.vertical)
+    return lv_error_set(err, LV_ERR_INPUT,
+                        "axis %s: the travel regions come from the vertical acceleration, "
+                        "which must be given as well (the horizontal signal holds no travel)",
+                        lv_ride_axis_name(o.axis));
+  const double *a_vib = a_in;
+  if (horizontal) a_in = o.vertical; /* a_in: the travel from here on */
   for (size_t i = 0; i < n; i++)
-    if (!isfinite(a_in[i]))
+    if (!isfinite(a_in[i]) || !isfinite(a_vib[i]))
       return lv_error_set(err, LV_ERR_INPUT, "sample %zu (t = %g s) is not a finite number",
                           i + 1, o.t0 + (double)i / fs);
   out->fs = fs;
   out->t0 = o.t0;
   out->n = n;
   out->weighting = o.axis == LV_RIDE_AXIS_Z ? LV_WEIGHTING_WK : LV_WEIGHTING_WD;
-  check_clipping(a_in, n, fs, o.t0, &out->warnings);
+  check_clipping(a_vib, n, fs, o.t0, &out->warnings);
+  if (horizontal) check_clipping(a_in, n, fs, o.t0, &out->warnings);
   if (fs < 200.0)
     lv_ride_warn(&out->warnings,
                  "sampling rate %g Hz: the weighted vibration covers only 0.4-%g Hz (fs/2) of "
@@ -374,8 +383,17 @@ lv_status lv_ride_evaluate(const double *a_in, size_t n, double fs, const lv_rid
     out->speed_v95 = NAN;
 
   /* 7. weighted vibration: the offset-free (not low-passed) acceleration through Wk or Wd,
-   * causally from the first sample, as a weighting instrument would */
-  st = lv_weighting_apply(out->weighting, fs, acc, n, w, err);
+   * causally from the first sample, as a weighting instrument would. A horizontal signal gets
+   * its own offset: its median (its rest level; horizontal travel accelerations are small) */
+  if (horizontal) {
+    double hoff = o.remove_offset ? scale * median(a_vib, n, work) : 0.0;
+    for (size_t i = 0; i < n; i++) work[i] = scale * a_vib[i] - hoff;
+    out->offset_vibration = hoff;
+    st = lv_weighting_apply(out->weighting, fs, work, n, w, err);
+  } else {
+    out->offset_vibration = offset;
+    st = lv_weighting_apply(out->weighting, fs, acc, n, w, err);
+  }
   if (st != LV_OK) goto done;
   st = pk_pk_stats(w, is, ie, &o, fs, work, &out->vibration_travel_max_pk_pk,
                    &out->vibration_travel_a95_pk_pk, &out->n_pk_pk_travel,
