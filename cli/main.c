@@ -10,6 +10,7 @@ static const cli_command commands[] = {
     {"check", "validate an installation file and print its derived quantities", cmd_check},
     {"modes", "natural frequencies and mode shapes at one position", cmd_modes},
     {"sweep", "natural frequencies against position over the travel, with plots", cmd_sweep},
+    {"simulate", "electromechanical travel simulation (1:1): time series, summary, figures", cmd_simulate},
     {"resonance", "where along the travel machine harmonics meet natural frequencies", cmd_resonance},
     {"report", "the full analysis of an installation: figures, summary.json, index.html", cmd_report},
     {"filter", "Butterworth low-, high- or band-pass filtering of a CSV column", cmd_filter},
@@ -17,6 +18,7 @@ static const cli_command commands[] = {
     {"spectrogram", "Burg or short-time FFT spectrogram of a CSV column", cmd_spectrogram},
     {"identify", "EA, damping and sheave friction from measurements (ea, decay, friction)", cmd_identify},
     {"torque", "machine torque from three phase currents (Clarke/Park) and its ripple harmonics", cmd_torque},
+    {"compare", "measured against simulated signal: overlay, PSDs, spectrograms, band RMS ratios", cmd_compare},
 };
 
 static void usage(FILE *out) {
