@@ -13,6 +13,6 @@ int cmd_spectrogram(int argc, char **argv);
 int cmd_identify(int argc, char **argv);
 int cmd_torque(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
+int cmd_simulate(int argc, char **argv);
 
 #endif
-int cmd_simulate(int argc, char **argv);

@@ -1,0 +1,183 @@
+/* liftvib simulate: the electromechanical travel of a 1:1 lift (drive +
+ * non-stationary rope model), time series to CSV, summary to JSON, figures. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "liftvib/io.h"
+#include "liftvib/json.h"
+#include "liftvib/travel.h"
+
+static const char *HELP =
+    "usage: liftvib simulate [FILE] [options]\n"
+    "\n"
+    "Simulates the travel of the installation FILE (default: the thesis's 1:1 laboratory\n"
+    "rig) given by its travel block: drive (PMSM, speed and current PI, torque ripple) and\n"
+    "the non-stationary rope model whose side lengths follow the sheave rotation.\n"
+    "Equations: docs/model-travel.md. 1:1 roping only for now.\n"
+    "\n"
+    "  --model lpm             discrete moving-rope model (the only one so far; dpm is planned)\n"
+    "  --lpm-masses N          interior rope nodes per side, 0..1000 (default 1: the 5 degrees\n"
+    "                          of freedom of the thesis's 5-DOF model)\n"
+    "  --rate HZ               output sampling rate (default 2048; dense output, any rate)\n"
+    "  --csv OUT               time series (columns t, car_rope, counterweight_rope, v_ref,\n"
+    "                          v_car, a_car, a_cw, a_sheave, torque, torque_ripple, i_d, i_q,\n"
+    "                          i_a, i_b, i_c, omega_m, a_ref, v_cw, energy_residual); '-' stdout\n"
+    "  --json OUT              summary object ('-' stdout)\n"
+    "  --plot PREFIX           PREFIX-speed.png, PREFIX-accel.png, PREFIX-torque.png\n"
+    "  --rtol TOL              integrator relative tolerance, 1e-13..1e-2 (default 1e-8)\n"
+    "  --bdf-order K           highest BDF order 1..5 (default: 5 for N <= 2, else 2)\n"
+    "  --no-ripple             leave the installation's torque ripple out\n"
+    "  --duration T            simulate T s instead of the whole travel\n"
+    "  --digits D              significant digits in the CSV, 1..17 (default 10)\n"
+    "\n"
+    "Without --json to stdout a short text summary is printed.\n"
+    "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
+
+static void print_text(const lv_travel_result *r) {
+  const lv_travel_summary *s = &r->summary;
+  printf("travel simulation, 1:1, LPM with %d rope node(s) per side, %zu samples at %g Hz\n",
+         r->masses, r->n, r->rate);
+  printf("travel time           %10.4f s (from %.4f s to %.4f s)\n", s->travel_time, s->t_start,
+         s->t_stop);
+  printf("constant speed        %10.4f m/s from %.4f s to %.4f s\n", s->speed_peak, s->t_cruise0,
+         s->t_cruise1);
+  printf("max speed error       %10.4g m/s\n", s->max_speed_error);
+  printf("car accel (cruise)    %10.4g m/s^2 max, %.4g m/s^2 rms\n", s->a_car_max, s->a_car_rms);
+  printf("cw accel (cruise)     %10.4g m/s^2 max, %.4g m/s^2 rms\n", s->a_cw_max, s->a_cw_rms);
+  printf("static torque (start) %10.4f N m\n", s->torque_static_start);
+  printf("energy: work %.6g J = kinetic %.6g + gravity %.6g + strain %.6g + dissipated %.6g J;\n"
+         "        max residual %.3g J (%.3g relative)\n",
+         s->work_motor, s->d_kinetic, s->d_gravity, s->d_strain, s->dissipated,
+         s->energy_residual, s->energy_residual_rel);
+  printf("solver: %ld steps, %ld RHS, %ld Jacobians, %zu states\n", s->steps, s->rhs_evals,
+         s->jac_evals, s->n_states);
+}
+
+static int write_json(const lv_travel_result *r, const char *path) {
+  lv_error err = {0};
+  lv_outfile out;
+  lv_status st = lv_outfile_open(&out, path, &err);
+  if (st != LV_OK) return cli_report("simulate", st, &err);
+  lv_json j;
+  lv_json_init(&j, out.fp ? out.fp : stdout, 2);
+  lv_json_begin_object(&j);
+  lv_travel_summary_json(&j, r);
+  lv_json_end_object(&j);
+  st = lv_json_finish(&j, &err);
+  if (st != LV_OK) {
+    lv_outfile_abort(&out);
+    return cli_report("simulate", st, &err);
+  }
+  st = lv_outfile_commit(&out, &err);
+  return st == LV_OK ? CLI_OK : cli_report("simulate", st, &err);
+}
+
+int cmd_simulate(int argc, char **argv) {
+  if (cli_wants_help(argc, argv)) {
+    fputs(HELP, stdout);
+    return CLI_OK;
+  }
+  static const struct option longopts[] = {
+      {"model", required_argument, NULL, 'm'},   {"lpm-masses", required_argument, NULL, 'n'},
+      {"modes", required_argument, NULL, 'M'},   {"rate", required_argument, NULL, 'r'},
+      {"csv", required_argument, NULL, 'c'},     {"json", required_argument, NULL, 'j'},
+      {"plot", required_argument, NULL, 'p'},    {"rtol", required_argument, NULL, 't'},
+      {"bdf-order", required_argument, NULL, 'o'}, {"no-ripple", no_argument, NULL, 'R'},
+      {"duration", required_argument, NULL, 'd'}, {"digits", required_argument, NULL, 'D'},
+      {NULL, 0, NULL, 0}};
+  lv_travel_options opt = lv_travel_options_default();
+  const char *csv = NULL, *json = NULL, *plot = NULL;
+  long digits = LV_CSV_DEFAULT_DIGITS, lval;
+  bool modes_given = false;
+  int c;
+  optind = 1;
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
+    switch (c) {
+    case 'm':
+      if (strcmp(optarg, "dpm") == 0) {
+        cli_error("simulate", "--model dpm: the non-stationary DPM travel is not implemented "
+                              "yet; use --model lpm (with --lpm-masses N for a fine rope)");
+        return CLI_BAD_INPUT;
+      }
+      if (strcmp(optarg, "lpm") != 0) {
+        cli_error("simulate", "--model: expected lpm (or, later, dpm), got '%s'", optarg);
+        return CLI_BAD_INPUT;
+      }
+      break;
+    case 'M': modes_given = true; break;
+    case 'n':
+      if (!cli_parse_int("simulate", "--lpm-masses", optarg, 0, LV_TRAVEL_MAX_MASSES, &lval))
+        return CLI_BAD_INPUT;
+      opt.masses = (int)lval;
+      break;
+    case 'r':
+      if (!cli_parse_double("simulate", "--rate", optarg, 1.0, 1e6, &opt.rate))
+        return CLI_BAD_INPUT;
+      break;
+    case 'c': csv = optarg; break;
+    case 'j': json = optarg; break;
+    case 'p': plot = optarg; break;
+    case 't':
+      if (!cli_parse_double("simulate", "--rtol", optarg, 1e-13, 1e-2, &opt.rtol))
+        return CLI_BAD_INPUT;
+      break;
+    case 'o':
+      if (!cli_parse_int("simulate", "--bdf-order", optarg, 1, 5, &lval)) return CLI_BAD_INPUT;
+      opt.max_order = (int)lval;
+      break;
+    case 'R': opt.ripple = false; break;
+    case 'd':
+      if (!cli_parse_double("simulate", "--duration", optarg, 1e-3, 1e5, &opt.t_end))
+        return CLI_BAD_INPUT;
+      break;
+    case 'D':
+      if (!cli_parse_int("simulate", "--digits", optarg, 1, 17, &digits)) return CLI_BAD_INPUT;
+      break;
+    default:
+      cli_error("simulate", "unknown or incomplete option '%s' (liftvib simulate --help)",
+                argv[optind - 1]);
+      return CLI_BAD_INPUT;
+    }
+  }
+  if (modes_given) {
+    cli_error("simulate", "--modes applies to --model dpm, which is not implemented yet");
+    return CLI_BAD_INPUT;
+  }
+  if (optind + 1 < argc) {
+    cli_error("simulate", "more than one installation file given ('%s', '%s')", argv[optind],
+              argv[optind + 1]);
+    return CLI_BAD_INPUT;
+  }
+  if (csv && json && strcmp(csv, "-") == 0 && strcmp(json, "-") == 0) {
+    cli_error("simulate", "--csv and --json cannot both go to standard output");
+    return CLI_BAD_INPUT;
+  }
+  lv_installation inst;
+  int rc = cli_load_installation("simulate", optind < argc ? argv[optind] : NULL, &inst);
+  if (rc != CLI_OK) return rc;
+  lv_travel_result res;
+  lv_error err = {0};
+  lv_status st = lv_travel_simulate(&inst, &opt, &res, &err);
+  if (st != LV_OK) {
+    lv_travel_result_free(&res);
+    return cli_report("simulate", st, &err);
+  }
+  if (csv) {
+    st = lv_travel_write_csv(&res, csv, (int)digits, &err);
+    if (st != LV_OK) rc = cli_report("simulate", st, &err);
+  }
+  if (rc == CLI_OK && json) rc = write_json(&res, json);
+  if (rc == CLI_OK && plot) {
+    st = lv_travel_plot(&res, plot, &err);
+    if (st != LV_OK) rc = cli_report("simulate", st, &err);
+  }
+  const bool stdout_used = (csv && strcmp(csv, "-") == 0) || (json && strcmp(json, "-") == 0);
+  if (rc == CLI_OK && !stdout_used) print_text(&res);
+  lv_travel_result_free(&res);
+  return rc;
+}
