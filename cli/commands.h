@@ -10,6 +10,7 @@ int cmd_report(int argc, char **argv);
 int cmd_filter(int argc, char **argv);
 int cmd_psd(int argc, char **argv);
 int cmd_spectrogram(int argc, char **argv);
+int cmd_ride(int argc, char **argv);
 int cmd_identify(int argc, char **argv);
 int cmd_torque(int argc, char **argv);
 int cmd_compare(int argc, char **argv);

@@ -16,6 +16,7 @@ static const cli_command commands[] = {
     {"filter", "Butterworth low-, high- or band-pass filtering of a CSV column", cmd_filter},
     {"psd", "power spectral density of a CSV column (Welch or Burg)", cmd_psd},
     {"spectrogram", "Burg or short-time FFT spectrogram of a CSV column", cmd_spectrogram},
+    {"ride", "ride quality of a travel after ISO 18738-1 (weighted vibration, jerk, V95)", cmd_ride},
     {"identify", "EA, damping and sheave friction from measurements (ea, decay, friction)", cmd_identify},
     {"torque", "machine torque from three phase currents (Clarke/Park) and its ripple harmonics", cmd_torque},
     {"compare", "measured against simulated signal: overlay, PSDs, spectrograms, band RMS ratios", cmd_compare},

@@ -1,0 +1,338 @@
+/* liftvib ride FILE.csv [--column NAME] [--time-column NAME] [--units m/s2|g] [--axis z|x|y]
+ * [--vertical-column NAME] [--json] [--plot OUT.png]: ISO 18738-1 ride quality of one travel
+ * (src/ride, docs/ride-quality.md). Prints a summary (or the JSON with --json) and draws the
+ * weighted vibration with the regions above acceleration, jerk and speed. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "liftvib/csv.h"
+#include "liftvib/json.h"
+#include "liftvib/plot.h"
+#include "liftvib/ride.h"
+
+static const char *CMD = "ride";
+
+static void usage(FILE *out) {
+  fprintf(out,
+          "usage: liftvib ride FILE.csv [--column NAME] [--time-column NAME] [--units m/s2|g]\n"
+          "                    [--axis z|x|y] [--vertical-column NAME] [--json] [--plot OUT.png]\n\n"
+          "Ride quality of one lift travel after ISO 18738-1: weighted vibration (Wk for z, Wd\n"
+          "for x, y; maximum and A95 half-period peak-to-peak) in the constant-speed region and\n"
+          "over the travel, maximum and A95 acceleration and deceleration, maximum jerk,\n"
+          "maximum speed and V95, travel time. Regions are found from the signal itself.\n\n"
+          "input:\n"
+          "  --column NAME           acceleration column (default a_car)\n"
+          "  --time-column NAME      time stamps in s (default t); irregular stamps are\n"
+          "                          resampled with a warning\n"
+          "  --units m/s2|g          unit of the acceleration (default m/s2)\n"
+          "  --axis z|x|y            z vertical, up positive (default); x, y horizontal\n"
+          "  --vertical-column NAME  for x and y: the vertical acceleration that gives the\n"
+          "                          travel regions (required for x and y)\n"
+          "  --no-offset             keep the signal's rest level (default: remove the rest\n"
+          "                          level, e.g. gravity, found from the signal)\n"
+          "evaluation (defaults are those of docs/ride-quality.md):\n"
+          "  --constant-fraction F   constant speed where |v| >= F v_max (default 0.95)\n"
+          "  --hysteresis A          zero-crossing hysteresis, m/s^2 (default 0.005)\n"
+          "output:\n"
+          "  --json                  JSON on standard output instead of the summary\n"
+          "  --plot OUT.png          figure: weighted vibration, acceleration, jerk, speed\n\n"
+          "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n");
+}
+
+static void json_or_null(lv_json *j, const char *key, double x) {
+  lv_json_key(j, key);
+  lv_json_number_or_null(j, x);
+}
+
+static void write_json(FILE *fp, const lv_ride_result *r, const lv_ride_options *o,
+                       const lv_ride_warnings *input_warnings, const char *file,
+                       const char *column, int resampled, lv_error *err_out, lv_status *st) {
+  lv_json j;
+  lv_json_init(&j, fp, 2);
+  lv_json_begin_object(&j);
+  json_or_null(&j, "vibration_max_pk_pk", r->vibration_max_pk_pk);
+  json_or_null(&j, "vibration_a95_pk_pk", r->vibration_a95_pk_pk);
+  json_or_null(&j, "acceleration_max", r->acceleration_max);
+  json_or_null(&j, "acceleration_a95", r->acceleration_a95);
+  json_or_null(&j, "deceleration_max", r->deceleration_max);
+  json_or_null(&j, "deceleration_a95", r->deceleration_a95);
+  json_or_null(&j, "jerk_max", r->jerk_max);
+  json_or_null(&j, "speed_max", r->speed_max);
+  json_or_null(&j, "speed_v95", r->speed_v95);
+  json_or_null(&j, "travel_time", r->travel_time);
+  json_or_null(&j, "vibration_travel_max_pk_pk", r->vibration_travel_max_pk_pk);
+  json_or_null(&j, "vibration_travel_a95_pk_pk", r->vibration_travel_a95_pk_pk);
+  lv_json_kv_int(&j, "n_pk_pk", (long long)r->n_pk_pk);
+  lv_json_kv_int(&j, "n_pk_pk_travel", (long long)r->n_pk_pk_travel);
+  lv_json_key(&j, "max_pk_pk_at");
+  if (isnan(r->max_pk_pk.value)) {
+    lv_json_null(&j);
+  } else {
+    lv_json_begin_object(&j);
+    lv_json_kv_number(&j, "t1", r->max_pk_pk.t1);
+    lv_json_kv_number(&j, "value1", r->max_pk_pk.x1);
+    lv_json_kv_number(&j, "t2", r->max_pk_pk.t2);
+    lv_json_kv_number(&j, "value2", r->max_pk_pk.x2);
+    lv_json_end_object(&j);
+  }
+  lv_json_kv_string(&j, "direction", r->direction > 0 ? "up" : "down");
+  lv_json_kv_bool(&j, "constant_speed_stage", r->has_constant_speed);
+  lv_json_key(&j, "regions");
+  lv_json_begin_object(&j);
+  json_or_null(&j, "start", r->regions.start);
+  json_or_null(&j, "accel_end", r->regions.accel_end);
+  json_or_null(&j, "constant_start", r->regions.constant_start);
+  json_or_null(&j, "constant_end", r->regions.constant_end);
+  json_or_null(&j, "decel_start", r->regions.decel_start);
+  json_or_null(&j, "stop", r->regions.stop);
+  lv_json_end_object(&j);
+  lv_json_key(&j, "settings");
+  lv_json_begin_object(&j);
+  lv_json_kv_string(&j, "file", file);
+  lv_json_kv_string(&j, "column", column);
+  lv_json_kv_string(&j, "axis", lv_ride_axis_name(o->axis));
+  lv_json_kv_string(&j, "weighting", lv_weighting_name(r->weighting));
+  lv_json_kv_string(&j, "units", o->units_g ? "g" : "m/s2");
+  lv_json_kv_number(&j, "sampling_rate_hz", r->fs);
+  lv_json_kv_bool(&j, "resampled", resampled);
+  lv_json_kv_bool(&j, "offset_removed", o->remove_offset);
+  lv_json_kv_number(&j, "offset", r->offset);
+  lv_json_kv_number(&j, "offset_vibration", r->offset_vibration);
+  lv_json_kv_number(&j, "lowpass_hz", o->lowpass_hz);
+  lv_json_kv_int(&j, "lowpass_poles_per_pass", o->lowpass_poles);
+  lv_json_kv_number(&j, "lowpass_design_hz", r->lowpass_design_hz);
+  lv_json_kv_string(&j, "lowpass", "Butterworth, forward-backward (zero phase), -3 dB at lowpass_hz");
+  lv_json_kv_string(&j, "jerk", "central difference of the low-passed acceleration");
+  lv_json_kv_string(&j, "speed", "trapezoidal integral of the low-passed acceleration from start, "
+                                 "linear drift correction to zero at stop");
+  lv_json_kv_number(&j, "speed_drift_corrected", r->speed_drift);
+  lv_json_kv_number(&j, "motion_fraction", o->motion_fraction);
+  lv_json_kv_number(&j, "constant_fraction", o->constant_fraction);
+  lv_json_kv_number(&j, "hysteresis", o->hysteresis);
+  lv_json_kv_number(&j, "percentile", o->percentile);
+  lv_json_kv_string(&j, "pk_pk", "half-period: consecutive extremes between zero crossings");
+  lv_json_end_object(&j);
+  lv_json_key(&j, "warnings");
+  lv_json_begin_array(&j);
+  for (int i = 0; i < input_warnings->n; i++) lv_json_string(&j, input_warnings->msg[i]);
+  for (int i = 0; i < r->warnings.n; i++) lv_json_string(&j, r->warnings.msg[i]);
+  lv_json_end_array(&j);
+  lv_json_end_object(&j);
+  *st = lv_json_finish(&j, err_out);
+}
+
+static void print_summary(const lv_ride_result *r) {
+  const lv_ride_regions *g = &r->regions;
+  printf("travel %s, %.3f s (%.3f .. %.3f s), %s constant-speed stage\n",
+         r->direction > 0 ? "up" : "down", r->travel_time, g->start, g->stop,
+         r->has_constant_speed ? "with" : "without");
+  if (r->has_constant_speed)
+    printf("regions: acceleration %.3f-%.3f s, constant speed %.3f-%.3f s, deceleration "
+           "%.3f-%.3f s\n",
+           g->start, g->accel_end, g->constant_start, g->constant_end, g->decel_start, g->stop);
+  else
+    printf("regions: acceleration %.3f-%.3f s, deceleration %.3f-%.3f s\n", g->start,
+           g->accel_end, g->decel_start, g->stop);
+  printf("vibration (%s) constant speed: max pk-pk %.4g m/s^2, A95 %.4g m/s^2 (%zu values)\n",
+         lv_weighting_name(r->weighting), r->vibration_max_pk_pk, r->vibration_a95_pk_pk,
+         r->n_pk_pk);
+  printf("vibration (%s) whole travel:   max pk-pk %.4g m/s^2, A95 %.4g m/s^2 (%zu values)\n",
+         lv_weighting_name(r->weighting), r->vibration_travel_max_pk_pk,
+         r->vibration_travel_a95_pk_pk, r->n_pk_pk_travel);
+  printf("acceleration max %.4g m/s^2, A95 %.4g m/s^2; deceleration max %.4g m/s^2, A95 %.4g "
+         "m/s^2\n",
+         r->acceleration_max, r->acceleration_a95, r->deceleration_max, r->deceleration_a95);
+  printf("jerk max %.4g m/s^3; speed max %.4g m/s, V95 %.4g m/s\n", r->jerk_max, r->speed_max,
+         r->speed_v95);
+}
+
+static lv_status make_figure(const lv_ride_result *r, const char *path, const char *title,
+                             lv_error *err) {
+  size_t n = r->n;
+  double *t = malloc(n * sizeof *t);
+  if (!t) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  for (size_t i = 0; i < n; i++) t[i] = r->t0 + (double)i / r->fs;
+  lv_figure *fig = lv_figure_create(4, 1, 1200, 1100, err);
+  if (!fig) {
+    free(t);
+    return err ? err->status : LV_ERR_NOMEM;
+  }
+  lv_figure_set_title(fig, title);
+  const lv_ride_regions *g = &r->regions;
+  char ylab[64];
+  snprintf(ylab, sizeof ylab, "%s-weighted (m/s²)", lv_weighting_name(r->weighting));
+  for (int k = 0; k < 4; k++) {
+    lv_panel *p = lv_figure_panel(fig, k);
+    lv_panel_band(p, g->start, g->accel_end, LV_COLOR_ORANGE, k == 0 ? "acceleration" : NULL);
+    if (r->has_constant_speed)
+      lv_panel_band(p, g->constant_start, g->constant_end, LV_COLOR_GREEN,
+                    k == 0 ? "constant speed" : NULL);
+    lv_panel_band(p, g->decel_start, g->stop, LV_COLOR_BLUE, k == 0 ? "deceleration" : NULL);
+  }
+  lv_panel *p0 = lv_figure_panel(fig, 0);
+  lv_panel_set_labels(p0, NULL, ylab, "Weighted vibration");
+  lv_line_style ws = {.color = LV_COLOR_BLACK, .width = 1.0};
+  lv_panel_line(p0, t, r->weighted, n, &ws);
+  const lv_ride_pkpk *m = r->has_constant_speed ? &r->max_pk_pk : &r->max_pk_pk_travel;
+  if (!isnan(m->value)) {
+    char lab[96];
+    snprintf(lab, sizeof lab, "max pk-pk %.3g m/s²%s", m->value,
+             r->has_constant_speed ? " (constant speed)" : " (travel)");
+    lv_line_style ms = {.color = LV_COLOR_RED, .line = LV_LINE_SOLID, .marker = LV_MARKER_CIRCLE,
+                        .marker_size = 1.5, .label = lab};
+    double xs[2] = {m->t1, m->t2}, ys[2] = {m->x1, m->x2};
+    lv_panel_line(p0, xs, ys, 2, &ms);
+  }
+  lv_panel *p1 = lv_figure_panel(fig, 1);
+  lv_panel_set_labels(p1, NULL, "acceleration (m/s²)", "Acceleration, 10 Hz low-pass");
+  lv_panel_plot(p1, t, r->acc_lp, n, NULL);
+  lv_panel *p2 = lv_figure_panel(fig, 2);
+  lv_panel_set_labels(p2, NULL, "jerk (m/s³)", "Jerk");
+  lv_panel_plot(p2, t, r->jerk, n, NULL);
+  lv_panel *p3 = lv_figure_panel(fig, 3);
+  lv_panel_set_labels(p3, "time (s)", "speed (m/s)", "Speed");
+  lv_panel_plot(p3, t, r->speed, n, NULL);
+  lv_status st = lv_figure_save_png(fig, path, err);
+  lv_figure_free(fig);
+  free(t);
+  return st;
+}
+
+int cmd_ride(int argc, char **argv) {
+  if (cli_wants_help(argc, argv)) {
+    usage(stdout);
+    return CLI_OK;
+  }
+  const char *column = "a_car", *time_column = "t", *vcolumn = NULL, *plot = NULL;
+  int json = 0;
+  lv_ride_options o;
+  lv_ride_options_default(&o);
+  lv_error err;
+  lv_error_clear(&err);
+  static const struct option longopts[] = {{"column", required_argument, 0, 'c'},
+                                           {"time-column", required_argument, 0, 't'},
+                                           {"units", required_argument, 0, 'u'},
+                                           {"axis", required_argument, 0, 'a'},
+                                           {"vertical-column", required_argument, 0, 'v'},
+                                           {"no-offset", no_argument, 0, 'n'},
+                                           {"constant-fraction", required_argument, 0, 'f'},
+                                           {"hysteresis", required_argument, 0, 'h'},
+                                           {"json", no_argument, 0, 'j'},
+                                           {"plot", required_argument, 0, 'p'},
+                                           {0, 0, 0, 0}};
+  opterr = 0;
+  optind = 1;
+  int c;
+  while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
+    switch (c) {
+    case 'c': column = optarg; break;
+    case 't': time_column = optarg; break;
+    case 'v': vcolumn = optarg; break;
+    case 'u':
+      if (strcmp(optarg, "g") == 0) o.units_g = 1;
+      else if (strcmp(optarg, "m/s2") == 0 || strcmp(optarg, "m/s^2") == 0) o.units_g = 0;
+      else {
+        cli_error(CMD, "--units: expected m/s2 or g, got '%s'", optarg);
+        return CLI_BAD_INPUT;
+      }
+      break;
+    case 'a':
+      if (lv_ride_axis_parse(optarg, &o.axis, &err) != LV_OK) {
+        cli_error(CMD, "--axis: %s", err.message);
+        return CLI_BAD_INPUT;
+      }
+      break;
+    case 'n': o.remove_offset = 0; break;
+    case 'f':
+      if (!cli_parse_double(CMD, "--constant-fraction", optarg, 0.5, 0.999, &o.constant_fraction))
+        return CLI_BAD_INPUT;
+      break;
+    case 'h':
+      if (!cli_parse_double(CMD, "--hysteresis", optarg, 0.0, 10.0, &o.hysteresis))
+        return CLI_BAD_INPUT;
+      break;
+    case 'j': json = 1; break;
+    case 'p': plot = optarg; break;
+    default:
+      cli_error(CMD, "unknown or incomplete option '%s' (liftvib ride --help)", argv[optind - 1]);
+      return CLI_BAD_INPUT;
+    }
+  }
+  if (optind != argc - 1) {
+    cli_error(CMD, optind >= argc ? "no input FILE.csv given (liftvib ride --help)"
+                                  : "exactly one input FILE.csv expected");
+    return CLI_BAD_INPUT;
+  }
+  const char *file = argv[optind];
+  if (o.axis != LV_RIDE_AXIS_Z && !vcolumn) {
+    cli_error(CMD, "--axis %s needs --vertical-column NAME: the travel regions come from the "
+                   "vertical acceleration", lv_ride_axis_name(o.axis));
+    return CLI_BAD_INPUT;
+  }
+  lv_table *tab = NULL;
+  lv_status st = lv_csv_read(file, NULL, &tab, &err);
+  if (st != LV_OK) {
+    cli_report(CMD, st, &err);
+    return CLI_BAD_INPUT;
+  }
+  const double *x = NULL, *t = NULL, *vz = NULL;
+  st = lv_table_require(tab, column, file, &x, &err);
+  if (st == LV_OK) st = lv_table_require(tab, time_column, file, &t, &err);
+  if (st == LV_OK && vcolumn) st = lv_table_require(tab, vcolumn, file, &vz, &err);
+  double *y = NULL, *yv = NULL;
+  size_t ny = 0, nyv = 0;
+  double fs = 0.0, t0 = 0.0;
+  lv_ride_warnings iw = {0}, dummy = {0};
+  if (st == LV_OK) st = lv_ride_resample(t, x, tab->n_rows, &y, &ny, &fs, &t0, &iw, &err);
+  if (st == LV_OK && vz) st = lv_ride_resample(t, vz, tab->n_rows, &yv, &nyv, &fs, &t0, &dummy, &err);
+  if (st != LV_OK) {
+    int rc = cli_report(CMD, st, &err);
+    if (st == LV_ERR_INPUT && strstr(err.message, file) == NULL)
+      fprintf(stderr, "  (in %s, column '%s', time column '%s')\n", file, column, time_column);
+    free(y);
+    free(yv);
+    lv_table_free(tab);
+    return rc;
+  }
+  int resampled = iw.n > 0;
+  for (int i = 0; i < iw.n; i++) cli_warn(CMD, "%s: %s", file, iw.msg[i]);
+  o.t0 = t0;
+  o.vertical = yv;
+  o.keep_signals = plot != NULL;
+  lv_ride_result r;
+  st = lv_ride_evaluate(y, ny, fs, &o, &r, &err);
+  int rc = CLI_OK;
+  if (st != LV_OK) {
+    cli_error(CMD, "%s: %s", file, err.message);
+    rc = lv_status_exit_code(st);
+  } else {
+    for (int i = 0; i < r.warnings.n; i++) cli_warn(CMD, "%s: %s", file, r.warnings.msg[i]);
+    if (json) {
+      lv_status js;
+      write_json(stdout, &r, &o, &iw, file, column, resampled, &err, &js);
+      if (js != LV_OK) {
+        cli_report(CMD, js, &err);
+        rc = CLI_FAIL; /* stdout could not be written */
+      }
+    } else
+      print_summary(&r);
+    if (plot && rc == CLI_OK) {
+      char title[300];
+      snprintf(title, sizeof title, "Ride quality (ISO 18738-1): %s, column %s", file, column);
+      if (make_figure(&r, plot, title, &err) != LV_OK) {
+        cli_report(CMD, err.status, &err);
+        rc = CLI_FAIL;
+      }
+    }
+    lv_ride_result_free(&r);
+  }
+  free(y);
+  free(yv);
+  lv_table_free(tab);
+  return rc;
+}
