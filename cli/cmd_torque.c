@@ -37,6 +37,10 @@ static void usage(FILE *out) {
   signal_cli_usage_common(out);
   fprintf(out,
           "  --currents A,B,C     the three phase current columns, A (required)\n"
+          "  --map MAP.yaml       column mapping and units of a recording (docs/measurements.md);\n"
+          "                       the YAML may name the recording, then FILE.csv is left out\n"
+          "  --map-column SPEC    NAME=COLUMN[:UNIT][*SCALE], repeatable (e.g. omega_m=Enc:rpm);\n"
+          "                       mapped names are then used by the other options\n"
           "harmonics of the constant-speed stage (detected: speed within 3 %% of its maximum,\n"
           "or --from/--to in the file's time): linear trend removed, Hann window, exact two-bin\n"
           "interpolation of frequency and amplitude; orders w.r.t. electrical and shaft rotation:\n"
@@ -49,6 +53,37 @@ static void usage(FILE *out) {
           "  --json               JSON object with the harmonic list on stdout\n"
           "  --plot OUT.png       torque against time and its ripple spectrum\n\n"
           "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n");
+}
+
+/* The recording through a column mapping (--map / --map-column): canonical SI columns and
+ * "t"; the sampling rate from "t" (uniform within 1 %, as signal_cli_load requires). */
+static int load_mapped(const lv_identify_map *m, const char *file, const char *col_a,
+                       signal_cli_input *in) {
+  memset(in, 0, sizeof *in);
+  lv_error err;
+  lv_error_clear(&err);
+  lv_table *raw = NULL;
+  lv_status st = lv_csv_read(file, NULL, &raw, &err);
+  if (st == LV_OK) st = lv_identify_map_apply(m, raw, file, &in->table, &err);
+  lv_table_free(raw);
+  if (st == LV_OK) st = lv_table_require(in->table, col_a, file, &in->x, &err);
+  if (st == LV_OK) st = lv_table_require(in->table, "t", file, &in->t, &err);
+  if (st == LV_OK && in->table->n_rows < 2)
+    st = lv_error_set(&err, LV_ERR_INPUT, "%s: fewer than 2 data rows", file);
+  if (st == LV_OK) {
+    in->n = in->table->n_rows;
+    double dt = (in->t[in->n - 1] - in->t[0]) / (double)(in->n - 1);
+    for (size_t i = 1; st == LV_OK && i < in->n; i++)
+      if (!(dt > 0) || fabs(in->t[i] - in->t[i - 1] - dt) > 0.01 * dt)
+        st = lv_error_set(&err, LV_ERR_INPUT, "%s: time not uniformly sampled at data row %zu",
+                          file, i + 1);
+    in->fs = 1.0 / dt;
+    in->t0 = in->t[0];
+  }
+  if (st == LV_OK) return CLI_OK;
+  cli_report(CMD, st, &err);
+  signal_cli_input_free(in);
+  return st == LV_ERR_NOMEM ? CLI_FAIL : CLI_BAD_INPUT;
 }
 
 static bool split3(const char *arg, char out[3][128]) {
@@ -95,7 +130,14 @@ int cmd_torque(int argc, char **argv) {
                                      {"json", no_argument, 0, 'j'},
                                      {"csv", required_argument, 0, 'o'},
                                      {"plot", required_argument, 0, 'P'},
+                                     {"map", required_argument, 0, 'M'},
+                                     {"map-column", required_argument, 0, 'C'},
                                      {0, 0, 0, 0}};
+  lv_identify_map map;
+  lv_identify_map_init(&map);
+  int mapped = 0;
+  lv_error merr;
+  lv_error_clear(&merr);
   opterr = 0;
   optind = 1;
   int c;
@@ -127,6 +169,22 @@ int cmd_torque(int argc, char **argv) {
     case 'j': json = 1; break;
     case 'o': csv = optarg; break;
     case 'P': plot = optarg; break;
+    case 'M':
+      if (mapped || lv_identify_map_load(optarg, &map, &merr) != LV_OK) {
+        if (mapped) cli_error(CMD, "--map must come before --map-column, once");
+        else cli_report(CMD, merr.status, &merr);
+        return CLI_BAD_INPUT;
+      }
+      mapped = 1;
+      break;
+    case 'C':
+      if (!mapped) map.fs = 0.0;
+      mapped = 1;
+      if (lv_identify_map_add_spec(&map, optarg, &merr) != LV_OK) {
+        cli_report(CMD, merr.status, &merr);
+        return CLI_BAD_INPUT;
+      }
+      break;
     case '?':
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib torque --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;
@@ -151,11 +209,17 @@ int cmd_torque(int argc, char **argv) {
       return CLI_BAD_INPUT;
     else auto_offset = 0;
   }
-  if (optind >= argc || argc - optind > 2) {
+  if (mapped && map.fs <= 0.0 && !map.time_column[0]) {
+    if (a.fs > 0.0) map.fs = a.fs;
+    else snprintf(map.time_column, sizeof map.time_column, "%s", a.time_column);
+  }
+  int nfile = map.file[0] ? 0 : 1; /* the YAML description may name the recording */
+  if (argc - optind < nfile || argc - optind > nfile + 1) {
     cli_error(CMD, "expected FILE.csv [INSTALLATION]");
     return CLI_BAD_INPUT;
   }
-  a.file = argv[optind];
+  a.file = nfile ? argv[optind] : map.file;
+  optind += nfile - 1;
   a.column = cur[0];
   lv_installation inst;
   int rc = cli_load_installation(CMD, argc - optind == 2 ? argv[optind + 1] : NULL, &inst);
@@ -167,7 +231,7 @@ int cmd_torque(int argc, char **argv) {
     return CLI_BAD_INPUT;
   }
   signal_cli_input in;
-  rc = signal_cli_load(CMD, &a, &in);
+  rc = mapped ? load_mapped(&map, a.file, a.column, &in) : signal_cli_load(CMD, &a, &in);
   if (rc != CLI_OK) return rc;
   lv_error err;
   lv_error_clear(&err);

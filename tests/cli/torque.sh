@@ -47,6 +47,27 @@ done
 grep -q "offset 2.4000 rad" <("$bin" torque "$rec" --currents ia,ib,ic --speed-column omega 2>&1) ||
   fail "speed-column offset: expected p * theta0 = 2.4 rad"
 
+# measurement import: the same run in ms, mA and rpm, mapped by a YAML description that names
+# the recording; the table must be the same (units converted exactly up to printed digits)
+awk -F, 'NR == 1 { print "Time_ms,IA_mA,IB_mA,IC_mA,Enc_rpm"; next }
+  { printf "%.12g,%.12g,%.12g,%.12g,%.12g\n", $1 * 1000, $2 * 1000, $3 * 1000, $4 * 1000, $5 * 60 / (2 * 3.14159265358979324) }' \
+  "$rec" >"$scratch/raw.csv"
+cat >"$scratch/map.yaml" <<'YAML'
+file: raw.csv
+time_column: Time_ms
+time_unit: ms
+columns:
+  i_a: {column: IA_mA, unit: mA}
+  i_b: {column: IB_mA, unit: mA}
+  i_c: {column: IC_mA, unit: mA}
+  omega_m: {column: Enc_rpm, unit: rpm}
+YAML
+"$bin" torque --map "$scratch/map.yaml" --currents i_a,i_b,i_c --speed-column omega_m >"$scratch/out" 2>&1 ||
+  fail "torque --map exited $?: $(cat "$scratch/out")"
+check_table "$scratch/out" "torque --map" || fail "$(cat "$scratch/out")"
+"$bin" torque "$scratch/raw.csv" --time-column Time_ms --map-column i_a=IA_mA:furlong --currents i_a,i_b,i_c \
+  >"$scratch/out" 2>&1; [ $? -eq 2 ] && grep -q furlong "$scratch/out" || fail "torque --map-column with a bad unit: $(cat "$scratch/out")"
+
 # CSV columns and the torque itself: K_t i_q reproduces tau (1e-6 N m: 10 digits written)
 "$bin" torque "$rec" --currents ia,ib,ic --angle-column theta --csv "$scratch/tq.csv" \
   --plot "$scratch/tq.png" --json >"$scratch/tq.json" 2>"$scratch/err" || fail "torque --csv exited $?: $(cat "$scratch/err")"
