@@ -99,7 +99,11 @@ static void test_errors(void **state) {
   assert_int_equal(lv_ride_evaluate(a, 300, fs, &o, &r, &err), LV_ERR_INPUT);
   assert_non_null(strstr(err.message, "too short"));
   assert_non_null(strstr(err.message, "at least 2 s"));
-  /* starting in the middle of the travel */
+  /* starting at constant speed: only part of a travel */
+  assert_int_equal(lv_ride_evaluate(a + (size_t)(3.5 * fs), n - (size_t)(3.5 * fs), fs, &o, &r, &err),
+                   LV_ERR_INPUT);
+  assert_non_null(strstr(err.message, "only part of a travel"));
+  /* starting in the middle of the acceleration */
   assert_int_equal(lv_ride_evaluate(a + (size_t)(2.0 * fs), n - (size_t)(2.0 * fs), fs, &o, &r, &err),
                    LV_ERR_INPUT);
   assert_non_null(strstr(err.message, "starts during the travel"));

@@ -334,6 +334,17 @@ lv_status lv_ride_evaluate(const double *a_in, size_t n, double fs, const lv_rid
   for (size_t i = is; i <= ie; i++)
     if (fabs(v[i]) > fabs(v[imax])) imax = i;
   double vmax = fabs(v[imax]), sgn = v[imax] >= 0.0 ? 1.0 : -1.0;
+  /* a whole travel starts and ends at rest: the raw integral returns near zero (a sensor bias
+   * of 0.01 m/s^2 over 20 s leaves 0.2 m/s); a record that starts or ends at speed does not */
+  if (fabs(out->speed_drift) > 0.3 * vmax) {
+    st = lv_error_set(err, LV_ERR_INPUT,
+                      "the acceleration does not integrate back to rest (%.3g m/s left at the "
+                      "stop, peak speed %.3g m/s after correction): the record holds only part "
+                      "of a travel (starting or ending at speed?) or the offset is wrong; "
+                      "record the whole travel with rest before and after it",
+                      out->speed_drift, vmax);
+    goto done;
+  }
   out->direction = (int)sgn;
   out->speed_max = vmax;
 
