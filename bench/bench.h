@@ -12,5 +12,6 @@ void bench_modal_2to1(void);
 void bench_drive(void);
 void bench_io(void);
 void bench_signal(void);
+void bench_travel_lpm(void);
 
 #endif

@@ -27,6 +27,7 @@ static const struct {
     {"drive", bench_drive},
     {"io", bench_io},
     {"signal", bench_signal},
+    {"travel", bench_travel_lpm},
 };
 
 int main(int argc, char **argv) {
