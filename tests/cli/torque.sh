@@ -83,16 +83,26 @@ for key in '"harmonics"' '"frequency_hz"' '"amplitude"' '"order_electrical"' '"o
 done
 head -c 8 "$scratch/tq.png" | grep -q PNG || fail "torque --plot wrote no PNG"
 
-# a liftvib simulate run (when the command exists): its configured ripple orders are found
+# a liftvib simulate run (when the command exists): the built-in rig with its configured ripple
+# (1x shaft, 1x, 2x, 6x, 12x electrical). The ripple acts on the air-gap torque; the currents
+# carry the speed controller's answer to it, so K_t i_q shows every configured order (with
+# closed-loop amplitudes, not the configured ones). The transform itself is checked exactly:
+# i_q from i_a, i_b, i_c and omega_m equals the simulator's i_q column (10 printed digits).
 if "$bin" simulate --help >/dev/null 2>&1; then
   if "$bin" simulate --csv "$scratch/sim.csv" >"$scratch/simout" 2>&1; then
-    "$bin" torque "$scratch/sim.csv" --currents i_a,i_b,i_c --speed-column omega_m \
-      --json >"$scratch/sim.json" 2>"$scratch/err" || fail "torque of simulate output: $(cat "$scratch/err")"
-    # the built-in rig's ripple: orders 6 and 12 electrical, 1 mechanical, 2 electrical
-    for o in 6 12 2; do
-      awk -v o="$o" '/"order_electrical"/ { gsub(/[^0-9.eE+-]/, "", $2); if ($2 > o - 0.05 && $2 < o + 0.05) hit = 1 }
-        END { exit !hit }' "$scratch/sim.json" || fail "simulate ripple order $o electrical not found"
+    "$bin" torque "$scratch/sim.csv" --currents i_a,i_b,i_c --speed-column omega_m --fmax 150 \
+      --json --csv "$scratch/simtq.csv" >"$scratch/sim.json" 2>"$scratch/err" ||
+      fail "torque of simulate output: $(cat "$scratch/err")"
+    for spec in "order_electrical 1" "order_electrical 2" "order_electrical 6" "order_electrical 12" "order_mechanical 1"; do
+      set -- $spec
+      awk -v k="\"$1\"" -v o="$2" '$1 == k":" { v = $2; gsub(/[^0-9.eE+-]/, "", v); if (v > o - 0.02 && v < o + 0.02) hit = 1 }
+        END { exit !hit }' "$scratch/sim.json" || fail "simulate ripple: $1 $2 not found"
     done
+    iq_col=$(head -1 "$scratch/sim.csv" | tr , '\n' | grep -n '^i_q$' | cut -d: -f1)
+    paste -d, "$scratch/simtq.csv" "$scratch/sim.csv" | awk -F, -v c=$((5 + iq_col)) 'NR > 1 {
+      d = $4 - $c; if (d < 0) d = -d; a = $c < 0 ? -$c : $c; if (a > m) m = a; if (d > md) md = d }
+      END { if (md > 1e-7 * m + 1e-9) { print "max |i_q - simulated i_q| " md " of " m; exit 1 } }' ||
+      fail "i_q from the simulated currents differs from the simulated i_q"
   else
     fail "liftvib simulate failed: $(tail -3 "$scratch/simout")"
   fi
