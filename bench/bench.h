@@ -13,5 +13,6 @@ void bench_drive(void);
 void bench_io(void);
 void bench_signal(void);
 void bench_travel_lpm(void);
+void bench_identify(void);
 
 #endif

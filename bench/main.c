@@ -28,6 +28,7 @@ static const struct {
     {"io", bench_io},
     {"signal", bench_signal},
     {"travel", bench_travel_lpm},
+    {"identify", bench_identify},
 };
 
 int main(int argc, char **argv) {
