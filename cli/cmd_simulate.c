@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "liftvib/io.h"
 #include "liftvib/json.h"
+#include "liftvib/ride.h"
 #include "liftvib/travel.h"
 
 static const char *HELP =
@@ -57,7 +58,20 @@ static void print_text(const lv_travel_result *r) {
          s->jac_evals, s->n_states);
 }
 
-static int write_json(const lv_travel_result *r, const char *path) {
+/* ISO 18738-1 values of the simulated car acceleration (absolute, without
+ * gravity, so no offset is removed). NULL when the run holds no whole travel. */
+static lv_ride_result *evaluate_ride(const lv_travel_result *r, lv_ride_result *ride,
+                                     lv_error *err) {
+  lv_ride_options o;
+  lv_ride_options_default(&o);
+  o.remove_offset = 0;
+  o.t0 = r->t[0];
+  if (lv_ride_evaluate(r->a_car, r->n, r->rate, &o, ride, err) != LV_OK) return NULL;
+  return ride;
+}
+
+static int write_json(const lv_travel_result *r, const lv_ride_result *ride,
+                      const lv_error *ride_err, const char *path) {
   lv_error err = {0};
   lv_outfile out;
   lv_status st = lv_outfile_open(&out, path, &err);
@@ -66,6 +80,15 @@ static int write_json(const lv_travel_result *r, const char *path) {
   lv_json_init(&j, out.fp ? out.fp : stdout, 2);
   lv_json_begin_object(&j);
   lv_travel_summary_json(&j, r);
+  lv_json_key(&j, "ride");
+  if (ride) {
+    lv_json_begin_object(&j);
+    lv_ride_result_json(&j, ride);
+    lv_json_end_object(&j);
+  } else {
+    lv_json_null(&j);
+    lv_json_kv_string(&j, "ride_error", ride_err->message);
+  }
   lv_json_end_object(&j);
   st = lv_json_finish(&j, &err);
   if (st != LV_OK) {
@@ -171,13 +194,25 @@ int cmd_simulate(int argc, char **argv) {
     st = lv_travel_write_csv(&res, csv, (int)digits, &err);
     if (st != LV_OK) rc = cli_report("simulate", st, &err);
   }
-  if (rc == CLI_OK && json) rc = write_json(&res, json);
+  lv_ride_result ride_store;
+  lv_error ride_err = {0};
+  lv_ride_result *ride = evaluate_ride(&res, &ride_store, &ride_err);
+  if (!ride) cli_warn("simulate", "no ride-quality values: %s", ride_err.message);
+  if (rc == CLI_OK && json) rc = write_json(&res, ride, &ride_err, json);
   if (rc == CLI_OK && plot) {
     st = lv_travel_plot(&res, plot, &err);
     if (st != LV_OK) rc = cli_report("simulate", st, &err);
   }
   const bool stdout_used = (csv && strcmp(csv, "-") == 0) || (json && strcmp(json, "-") == 0);
-  if (rc == CLI_OK && !stdout_used) print_text(&res);
+  if (rc == CLI_OK && !stdout_used) {
+    print_text(&res);
+    if (ride)
+      printf("ride (ISO 18738-1)      vibration %.4f m/s^2 max pk-pk, %.4f A95 (constant speed);"
+             " acceleration %.3f, deceleration %.3f m/s^2, jerk %.3f m/s^3\n",
+             ride->vibration_max_pk_pk, ride->vibration_a95_pk_pk, ride->acceleration_max,
+             ride->deceleration_max, ride->jerk_max);
+  }
+  if (ride) lv_ride_result_free(ride);
   lv_travel_result_free(&res);
   return rc;
 }

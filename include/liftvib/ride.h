@@ -21,6 +21,7 @@
 
 #include <stddef.h>
 
+#include "liftvib/json.h"
 #include "liftvib/status.h"
 #include "liftvib/weighting.h"
 
@@ -117,6 +118,10 @@ typedef struct {
 lv_status lv_ride_evaluate(const double *a, size_t n, double fs, const lv_ride_options *opt,
                            lv_ride_result *out, lv_error *err);
 void lv_ride_result_free(lv_ride_result *r);
+
+/* Writes the values, where the maximum peak-to-peak lies, the direction and the
+ * region boundaries as members of an open JSON object (NaN as null). */
+void lv_ride_result_json(lv_json *j, const lv_ride_result *r);
 
 /* Puts a time-stamped series t[0..n-1], x[0..n-1] (t in s) onto a uniform grid for
  * lv_ride_evaluate. Steps within 1 % of the median step count as uniform: then x is copied and
