@@ -7,6 +7,7 @@ int cmd_sweep(int argc, char **argv);
 int cmd_check(int argc, char **argv);
 int cmd_resonance(int argc, char **argv);
 int cmd_report(int argc, char **argv);
+int cmd_import(int argc, char **argv);
 int cmd_filter(int argc, char **argv);
 int cmd_psd(int argc, char **argv);
 int cmd_spectrogram(int argc, char **argv);

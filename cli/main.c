@@ -12,6 +12,7 @@ static const cli_command commands[] = {
     {"sweep", "natural frequencies against position over the travel, with plots", cmd_sweep},
     {"simulate", "electromechanical travel simulation (1:1): time series, summary, figures", cmd_simulate},
     {"resonance", "where along the travel machine harmonics meet natural frequencies", cmd_resonance},
+    {"import", "a recording to a liftvib time series: column mapping, units, time", cmd_import},
     {"report", "the full analysis of an installation: figures, summary.json, index.html", cmd_report},
     {"filter", "Butterworth low-, high- or band-pass filtering of a CSV column", cmd_filter},
     {"psd", "power spectral density of a CSV column (Welch or Burg)", cmd_psd},
