@@ -11,7 +11,7 @@
 
 #include "commands.h"
 #include "liftvib/csv.h"
-#include "liftvib/plot.h"
+#include "liftvib/plots.h"
 #include "liftvib/resonance.h"
 #include "liftvib/signal.h"
 #include "signal_cli.h"
@@ -61,44 +61,19 @@ static double column_at(const signal_cli_input *in, const double *col, double t)
   return col[i] * (1.0 - f) + col[i + 1] * f;
 }
 
-/* Natural frequencies along the travel (solid white) and the ripple orders'
- * excitation frequencies (dashed, one colour each) over the heat map. */
-static lv_status overlay_frequencies(lv_panel *p, const lv_installation *inst,
-                                     const signal_cli_input *in, const double *col_rope,
-                                     const double *col_speed, const double *t, size_t nt,
-                                     double fmax, lv_error *err) {
+/* Natural and excitation frequencies at the block times of a travel record. */
+static lv_status overlay_frequencies(const lv_installation *inst, const signal_cli_input *in,
+                                     const double *col_rope, const double *col_speed,
+                                     const double *t, size_t nt, double fmax,
+                                     lv_travel_frequencies *fr, lv_error *err) {
   double *rope = malloc(nt * sizeof *rope), *speed = malloc(nt * sizeof *speed);
-  double *y = malloc(nt * sizeof *y);
-  lv_status st = rope && speed && y ? LV_OK : lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  lv_status st = rope && speed ? LV_OK : lv_error_set(err, LV_ERR_NOMEM, "out of memory");
   for (size_t i = 0; st == LV_OK && i < nt; i++) {
     rope[i] = column_at(in, col_rope, t[i]);
     speed[i] = column_at(in, col_speed, t[i]);
   }
-  lv_travel_frequencies fr;
-  if (st == LV_OK) st = lv_travel_frequencies_compute(inst, t, rope, speed, nt, fmax, &fr, err);
-  if (st == LV_OK) {
-    for (size_t m = 0; m < fr.n_modes; m++) {
-      for (size_t i = 0; i < nt; i++) y[i] = fr.natural_hz[i * fr.n_modes + m];
-      lv_line_style ls = {LV_COLOR_WHITE, LV_LINE_SOLID, 2.0, LV_MARKER_NONE, 0.0,
-                          m == 0 ? "natural frequencies" : NULL};
-      lv_panel_line(p, t, y, nt, &ls);
-    }
-    for (size_t k = 0; k < fr.n_orders; k++) {
-      size_t shown = 0;
-      for (size_t i = 0; i < nt; i++) {
-        double f = fr.excitation_hz[i * fr.n_orders + k];
-        y[i] = f <= fmax ? f : (double)NAN; /* break the line outside the band */
-        shown += f <= fmax;
-      }
-      if (!shown) continue;
-      lv_line_style ls = {LV_PALETTE(k + 1), LV_LINE_DASHED, 1.5, LV_MARKER_NONE, 0.0,
-                          fr.order_label[k]};
-      lv_panel_line(p, t, y, nt, &ls);
-    }
-    lv_panel_set_ylim(p, 0.0, fmax);
-    lv_travel_frequencies_free(&fr);
-  }
-  free(rope), free(speed), free(y);
+  if (st == LV_OK) st = lv_travel_frequencies_compute(inst, t, rope, speed, nt, fmax, fr, err);
+  free(rope), free(speed);
   return st;
 }
 
@@ -228,35 +203,18 @@ int cmd_spectrogram(int argc, char **argv) {
       if (st == LV_OK) st = lv_csv_write(csv, names, cols, 4, m, &err);
     }
     if (st == LV_OK && plot) {
-      if (s.nt < 2) {
-        st = lv_error_set(&err, LV_ERR_INPUT,
-                          "--plot: only %zu block; a heat map needs at least 2 (shorter --block "
-                          "or more --overlap)", s.nt);
-      } else {
-        lv_figure *fig = lv_figure_create(1, 1, 0, 0, &err);
-        if (!fig) {
-          st = err.status;
-        } else {
-          char title[512], cbar[256];
-          snprintf(title, sizeof title, "%s: %s (%s, block %zu, overlap %g)", a.file, a.column,
-                   o.method == LV_SIGNAL_SPEC_BURG ? "Burg" : "STFT", o.block, overlap);
-          snprintf(cbar, sizeof cbar, "PSD (dB re 1 unit²/Hz)");
-          lv_panel *p = lv_figure_panel(fig, 0);
-          lv_panel_set_labels(p, "time (s)", "frequency (Hz)", title);
-          /* colour range: 80 dB below the maximum, so that deep AR troughs do
-           * not compress the scale */
-          double zmax = -INFINITY;
-          for (size_t k = 0; k < m; k++)
-            if (isfinite(db[k]) && db[k] > zmax) zmax = db[k];
-          lv_panel_heatmap(p, s.t, s.nt, s.f, s.nf, db, isfinite(zmax) ? zmax - 80.0 : nan(""),
-                           isfinite(zmax) ? zmax : nan(""), cbar);
-          if (inst)
-            st = overlay_frequencies(p, &installation, &in, col_rope, col_speed, s.t, s.nt,
-                                     s.f[s.nf - 1], &err);
-          if (st == LV_OK) st = lv_figure_save_png(fig, plot, &err);
-          lv_figure_free(fig);
-        }
+      char title[512];
+      snprintf(title, sizeof title, "%s: %s (%s, block %zu, overlap %g)", a.file, a.column,
+               o.method == LV_SIGNAL_SPEC_BURG ? "Burg" : "STFT", o.block, overlap);
+      lv_travel_frequencies fr;
+      int have_fr = 0;
+      if (inst) {
+        st = overlay_frequencies(&installation, &in, col_rope, col_speed, s.t, s.nt,
+                                 s.f[s.nf - 1], &fr, &err);
+        have_fr = st == LV_OK;
       }
+      if (st == LV_OK) st = lv_plot_spectrogram(&s, title, have_fr ? &fr : NULL, 80.0, plot, &err);
+      if (have_fr) lv_travel_frequencies_free(&fr);
     }
     lv_signal_spectrogram_free(&s);
   }

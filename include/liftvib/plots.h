@@ -5,6 +5,7 @@
 
 #include "liftvib/modal.h"
 #include "liftvib/resonance.h"
+#include "liftvib/signal.h"
 #include "liftvib/status.h"
 
 #ifdef __cplusplus
@@ -39,6 +40,15 @@ lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
  * (triangles) marked. */
 lv_status lv_plot_resonance_map(const lv_resonance_map *map, const char *title, const char *path,
                                 lv_error *err);
+
+/* Spectrogram heat map in dB re 1 unit^2/Hz (colour range: the top
+ * dynamic_range_db below the maximum; <= 0: 80 dB), optionally with the
+ * natural frequencies (solid white) and ripple excitation frequencies (dashed,
+ * one colour per order) of `overlay`, whose instants are the spectrogram's
+ * block times. The spectrogram's times are used as they are. */
+lv_status lv_plot_spectrogram(const lv_signal_spectrogram *s, const char *title,
+                              const lv_travel_frequencies *overlay, double dynamic_range_db,
+                              const char *path, lv_error *err);
 
 #ifdef __cplusplus
 }
