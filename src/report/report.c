@@ -4,9 +4,11 @@
  *   1. natural frequencies over the travel, DPM and the thesis LPM overlaid;
  *   2. mode shapes at the start, middle and end of the travel;
  *   3. the resonance map of the reference travel;
- *   4. summary.json with the numbers; 5. index.html, last.
- * Steps that this build cannot do yet (travel simulation, spectrograms,
- * ride quality) are listed in the page and in summary.json as gaps. */
+ *   4. the simulated travel (travel_section.c): time histories, torque ripple
+ *      spectrum, spectrograms with overlays, ride quality, the simulated car
+ *      acceleration at each resonance;
+ *   5. summary.json with the numbers; 6. index.html, last.
+ * What this build cannot do is listed in the page and in summary.json as gaps. */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,6 +17,7 @@
 #include <sys/stat.h>
 
 #include "html.h"
+#include "report_internal.h"
 #include "liftvib/io.h"
 #include "liftvib/json.h"
 #include "liftvib/modal.h"
@@ -23,13 +26,12 @@
 #include "liftvib/resonance.h"
 #include "liftvib_version.h"
 
-#define N_STEPS 5
+#define N_STEPS 6
 
+/* Always missing in this build; the travel section adds its own when it is skipped. */
 static const char *const GAPS[] = {
-    "travel simulation with the motor and its controllers (LPM and DPM), with the "
-    "spectrograms of car and counterweight acceleration and the torque ripple spectrum",
-    "ISO 18738-1 ride-quality values of the simulated travel",
-    "simulated car acceleration at each resonance of the map",
+    "travel simulation with the distributed-parameter (Galerkin) rope model: the simulated "
+    "travel shown is the lumped-parameter model",
 };
 #define N_GAPS (sizeof GAPS / sizeof GAPS[0])
 
@@ -40,25 +42,7 @@ void lv_report_options_default(lv_report_options *opt) {
   opt->sweep_points = 300;
 }
 
-typedef struct {
-  double car_rope, cw_rope;
-  lv_modes dpm, lpm;
-  lv_network net;
-} shape_position;
-
-typedef struct {
-  const lv_installation *inst;
-  const lv_report_options *opt;
-  const char *dir;
-  char path[4096];
-  double from, to; /* car-side rope lengths of the travel */
-  lv_sweep sweep[2];
-  shape_position pos[3];
-  lv_resonance_map map;
-  int have_map;
-} report;
-
-static const char *in_dir(report *r, const char *file) {
+const char *lv_report_path(report *r, const char *file) {
   snprintf(r->path, sizeof r->path, "%s/%s", r->dir, file);
   return r->path;
 }
@@ -98,15 +82,15 @@ static lv_status step_sweep(report *r, lv_error *err) {
   /* 2:1: the five lowest non-zero modes as in thesis Fig 7.5; 1:1: two (Fig 4.7) */
   size_t n_low = r->inst->roping == LV_ROPING_2TO1 ? 5 : 2;
   lv_status st = lv_plot_sweep_lowest(sw, labels, 2, LV_SWEEP_BY_CAR_ROPE, n_low, NULL, title,
-                                      in_dir(r, "sweep.png"), err);
-  if (st == LV_OK) st = lv_sweep_write_csv(in_dir(r, "sweep.csv"), r->sweep, models, 2, err);
+                                      lv_report_path(r, "sweep.png"), err);
+  if (st == LV_OK) st = lv_sweep_write_csv(lv_report_path(r, "sweep.csv"), r->sweep, models, 2, err);
   return st;
 }
 
 static lv_status step_shapes(report *r, lv_error *err) {
   static const char *const names[3] = {"start", "middle", "end"};
   for (int k = 0; k < 3; k++) {
-    shape_position *p = &r->pos[k];
+    report_position *p = &r->pos[k];
     p->car_rope = r->from + (r->to - r->from) * 0.5 * k;
     lv_position pos;
     lv_status st = lv_position_from_car_rope(r->inst, p->car_rope, &pos, err);
@@ -127,7 +111,7 @@ static lv_status step_shapes(report *r, lv_error *err) {
              r->inst->name, names[k], p->car_rope);
     size_t first = p->dpm.n_rigid;
     st = lv_plot_mode_shapes(&p->net, &p->dpm, &p->lpm, "LPM N=1", first, 4, title,
-                             in_dir(r, file), err);
+                             lv_report_path(r, file), err);
     if (st != LV_OK) return st;
   }
   return LV_OK;
@@ -140,7 +124,7 @@ static lv_status step_resonance(report *r, lv_error *err) {
   r->have_map = 1;
   char title[400];
   snprintf(title, sizeof title, "%s: resonance map", r->inst->name);
-  return lv_plot_resonance_map(&r->map, title, in_dir(r, "resonance.png"), err);
+  return lv_plot_resonance_map(&r->map, title, lv_report_path(r, "resonance.png"), err);
 }
 
 /* ---- summary.json ------------------------------------------------------- */
@@ -163,7 +147,7 @@ static void json_installation(lv_json *j, const lv_installation *in, const char 
 
 static lv_status write_summary(report *r, lv_error *err) {
   lv_outfile out;
-  lv_status st = lv_outfile_open(&out, in_dir(r, "summary.json"), err);
+  lv_status st = lv_outfile_open(&out, lv_report_path(r, "summary.json"), err);
   if (st != LV_OK) return st;
   lv_json j;
   lv_json_init(&j, out.fp, 2);
@@ -173,7 +157,7 @@ static lv_status write_summary(report *r, lv_error *err) {
   lv_json_key(&j, "modal");
   lv_json_begin_array(&j);
   for (int k = 0; k < 3; k++) {
-    const shape_position *p = &r->pos[k];
+    const report_position *p = &r->pos[k];
     lv_json_begin_object(&j);
     lv_json_kv_number(&j, "car_rope", p->car_rope);
     lv_json_kv_number(&j, "counterweight_rope", p->cw_rope);
@@ -198,14 +182,18 @@ static lv_status write_summary(report *r, lv_error *err) {
     lv_json_kv_number(&j, "natural_hz", res->natural_hz);
     lv_json_kv_bool(&j, "crossing", res->crossing);
     lv_json_kv_number(&j, "car_speed", res->car_speed);
+    lv_json_key(&j, "car_acceleration");
+    lv_json_number_or_null(&j, r->travel.resonance_accel ? r->travel.resonance_accel[i] : (double)NAN);
     lv_json_end_object(&j);
   }
   lv_json_end_array(&j);
   lv_json_kv_number(&j, "resonance_margin", r->opt->margin);
+  lv_report_travel_json(&j, r);
   lv_json_key(&j, "gaps");
   lv_json_begin_array(&j);
   for (size_t g = 0; g < N_GAPS; g++) lv_json_string(&j, GAPS[g]);
   if (!r->have_map) lv_json_string(&j, "resonance map: the installation has no motor or travel block");
+  if (!r->travel.done) lv_json_string(&j, r->travel.skipped);
   lv_json_end_array(&j);
   lv_json_end_object(&j);
   st = lv_json_finish(&j, err);
@@ -269,7 +257,7 @@ static void html_modal(FILE *fp, const report *r) {
   fputs("</tr>\n", fp);
   static const char *const names[3] = {"start", "middle", "end"};
   for (int k = 0; k < 3; k++) {
-    const shape_position *p = &r->pos[k];
+    const report_position *p = &r->pos[k];
     for (int mdl = 0; mdl < 2; mdl++) {
       const lv_modes *m = mdl ? &p->lpm : &p->dpm;
       fprintf(fp, "<tr><td>%s</td><td class=num>%.3f</td><td>%s</td>", names[k], p->car_rope,
@@ -295,25 +283,32 @@ static void html_resonance(FILE *fp, const report *r) {
   lv_html_figure(fp, "resonance.png",
                  "Natural frequencies (solid) and machine excitation orders at the speed the car "
                  "has at each position (dashed); crossings and near approaches marked");
-  fprintf(fp, "<p>%zu crossings and near approaches (within %.0f %%) along the reference travel:</p>\n",
+  fprintf(fp, "<p>%zu crossings and near approaches (within %.0f %%) along the reference travel. "
+              "The last column is the amplitude of the simulated car acceleration at the excitation "
+              "frequency (within 3 %%) in a 1 s window around that instant (- when the window does "
+              "not fit in the record or no simulation ran):</p>\n",
           r->map.n_resonances, 100.0 * r->opt->margin);
   fputs("<table><tr><th>time (s)</th><th>car rope (m)</th><th>speed (m/s)</th><th>order</th>"
-        "<th>mode</th><th>excitation (Hz)</th><th>natural (Hz)</th><th>kind</th></tr>\n", fp);
+        "<th>mode</th><th>excitation (Hz)</th><th>natural (Hz)</th><th>kind</th>"
+        "<th>simulated car acceleration (m/s²)</th></tr>\n", fp);
   for (size_t i = 0; i < r->map.n_resonances; i++) {
     const lv_resonance *res = &r->map.resonances[i];
     fprintf(fp, "<tr><td class=num>%.3f</td><td class=num>%.3f</td><td class=num>%.3f</td>"
                 "<td>%gx %s</td><td class=num>%zu</td><td class=num>%.3f</td><td class=num>%.3f</td>"
-                "<td>%s</td></tr>\n",
+                "<td>%s</td>",
             res->time, res->car_rope, res->car_speed, res->order,
             lv_installation_ripple_reference_str(res->reference), res->mode, res->excitation_hz,
             res->natural_hz, res->crossing ? "crossing" : "near approach");
+    double acc = r->travel.resonance_accel ? r->travel.resonance_accel[i] : (double)NAN;
+    if (isnan(acc)) fputs("<td>-</td></tr>\n", fp);
+    else fprintf(fp, "<td class=num>%.4f</td></tr>\n", acc);
   }
   fputs("</table>\n", fp);
 }
 
 static lv_status write_index(report *r, lv_error *err) {
   lv_outfile out;
-  lv_status st = lv_outfile_open(&out, in_dir(r, "index.html"), err);
+  lv_status st = lv_outfile_open(&out, lv_report_path(r, "index.html"), err);
   if (st != LV_OK) return st;
   FILE *fp = out.fp;
   char title[400];
@@ -322,16 +317,22 @@ static lv_status write_index(report *r, lv_error *err) {
   fprintf(fp, "<p>liftvib %s &middot; %s roping &middot; numbers in <a href=\"summary.json\">"
               "summary.json</a></p>\n",
           LIFTVIB_VERSION_STRING, roping_str(r->inst));
-  fputs("<div class=gap><b>Not in this report yet</b> (this build of liftvib cannot compute them):<ul>", fp);
+  fputs("<div class=gap><b>Not in this report</b> (this build of liftvib cannot compute it):<ul>", fp);
   for (size_t g = 0; g < N_GAPS; g++) {
     fputs("<li>", fp);
     lv_html_text(fp, GAPS[g]);
+    fputs("</li>", fp);
+  }
+  if (!r->travel.done) {
+    fputs("<li>travel simulation, spectrograms, torque ripple spectrum and ride quality: ", fp);
+    lv_html_text(fp, r->travel.skipped);
     fputs("</li>", fp);
   }
   fputs("</ul></div>\n", fp);
   html_installation(fp, r);
   html_modal(fp, r);
   html_resonance(fp, r);
+  lv_report_travel_html(fp, r);
   lv_html_end(fp);
   return lv_outfile_commit(&out, err);
 }
@@ -344,6 +345,7 @@ static void free_report(report *r) {
     lv_modes_free(&r->pos[k].lpm);
   }
   lv_resonance_map_free(&r->map);
+  lv_report_travel_free(r);
 }
 
 lv_status lv_report_write(const lv_installation *inst, const char *out_dir,
@@ -365,9 +367,11 @@ lv_status lv_report_write(const lv_installation *inst, const char *out_dir,
   if (st == LV_OK) st = step_shapes(&r, err);
   if (st == LV_OK) progress(&r, 3, "resonance map");
   if (st == LV_OK) st = step_resonance(&r, err);
-  if (st == LV_OK) progress(&r, 4, "summary.json");
+  if (st == LV_OK) progress(&r, 4, "travel simulation, spectrograms and ride quality");
+  if (st == LV_OK) st = lv_report_travel(&r, err);
+  if (st == LV_OK) progress(&r, 5, "summary.json");
   if (st == LV_OK) st = write_summary(&r, err);
-  if (st == LV_OK) progress(&r, 5, "index.html");
+  if (st == LV_OK) progress(&r, 6, "index.html");
   if (st == LV_OK) st = write_index(&r, err);
   free_report(&r);
   return st;

@@ -11,17 +11,32 @@ fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
 out="$scratch/lab"
 "$bin" report --out "$out" >"$scratch/stdout" 2>"$scratch/stderr" || fail "report exited $?: $(cat "$scratch/stderr")"
 [ "$(cat "$scratch/stdout")" = "$out/index.html" ] || fail "report does not print the index path"
-grep -q "\[1/5\]" "$scratch/stderr" || fail "no progress shown"
-for f in index.html summary.json sweep.png sweep.csv shapes-start.png shapes-middle.png shapes-end.png resonance.png; do
+grep -q "\[1/6\]" "$scratch/stderr" || fail "no progress shown"
+for f in index.html summary.json sweep.png sweep.csv shapes-start.png shapes-middle.png shapes-end.png \
+  resonance.png travel-speed.png travel-accel.png travel-torque.png ripple-psd.png spectrogram-car.png \
+  spectrogram-cw.png; do
   [ -s "$out/$f" ] || fail "missing $f"
 done
 for k in liftvib_version installation modal resonances gaps '"order"' '"reference"' '"mode"' \
-  '"car_rope"' '"time"' '"excitation_hz"' '"natural_hz"'; do
+  '"car_rope"' '"time"' '"excitation_hz"' '"natural_hz"' '"car_acceleration"' '"simulation"' \
+  '"vibration_max_pk_pk"' '"energy_balance_residual"'; do
   grep -q "$k" "$out/summary.json" || fail "summary.json lacks $k"
 done
 if command -v python3 >/dev/null; then
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["resonances"]' "$out/summary.json" ||
     fail "summary.json does not parse or has no resonances"
+  # The 2x electrical order runs close to the second natural frequency during the whole
+  # constant-speed stage (thesis section 5.3.3): the simulated car acceleration there must be
+  # far above that at the brief crossings of the start (every value is an amplitude in m/s^2).
+  python3 - "$out/summary.json" <<'PY' || fail "resonance amplitudes not plausible"
+import json, sys
+d = json.load(open(sys.argv[1]))
+near = [r for r in d["resonances"] if r["order"] == 2 and r["reference"] == "electrical" and not r["crossing"]]
+assert near and near[0]["car_acceleration"] > 0.1, near
+# one spectral component cannot exceed the peak of the whole signal
+assert near[0]["car_acceleration"] <= 1.05 * d["simulation"]["car_acceleration_max"], near
+assert d["simulation"]["energy_balance_residual"] < 1e-6
+PY
 fi
 ls -a "$out" | grep -q "\.tmp\." && fail "temporary files left in the report"
 # 2:1 and a realistic lift work too

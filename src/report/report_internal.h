@@ -1,0 +1,56 @@
+/* Internal: the state of one report run, shared by its sections. */
+#ifndef LIFTVIB_REPORT_INTERNAL_H
+#define LIFTVIB_REPORT_INTERNAL_H
+
+#include <stdio.h>
+
+#include "liftvib/json.h"
+#include "liftvib/modal.h"
+#include "liftvib/report.h"
+#include "liftvib/resonance.h"
+#include "liftvib/ride.h"
+#include "liftvib/travel.h"
+
+typedef struct {
+  double car_rope, cw_rope;
+  lv_modes dpm, lpm;
+  lv_network net;
+} report_position;
+
+/* The simulated travel and what is read from it. */
+typedef struct {
+  int done;                 /* the simulation ran */
+  char skipped[256];        /* why not, when !done */
+  lv_travel_result res;
+  int have_ride;
+  lv_ride_result ride;
+  char ride_error[LV_ERROR_MSG_MAX];
+  double *resonance_accel;  /* [n_resonances] car acceleration amplitude, m/s^2 (NaN: none) */
+  size_t n_ripple_lines;
+  double ripple_hz[64];     /* ripple frequencies at the cruise speed */
+  char ripple_label[64][48];
+} report_travel;
+
+typedef struct {
+  const lv_installation *inst;
+  const lv_report_options *opt;
+  const char *dir;
+  char path[4096];
+  double from, to; /* car-side rope lengths of the travel */
+  lv_sweep sweep[2];
+  report_position pos[3];
+  lv_resonance_map map;
+  int have_map;
+  report_travel travel;
+} report;
+
+/* DIR/file (a buffer inside r, valid until the next call). */
+const char *lv_report_path(report *r, const char *file);
+
+/* The travel section: simulation, figures, ride values, resonance amplitudes. */
+lv_status lv_report_travel(report *r, lv_error *err);
+void lv_report_travel_html(FILE *fp, const report *r);
+void lv_report_travel_json(lv_json *j, const report *r);
+void lv_report_travel_free(report *r);
+
+#endif

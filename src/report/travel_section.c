@@ -1,0 +1,255 @@
+/* The report's travel section: the simulated travel (LPM, thesis 5-DOF model with
+ * the drive in the loop), its figures, the torque ripple spectrum, spectrograms of
+ * the car and counterweight accelerations with the natural and excitation
+ * frequencies traced over them, the ISO 18738-1 values, and the simulated car
+ * acceleration at each resonance of the map. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "html.h"
+#include "liftvib/plot.h"
+#include "liftvib/plots.h"
+#include "liftvib/signal.h"
+#include "report_internal.h"
+
+#define SPEC_FMAX 128.0 /* Hz, the thesis's band */
+
+/* Value of a uniformly sampled series at time t (linear interpolation). */
+static double series_at(const lv_travel_result *res, const double *x, double t) {
+  double p = (t - res->t[0]) * res->rate;
+  if (p <= 0.0) return x[0];
+  size_t i = (size_t)p;
+  if (i + 1 >= res->n) return x[res->n - 1];
+  return x[i] + (x[i + 1] - x[i]) * (p - (double)i);
+}
+
+/* Amplitude of the tone near f (within +-3 %) in x around time t: a 1 s Hann
+ * window, the largest |DFT| in the band, scaled so that A sin(2 pi f t) gives A. */
+static double local_amplitude(const lv_travel_result *res, const double *x, double t, double f) {
+  size_t half = (size_t)(0.5 * res->rate);
+  double c = (t - res->t[0]) * res->rate;
+  if (c < (double)half || c + (double)half >= (double)res->n || !(f > 0.0)) return NAN;
+  size_t i0 = (size_t)c - half, len = 2 * half;
+  double best = 0.0, wsum = 0.0;
+  for (size_t k = 0; k < len; k++) wsum += 0.5 - 0.5 * cos(2.0 * M_PI * (double)k / (double)(len - 1));
+  for (double g = 0.97 * f; g <= 1.03 * f; g += 0.002 * f) {
+    double re = 0.0, im = 0.0;
+    for (size_t k = 0; k < len; k++) {
+      double w = 0.5 - 0.5 * cos(2.0 * M_PI * (double)k / (double)(len - 1));
+      double ph = 2.0 * M_PI * g * (double)k / res->rate;
+      re += w * x[i0 + k] * cos(ph);
+      im -= w * x[i0 + k] * sin(ph);
+    }
+    double a = 2.0 * sqrt(re * re + im * im) / wsum;
+    if (a > best) best = a;
+  }
+  return best;
+}
+
+static lv_status ripple_spectrum(report *r, lv_error *err) {
+  report_travel *tr = &r->travel;
+  const lv_travel_result *res = &tr->res;
+  const lv_travel_summary *s = &res->summary;
+  size_t i0 = (size_t)ceil((s->t_cruise0 - res->t[0]) * res->rate);
+  size_t i1 = (size_t)floor((s->t_cruise1 - res->t[0]) * res->rate);
+  if (!(s->t_cruise1 > s->t_cruise0) || i1 <= i0 + 64) return LV_OK; /* no cruise: no spectrum */
+  lv_signal_welch_opts o;
+  lv_signal_welch_opts_default(&o);
+  size_t seg = 64;
+  while (seg * 2 <= (i1 - i0) / 2) seg *= 2;
+  o.segment = seg;
+  double *f = NULL, *psd = NULL;
+  size_t nf = 0;
+  lv_status st = lv_signal_welch(res->torque_ripple + i0, i1 - i0, res->rate, &o, &f, &psd, &nf, err);
+  if (st != LV_OK) return st;
+  double fmax = 0.0;
+  for (size_t k = 0; k < tr->n_ripple_lines; k++) fmax = fmax > tr->ripple_hz[k] ? fmax : tr->ripple_hz[k];
+  fmax = fmax > 0.0 ? 1.3 * fmax : 100.0;
+  size_t nshow = 0;
+  while (nshow < nf && f[nshow] <= fmax) nshow++;
+  for (size_t k = 0; k < nf; k++) psd[k] = lv_signal_db(psd[k]);
+  lv_figure *fig = lv_figure_create(1, 1, 1200, 600, err);
+  if (!fig) st = err ? err->status : LV_ERR_NOMEM;
+  if (fig) {
+    lv_figure_set_title(fig, "Torque ripple in the constant-speed stage (Welch PSD)");
+    lv_panel *p = lv_figure_panel(fig, 0);
+    lv_panel_set_labels(p, "frequency (Hz)", "PSD (dB re 1 (N m)²/Hz)", NULL);
+    lv_panel_plot(p, f, psd, nshow > 1 ? nshow : nf, "torque ripple");
+    for (size_t k = 0; k < tr->n_ripple_lines; k++) {
+      lv_line_style ls = {LV_PALETTE(k + 1), LV_LINE_DASHED, 1.0, LV_MARKER_NONE, 0.0, tr->ripple_label[k]};
+      lv_panel_vline(p, tr->ripple_hz[k], &ls);
+    }
+    st = lv_figure_save_png(fig, lv_report_path(r, "ripple-psd.png"), err);
+    lv_figure_free(fig);
+  }
+  free(f), free(psd);
+  return st;
+}
+
+static lv_status spectrogram_of(report *r, const double *x, const char *what, const char *file,
+                                lv_error *err) {
+  const lv_travel_result *res = &r->travel.res;
+  lv_signal_spec_opts o;
+  lv_signal_spec_opts_default(&o); /* Burg, block 200, 90 %, order 150 */
+  o.fmax = SPEC_FMAX < 0.5 * res->rate ? SPEC_FMAX : 0.0;
+  lv_signal_spectrogram s;
+  lv_status st = lv_signal_spectrogram_compute(x, res->n, res->rate, &o, &s, err);
+  if (st != LV_OK) return st;
+  for (size_t i = 0; i < s.nt; i++) s.t[i] += res->t[0];
+  double *rope = malloc(s.nt * sizeof *rope), *v = malloc(s.nt * sizeof *v);
+  lv_travel_frequencies fr;
+  int have = 0;
+  if (!rope || !v) st = lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  for (size_t i = 0; st == LV_OK && i < s.nt; i++) {
+    rope[i] = series_at(res, res->car_rope, s.t[i]);
+    v[i] = series_at(res, res->v_car, s.t[i]);
+  }
+  if (st == LV_OK) st = lv_travel_frequencies_compute(r->inst, s.t, rope, v, s.nt, s.f[s.nf - 1], &fr, err);
+  have = st == LV_OK;
+  char title[256];
+  snprintf(title, sizeof title, "%s acceleration, simulated travel (Burg, block %zu, overlap %g, order %d)",
+           what, o.block, o.overlap, o.order);
+  if (st == LV_OK) st = lv_plot_spectrogram(&s, title, &fr, 80.0, lv_report_path(r, file), err);
+  if (have) lv_travel_frequencies_free(&fr);
+  free(rope), free(v);
+  lv_signal_spectrogram_free(&s);
+  return st;
+}
+
+lv_status lv_report_travel(report *r, lv_error *err) {
+  report_travel *tr = &r->travel;
+  const lv_installation *in = r->inst;
+  if (in->roping != LV_ROPING_1TO1) {
+    snprintf(tr->skipped, sizeof tr->skipped,
+             "the travel simulation supports 1:1 roping only in this build");
+    return LV_OK;
+  }
+  if (!in->has_motor || !in->has_travel) {
+    snprintf(tr->skipped, sizeof tr->skipped, "the installation has no motor or travel block");
+    return LV_OK;
+  }
+  lv_travel_options o = lv_travel_options_default();
+  lv_status st = lv_travel_simulate(in, &o, &tr->res, err);
+  if (st != LV_OK) return st;
+  tr->done = 1;
+  for (size_t k = 0; k < in->n_ripple && k < 64; k++) {
+    lv_drive_params par;
+    if (lv_drive_params_from_installation(in, 1.0, &par, NULL) != LV_OK) break;
+    tr->ripple_hz[k] = lv_drive_ripple_frequency(&par, k, tr->res.summary.speed_peak);
+    snprintf(tr->ripple_label[k], sizeof tr->ripple_label[k], "%gx %s, %.1f Hz", in->ripple[k].order,
+             lv_installation_ripple_reference_str(in->ripple[k].reference), tr->ripple_hz[k]);
+    tr->n_ripple_lines = k + 1;
+  }
+  st = lv_travel_plot(&tr->res, lv_report_path(r, "travel"), err);
+  if (st == LV_OK) st = ripple_spectrum(r, err);
+  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "Car", "spectrogram-car.png", err);
+  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_cw, "Counterweight", "spectrogram-cw.png", err);
+  if (st != LV_OK) return st;
+  lv_ride_options ro;
+  lv_ride_options_default(&ro);
+  ro.remove_offset = 0; /* the simulated acceleration has no gravity */
+  ro.t0 = tr->res.t[0];
+  lv_error rerr;
+  lv_error_clear(&rerr);
+  tr->have_ride = lv_ride_evaluate(tr->res.a_car, tr->res.n, tr->res.rate, &ro, &tr->ride, &rerr) == LV_OK;
+  if (!tr->have_ride) snprintf(tr->ride_error, sizeof tr->ride_error, "%s", rerr.message);
+  if (r->have_map && r->map.n_resonances) {
+    tr->resonance_accel = malloc(r->map.n_resonances * sizeof(double));
+    if (!tr->resonance_accel) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+    for (size_t i = 0; i < r->map.n_resonances; i++) {
+      const lv_resonance *res = &r->map.resonances[i];
+      tr->resonance_accel[i] = local_amplitude(&tr->res, tr->res.a_car, res->time, res->excitation_hz);
+    }
+  }
+  return LV_OK;
+}
+
+void lv_report_travel_free(report *r) {
+  report_travel *tr = &r->travel;
+  if (tr->done) lv_travel_result_free(&tr->res);
+  if (tr->have_ride) lv_ride_result_free(&tr->ride);
+  free(tr->resonance_accel);
+  memset(tr, 0, sizeof *tr);
+}
+
+static void ride_row(FILE *fp, const char *what, double v, const char *unit) {
+  if (isnan(v)) lv_html_row(fp, what, "-");
+  else lv_html_row(fp, what, "%.4g %s", v, unit);
+}
+
+void lv_report_travel_html(FILE *fp, const report *r) {
+  const report_travel *tr = &r->travel;
+  fputs("<h2>Simulated travel</h2>\n", fp);
+  if (!tr->done) {
+    fputs("<p class=gap>No travel simulation: ", fp);
+    lv_html_text(fp, tr->skipped);
+    fputs(".</p>\n", fp);
+    return;
+  }
+  const lv_travel_summary *s = &tr->res.summary;
+  fprintf(fp, "<p>Lumped-parameter rope model with %d node(s) per side (the thesis's 5-DOF model "
+              "for 1), the PMSM with its cascaded PI control and the configured torque ripple in the "
+              "loop, sampled at %g Hz. Energy balance residual %.2g (relative).</p>\n",
+          tr->res.masses, tr->res.rate, s->energy_residual_rel);
+  fputs("<table>\n", fp);
+  lv_html_row(fp, "travel time", "%.3f s (%.3f to %.3f s)", s->travel_time, s->t_start, s->t_stop);
+  lv_html_row(fp, "constant speed", "%.3f m/s from %.3f to %.3f s", s->speed_peak, s->t_cruise0, s->t_cruise1);
+  lv_html_row(fp, "max speed error", "%.4g m/s", s->max_speed_error);
+  lv_html_row(fp, "car acceleration (cruise)", "%.4g m/s² max, %.4g m/s² rms", s->a_car_max, s->a_car_rms);
+  lv_html_row(fp, "counterweight acceleration (cruise)", "%.4g m/s² max, %.4g m/s² rms", s->a_cw_max, s->a_cw_rms);
+  fputs("</table>\n", fp);
+  lv_html_figure(fp, "travel-speed.png", "Reference and simulated speed with the rope lengths (thesis Fig 5.8)");
+  lv_html_figure(fp, "travel-accel.png", "Car and counterweight accelerations (thesis Figs 5.10-5.11)");
+  lv_html_figure(fp, "travel-torque.png", "Machine torque");
+  fputs("<h2>Torque ripple spectrum</h2>\n", fp);
+  lv_html_figure(fp, "ripple-psd.png", "PSD of the torque ripple in the constant-speed stage with the "
+                                       "configured orders at the cruise speed (thesis Fig 5.9)");
+  fputs("<h2>Spectrograms</h2>\n", fp);
+  lv_html_figure(fp, "spectrogram-car.png", "Car acceleration: Burg spectrogram with the natural "
+                                            "frequencies (white) and machine excitation frequencies (dashed)");
+  lv_html_figure(fp, "spectrogram-cw.png", "Counterweight acceleration, as above (thesis Figs 5.12-5.13)");
+  fputs("<h2>Ride quality (ISO 18738-1)</h2>\n", fp);
+  if (!tr->have_ride) {
+    fputs("<p class=gap>No ride-quality values: ", fp);
+    lv_html_text(fp, tr->ride_error);
+    fputs("</p>\n", fp);
+    return;
+  }
+  const lv_ride_result *q = &tr->ride;
+  fputs("<table>\n", fp);
+  ride_row(fp, "vibration max peak-to-peak (Wk, constant speed)", q->vibration_max_pk_pk, "m/s²");
+  ride_row(fp, "vibration A95 peak-to-peak (Wk, constant speed)", q->vibration_a95_pk_pk, "m/s²");
+  ride_row(fp, "vibration max peak-to-peak (whole travel)", q->vibration_travel_max_pk_pk, "m/s²");
+  ride_row(fp, "acceleration max", q->acceleration_max, "m/s²");
+  ride_row(fp, "acceleration A95", q->acceleration_a95, "m/s²");
+  ride_row(fp, "deceleration max", q->deceleration_max, "m/s²");
+  ride_row(fp, "deceleration A95", q->deceleration_a95, "m/s²");
+  ride_row(fp, "jerk max", q->jerk_max, "m/s³");
+  ride_row(fp, "speed max", q->speed_max, "m/s");
+  ride_row(fp, "V95", q->speed_v95, "m/s");
+  ride_row(fp, "travel time", q->travel_time, "s");
+  fputs("</table>\n<p>Regions are found from the signal itself; definitions in the liftvib "
+        "documentation (docs/ride-quality.md).</p>\n", fp);
+}
+
+void lv_report_travel_json(lv_json *j, const report *r) {
+  const report_travel *tr = &r->travel;
+  lv_json_key(j, "simulation");
+  if (!tr->done) {
+    lv_json_null(j);
+    lv_json_kv_string(j, "simulation_skipped", tr->skipped);
+  } else {
+    lv_json_begin_object(j);
+    lv_travel_summary_json(j, &tr->res);
+    lv_json_end_object(j);
+  }
+  lv_json_key(j, "ride");
+  if (tr->have_ride) {
+    lv_json_begin_object(j);
+    lv_ride_result_json(j, &tr->ride);
+    lv_json_end_object(j);
+  } else {
+    lv_json_null(j);
+  }
+}
