@@ -8,6 +8,7 @@ double bench_now(void);
 double bench_cpu(void);
 
 void bench_modal(void);
+void bench_report(void);
 void bench_modal_2to1(void);
 void bench_drive(void);
 void bench_io(void);

@@ -23,6 +23,7 @@ static const struct {
   void (*run)(void);
 } benches[] = {
     {"modal", bench_modal},
+    {"report", bench_report},
     {"modal_2to1", bench_modal_2to1},
     {"drive", bench_drive},
     {"io", bench_io},
