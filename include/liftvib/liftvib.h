@@ -17,6 +17,7 @@
 #include "liftvib/signal.h"
 #include "liftvib/identify.h"
 #include "liftvib/travel.h"
+#include "liftvib/galerkin.h"
 #include "liftvib/weighting.h"
 #include "liftvib/ride.h"
 

@@ -1,0 +1,92 @@
+/* Travel simulation of a 1:1 lift with the distributed-parameter rope model
+ * discretised by Galerkin (Ritz) on the stationary modes (thesis section
+ * 5.2.1, re-derived: docs/model-travel-dpm.md).
+ *
+ * Same autonomous Lagrangian framework as the LPM travel model
+ * (include/liftvib/travel.h, docs/model-travel.md): generalised coordinates
+ * rho = r theta (sheave rim displacement, the rigid-body mode, lengths follow
+ * the ACTUAL rotation) and the amplitudes a_1..a_m (m = modes - 1) of the
+ * elastic stationary 1:1 modes, computed at the current side lengths, in
+ * the elongation field e_s(xi) = sum_k a_k psi_sk(xi; rho) of each side.
+ * The modal quantities (integrals of the shapes and of their rho-derivatives)
+ * are tabulated over the travel and interpolated by cubic splines whose
+ * error is measured at every interval midpoint. Modes are tracked by the
+ * mass-weighted overlap between neighbouring positions (veering).
+ *
+ * Results come in the lv_travel_result of travel.h (CSV, plots, summary
+ * shared with the LPM). */
+#ifndef LIFTVIB_GALERKIN_H
+#define LIFTVIB_GALERKIN_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "liftvib/model.h"
+#include "liftvib/status.h"
+#include "liftvib/travel.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define LV_GALERKIN_MAX_MODES 12 /* modes including the rigid-body mode */
+
+typedef struct {
+  int modes;            /* n >= 1, rigid-body mode included; default 2 */
+  double rate;          /* Hz, output sampling; default 2048 */
+  double rtol;          /* default 1e-8 */
+  bool ripple;          /* default true */
+  double t_end;         /* s; <= 0: the whole profile */
+  bool energy;          /* keep the energy residual column; default true */
+  int max_order;        /* BDF order 1..5; 0: automatic (2, A-stable) */
+  bool modal_damping;   /* add the excess of the modal ratio over the point dampers'
+                           modal share (docs/model-travel-dpm.md s. 6); default true */
+  double table_tol;     /* relative interpolation error bound of the modal table;
+                           default 1e-6 */
+} lv_galerkin_options;
+
+lv_galerkin_options lv_galerkin_options_default(void);
+
+/* The tabulated modal quantities over a range of rho (opaque). */
+typedef struct lv_galerkin_table lv_galerkin_table;
+
+typedef struct {
+  size_t nodes;            /* grid points */
+  double rho_min, rho_max; /* m */
+  double max_interp_error; /* max relative error at the interval midpoints */
+  double min_overlap;      /* min |mass overlap| of a tracked mode between neighbours */
+  size_t solves;           /* stationary modal solutions computed */
+  size_t swaps;            /* grid intervals where tracking differs from frequency order */
+} lv_galerkin_table_info;
+
+/* Builds the table of m = modes - 1 elastic modes for rho in [rho_min,
+ * rho_max] (car rope l_c = car_rope0 - rho). */
+lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double car_rope0,
+                                  double rho_min, double rho_max, double tol,
+                                  lv_galerkin_table **table, lv_error *err);
+void lv_galerkin_table_free(lv_galerkin_table *table);
+void lv_galerkin_table_get_info(const lv_galerkin_table *table, lv_galerkin_table_info *info);
+/* Frequencies (Hz) of the tracked elastic modes at rho, interpolated
+ * (m values), and their values computed directly (NULL to skip). */
+lv_status lv_galerkin_table_frequencies(const lv_galerkin_table *table, double rho,
+                                        double *interp_hz, double *direct_hz, lv_error *err);
+
+/* Runs the travel (as lv_travel_simulate, with the DPM Galerkin model).
+ * res->masses is set to -modes; free with lv_travel_result_free. */
+lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_options *opt,
+                               lv_travel_result *res, lv_error *err);
+
+/* Static equilibrium at rho = 0: holding torque (N m) and modal amplitudes
+ * (modes - 1 values, may be NULL). */
+lv_status lv_galerkin_static(const lv_installation *inst, int modes, double *torque,
+                             double *amp, lv_error *err);
+
+/* Overlay figure PREFIX-compare.png: car and counterweight acceleration of
+ * several results (labels[i]), thesis Figs 5.10-5.11. */
+lv_status lv_galerkin_compare_plot(const lv_travel_result *const *res, const char *const *labels,
+                                   size_t n, const char *prefix, lv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

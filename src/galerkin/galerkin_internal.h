@@ -1,0 +1,76 @@
+/* Internal interface of the DPM Galerkin travel model: the table of modal
+ * quantities (table.c), the mechanics (mech.c) and the driver (simulate.c).
+ * Notation: docs/model-travel-dpm.md. */
+#ifndef LIFTVIB_GALERKIN_INTERNAL_H
+#define LIFTVIB_GALERKIN_INTERNAL_H
+
+#include <stddef.h>
+
+#include "liftvib/galerkin.h"
+
+/* Offsets into the flat vector of tabulated quantities. Per side s (0 car,
+ * 1 counterweight), m elastic modes: vectors A = int psi, AX = int chi,
+ * E = psi(1), EX = chi(1) (m each), matrices [j * m + k]
+ *   P = int psi_j psi_k,  C = int (1-xi)^2 psi_j' psi_k',
+ *   D = int (1-xi) psi_j' psi_k,  DX = int (1-xi) psi_j' chi_k,
+ *   PX = int chi_j psi_k,  XX = int chi_j chi_k,  K = int psi_j' psi_k'
+ * (chi = d psi / d rho at fixed xi, ' = d/dxi); then, once, the extra modal
+ * damping CM (kg/s per unit modal mass, m values) and the frequencies W
+ * (rad/s, m values). */
+enum { GK_A, GK_AX, GK_E, GK_EX, GK_NVEC };
+enum { GK_P, GK_C, GK_D, GK_DX, GK_PX, GK_XX, GK_K, GK_NMAT };
+
+typedef struct {
+  size_t m;                  /* elastic modes */
+  size_t side_len;           /* GK_NVEC m + GK_NMAT m^2 */
+  size_t len;                /* 2 side_len + 2 m */
+} gk_layout;
+
+static inline size_t gk_vec(const gk_layout *L, int side, int which) {
+  return (size_t)side * L->side_len + (size_t)which * L->m;
+}
+static inline size_t gk_mat(const gk_layout *L, int side, int which) {
+  return (size_t)side * L->side_len + GK_NVEC * L->m + (size_t)which * L->m * L->m;
+}
+static inline size_t gk_cm(const gk_layout *L) { return 2 * L->side_len; }
+static inline size_t gk_w(const gk_layout *L) { return 2 * L->side_len + L->m; }
+
+/* Values and rho-derivatives of all tabulated quantities at rho (clamped to
+ * the table range; returns -1 outside it). */
+int gk_table_eval(const lv_galerkin_table *t, double rho, double *val, double *der);
+const gk_layout *gk_table_layout(const lv_galerkin_table *t);
+
+/* The mechanics at one state. */
+typedef struct {
+  const lv_galerkin_table *tab;
+  gk_layout L;
+  size_t nd;                 /* 1 + m */
+  double l0[2], kappa[2];    /* car side: l = l0 - rho (kappa +1); cw: l0 + rho */
+  double mass[2], damper[2];
+  double mu, ea, g, radius, m_sheave, c_sheave;
+  double cm_on;              /* 1: apply the extra modal damping, 0: not */
+  double *mem;               /* scratch */
+  double *val, *der, *M, *Mr, *Ma, *h, *f, *work;
+} gk_mech;
+
+typedef struct {
+  double kinetic, gravity, strain, dissipation;
+  double v_car, v_cw;        /* m/s, up */
+  double a_car, a_cw;        /* m/s^2, up (filled by gk_mech_accel) */
+} gk_energy;
+
+lv_status gk_mech_init(gk_mech *mc, const lv_installation *inst, const lv_galerkin_table *tab,
+                       double car_rope0, bool modal_damping, lv_error *err);
+void gk_mech_free(gk_mech *mc);
+/* qdd from Lagrange's equations; en may be NULL. Returns 0, -1 outside the table. */
+int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, double *qdd,
+                  gk_energy *en);
+/* Energies and the end-body velocities only. */
+int gk_mech_energy(gk_mech *mc, const double *q, const double *qd, gk_energy *en);
+/* Static equilibrium at rho: q[0] = rho, q[1..m]; holding torque. */
+int gk_mech_static(gk_mech *mc, double rho, double *q, double *torque);
+/* Mass matrix (nd x nd) and generalised force at rest, for the linearisation. */
+int gk_mech_mass(gk_mech *mc, const double *q, double *mass);
+int gk_mech_force_at_rest(gk_mech *mc, const double *q, double tau, double *f);
+
+#endif
