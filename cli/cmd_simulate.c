@@ -11,6 +11,7 @@
 #include "liftvib/json.h"
 #include "liftvib/ride.h"
 #include "liftvib/travel.h"
+#include "liftvib/galerkin.h"
 
 static const char *HELP =
     "usage: liftvib simulate [FILE] [options]\n"
@@ -20,7 +21,11 @@ static const char *HELP =
     "the non-stationary rope model whose side lengths follow the sheave rotation.\n"
     "Equations: docs/model-travel.md. 1:1 roping only for now.\n"
     "\n"
-    "  --model lpm             discrete moving-rope model (the only one so far; dpm is planned)\n"
+    "  --model lpm|dpm         discrete moving-rope model (default) or the distributed model\n"
+    "                          by Galerkin on the tracked stationary modes (docs/model-travel-dpm.md)\n"
+    "  --modes n               dpm: modes, rigid-body mode included (default 2)\n"
+    "  --compare PREFIX        LPM (N = 1), DPM n = 2 and DPM n = 5 of the same travel overlaid:\n"
+    "                          PREFIX-compare.png (car and counterweight acceleration)\n"
     "  --lpm-masses N          interior rope nodes per side, 0..1000 (default 1: the 5 degrees\n"
     "                          of freedom of the thesis's 5-DOF model)\n"
     "  --rate HZ               output sampling rate (default 2048; dense output, any rate)\n"
@@ -40,8 +45,13 @@ static const char *HELP =
 
 static void print_text(const lv_travel_result *r) {
   const lv_travel_summary *s = &r->summary;
-  printf("travel simulation, 1:1, LPM with %d rope node(s) per side, %zu samples at %g Hz\n",
-         r->masses, r->n, r->rate);
+  if (r->masses < 0) /* DPM Galerkin (lv_galerkin_simulate sets masses = -modes) */
+    printf("travel simulation, 1:1, DPM with %d modes (rigid-body mode included), %zu samples "
+           "at %g Hz\n",
+           -r->masses, r->n, r->rate);
+  else
+    printf("travel simulation, 1:1, LPM with %d rope node(s) per side, %zu samples at %g Hz\n",
+           r->masses, r->n, r->rate);
   printf("travel time           %10.4f s (from %.4f s to %.4f s)\n", s->travel_time, s->t_start,
          s->t_stop);
   printf("constant speed        %10.4f m/s from %.4f s to %.4f s\n", s->speed_peak, s->t_cruise0,
@@ -99,6 +109,50 @@ static int write_json(const lv_travel_result *r, const lv_ride_result *ride,
   return st == LV_OK ? CLI_OK : cli_report("simulate", st, &err);
 }
 
+/* --compare: LPM N = 1, DPM n = 2 and n = 5 of the same travel, overlaid. */
+static int simulate_compare(const lv_installation *inst, const lv_travel_options *opt,
+                            const char *prefix) {
+  lv_travel_result r[3];
+  lv_error err = {0};
+  bool five = true;
+  lv_travel_options lo = *opt;
+  lo.masses = 1;
+  lv_status st = lv_travel_simulate(inst, &lo, &r[0], &err);
+  for (int k = 1; k < 3; k++) {
+    lv_galerkin_options g = lv_galerkin_options_default();
+    g.modes = k == 1 ? 2 : 5;
+    g.rate = opt->rate;
+    g.rtol = opt->rtol;
+    g.ripple = opt->ripple;
+    g.t_end = opt->t_end;
+    if (st == LV_OK) st = lv_galerkin_simulate(inst, &g, &r[k], &err);
+    else memset(&r[k], 0, sizeof r[k]);
+    if (k == 2 && st == LV_ERR_NUMERIC) {
+      /* n = 5 can fail where a tracked mode meets a close approach the table
+       * cannot resolve (docs/model-travel-dpm.md, "Limits"): fall back to 3 */
+      cli_warn("simulate", "DPM n = 5: %s; comparing with n = 3 instead", err.message);
+      lv_travel_result_free(&r[k]);
+      g.modes = 3;
+      err = (lv_error){0};
+      st = lv_galerkin_simulate(inst, &g, &r[k], &err);
+      five = false;
+    }
+  }
+  if (st == LV_OK) {
+    const lv_travel_result *rp[3] = {&r[0], &r[1], &r[2]};
+    const char *labels[3] = {"LPM N = 1", "DPM n = 2", five ? "DPM n = 5" : "DPM n = 3"};
+    st = lv_galerkin_compare_plot(rp, labels, 3, prefix, &err);
+  }
+  if (st == LV_OK)
+    for (int k = 0; k < 3; k++)
+      printf("%-10s car acceleration rms %.5f max %.5f m/s^2, counterweight rms %.5f max %.5f "
+             "(constant speed)\n",
+             k == 0 ? "LPM N=1" : k == 1 ? "DPM n=2" : five ? "DPM n=5" : "DPM n=3", r[k].summary.a_car_rms,
+             r[k].summary.a_car_max, r[k].summary.a_cw_rms, r[k].summary.a_cw_max);
+  for (int k = 0; k < 3; k++) lv_travel_result_free(&r[k]);
+  return st == LV_OK ? CLI_OK : cli_report("simulate", st, &err);
+}
+
 int cmd_simulate(int argc, char **argv) {
   if (cli_wants_help(argc, argv)) {
     fputs(HELP, stdout);
@@ -111,28 +165,32 @@ int cmd_simulate(int argc, char **argv) {
       {"plot", required_argument, NULL, 'p'},    {"rtol", required_argument, NULL, 't'},
       {"bdf-order", required_argument, NULL, 'o'}, {"no-ripple", no_argument, NULL, 'R'},
       {"duration", required_argument, NULL, 'd'}, {"digits", required_argument, NULL, 'D'},
-      {NULL, 0, NULL, 0}};
+      {"compare", required_argument, NULL, 'C'}, {NULL, 0, NULL, 0}};
   lv_travel_options opt = lv_travel_options_default();
   const char *csv = NULL, *json = NULL, *plot = NULL;
   long digits = LV_CSV_DEFAULT_DIGITS, lval;
-  bool modes_given = false;
+  bool modes_given = false, dpm = false;
+  const char *compare = NULL;
+  lv_galerkin_options gopt = lv_galerkin_options_default();
   int c;
   optind = 1;
   opterr = 0;
   while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
     switch (c) {
     case 'm':
-      if (strcmp(optarg, "dpm") == 0) {
-        cli_error("simulate", "--model dpm: the non-stationary DPM travel is not implemented "
-                              "yet; use --model lpm (with --lpm-masses N for a fine rope)");
-        return CLI_BAD_INPUT;
-      }
-      if (strcmp(optarg, "lpm") != 0) {
-        cli_error("simulate", "--model: expected lpm (or, later, dpm), got '%s'", optarg);
+      dpm = strcmp(optarg, "dpm") == 0;
+      if (!dpm && strcmp(optarg, "lpm") != 0) {
+        cli_error("simulate", "--model: expected lpm or dpm, got '%s'", optarg);
         return CLI_BAD_INPUT;
       }
       break;
-    case 'M': modes_given = true; break;
+    case 'M':
+      modes_given = true;
+      if (!cli_parse_int("simulate", "--modes", optarg, 2, LV_GALERKIN_MAX_MODES, &lval))
+        return CLI_BAD_INPUT;
+      gopt.modes = (int)lval;
+      break;
+    case 'C': compare = optarg; break;
     case 'n':
       if (!cli_parse_int("simulate", "--lpm-masses", optarg, 0, LV_TRAVEL_MAX_MASSES, &lval))
         return CLI_BAD_INPUT;
@@ -167,8 +225,8 @@ int cmd_simulate(int argc, char **argv) {
       return CLI_BAD_INPUT;
     }
   }
-  if (modes_given) {
-    cli_error("simulate", "--modes applies to --model dpm, which is not implemented yet");
+  if (modes_given && !dpm) {
+    cli_error("simulate", "--modes applies to --model dpm");
     return CLI_BAD_INPUT;
   }
   if (optind + 1 < argc) {
@@ -185,7 +243,18 @@ int cmd_simulate(int argc, char **argv) {
   if (rc != CLI_OK) return rc;
   lv_travel_result res;
   lv_error err = {0};
-  lv_status st = lv_travel_simulate(&inst, &opt, &res, &err);
+  if (compare) return simulate_compare(&inst, &opt, compare);
+  lv_status st;
+  if (dpm) {
+    gopt.rate = opt.rate;
+    gopt.rtol = opt.rtol;
+    gopt.ripple = opt.ripple;
+    gopt.t_end = opt.t_end;
+    gopt.max_order = opt.max_order;
+    st = lv_galerkin_simulate(&inst, &gopt, &res, &err);
+  } else {
+    st = lv_travel_simulate(&inst, &opt, &res, &err);
+  }
   if (st != LV_OK) {
     lv_travel_result_free(&res);
     return cli_report("simulate", st, &err);

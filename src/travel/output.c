@@ -50,8 +50,10 @@ lv_status lv_travel_write_csv(const lv_travel_result *res, const char *path, int
 void lv_travel_summary_json(lv_json *j, const lv_travel_result *res) {
   const lv_travel_summary *s = &res->summary;
   lv_json_kv_string(j, "roping", "1:1");
-  lv_json_kv_string(j, "model", "lpm");
-  lv_json_kv_int(j, "lpm_masses", res->masses);
+  /* DPM Galerkin results (src/galerkin) carry masses = -modes */
+  lv_json_kv_string(j, "model", res->masses < 0 ? "dpm" : "lpm");
+  lv_json_kv_int(j, res->masses < 0 ? "dpm_modes" : "lpm_masses",
+                 res->masses < 0 ? -res->masses : res->masses);
   lv_json_kv_number(j, "rate_hz", res->rate);
   lv_json_kv_int(j, "samples", (long long)res->n);
   lv_json_kv_number(j, "duration", res->n ? res->t[res->n - 1] : 0.0);
