@@ -1,0 +1,24 @@
+#!/bin/bash
+# liftvib simulate --model dpm: summary JSON names the model, CSV columns as
+# for the LPM, bad --modes rejected with exit 2, --compare writes the figure.
+set -euo pipefail
+BIN=$1; SRC=$2; OUT=$3
+mkdir -p "$OUT"
+"$BIN" simulate "$SRC/examples/lab-1to1.yaml" --model dpm --modes 2 --duration 2 \
+  --csv "$OUT/dpm.csv" --json "$OUT/dpm.json" > /dev/null
+grep -q '"model": "dpm"' "$OUT/dpm.json"
+grep -q '"dpm_modes": 2' "$OUT/dpm.json"
+head -1 "$OUT/dpm.csv" | grep -q 'a_car'
+[ "$(wc -l < "$OUT/dpm.csv")" -gt 4000 ]
+set +e
+"$BIN" simulate --model dpm --modes 1 > /dev/null 2>&1; rc=$?
+set -e
+[ "$rc" -eq 2 ]
+set +e
+"$BIN" simulate --modes 3 > /dev/null 2>&1; rc=$?
+set -e
+[ "$rc" -eq 2 ]
+"$BIN" simulate "$SRC/examples/lab-1to1.yaml" --compare "$OUT/cmp" --duration 2 > "$OUT/cmp.txt" 2>&1
+[ -s "$OUT/cmp-compare.png" ]
+grep -q 'DPM n=2' "$OUT/cmp.txt"
+echo ok
