@@ -15,5 +15,6 @@ void bench_io(void);
 void bench_signal(void);
 void bench_travel_lpm(void);
 void bench_identify(void);
+void bench_galerkin(void);
 
 #endif

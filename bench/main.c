@@ -30,6 +30,7 @@ static const struct {
     {"signal", bench_signal},
     {"travel", bench_travel_lpm},
     {"identify", bench_identify},
+    {"galerkin", bench_galerkin},
 };
 
 int main(int argc, char **argv) {
