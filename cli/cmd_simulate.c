@@ -265,8 +265,16 @@ int cmd_simulate(int argc, char **argv) {
   }
   lv_ride_result ride_store;
   lv_error ride_err = {0};
-  lv_ride_result *ride = evaluate_ride(&res, &ride_store, &ride_err);
-  if (!ride) cli_warn("simulate", "no ride-quality values: %s", ride_err.message);
+  /* A run cut short by --duration holds no whole travel: no ride values then, and no
+   * warning either (the JSON says why). */
+  lv_ride_result *ride = NULL;
+  if (opt.t_end > 0.0 && opt.t_end < res.profile.total_time) {
+    lv_error_set(&ride_err, LV_ERR_INPUT, "the run stops at %g s, before the travel ends (--duration)",
+                 opt.t_end);
+  } else {
+    ride = evaluate_ride(&res, &ride_store, &ride_err);
+    if (!ride) cli_warn("simulate", "no ride-quality values: %s", ride_err.message);
+  }
   if (rc == CLI_OK && json) rc = write_json(&res, ride, &ride_err, json);
   if (rc == CLI_OK && plot) {
     st = lv_travel_plot(&res, plot, &err);
