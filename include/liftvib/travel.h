@@ -38,6 +38,16 @@ extern "C" {
 #define LV_TRAVEL_MAX_STEP 0.01       /* s, so that no change of the input is stepped over */
 #define LV_TRAVEL_MAX_MASSES 1000     /* upper limit of N (interior nodes per side) */
 
+/* Time integrators (docs/model-travel.md, "Time integration"). */
+typedef enum {
+  LV_TRAVEL_INTEGRATOR_AUTO = 0, /* = BDF */
+  LV_TRAVEL_INTEGRATOR_BDF,      /* CVODE BDF, dense direct Newton (the original method) */
+  LV_TRAVEL_INTEGRATOR_ERK       /* ARKODE explicit Runge-Kutta (ARK4(3)6L explicit table),
+                                    step capped at its stability limit; N <= 2 only; the
+                                    fast choice for the 5-DOF model */
+} lv_travel_integrator;
+#define LV_TRAVEL_ERK_MAX_MASSES 2
+
 typedef struct {
   int masses;    /* N >= 0: interior rope nodes per side (N + 1 elements); default 1 */
   double rate;   /* Hz, output sampling rate (dense output); default 2048 */
@@ -46,6 +56,11 @@ typedef struct {
   double t_end;  /* s; <= 0: the whole profile (dwell, travel, dwell) */
   bool energy;   /* keep the energy columns (always computed for the summary); default true */
   int max_order; /* highest BDF order 1..5; 0 = automatic: 5 for N <= 2, else 2 (A-stable) */
+  lv_travel_integrator integrator; /* default AUTO */
+  /* outputs: accelerations from a right-hand-side evaluation at each output
+   * state (the original way) instead of the dense output's time derivative;
+   * default false */
+  bool accel_from_rhs;
 } lv_travel_options;
 
 lv_travel_options lv_travel_options_default(void);
@@ -89,7 +104,14 @@ typedef struct {
   double *energy_residual; /* J, work - dE - dissipated (NULL when !energy) */
   lv_drive_profile profile;
   lv_travel_summary summary;
+  lv_travel_integrator integrator; /* the method actually used (never AUTO) */
+  size_t restarts;                 /* integrator restarts (segments, controller samples) */
 } lv_travel_result;
+
+/* Name of an integrator ("auto", "bdf", "erk") and the inverse
+ * (returns false for an unknown name). */
+const char *lv_travel_integrator_name(lv_travel_integrator m);
+bool lv_travel_integrator_parse(const char *name, lv_travel_integrator *m);
 
 /* Runs the travel of the installation's travel block (1:1 roping; motor and
  * travel blocks required). Starts in exact static equilibrium at from_car_rope

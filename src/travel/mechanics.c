@@ -277,3 +277,40 @@ void trv_mech_mass_matrix(trv_mech *m, const double *q, double *mass) {
   }
   mass[0] = mrr;
 }
+
+/* The energy terms of side_eval alone, in one pass over the elements: the
+ * kinetic energy is q_dot' M q_dot / 2 with the element sums written out
+ * (sum_j b_j v_j = -kappa [mu (l A.v + sum_e dw (I_a v_a + I_b v_b) / h) + m v_n],
+ * v' M_ww v = mu l sum_e h/3 (v_a^2 + v_a v_b + v_b^2) + m v_n^2). */
+void trv_mech_energy(const trv_mech *m, const double *q, const double *qd, trv_energy *en) {
+  const size_t n = m->n;
+  const double rho = q[0], rhod = qd[0], mu = m->mu, g = m->g;
+  memset(en, 0, sizeof *en);
+  for (int k = 0; k < 2; k++) {
+    const trv_side *s = &m->side[k];
+    const double *w = q + 1 + k * n, *v = qd + 1 + k * n;
+    const double h = s->h, kap = s->kappa, M = s->mass, l = s->l0 - kap * rho;
+    double aw = 0, av = 0, wcw = 0, wkw = 0, dsv = 0, vpv = 0;
+    for (size_t e = 0; e < n; e++) {
+      const double wa = e ? w[e - 1] : 0.0, wb = w[e];
+      const double va = e ? v[e - 1] : 0.0, vb = v[e];
+      const double dw = wb - wa;
+      wcw += s->gam[e] / (h * h) * dw * dw;
+      wkw += dw * dw / h;
+      dsv += dw * (s->ia[e] * va + s->ib[e] * vb) / h;
+      vpv += h / 3.0 * (va * va + va * vb + vb * vb);
+      const double aj = (e + 1 == n) ? 0.5 * h : h;
+      aw += aj * wb;
+      av += aj * vb;
+    }
+    const double vn = v[n - 1], vend = kap * rhod - vn;
+    const double m_rr = mu * (l + 2.0 * aw + wcw / l) + M;
+    const double bv = -kap * (mu * (l * av + dsv) + M * vn);
+    en->kinetic += 0.5 * (m_rr * rhod * rhod + 2.0 * rhod * bv + mu * l * vpv + M * vn * vn);
+    en->gravity += -mu * g * (0.5 * l * l + l * aw) - M * g * (l + w[n - 1]);
+    en->strain += m->ea * wkw / (2.0 * l);
+    en->dissipation += s->damper * vend * vend;
+  }
+  en->kinetic += 0.5 * m->m_sheave * rhod * rhod;
+  en->dissipation += m->c_sheave * rhod * rhod;
+}

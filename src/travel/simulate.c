@@ -1,30 +1,19 @@
-/* Travel simulation driver: drive + non-stationary rope mechanics integrated
- * with CVODE (BDF, dense Newton), outputs sampled on a uniform grid by CVODE's
- * dense output (CVodeGetDky), so the output rate never shrinks the step.
- * Motor work and dissipated energy are integrated as two extra states so
- * that the energy balance can be checked sample by sample. */
+/* Travel simulation driver: drive + non-stationary rope mechanics, sampled
+ * on a uniform output grid by the integrator's dense output, so the output
+ * rate never shrinks the step. Motor work and dissipated energy are
+ * integrated as two extra states so that the energy balance can be checked
+ * sample by sample. The integrators are in integrator.c (choice and
+ * measurements: docs/model-travel.md, "Time integration"). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
+#include <sys/mman.h>
 
 #include "liftvib/travel.h"
 #include "travel_internal.h"
 
-typedef struct {
-  trv_mech mech;
-  lv_drive_params par;
-  lv_drive_profile prof;
-  lv_drive_state st; /* held outputs (discrete control) live here */
-  size_t nd, ndrive, ny;
-  double spc; /* shaft speed per car speed */
-  double *qdd;
-} sim_ctx;
+typedef trv_sim sim_ctx;
 
 lv_travel_options lv_travel_options_default(void) {
   lv_travel_options o = {0};
@@ -35,6 +24,8 @@ lv_travel_options lv_travel_options_default(void) {
   o.t_end = 0.0;
   o.energy = true;
   o.max_order = 0;
+  o.integrator = LV_TRAVEL_INTEGRATOR_AUTO;
+  o.accel_from_rhs = false;
   return o;
 }
 
@@ -49,7 +40,9 @@ static void drive_eval(sim_ctx *c, double t, const double *y, lv_drive_state *ds
   in.theta_m = q[0] / c->mech.radius;
   in.omega_m = qd[0] / c->mech.radius;
   in.omega_ref = mo->speed * c->spc;
-  lv_drive_derivatives(&c->par, &c->st, &in, dst, out);
+  lv_drive_derivatives(&c->par_core, &c->st, &in, dst, out);
+  out->torque_ripple = trv_ripple_eval(&c->ripple, in.theta_m, c->st.i_q, t);
+  out->torque += out->torque_ripple;
 }
 
 static double dissipation_power(const trv_mech *m, const double *qd) {
@@ -59,7 +52,7 @@ static double dissipation_power(const trv_mech *m, const double *qd) {
          m->side[1].damper * vw * vw;
 }
 
-static int rhs(sunrealtype t, N_Vector yv, N_Vector ydv, void *user) {
+int trv_sim_rhs(double t, N_Vector yv, N_Vector ydv, void *user) {
   sim_ctx *c = user;
   const double *y = N_VGetArrayPointer(yv);
   double *yd = N_VGetArrayPointer(ydv);
@@ -97,17 +90,31 @@ typedef struct {
   double res_max, work_max, kin_max;
 } energy_track;
 
-static void record(sim_ctx *c, double t, const double *y, lv_travel_result *r, size_t k,
-                   energy_track *et) {
+/* One output sample from the state y at t. yd, when given, is the dense
+ * output's time derivative: its velocity part is the accelerations (to the
+ * integrator's accuracy), so no right-hand side is evaluated; otherwise the
+ * accelerations come from the mechanics at y (with the torque at y). The
+ * other outputs are algebraic in y: torque from the currents and the angle,
+ * phase currents, energies. */
+static void record(sim_ctx *c, double t, const double *y, const double *yd, lv_travel_result *r,
+                   size_t k, energy_track *et) {
   const size_t nd = c->nd, n = c->mech.n;
   const double rad = c->mech.radius;
-  lv_drive_state dst;
-  lv_drive_output out;
+  const double *q = y, *qd = y + nd, *yi = y + 2 * nd;
   lv_drive_car_motion mo;
   trv_energy en;
-  drive_eval(c, t, y, &dst, &out, &mo);
-  trv_mech_accel(&c->mech, y, y + nd, out.torque, c->qdd, &en);
-  const double *q = y, *qd = y + nd, *a = c->qdd;
+  lv_drive_profile_car(&c->prof, t, &mo);
+  const double theta_m = q[0] / rad, i_d = yi[0], i_q = yi[1];
+  const double ripple = trv_ripple_eval(&c->ripple, theta_m, i_q, t);
+  const double torque = lv_drive_pmsm_torque(&c->par, i_d, i_q) + ripple;
+  const double *a;
+  if (yd) {
+    a = yd + nd;
+  } else {
+    trv_mech_accel(&c->mech, q, qd, torque, c->qdd, NULL);
+    a = c->qdd;
+  }
+  trv_mech_energy(&c->mech, q, qd, &en);
   r->t[k] = t;
   r->car_rope[k] = c->mech.side[0].l0 - q[0];
   r->counterweight_rope[k] = c->mech.side[1].l0 + q[0];
@@ -118,13 +125,11 @@ static void record(sim_ctx *c, double t, const double *y, lv_travel_result *r, s
   r->a_car[k] = a[0] - a[n];
   r->a_cw[k] = -a[0] - a[2 * n];
   r->a_sheave[k] = a[0];
-  r->torque[k] = out.torque;
-  r->torque_ripple[k] = out.torque_ripple;
-  r->i_d[k] = c->st.i_d;
-  r->i_q[k] = c->st.i_q;
-  const double theta_m = q[0] / rad;
-  lv_drive_dq_to_abc(c->par.pole_pairs * theta_m, c->st.i_d, c->st.i_q, &r->i_a[k], &r->i_b[k],
-                     &r->i_c[k]);
+  r->torque[k] = torque;
+  r->torque_ripple[k] = ripple;
+  r->i_d[k] = i_d;
+  r->i_q[k] = i_q;
+  trv_dq_to_abc(c->par.pole_pairs * theta_m, i_d, i_q, &r->i_a[k], &r->i_b[k], &r->i_c[k]);
   r->omega_m[k] = qd[0] / rad;
   const double e = en.kinetic + en.gravity + en.strain;
   const double work = y[c->ny - 2], diss = y[c->ny - 1];
@@ -186,8 +191,23 @@ void lv_travel_result_free(lv_travel_result *res) {
   res->n = 0;
 }
 
+/* One block for all columns. A long 16384 Hz run holds tens of MB: in 4 kB
+ * pages their first-touch faults cost as much as the whole integration
+ * (measured 80 ms for 34 MB), so large blocks are 2 MB aligned and offered
+ * to transparent huge pages. */
+#define HUGE_PAGE ((size_t)2 << 20)
 static lv_status alloc_result(lv_travel_result *r, size_t n, bool energy, lv_error *err) {
-  double *block = malloc((size_t)N_COLS * n * sizeof *block);
+  const size_t bytes = (size_t)N_COLS * n * sizeof(double);
+  double *block = NULL;
+  if (bytes >= 4 * HUGE_PAGE) {
+    void *p = NULL;
+    if (posix_memalign(&p, HUGE_PAGE, bytes) == 0) block = p;
+#ifdef MADV_HUGEPAGE
+    if (block) (void)madvise(block, bytes, MADV_HUGEPAGE); /* advice only: may be refused */
+#endif
+  } else {
+    block = malloc(bytes);
+  }
   if (!block) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory for %zu samples", n);
   for (int k = 0; k < N_COLS; k++) *col_ptr(r, k) = block + (size_t)k * n;
   if (!energy) r->energy_residual = NULL;
@@ -217,26 +237,72 @@ static void set_atol(const sim_ctx *c, double rtol, const double *y0, double tor
   atol[c->ny - 2] = atol[c->ny - 1] = rtol * 1.0; /* J */
 }
 
-/* CVODE's counters restart at every CVodeReInit: add them up. */
-static void add_stats(void *mem, lv_travel_summary *s) {
-  long v;
-  CVodeGetNumSteps(mem, &v);
-  s->steps += v;
-  CVodeGetNumRhsEvals(mem, &v);
-  s->rhs_evals += v;
-  CVodeGetNumLinRhsEvals(mem, &v);
-  s->rhs_evals += v;
-  CVodeGetNumJacEvals(mem, &v);
-  s->jac_evals += v;
-  CVodeGetNumNonlinSolvIters(mem, &v);
-  s->newton_iters += v;
-  CVodeGetNumNonlinSolvConvFails(mem, &v);
-  s->newton_fails += v;
-  CVodeGetNumErrTestFails(mem, &v);
-  s->error_test_fails += v;
-  sunrealtype hl;
-  CVodeGetLastStep(mem, &hl);
-  s->last_step = hl;
+const char *lv_travel_integrator_name(lv_travel_integrator m) {
+  switch (m) {
+  case LV_TRAVEL_INTEGRATOR_AUTO: return "auto";
+  case LV_TRAVEL_INTEGRATOR_BDF: return "bdf";
+  case LV_TRAVEL_INTEGRATOR_ERK: return "erk";
+  }
+  return "unknown";
+}
+
+bool lv_travel_integrator_parse(const char *name, lv_travel_integrator *m) {
+  const lv_travel_integrator all[] = {LV_TRAVEL_INTEGRATOR_AUTO, LV_TRAVEL_INTEGRATOR_BDF,
+                                      LV_TRAVEL_INTEGRATOR_ERK};
+  for (size_t k = 0; k < sizeof all / sizeof all[0]; k++)
+    if (name && strcmp(name, lv_travel_integrator_name(all[k])) == 0) {
+      *m = all[k];
+      return true;
+    }
+  return false;
+}
+
+/* AUTO is the original BDF method: the explicit one is stability-capped, so
+ * its error does not fall with rtol (docs/model-travel.md, "Time
+ * integration"), which the tolerance-convergence contract of the default
+ * method requires. */
+static lv_travel_integrator resolve_integrator(const lv_travel_options *o) {
+  if (o->integrator != LV_TRAVEL_INTEGRATOR_AUTO) return o->integrator;
+  return LV_TRAVEL_INTEGRATOR_BDF;
+}
+
+/* Step cap of the explicit method: inside its stability region for the
+ * fastest rope mode (undamped: on the imaginary axis; the highest linearised
+ * frequency at both ends of the travel, plus 10 %) and for the current loop
+ * (real pole -kp / L = -2 pi f_c, plus 20 %). Without the cap the error test
+ * alone holds the step near the limit, but at rest the step grows past it
+ * and the undamped mode grows from rounding until the test notices:
+ * observed as bursts of 2e-4 m/s^2 in the final dwell. */
+
+/* hw <= 2 on the fastest rope mode: at the computed boundary (4.0 for this
+ * table) rounding noise at rest grew to 5e-5 m/s^2 (the error estimator of
+ * the embedded pair loses control there); at hw <= 2 rest stays at 1e-14
+ * and no step is rejected. */
+#define ERK_MARGIN 2.0
+static lv_status erk_step_limit(const lv_installation *inst, int masses,
+                                const lv_drive_params *par, double *h_max, lv_error *err) {
+  double f[2 * (LV_TRAVEL_ERK_MAX_MASSES + 1) + 1], w_max = 0.0;
+  if (masses > LV_TRAVEL_ERK_MAX_MASSES)
+    return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator",
+                       "the explicit method is for N <= %d rope nodes (%d given): the rope modes "
+                       "of finer models make it stability-limited; use bdf",
+                       LV_TRAVEL_ERK_MAX_MASSES, masses);
+  const double pos[2] = {inst->travel.from_car_rope, inst->travel.to_car_rope};
+  for (int k = 0; k < 2; k++) {
+    lv_status st = lv_travel_linear_frequencies(inst, masses, pos[k], f, err);
+    if (st != LV_OK) return st;
+    w_max = fmax(w_max, 2.0 * M_PI * f[2 * (masses + 1)]);
+  }
+  double lam = 0.0;
+  if (par->inductance_d > 0.0) lam = fmax(lam, par->current_kp_d / par->inductance_d);
+  if (par->inductance_q > 0.0) lam = fmax(lam, par->current_kp_q / par->inductance_q);
+  double yi, xr;
+  trv_erk_stability(&yi, &xr);
+  double h = LV_TRAVEL_MAX_STEP;
+  if (w_max > 0.0 && yi > 0.0) h = fmin(h, yi / (ERK_MARGIN * w_max));
+  if (lam > 0.0 && xr > 0.0) h = fmin(h, xr / (1.2 * lam));
+  *h_max = h;
+  return LV_OK;
 }
 
 lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_options *opt_in,
@@ -251,6 +317,9 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
     return lv_error_set(err, LV_ERR_INPUT, "travel: rtol %g must be in [1e-13, 1e-2]", opt.rtol);
   if (opt.max_order < 0 || opt.max_order > 5)
     return lv_error_set(err, LV_ERR_INPUT, "travel: BDF order %d must be in 0..5", opt.max_order);
+  if ((int)opt.integrator < 0 || (int)opt.integrator > (int)LV_TRAVEL_INTEGRATOR_ERK)
+    return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator", "unknown integrator %d",
+                       (int)opt.integrator);
   if (!inst->has_travel)
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "travel",
                        "the simulation needs a travel block");
@@ -277,6 +346,10 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
     c.par.n_ripple = 0;
     c.par.ripple_signal = NULL;
   }
+  c.par_core = c.par;
+  c.par_core.n_ripple = 0;
+  c.par_core.ripple_signal = NULL;
+  trv_ripple_init(&c.ripple, &c.par);
   c.spc = lv_drive_shaft_per_car(&c.par);
   c.nd = c.mech.ndof;
   c.ndrive = lv_drive_ode_size(&c.par);
@@ -284,6 +357,8 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
   res->profile = c.prof;
   res->masses = opt.masses;
   res->rate = opt.rate;
+  const lv_travel_integrator method = resolve_integrator(&opt);
+  res->integrator = method;
 
   const double t_total = opt.t_end > 0.0 ? opt.t_end : c.prof.total_time;
   const size_t n_out = (size_t)floor(t_total * opt.rate + 1e-9) + 1;
@@ -294,53 +369,22 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
   }
   const double t_end = (double)(n_out - 1) / opt.rate;
 
-  SUNContext sctx = NULL;
-  void *mem = NULL;
-  N_Vector y = NULL, yout = NULL, av = NULL;
-  SUNMatrix A = NULL;
-  SUNLinearSolver LS = NULL;
-  double *y0 = NULL;
+  trv_integ ig;
+  memset(&ig, 0, sizeof ig);
+  double *y0 = calloc(2 * c.ny, sizeof *y0), *atol = y0 ? y0 + c.ny : NULL;
   c.qdd = malloc(c.nd * sizeof *c.qdd);
-  if (!c.qdd || (st = alloc_result(res, n_out, opt.energy, err)) != LV_OK) {
-    if (!c.qdd) st = lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
+  if (!c.qdd || !y0) {
+    st = lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
     goto done;
   }
-  if (SUNContext_Create(NULL, &sctx) != 0) {
-    st = lv_error_set(err, LV_ERR_NOMEM, "travel: SUNDIALS context");
-    goto done;
-  }
-  y = N_VNew_Serial((sunindextype)c.ny, sctx);
-  yout = N_VNew_Serial((sunindextype)c.ny, sctx);
-  av = N_VNew_Serial((sunindextype)c.ny, sctx);
-  mem = CVodeCreate(CV_BDF, sctx);
-  if (!y || !yout || !av || !mem) {
-    st = lv_error_set(err, LV_ERR_NOMEM, "travel: CVODE allocation");
-    goto done;
-  }
-  y0 = N_VGetArrayPointer(y);
-  memset(y0, 0, c.ny * sizeof *y0);
+  if ((st = alloc_result(res, n_out, opt.energy, err)) != LV_OK) goto done;
   /* exact static equilibrium, drive in steady state holding it */
   double tau0 = 0.0;
   trv_mech_static(&c.mech, 0.0, y0, &tau0);
   res->summary.torque_static_start = tau0;
   lv_drive_state_steady(&c.par, tau0, 0.0, &c.st);
   lv_drive_state_to_array(&c.par, &c.st, y0 + 2 * c.nd);
-  set_atol(&c, opt.rtol, y0, fmax(fabs(tau0), 1.0), N_VGetArrayPointer(av));
-  A = SUNDenseMatrix((sunindextype)c.ny, (sunindextype)c.ny, sctx);
-  LS = SUNLinSol_Dense(y, A, sctx);
-  if (!A || !LS || CVodeInit(mem, rhs, 0.0, y) != CV_SUCCESS ||
-      CVodeSVtolerances(mem, opt.rtol, av) != CV_SUCCESS ||
-      CVodeSetUserData(mem, &c) != CV_SUCCESS ||
-      CVodeSetLinearSolver(mem, LS, A) != CV_SUCCESS ||
-      CVodeSetMaxNumSteps(mem, 100000000L) != CV_SUCCESS) {
-    st = lv_error_set(err, LV_ERR_NUMERIC, "travel: CVODE set-up failed");
-    goto done;
-  }
-  /* The integration stops (and restarts) at the profile's segment
-   * boundaries, where the jerk of the reference jumps, and at the discrete
-   * controller's sample instants, where the held outputs jump. Stopping at
-   * the start of motion also keeps the step, grown huge while the lift rests
-   * in exact equilibrium, from jumping over it. */
+  set_atol(&c, opt.rtol, y0, fmax(fabs(tau0), 1.0), atol);
   const double ts = c.par.sample_period;
   size_t k_out = 0, k_samp = 0, k_seg = 0;
   energy_track et = {0};
@@ -351,15 +395,29 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
     lv_drive_state_to_array(&c.par, &c.st, y0 + 2 * c.nd);
     k_samp = 1;
   }
-  CVodeSetMaxStep(mem, LV_TRAVEL_MAX_STEP);
   /* BDF orders 3-5 are not A-stable: on the lightly damped rope modes
    * (up to several kHz with many nodes) they are stability-limited to steps
    * that resolve the highest mode, so the cost grows with N. BDF2 is A-stable
    * and its step is accuracy-limited by the resolved dynamics only
    * (docs/model-travel.md, "Time integration", has the measurements). */
-  int max_order = opt.max_order > 0 ? opt.max_order : (opt.masses <= 2 ? 5 : 2);
-  CVodeSetMaxOrd(mem, max_order);
-  record(&c, 0.0, y0, res, k_out++, &et);
+  const int max_order = opt.max_order > 0 ? opt.max_order : (opt.masses <= 2 ? 5 : 2);
+  double h_max = LV_TRAVEL_MAX_STEP;
+  if (method == LV_TRAVEL_INTEGRATOR_ERK &&
+      (st = erk_step_limit(inst, opt.masses, &c.par, &h_max, err)) != LV_OK)
+    goto done;
+  if ((st = trv_integ_create(&ig, method, max_order, h_max, &c, y0, 0.0, opt.rtol, atol, err)) !=
+      LV_OK)
+    goto done;
+  record(&c, 0.0, y0, NULL, res, k_out++, &et);
+  /* The integration stops at the profile's segment boundaries, where the
+   * jerk of the reference jumps, and at the discrete controller's sample
+   * instants, where the held outputs jump. Stopping at the start of motion
+   * also keeps the step, grown huge while the lift rests in exact
+   * equilibrium, from jumping over it. The multistep BDF restarts at every
+   * stop (its history straddles the jump); the one-step ERK only where the
+   * right-hand side itself jumps (controller samples): at a jerk jump the
+   * right-hand side is continuous, and a step that ends there is exact. */
+  const bool restart_at_segments = method != LV_TRAVEL_INTEGRATOR_ERK;
   for (;;) {
     /* next stop: segment boundary, sample instant or the end */
     while (k_seg < 8 && c.prof.t_seg[k_seg] <= t * (1.0 + 1e-14) + 1e-12) k_seg++;
@@ -370,37 +428,29 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
       t_stop = ts * (double)k_samp;
       is_sample = true;
     }
-    CVodeSetStopTime(mem, t_stop);
-    int flag = CV_SUCCESS;
-    while (flag != CV_TSTOP_RETURN) {
-      double tret = t;
-      flag = CVode(mem, t_stop, y, &tret, CV_ONE_STEP);
+    int at_stop = 0;
+    while (!at_stop) {
+      int flag = trv_integ_step(&ig, t_stop, &t, &at_stop);
       if (flag < 0) {
-        st = lv_error_set(err, LV_ERR_NUMERIC,
-                          "travel: CVODE failed (flag %d: %s) at t = %.9g s", flag,
-                          CVodeGetReturnFlagName(flag), tret);
+        st = lv_error_set(err, LV_ERR_NUMERIC, "travel: %s failed (flag %d: %s) at t = %.9g s",
+                          lv_travel_integrator_name(method), flag,
+                          trv_integ_flag_name(&ig, flag), t);
         goto done;
       }
-      if (flag == CV_TSTOP_RETURN) tret = t_stop;
-      t = tret;
       while (k_out < n_out) {
         const double tk = (k_out + 1 == n_out) ? t_end : (double)k_out / opt.rate;
         if (tk > t) break;
-        double *yo;
-        if (flag == CV_TSTOP_RETURN && tk == t) {
-          yo = N_VGetArrayPointer(y);
-        } else {
-          if (CVodeGetDky(mem, tk, 0, yout) != CV_SUCCESS) {
-            st = lv_error_set(err, LV_ERR_NUMERIC, "travel: dense output failed at t = %g", tk);
-            goto done;
-          }
-          yo = N_VGetArrayPointer(yout);
+        if (trv_integ_dky(&ig, tk, 0) != 0 ||
+            (!opt.accel_from_rhs && trv_integ_dky(&ig, tk, 1) != 0)) {
+          st = lv_error_set(err, LV_ERR_NUMERIC, "travel: dense output failed at t = %g", tk);
+          goto done;
         }
-        record(&c, tk, yo, res, k_out++, &et);
+        record(&c, tk, N_VGetArrayPointer(ig.yout),
+               opt.accel_from_rhs ? NULL : N_VGetArrayPointer(ig.ydout), res, k_out++, &et);
       }
     }
     if (k_out >= n_out || t >= t_end) break;
-    double *yp = N_VGetArrayPointer(y);
+    double *yp = N_VGetArrayPointer(ig.y);
     if (is_sample) {
       /* discrete controller sample: new holds, integrators step */
       lv_drive_state dst;
@@ -416,10 +466,12 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
       lv_drive_state_to_array(&c.par, &c.st, yp + 2 * c.nd);
       k_samp++;
     }
-    add_stats(mem, &res->summary);
-    if (CVodeReInit(mem, t, y) != CV_SUCCESS) {
-      st = lv_error_set(err, LV_ERR_NUMERIC, "travel: CVODE restart failed at t = %g", t);
-      goto done;
+    if (is_sample || restart_at_segments) {
+      trv_integ_stats(&ig, &res->summary);
+      if (trv_integ_restart(&ig, t) != 0) {
+        st = lv_error_set(err, LV_ERR_NUMERIC, "travel: integrator restart failed at t = %g", t);
+        goto done;
+      }
     }
   }
   if (k_out < n_out) {
@@ -428,16 +480,12 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
   }
   summarise(res, &et);
   lv_travel_summary *s = &res->summary;
-  add_stats(mem, s);
+  trv_integ_stats(&ig, s);
   s->n_states = c.ny;
+  res->restarts = (size_t)ig.n_restarts;
 done:
-  if (LS) SUNLinSolFree(LS);
-  if (A) SUNMatDestroy(A);
-  if (y) N_VDestroy(y);
-  if (yout) N_VDestroy(yout);
-  if (av) N_VDestroy(av);
-  if (mem) CVodeFree(&mem);
-  if (sctx) SUNContext_Free(&sctx);
+  trv_integ_free(&ig);
+  free(y0);
   free(c.qdd);
   trv_mech_free(&c.mech);
   return st;

@@ -5,10 +5,18 @@
 #ifndef LIFTVIB_TRAVEL_INTERNAL_H
 #define LIFTVIB_TRAVEL_INTERNAL_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+
+#include "liftvib/drive.h"
 #include "liftvib/model.h"
 #include "liftvib/status.h"
+#include "liftvib/travel.h"
 
 /* One rope side: the unstretched length is l = l0 - kappa * rho; the
  * elongation field has nodal values w_1..w_n (n = N + 1, node n is the end
@@ -63,5 +71,86 @@ void trv_mech_static(trv_mech *m, double rho, double *q, double *torque);
  * matrix at q (ndof x ndof, row-major), for the linearisation. */
 void trv_mech_force_at_rest(trv_mech *m, const double *q, double tau, double *f);
 void trv_mech_mass_matrix(trv_mech *m, const double *q, double *mass);
+
+/* Energies and dissipation power at (q, qd) alone, without the
+ * accelerations: the cheap per-output-sample evaluation (car_height and
+ * cw_height are left 0). */
+void trv_mech_energy(const trv_mech *m, const double *q, const double *qd, trv_energy *en);
+
+/* ---- the simulation (simulate.c) -------------------------------------- */
+
+/* Torque ripple evaluator (ripple_fast.c): lv_drive_ripple with one sin/cos
+ * pair per reference angle when all orders are integers. */
+typedef struct {
+  const lv_drive_params *par;
+  bool fast;
+  int kmax_m, kmax_e;
+  double cph[LV_RIPPLE_MAX], sph[LV_RIPPLE_MAX];
+} trv_ripple;
+void trv_ripple_init(trv_ripple *rp, const lv_drive_params *par);
+double trv_ripple_eval(const trv_ripple *rp, double theta_m, double i_q, double t);
+/* lv_drive_dq_to_abc with one sin/cos pair */
+void trv_dq_to_abc(double theta_s, double d, double q, double *a, double *b, double *c);
+
+/* Everything the right-hand side needs. State vector:
+ * y = [q (nd), q_dot (nd), drive ODE states (ndrive), W, D_int]. */
+typedef struct {
+  trv_mech mech;
+  lv_drive_params par;
+  lv_drive_params par_core; /* par without the ripple, which trv_ripple adds */
+  trv_ripple ripple;
+  lv_drive_profile prof;
+  lv_drive_state st; /* held outputs (discrete control) live here */
+  size_t nd, ndrive, ny;
+  double spc; /* shaft speed per car speed */
+  double *qdd;
+} trv_sim;
+
+/* The ODE right-hand side (CVRhsFn / ARKRhsFn signature; user = trv_sim). */
+int trv_sim_rhs(double t, N_Vector y, N_Vector ydot, void *user);
+
+/* ---- integrators (integrator.c) -------------------------------------- */
+
+/* The methods behind lv_travel_integrator (resolved, never AUTO). */
+typedef struct {
+  int kind;             /* LV_TRAVEL_INTEGRATOR_* */
+  int max_order;        /* BDF only */
+  SUNContext sctx;
+  void *mem;
+  N_Vector y, yout, ydout, atol;
+  SUNMatrix A;
+  SUNLinearSolver LS;
+  double h_last;        /* s, last step taken (restarts begin with it) */
+  long n_restarts;
+  /* explicit method: cubic Hermite dense output over the last step [t0, t1]
+   * from the end values and slopes (ARKODE's own costs ~100 ns a call) */
+  trv_sim *sim;
+  double ht0, ht1, *hy0, *hf0, *hy1, *hf1, *hmem;
+  double dky_t; /* time of the last Hermite evaluation */
+} trv_integ;
+
+/* Creates the integrator for the state y0 (ny values copied) at t0; h_max
+ * caps the step (besides LV_TRAVEL_MAX_STEP; the explicit method's
+ * stability limit). */
+lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max, trv_sim *sim,
+                           const double *y0, double t0, double rtol, const double *atol,
+                           lv_error *err);
+/* One internal step towards t_stop (never beyond). *t gets the time
+ * reached, *at_stop whether it is t_stop; the state is in ig->y. Returns 0 or
+ * the (negative) SUNDIALS flag. */
+int trv_integ_step(trv_integ *ig, double t_stop, double *t, int *at_stop);
+/* Dense output at t within the last step: the state into ig->yout (k = 0)
+ * or its time derivative into ig->ydout (k = 1). Returns 0 or a flag. */
+int trv_integ_dky(trv_integ *ig, double t, int k);
+/* Restart at (t, ig->y) after an input discontinuity. */
+int trv_integ_restart(trv_integ *ig, double t);
+/* Adds the counters since the last call to the summary. */
+void trv_integ_stats(trv_integ *ig, lv_travel_summary *s);
+void trv_integ_free(trv_integ *ig);
+const char *trv_integ_method(int kind);
+/* Stability limits |h lambda| of the explicit method on the imaginary and
+ * the negative real axis. */
+void trv_erk_stability(double *imag_limit, double *real_limit);
+const char *trv_integ_flag_name(const trv_integ *ig, int flag);
 
 #endif

@@ -1,0 +1,277 @@
+/* Time integrators of the travel simulation behind one small interface
+ * (travel_internal.h): CVODE BDF with the dense direct Newton solver (the
+ * original method, default) and ARKODE's explicit Runge-Kutta (ERKStep) for
+ * few rope nodes. Choice and measurements: docs/model-travel.md, "Time
+ * integration". */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "travel_internal.h"
+
+/* Explicit method: the 6-stage 4(3) ERK of Kennedy and Carpenter's
+ * ARK4(3)6L. Higher-order pairs (Verner 6(5), Fehlberg 7(8)) are unstable
+ * near the imaginary axis, where the undamped rope modes sit, and take 2-7
+ * times more steps (docs/model-travel.md has the measurements). */
+#define ERK_TABLE ARKODE_ARK436L2SA_ERK_6_3_4
+/* Degree of ARKODE's Hermite dense output: 3 uses only the step's end
+ * values and slopes (degrees 4 and 5 cost 1 and 2 extra right-hand sides
+ * per output sample). */
+#define ERK_INTERP_DEGREE 3
+
+/* Stability limits of the explicit method: the largest y such that
+ * |R(i y')| <= 1 for all 0 <= y' <= y (undamped oscillations), and the same
+ * on the negative real axis (the current loop), from the Butcher table:
+ * R(z) = 1 + z b.k, k_i = 1 + z sum_{j<i} a_ij k_j. */
+void trv_erk_stability(double *imag_limit, double *real_limit) {
+  ARKodeButcherTable B = ARKodeButcherTable_LoadERK(ERK_TABLE);
+  *imag_limit = *real_limit = 0.0;
+  if (!B) return;
+  const int s = B->stages;
+  for (int axis = 0; axis < 2; axis++) {
+    double lim = 0.0;
+    for (double x = 1e-3; x < 10.0; x += 1e-3) {
+      const double complex z = axis == 0 ? CMPLX(0.0, x) : CMPLX(-x, 0.0);
+      double complex k[16], r = 1.0;
+      for (int i = 0; i < s && i < 16; i++) {
+        k[i] = 1.0;
+        for (int j = 0; j < i; j++) k[i] += z * B->A[i][j] * k[j];
+        r += z * B->b[i] * k[i];
+      }
+      if (cabs(r) > 1.0 + 1e-12) break;
+      lim = x;
+    }
+    if (axis == 0)
+      *imag_limit = lim;
+    else
+      *real_limit = lim;
+  }
+  ARKodeButcherTable_Free(B);
+}
+
+const char *trv_integ_method(int kind) {
+  switch (kind) {
+  case LV_TRAVEL_INTEGRATOR_BDF: return "CVODE BDF, dense Newton";
+  case LV_TRAVEL_INTEGRATOR_ERK: return "ARKODE ERK, ARK4(3)6L explicit table, Hermite dense output";
+  default: return "unknown";
+  }
+}
+
+const char *trv_integ_flag_name(const trv_integ *ig, int flag) {
+  if (ig->kind == LV_TRAVEL_INTEGRATOR_ERK) return "ARKODE error";
+  return CVodeGetReturnFlagName(flag);
+}
+
+/* The Hermite data at the start of a step sequence: y and f(t, y) there. */
+static int hermite_start(trv_integ *ig, double t) {
+  const size_t ny = ig->sim->ny;
+  memcpy(ig->hy1, N_VGetArrayPointer(ig->y), ny * sizeof *ig->hy1);
+  ig->ht1 = t;
+  N_Vector f = ig->ydout; /* scratch */
+  if (trv_sim_rhs(t, ig->y, f, ig->sim) != 0) return -1;
+  memcpy(ig->hf1, N_VGetArrayPointer(f), ny * sizeof *ig->hf1);
+  return 0;
+}
+
+/* After a step to t: shift, then the new end value and slope (ARKODE's
+ * Hermite derivative at the step end is f(t1, y1) exactly). */
+static int hermite_push(trv_integ *ig, double t) {
+  double *p = ig->hy0, *q = ig->hf0;
+  ig->hy0 = ig->hy1;
+  ig->hf0 = ig->hf1;
+  ig->hy1 = p;
+  ig->hf1 = q;
+  ig->ht0 = ig->ht1;
+  ig->ht1 = t;
+  const size_t ny = ig->sim->ny;
+  memcpy(ig->hy1, N_VGetArrayPointer(ig->y), ny * sizeof *ig->hy1);
+  if (ERKStepGetDky(ig->mem, t, 1, ig->ydout) != ARK_SUCCESS) return -1;
+  memcpy(ig->hf1, N_VGetArrayPointer(ig->ydout), ny * sizeof *ig->hf1);
+  return 0;
+}
+
+/* Cubic Hermite value and derivative at t in [t0, t1]. */
+static void hermite_eval(const trv_integ *ig, double t, double *y, double *yd) {
+  const size_t ny = ig->sim->ny;
+  const double h = ig->ht1 - ig->ht0;
+  if (!(h > 0.0)) {
+    memcpy(y, ig->hy1, ny * sizeof *y);
+    memcpy(yd, ig->hf1, ny * sizeof *yd);
+    return;
+  }
+  const double s = (t - ig->ht0) / h, s2 = s * s, s3 = s2 * s;
+  const double h00 = 2.0 * s3 - 3.0 * s2 + 1.0, h10 = (s3 - 2.0 * s2 + s) * h;
+  const double h01 = -2.0 * s3 + 3.0 * s2, h11 = (s3 - s2) * h;
+  const double d00 = (6.0 * s2 - 6.0 * s) / h, d10 = 3.0 * s2 - 4.0 * s + 1.0;
+  const double d01 = -d00, d11 = 3.0 * s2 - 2.0 * s;
+  const double *y0 = ig->hy0, *f0 = ig->hf0, *y1 = ig->hy1, *f1 = ig->hf1;
+  for (size_t i = 0; i < ny; i++) {
+    y[i] = h00 * y0[i] + h10 * f0[i] + h01 * y1[i] + h11 * f1[i];
+    yd[i] = d00 * y0[i] + d10 * f0[i] + d01 * y1[i] + d11 * f1[i];
+  }
+}
+
+static bool is_cvode(int kind) { return kind == LV_TRAVEL_INTEGRATOR_BDF; }
+
+lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max, trv_sim *sim,
+                           const double *y0, double t0, double rtol, const double *atol,
+                           lv_error *err) {
+  memset(ig, 0, sizeof *ig);
+  ig->kind = kind;
+  ig->sim = sim;
+  ig->max_order = max_order;
+  const sunindextype ny = (sunindextype)sim->ny;
+  if (SUNContext_Create(NULL, &ig->sctx) != 0)
+    return lv_error_set(err, LV_ERR_NOMEM, "travel: SUNDIALS context");
+  ig->y = N_VNew_Serial(ny, ig->sctx);
+  ig->yout = N_VNew_Serial(ny, ig->sctx);
+  ig->ydout = N_VNew_Serial(ny, ig->sctx);
+  ig->atol = N_VNew_Serial(ny, ig->sctx);
+  if (!ig->y || !ig->yout || !ig->ydout || !ig->atol)
+    return lv_error_set(err, LV_ERR_NOMEM, "travel: SUNDIALS vectors");
+  /* fused vector operations (one pass for a linear combination instead of
+   * a chain of pairwise sums); the integrators' vectors are clones of y */
+  N_VEnableFusedOps_Serial(ig->y, SUNTRUE);
+  memcpy(N_VGetArrayPointer(ig->y), y0, sim->ny * sizeof *y0);
+  memcpy(N_VGetArrayPointer(ig->atol), atol, sim->ny * sizeof *atol);
+  int ok = 1;
+  if (is_cvode(kind)) {
+    ig->mem = CVodeCreate(CV_BDF, ig->sctx);
+    if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: CVODE allocation");
+    ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
+    ig->LS = ig->A ? SUNLinSol_Dense(ig->y, ig->A, ig->sctx) : NULL;
+    ok = ig->LS && CVodeInit(ig->mem, trv_sim_rhs, t0, ig->y) == CV_SUCCESS &&
+         CVodeSVtolerances(ig->mem, rtol, ig->atol) == CV_SUCCESS &&
+         CVodeSetUserData(ig->mem, sim) == CV_SUCCESS &&
+         CVodeSetLinearSolver(ig->mem, ig->LS, ig->A) == CV_SUCCESS &&
+         CVodeSetMaxNumSteps(ig->mem, 100000000L) == CV_SUCCESS &&
+         CVodeSetMaxStep(ig->mem, LV_TRAVEL_MAX_STEP) == CV_SUCCESS &&
+         CVodeSetMaxOrd(ig->mem, max_order) == CV_SUCCESS;
+  } else {
+    ig->mem = ERKStepCreate(trv_sim_rhs, t0, ig->y, ig->sctx);
+    if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: ARKODE allocation");
+    ok = ERKStepSVtolerances(ig->mem, rtol, ig->atol) == ARK_SUCCESS &&
+         ERKStepSetUserData(ig->mem, sim) == ARK_SUCCESS &&
+         ERKStepSetTableNum(ig->mem, ERK_TABLE) == ARK_SUCCESS &&
+         ERKStepSetInterpolantType(ig->mem, ARK_INTERP_HERMITE) == ARK_SUCCESS &&
+         ERKStepSetInterpolantDegree(ig->mem, ERK_INTERP_DEGREE) == ARK_SUCCESS &&
+         ERKStepSetMaxNumSteps(ig->mem, 100000000L) == ARK_SUCCESS &&
+         ERKStepSetMaxStep(ig->mem, fmin(h_max, LV_TRAVEL_MAX_STEP)) == ARK_SUCCESS;
+  }
+  if (!ok) return lv_error_set(err, LV_ERR_NUMERIC, "travel: integrator set-up failed");
+  if (kind == LV_TRAVEL_INTEGRATOR_ERK) {
+    ig->hmem = malloc(4 * sim->ny * sizeof *ig->hmem);
+    if (!ig->hmem) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
+    ig->hy0 = ig->hmem;
+    ig->hf0 = ig->hy0 + sim->ny;
+    ig->hy1 = ig->hf0 + sim->ny;
+    ig->hf1 = ig->hy1 + sim->ny;
+    if (hermite_start(ig, t0) != 0)
+      return lv_error_set(err, LV_ERR_NUMERIC, "travel: right-hand side failed at the start");
+  }
+  return LV_OK;
+}
+
+int trv_integ_step(trv_integ *ig, double t_stop, double *t, int *at_stop) {
+  double tret = *t;
+  int flag;
+  *at_stop = 0;
+  if (is_cvode(ig->kind)) {
+    CVodeSetStopTime(ig->mem, t_stop);
+    flag = CVode(ig->mem, t_stop, ig->y, &tret, CV_ONE_STEP);
+    if (flag < 0) return flag;
+    if (flag == CV_TSTOP_RETURN) *at_stop = 1;
+    CVodeGetLastStep(ig->mem, &ig->h_last);
+  } else {
+    ERKStepSetStopTime(ig->mem, t_stop);
+    flag = ERKStepEvolve(ig->mem, t_stop, ig->y, &tret, ARK_ONE_STEP);
+    if (flag < 0) return flag;
+    if (flag == ARK_TSTOP_RETURN) *at_stop = 1;
+    ERKStepGetLastStep(ig->mem, &ig->h_last);
+    if (hermite_push(ig, *at_stop ? t_stop : tret) != 0) return -1;
+  }
+  *t = *at_stop ? t_stop : tret;
+  return 0;
+}
+
+int trv_integ_dky(trv_integ *ig, double t, int k) {
+  if (ig->kind == LV_TRAVEL_INTEGRATOR_ERK) {
+    /* value and derivative together: k = 1 after k = 0 at the same t is free */
+    if (k == 0 || t != ig->dky_t) {
+      hermite_eval(ig, t, N_VGetArrayPointer(ig->yout), N_VGetArrayPointer(ig->ydout));
+      ig->dky_t = t;
+    }
+    return 0;
+  }
+  N_Vector out = k ? ig->ydout : ig->yout;
+  if (is_cvode(ig->kind)) return CVodeGetDky(ig->mem, t, k, out) == CV_SUCCESS ? 0 : -1;
+  return ERKStepGetDky(ig->mem, t, k, out) == ARK_SUCCESS ? 0 : -1;
+}
+
+int trv_integ_restart(trv_integ *ig, double t) {
+  ig->n_restarts++;
+  if (is_cvode(ig->kind)) {
+    /* as the original method: CVODE estimates the first step again */
+    return CVodeReInit(ig->mem, t, ig->y) == CV_SUCCESS ? 0 : -1;
+  }
+  if (ig->h_last > 0.0) ERKStepSetInitStep(ig->mem, ig->h_last);
+  if (ERKStepReInit(ig->mem, trv_sim_rhs, t, ig->y) != ARK_SUCCESS) return -1;
+  return hermite_start(ig, t);
+}
+
+/* The counters of both packages restart at every re-initialisation: add
+ * them up. */
+void trv_integ_stats(trv_integ *ig, lv_travel_summary *s) {
+  long v = 0;
+  double hl = 0.0;
+  if (is_cvode(ig->kind)) {
+    CVodeGetNumSteps(ig->mem, &v);
+    s->steps += v;
+    CVodeGetNumRhsEvals(ig->mem, &v);
+    s->rhs_evals += v;
+    CVodeGetNumLinRhsEvals(ig->mem, &v);
+    s->rhs_evals += v;
+    CVodeGetNumJacEvals(ig->mem, &v);
+    s->jac_evals += v;
+    CVodeGetNumNonlinSolvIters(ig->mem, &v);
+    s->newton_iters += v;
+    CVodeGetNumNonlinSolvConvFails(ig->mem, &v);
+    s->newton_fails += v;
+    CVodeGetNumErrTestFails(ig->mem, &v);
+    s->error_test_fails += v;
+    CVodeGetLastStep(ig->mem, &hl);
+  } else {
+    ERKStepGetNumSteps(ig->mem, &v);
+    s->steps += v;
+    ERKStepGetNumRhsEvals(ig->mem, &v);
+    s->rhs_evals += v;
+    ERKStepGetNumErrTestFails(ig->mem, &v);
+    s->error_test_fails += v;
+    ERKStepGetLastStep(ig->mem, &hl);
+  }
+  s->last_step = hl;
+}
+
+void trv_integ_free(trv_integ *ig) {
+  if (ig->mem) {
+    if (is_cvode(ig->kind))
+      CVodeFree(&ig->mem);
+    else
+      ERKStepFree(&ig->mem);
+  }
+  if (ig->LS) SUNLinSolFree(ig->LS);
+  if (ig->A) SUNMatDestroy(ig->A);
+  N_Vector *v[4] = {&ig->y, &ig->yout, &ig->ydout, &ig->atol};
+  for (int k = 0; k < 4; k++)
+    if (*v[k]) N_VDestroy(*v[k]);
+  if (ig->sctx) SUNContext_Free(&ig->sctx);
+  free(ig->hmem);
+  memset(ig, 0, sizeof *ig);
+}
