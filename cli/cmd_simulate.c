@@ -36,6 +36,9 @@ static const char *HELP =
     "  --plot PREFIX           PREFIX-speed.png, PREFIX-accel.png, PREFIX-torque.png\n"
     "  --rtol TOL              integrator relative tolerance, 1e-13..1e-2 (default 1e-8)\n"
     "  --bdf-order K           highest BDF order 1..5 (default: 5 for N <= 2, else 2)\n"
+    "  --integrator M          bdf (default: CVODE BDF, dense Newton) or erk (explicit\n"
+    "                          Runge-Kutta capped at its stability limit, N <= 2 only;\n"
+    "                          ~3x faster for the 5-DOF model)\n"
     "  --no-ripple             leave the installation's torque ripple out\n"
     "  --duration T            simulate T s instead of the whole travel\n"
     "  --digits D              significant digits in the CSV, 1..17 (default 10)\n"
@@ -164,6 +167,7 @@ int cmd_simulate(int argc, char **argv) {
       {"csv", required_argument, NULL, 'c'},     {"json", required_argument, NULL, 'j'},
       {"plot", required_argument, NULL, 'p'},    {"rtol", required_argument, NULL, 't'},
       {"bdf-order", required_argument, NULL, 'o'}, {"no-ripple", no_argument, NULL, 'R'},
+      {"integrator", required_argument, NULL, 'I'},
       {"duration", required_argument, NULL, 'd'}, {"digits", required_argument, NULL, 'D'},
       {"compare", required_argument, NULL, 'C'}, {NULL, 0, NULL, 0}};
   lv_travel_options opt = lv_travel_options_default();
@@ -206,6 +210,12 @@ int cmd_simulate(int argc, char **argv) {
     case 't':
       if (!cli_parse_double("simulate", "--rtol", optarg, 1e-13, 1e-2, &opt.rtol))
         return CLI_BAD_INPUT;
+      break;
+    case 'I':
+      if (!lv_travel_integrator_parse(optarg, &opt.integrator)) {
+        cli_error("simulate", "--integrator: expected bdf or erk, got '%s'", optarg);
+        return CLI_BAD_INPUT;
+      }
       break;
     case 'o':
       if (!cli_parse_int("simulate", "--bdf-order", optarg, 1, 5, &lval)) return CLI_BAD_INPUT;

@@ -4,6 +4,7 @@
 
 #include "liftvib/csv.h"
 #include "liftvib/travel.h"
+#include "travel_internal.h"
 
 size_t lv_travel_columns(const lv_travel_result *r, const char *names[], const double *cols[]) {
   const struct {
@@ -83,7 +84,15 @@ void lv_travel_summary_json(lv_json *j, const lv_travel_result *res) {
   lv_json_kv_number(j, "energy_balance_residual", s->energy_residual_rel);
   lv_json_key(j, "solver");
   lv_json_begin_object(j);
-  lv_json_kv_string(j, "method", "CVODE BDF, dense Newton");
+  /* a result filled elsewhere (integrator AUTO = 0) came from the original method */
+  lv_json_kv_string(j, "method", trv_integ_method(res->integrator == LV_TRAVEL_INTEGRATOR_AUTO
+                                                      ? LV_TRAVEL_INTEGRATOR_BDF
+                                                      : (int)res->integrator));
+  lv_json_kv_string(j, "integrator", lv_travel_integrator_name(
+                                         res->integrator == LV_TRAVEL_INTEGRATOR_AUTO
+                                             ? LV_TRAVEL_INTEGRATOR_BDF
+                                             : res->integrator));
+  lv_json_kv_int(j, "restarts", (long long)res->restarts);
   lv_json_kv_int(j, "states", (long long)s->n_states);
   lv_json_kv_int(j, "steps", s->steps);
   lv_json_kv_int(j, "rhs_evals", s->rhs_evals);
