@@ -1,38 +1,47 @@
 /* Travel simulation: simulated seconds per wall second of the default 1:1
  * travel (LPM N = 1, ripple on, output at 16384 Hz, samples and summary in
- * memory) and of an N = 50 run, and separately the time to write the
- * 16384 Hz CSV. Issue 4 targets (one core): N = 1 >= 200x real time,
- * N = 50 >= 10x, CSV < 1 s. */
+ * memory) with the explicit method and with the original BDF method (the
+ * baseline), a discrete-controller run, an N = 50 run, and separately the
+ * time to write the 16384 Hz CSV. Issue 4 targets (one core): N = 1 >= 200x
+ * real time, N = 50 >= 10x, CSV < 1 s. The machine is shared: each short
+ * case is the best of 3 runs. */
 #include <stdio.h>
 
 #include "bench.h"
 #include "liftvib/liftvib.h"
 
-static void one(const lv_installation *in, int masses, double rate, double duration,
-                const char *csv) {
+static void one(const lv_installation *in, lv_travel_integrator method, int masses, double rate,
+                double duration, int repeats, const char *label, const char *csv) {
   lv_travel_options o = lv_travel_options_default();
+  o.integrator = method;
   o.masses = masses;
   o.rate = rate;
   o.t_end = duration;
-  lv_travel_result r;
+  lv_travel_result r = {0};
   lv_error e = {0};
-  double w0 = bench_now();
-  lv_status st = lv_travel_simulate(in, &o, &r, &e);
-  double w = bench_now() - w0;
-  if (st != LV_OK) {
-    printf("N = %d: failed: %s\n", masses, e.message);
-    lv_travel_result_free(&r);
-    return;
+  double best = 1e300;
+  for (int k = 0; k < repeats; k++) {
+    if (k) lv_travel_result_free(&r);
+    const double w0 = bench_now();
+    lv_status st = lv_travel_simulate(in, &o, &r, &e);
+    const double w = bench_now() - w0;
+    if (st != LV_OK) {
+      printf("%s: failed: %s\n", label, e.message);
+      lv_travel_result_free(&r);
+      return;
+    }
+    if (w < best) best = w;
   }
   const double sim = r.t[r.n - 1];
-  printf("travel N = %-3d %6.2f s simulated at %6.0f Hz in %7.3f s wall: %7.1fx real time "
-         "(%ld steps, %ld RHS, %ld Jacobians, energy residual %.2g)\n",
-         masses, sim, rate, w, sim / w, r.summary.steps, r.summary.rhs_evals, r.summary.jac_evals,
+  printf("%-34s N = %-2d %5.2f s at %5.0f Hz: %7.3f s wall, %6.1fx real time (%s: %ld steps, "
+         "%ld RHS, %ld Jacobians, %zu restarts; energy residual %.2g)\n",
+         label, masses, sim, rate, best, sim / best, lv_travel_integrator_name(r.integrator),
+         r.summary.steps, r.summary.rhs_evals, r.summary.jac_evals, r.restarts,
          r.summary.energy_residual_rel);
   if (csv) {
-    w0 = bench_now();
-    st = lv_travel_write_csv(&r, csv, LV_CSV_DEFAULT_DIGITS, &e);
-    w = bench_now() - w0;
+    const double w0 = bench_now();
+    lv_status st = lv_travel_write_csv(&r, csv, LV_CSV_DEFAULT_DIGITS, &e);
+    const double w = bench_now() - w0;
     if (st != LV_OK)
       printf("CSV write failed: %s\n", e.message);
     else
@@ -45,8 +54,16 @@ static void one(const lv_installation *in, int masses, double rate, double durat
 void bench_travel_lpm(void) {
   lv_installation in;
   lv_installation_default(&in);
-  one(&in, 1, 16384.0, 0.0, "bench_travel.csv");
+  one(&in, LV_TRAVEL_INTEGRATOR_ERK, 1, 16384.0, 0.0, 3, "default travel, erk", "bench_travel.csv");
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF, 1, 16384.0, 0.0, 3, "default travel, bdf (baseline)", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_ERK, 1, 2048.0, 0.0, 3, "default travel at 2048 Hz, erk", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF, 1, 2048.0, 0.0, 3, "default travel at 2048 Hz, bdf", NULL);
+  /* discrete speed and current controllers at 8 kHz: a restart per sample */
+  lv_installation dis = in;
+  dis.control.sample_rate = 8000.0;
+  one(&dis, LV_TRAVEL_INTEGRATOR_ERK, 1, 16384.0, 0.0, 1, "discrete control 8 kHz, erk", NULL);
+  one(&dis, LV_TRAVEL_INTEGRATOR_BDF, 1, 16384.0, 0.0, 1, "discrete control 8 kHz, bdf", NULL);
   /* N = 50 only over the start (dwell, acceleration, early cruise): the
-   * whole travel takes minutes with the present integrator */
-  one(&in, 50, 2048.0, 3.0, NULL);
+   * whole travel takes ~25 s with the present integrator */
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF, 50, 2048.0, 3.0, 1, "start of travel, bdf", NULL);
 }
