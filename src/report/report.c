@@ -30,8 +30,8 @@
 
 /* Always missing in this build; the travel section adds its own when it is skipped. */
 static const char *const GAPS[] = {
-    "travel simulation with the distributed-parameter (Galerkin) rope model: the simulated "
-    "travel shown is the lumped-parameter model",
+    "the distributed-parameter (Galerkin) travel with more than three modes: the modes of "
+    "the rope veer too closely for the mode tracking of this build",
 };
 #define N_GAPS (sizeof GAPS / sizeof GAPS[0])
 

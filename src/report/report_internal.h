@@ -22,6 +22,10 @@ typedef struct {
   int done;                 /* the simulation ran */
   char skipped[256];        /* why not, when !done */
   lv_travel_result res;
+  int dpm_done;             /* the DPM (Galerkin) travel ran */
+  int dpm_modes;            /* its number of modes */
+  char dpm_note[LV_ERROR_MSG_MAX + 64]; /* why fewer modes or none */
+  lv_travel_result dpm;
   int have_ride;
   lv_ride_result ride;
   char ride_error[LV_ERROR_MSG_MAX];

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "html.h"
+#include "liftvib/galerkin.h"
 #include "liftvib/plot.h"
 #include "liftvib/plots.h"
 #include "liftvib/signal.h"
@@ -117,6 +118,33 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
   return st;
 }
 
+/* The same travel with the distributed-parameter (Galerkin) rope model: 3 modes,
+ * or 2 where the third cannot be tracked; overlaid on the LPM (thesis Figs
+ * 5.10-5.11). A DPM that cannot run at all is stated, not an error. */
+static lv_status dpm_travel(report *r, lv_error *err) {
+  report_travel *tr = &r->travel;
+  for (int modes = 3; modes >= 2 && !tr->dpm_done; modes--) {
+    lv_galerkin_options o = lv_galerkin_options_default();
+    o.modes = modes;
+    lv_error e;
+    lv_error_clear(&e);
+    if (lv_galerkin_simulate(r->inst, &o, &tr->dpm, &e) == LV_OK) {
+      tr->dpm_done = 1;
+      tr->dpm_modes = modes;
+    } else {
+      lv_travel_result_free(&tr->dpm);
+      snprintf(tr->dpm_note, sizeof tr->dpm_note, "DPM with %d modes: %s", modes, e.message);
+    }
+  }
+  if (!tr->dpm_done) return LV_OK;
+  const lv_travel_result *res[2] = {&tr->res, &tr->dpm};
+  char l0[64], l1[64];
+  snprintf(l0, sizeof l0, "LPM N = %d", tr->res.masses);
+  snprintf(l1, sizeof l1, "DPM n = %d", tr->dpm_modes);
+  const char *labels[2] = {l0, l1};
+  return lv_galerkin_compare_plot(res, labels, 2, lv_report_path(r, "travel"), err);
+}
+
 lv_status lv_report_travel(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
   const lv_installation *in = r->inst;
@@ -142,6 +170,7 @@ lv_status lv_report_travel(report *r, lv_error *err) {
     tr->n_ripple_lines = k + 1;
   }
   st = lv_travel_plot(&tr->res, lv_report_path(r, "travel"), err);
+  if (st == LV_OK) st = dpm_travel(r, err);
   if (st == LV_OK) st = ripple_spectrum(r, err);
   if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "Car", "spectrogram-car.png", err);
   if (st == LV_OK) st = spectrogram_of(r, tr->res.a_cw, "Counterweight", "spectrogram-cw.png", err);
@@ -168,6 +197,7 @@ lv_status lv_report_travel(report *r, lv_error *err) {
 void lv_report_travel_free(report *r) {
   report_travel *tr = &r->travel;
   if (tr->done) lv_travel_result_free(&tr->res);
+  if (tr->dpm_done) lv_travel_result_free(&tr->dpm);
   if (tr->have_ride) lv_ride_result_free(&tr->ride);
   free(tr->resonance_accel);
   memset(tr, 0, sizeof *tr);
@@ -202,6 +232,24 @@ void lv_report_travel_html(FILE *fp, const report *r) {
   lv_html_figure(fp, "travel-speed.png", "Reference and simulated speed with the rope lengths (thesis Fig 5.8)");
   lv_html_figure(fp, "travel-accel.png", "Car and counterweight accelerations (thesis Figs 5.10-5.11)");
   lv_html_figure(fp, "travel-torque.png", "Machine torque");
+  if (tr->dpm_done) {
+    const lv_travel_summary *d = &tr->dpm.summary;
+    fprintf(fp, "<p>The same travel with the distributed-parameter rope model (Galerkin on %d "
+                "tracked stationary modes, rigid-body mode included): car acceleration at constant "
+                "speed %.4g m/s² rms (LPM %.4g), counterweight %.4g m/s² rms (LPM %.4g).",
+            tr->dpm_modes, d->a_car_rms, s->a_car_rms, d->a_cw_rms, s->a_cw_rms);
+    if (tr->dpm_note[0]) {
+      fputs(" Fewer modes than asked: ", fp);
+      lv_html_text(fp, tr->dpm_note);
+    }
+    fputs("</p>\n", fp);
+    lv_html_figure(fp, "travel-compare.png", "Car and counterweight accelerations of the LPM and "
+                                             "the DPM overlaid (thesis Figs 5.10-5.11)");
+  } else {
+    fputs("<p class=gap>No DPM travel: ", fp);
+    lv_html_text(fp, tr->dpm_note);
+    fputs("</p>\n", fp);
+  }
   fputs("<h2>Torque ripple spectrum</h2>\n", fp);
   lv_html_figure(fp, "ripple-psd.png", "PSD of the torque ripple in the constant-speed stage with the "
                                        "configured orders at the cruise speed (thesis Fig 5.9)");
@@ -242,6 +290,14 @@ void lv_report_travel_json(lv_json *j, const report *r) {
   } else {
     lv_json_begin_object(j);
     lv_travel_summary_json(j, &tr->res);
+    lv_json_end_object(j);
+  }
+  lv_json_key(j, "simulation_dpm");
+  if (!tr->dpm_done) {
+    lv_json_null(j);
+  } else {
+    lv_json_begin_object(j);
+    lv_travel_summary_json(j, &tr->dpm);
     lv_json_end_object(j);
   }
   lv_json_key(j, "ride");

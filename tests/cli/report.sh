@@ -13,13 +13,13 @@ out="$scratch/lab"
 [ "$(cat "$scratch/stdout")" = "$out/index.html" ] || fail "report does not print the index path"
 grep -q "\[1/6\]" "$scratch/stderr" || fail "no progress shown"
 for f in index.html summary.json sweep.png sweep.csv shapes-start.png shapes-middle.png shapes-end.png \
-  resonance.png travel-speed.png travel-accel.png travel-torque.png ripple-psd.png spectrogram-car.png \
+  resonance.png travel-speed.png travel-accel.png travel-torque.png travel-compare.png ripple-psd.png spectrogram-car.png \
   spectrogram-cw.png; do
   [ -s "$out/$f" ] || fail "missing $f"
 done
 for k in liftvib_version installation modal resonances gaps '"order"' '"reference"' '"mode"' \
   '"car_rope"' '"time"' '"excitation_hz"' '"natural_hz"' '"car_acceleration"' '"simulation"' \
-  '"vibration_max_pk_pk"' '"energy_balance_residual"'; do
+  '"vibration_max_pk_pk"' '"energy_balance_residual"' '"simulation_dpm"'; do
   grep -q "$k" "$out/summary.json" || fail "summary.json lacks $k"
 done
 if command -v python3 >/dev/null; then
