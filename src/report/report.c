@@ -30,8 +30,8 @@
 
 /* Always missing in this build; the travel section adds its own when it is skipped. */
 static const char *const GAPS[] = {
-    "the distributed-parameter (Galerkin) travel with more than three modes: the modes of "
-    "the rope veer too closely for the mode tracking of this build",
+    "the distributed-parameter (Galerkin) travel with more than two modes: where modes veer "
+    "during the travel the mode tracking of this build is not accurate enough",
 };
 #define N_GAPS (sizeof GAPS / sizeof GAPS[0])
 

@@ -118,12 +118,14 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
   return st;
 }
 
-/* The same travel with the distributed-parameter (Galerkin) rope model: 3 modes,
- * or 2 where the third cannot be tracked; overlaid on the LPM (thesis Figs
- * 5.10-5.11). A DPM that cannot run at all is stated, not an error. */
+/* The same travel with the distributed-parameter (Galerkin) rope model on two
+ * modes (the rigid-body mode and the first elastic one, the thesis's n = 2),
+ * overlaid on the LPM (thesis Figs 5.10-5.11). Two, because with three the
+ * tracked modes 2 and 3 veer within the lab rig's travel and this build's
+ * tracking leaves an error there (issue 5). A DPM that cannot run is stated. */
 static lv_status dpm_travel(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
-  for (int modes = 3; modes >= 2 && !tr->dpm_done; modes--) {
+  for (int modes = 2; modes >= 2 && !tr->dpm_done; modes--) {
     lv_galerkin_options o = lv_galerkin_options_default();
     o.modes = modes;
     lv_error e;
