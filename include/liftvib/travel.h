@@ -152,6 +152,24 @@ lv_status lv_travel_static(const lv_installation *inst, int masses, double car_r
 lv_status lv_travel_linear_frequencies(const lv_installation *inst, int masses, double car_rope,
                                        double *freq_hz, lv_error *err);
 
+/* ---- bookkeeping shared by the travel models ------------------------ */
+
+/* Energy balance along a run: work - dissipated - (E - E(0)) per sample. */
+typedef struct {
+  double e0;                  /* total mechanical energy of the first sample */
+  double kin0, grav0, strain0;
+  double res_max, work_max, kin_max;
+} lv_travel_energy_track;
+
+/* Records sample k's energies (J) into r (energy_residual column, summary
+ * energy fields) and the running maxima of et (zero-initialised before k = 0). */
+void lv_travel_energy_record(lv_travel_result *r, size_t k, double kinetic, double gravity,
+                             double strain, double work, double dissipated,
+                             lv_travel_energy_track *et);
+/* Fills the travel, cruise-acceleration and energy fields of r->summary from
+ * the samples, the profile and et (solver statistics are the caller's). */
+void lv_travel_summarise(lv_travel_result *r, const lv_travel_energy_track *et);
+
 #ifdef __cplusplus
 }
 #endif

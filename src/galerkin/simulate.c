@@ -92,12 +92,8 @@ static lv_status alloc_result(lv_travel_result *r, size_t n, bool energy, lv_err
   return LV_OK;
 }
 
-typedef struct {
-  double e0, kin0, grav0, strain0, res_max, work_max, kin_max;
-} energy_track;
-
 static void record(sim_ctx *c, double t, const double *y, lv_travel_result *r, size_t k,
-                   energy_track *et) {
+                   lv_travel_energy_track *et) {
   const size_t nd = c->nd;
   const double rad = c->mech.radius;
   lv_drive_state dst;
@@ -124,57 +120,7 @@ static void record(sim_ctx *c, double t, const double *y, lv_travel_result *r, s
   lv_drive_dq_to_abc(c->par.pole_pairs * q[0] / rad, c->st.i_d, c->st.i_q, &r->i_a[k],
                      &r->i_b[k], &r->i_c[k]);
   r->omega_m[k] = qd[0] / rad;
-  const double e = en.kinetic + en.gravity + en.strain;
-  const double work = y[c->ny - 2], diss = y[c->ny - 1];
-  if (k == 0) {
-    et->e0 = e;
-    et->kin0 = en.kinetic;
-    et->grav0 = en.gravity;
-    et->strain0 = en.strain;
-  }
-  const double res = work - diss - (e - et->e0);
-  if (r->energy_residual) r->energy_residual[k] = res;
-  if (fabs(res) > et->res_max) et->res_max = fabs(res);
-  if (fabs(work) > et->work_max) et->work_max = fabs(work);
-  if (en.kinetic > et->kin_max) et->kin_max = en.kinetic;
-  lv_travel_summary *s = &r->summary;
-  s->work_motor = work;
-  s->dissipated = diss;
-  s->d_kinetic = en.kinetic - et->kin0;
-  s->d_gravity = en.gravity - et->grav0;
-  s->d_strain = en.strain - et->strain0;
-}
-
-static void summarise(lv_travel_result *r, const energy_track *et) {
-  lv_travel_summary *s = &r->summary;
-  const lv_drive_profile *p = &r->profile;
-  s->t_start = p->t_seg[0];
-  s->t_stop = p->t_seg[7];
-  s->travel_time = p->t_seg[7] - p->t_seg[0];
-  s->t_cruise0 = p->t_seg[3];
-  s->t_cruise1 = p->t_seg[4];
-  s->speed_peak = p->speed_peak;
-  double sc = 0, sw = 0;
-  size_t nc = 0;
-  for (size_t k = 0; k < r->n; k++) {
-    const double ev = fabs(r->v_car[k] - r->v_ref[k]);
-    if (ev > s->max_speed_error) s->max_speed_error = ev;
-    if (r->t[k] >= s->t_cruise0 && r->t[k] <= s->t_cruise1 && s->t_cruise1 > s->t_cruise0) {
-      const double ac = r->a_car[k] - r->a_ref[k], aw = r->a_cw[k] + r->a_ref[k];
-      if (fabs(ac) > s->a_car_max) s->a_car_max = fabs(ac);
-      if (fabs(aw) > s->a_cw_max) s->a_cw_max = fabs(aw);
-      sc += ac * ac;
-      sw += aw * aw;
-      nc++;
-    }
-  }
-  if (nc) {
-    s->a_car_rms = sqrt(sc / (double)nc);
-    s->a_cw_rms = sqrt(sw / (double)nc);
-  }
-  s->energy_residual = et->res_max;
-  s->energy_scale = et->work_max + et->kin_max + fabs(s->dissipated);
-  s->energy_residual_rel = s->energy_scale > 0.0 ? s->energy_residual / s->energy_scale : 0.0;
+  lv_travel_energy_record(r, k, en.kinetic, en.gravity, en.strain, y[c->ny - 2], y[c->ny - 1], et);
 }
 
 static void set_atol(const sim_ctx *c, double rtol, const double *y0, double torque_scale,
@@ -333,7 +279,7 @@ lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_op
   }
   const double ts = c.par.sample_period;
   size_t k_out = 0, k_samp = 0, k_seg = 0;
-  energy_track et;
+  lv_travel_energy_track et;
   memset(&et, 0, sizeof et);
   double t = 0.0;
   if (ts > 0.0) {
@@ -412,7 +358,7 @@ lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_op
     st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: %zu of %zu samples written", k_out, n_out);
     goto done;
   }
-  summarise(res, &et);
+  lv_travel_summarise(res, &et);
   add_stats(mem, &res->summary);
   res->summary.n_states = c.ny;
 done:
