@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DLIFTVIB_TESTS=OFF >/dev/null
+# RelWithDebInfo: the optimised configuration the test suite builds and checks in CI.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIFTVIB_TESTS=OFF >/dev/null
 cmake --build build -j"$(nproc)" >/dev/null
 index=$(build/liftvib report --out out/report)
 echo

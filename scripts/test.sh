@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: install (with the Octave references), build twice (normal
-# and ASan+UBSan) and run every test in both builds.
+# The whole test suite: install (with the Octave and Chromium references), build
+# normally, in Release (compile check) and with ASan+UBSan, and run every test in the
+# normal and the sanitizer builds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh --test
@@ -8,6 +9,9 @@ jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j"$jobs"
 (cd build && ctest --output-on-failure -j"$jobs")
+# Release (-O3) must compile warning-free as well: its flow analysis warns differently.
+cmake -S . -B build-release -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build-release -j"$jobs"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DLIFTVIB_SANITIZE=ON -DLIFTVIB_BENCH=OFF >/dev/null
 cmake --build build-sanitize -j"$jobs"
 (cd build-sanitize && ctest --output-on-failure -j"$jobs")

@@ -246,7 +246,7 @@ static bool in_range(lv_yr_range range, double v) {
 
 lv_status lv_yr_number(lv_yr *r, const yaml_node_t *node, const char *path, lv_yr_range range,
                        const char *unit, double *out) {
-  double v;
+  double v = 0.0; /* set by read_number on success; initialised for -O3's flow analysis */
   lv_status st = read_number(r, node, path, &v);
   if (st != LV_OK) return st;
   if (!in_range(range, v)) {
@@ -261,7 +261,7 @@ lv_status lv_yr_number(lv_yr *r, const yaml_node_t *node, const char *path, lv_y
 
 lv_status lv_yr_integer(lv_yr *r, const yaml_node_t *node, const char *path, long lo, long hi,
                         long *out) {
-  double v;
+  double v = 0.0; /* as in lv_yr_number */
   lv_status st = read_number(r, node, path, &v);
   if (st != LV_OK) return st;
   if (v != floor(v))
