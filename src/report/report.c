@@ -55,10 +55,23 @@ static const char *roping_str(const lv_installation *inst) {
   return lv_installation_roping_str(inst->roping);
 }
 
+/* mkdir -p: the directory and any missing parents. */
 static lv_status make_dir(const char *dir, lv_error *err) {
-  if (mkdir(dir, 0777) == 0 || errno == EEXIST) {
+  char path[4096];
+  int n = snprintf(path, sizeof path, "%s", dir);
+  if (n <= 0 || (size_t)n >= sizeof path)
+    return lv_error_set(err, LV_ERR_IO, "report directory name too long: %s", dir);
+  for (char *p = path + 1; *p; p++) {
+    if (*p != '/') continue;
+    *p = '\0';
+    if (mkdir(path, 0777) != 0 && errno != EEXIST)
+      return lv_error_set(err, LV_ERR_IO, "cannot create the report directory %s: %s", path,
+                          strerror(errno));
+    *p = '/';
+  }
+  if (mkdir(path, 0777) == 0 || errno == EEXIST) {
     struct stat sb;
-    if (stat(dir, &sb) == 0 && S_ISDIR(sb.st_mode)) return LV_OK;
+    if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) return LV_OK;
   }
   return lv_error_set(err, LV_ERR_IO, "cannot create the report directory %s: %s", dir,
                       strerror(errno));

@@ -39,6 +39,9 @@ assert d["simulation"]["energy_balance_residual"] < 1e-6
 PY
 fi
 ls -a "$out" | grep -q "\.tmp\." && fail "temporary files left in the report"
+# a directory whose parents do not exist yet is created (the README's out/report)
+"$bin" report --out "$scratch/new/nested/dir" >/dev/null 2>&1 || fail "nested --out not created"
+[ -s "$scratch/new/nested/dir/index.html" ] || fail "nested --out: no index"
 # 2:1 and a realistic lift work too
 "$bin" report "$src/examples/lab-2to1.yaml" --out "$scratch/lab21" >/dev/null 2>&1 || fail "2:1 report"
 "$bin" report "$src/examples/passenger-1to1.yaml" --out "$scratch/pass" >/dev/null 2>&1 || fail "passenger report"
