@@ -66,4 +66,8 @@ void bench_travel_lpm(void) {
   /* N = 50 only over the start (dwell, acceleration, early cruise): the
    * whole travel takes ~25 s with the present integrator */
   one(&in, LV_TRAVEL_INTEGRATOR_BDF, 50, 2048.0, 3.0, 1, "start of travel, bdf", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 50, 2048.0, 3.0, 3, "start of travel, bdf-gmres", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 50, 2048.0, 0.0, 1, "default travel, bdf-gmres", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 8, 2048.0, 0.0, 1, "default travel, bdf-gmres", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF, 8, 2048.0, 0.0, 1, "default travel, bdf", NULL);
 }

@@ -11,7 +11,9 @@
 
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "travel_internal.h"
@@ -25,6 +27,10 @@
  * values and slopes (degrees 4 and 5 cost 1 and 2 extra right-hand sides
  * per output sample). */
 #define ERK_INTERP_DEGREE 3
+/* Krylov dimension of GMRES: with the structured preconditioner a linear
+ * solve takes a few iterations; more is a sign of a stale preconditioner,
+ * which CVODE then refreshes. */
+#define GMRES_MAXL 10
 
 /* Stability limits of the explicit method: the largest y such that
  * |R(i y')| <= 1 for all 0 <= y' <= y (undamped oscillations), and the same
@@ -59,6 +65,8 @@ void trv_erk_stability(double *imag_limit, double *real_limit) {
 const char *trv_integ_method(int kind) {
   switch (kind) {
   case LV_TRAVEL_INTEGRATOR_BDF: return "CVODE BDF, dense Newton";
+  case LV_TRAVEL_INTEGRATOR_BDF_GMRES:
+    return "CVODE BDF, GMRES Newton with the structured O(N) preconditioner";
   case LV_TRAVEL_INTEGRATOR_ERK: return "ARKODE ERK, ARK4(3)6L explicit table, Hermite dense output";
   default: return "unknown";
   }
@@ -118,7 +126,9 @@ static void hermite_eval(const trv_integ *ig, double t, double *y, double *yd) {
   }
 }
 
-static bool is_cvode(int kind) { return kind == LV_TRAVEL_INTEGRATOR_BDF; }
+static bool is_cvode(int kind) {
+  return kind == LV_TRAVEL_INTEGRATOR_BDF || kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES;
+}
 
 lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max, trv_sim *sim,
                            const double *y0, double t0, double rtol, const double *atol,
@@ -145,15 +155,23 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
   if (is_cvode(kind)) {
     ig->mem = CVodeCreate(CV_BDF, ig->sctx);
     if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: CVODE allocation");
-    ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
-    ig->LS = ig->A ? SUNLinSol_Dense(ig->y, ig->A, ig->sctx) : NULL;
+    if (kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES) {
+      sim->prec = trv_prec_create(sim);
+      if (!sim->prec) return lv_error_set(err, LV_ERR_NOMEM, "travel: preconditioner");
+      ig->LS = SUNLinSol_SPGMR(ig->y, SUN_PREC_LEFT, GMRES_MAXL, ig->sctx);
+    } else {
+      ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
+      ig->LS = ig->A ? SUNLinSol_Dense(ig->y, ig->A, ig->sctx) : NULL;
+    }
     ok = ig->LS && CVodeInit(ig->mem, trv_sim_rhs, t0, ig->y) == CV_SUCCESS &&
          CVodeSVtolerances(ig->mem, rtol, ig->atol) == CV_SUCCESS &&
          CVodeSetUserData(ig->mem, sim) == CV_SUCCESS &&
          CVodeSetLinearSolver(ig->mem, ig->LS, ig->A) == CV_SUCCESS &&
          CVodeSetMaxNumSteps(ig->mem, 100000000L) == CV_SUCCESS &&
          CVodeSetMaxStep(ig->mem, LV_TRAVEL_MAX_STEP) == CV_SUCCESS &&
-         CVodeSetMaxOrd(ig->mem, max_order) == CV_SUCCESS;
+         CVodeSetMaxOrd(ig->mem, max_order) == CV_SUCCESS &&
+         (kind != LV_TRAVEL_INTEGRATOR_BDF_GMRES ||
+          CVodeSetPreconditioner(ig->mem, trv_prec_setup, trv_prec_solve) == CV_SUCCESS);
   } else {
     ig->mem = ERKStepCreate(trv_sim_rhs, t0, ig->y, ig->sctx);
     if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: ARKODE allocation");
@@ -268,6 +286,10 @@ void trv_integ_free(trv_integ *ig) {
   }
   if (ig->LS) SUNLinSolFree(ig->LS);
   if (ig->A) SUNMatDestroy(ig->A);
+  if (ig->kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES && ig->sim) {
+    trv_prec_free(ig->sim->prec);
+    ig->sim->prec = NULL;
+  }
   N_Vector *v[4] = {&ig->y, &ig->yout, &ig->ydout, &ig->atol};
   for (int k = 0; k < 4; k++)
     if (*v[k]) N_VDestroy(*v[k]);

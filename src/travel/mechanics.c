@@ -314,3 +314,22 @@ void trv_mech_energy(const trv_mech *m, const double *q, const double *qd, trv_e
   en->kinetic += 0.5 * m->m_sheave * rhod * rhod;
   en->dissipation += m->c_sheave * rhod * rhod;
 }
+
+/* The mass matrix at q in its bands (the preconditioner, precond.c): m_rr,
+ * the border b and the tridiagonal blocks (td diagonal, to super-diagonal),
+ * side-major, 2 n values each. */
+void trv_mech_mass_bands(trv_mech *m, const double *q, double *mrr, double *b, double *td,
+                         double *to) {
+  const size_t n = m->n;
+  double rr = m->m_sheave, frho = 0.0;
+  double *zero = m->side[0].y;
+  for (int k = 0; k < 2; k++) {
+    memset(zero, 0, n * sizeof *zero);
+    trv_side *s = &m->side[k];
+    side_eval(m, s, q[0], 0.0, q + 1 + k * n, zero, &rr, &frho, NULL);
+    memcpy(b + k * n, s->b, n * sizeof *b);
+    memcpy(td + k * n, s->td, n * sizeof *td);
+    memcpy(to + k * n, s->to, n * sizeof *to);
+  }
+  *mrr = rr;
+}

@@ -186,13 +186,14 @@ const char *lv_travel_integrator_name(lv_travel_integrator m) {
   case LV_TRAVEL_INTEGRATOR_AUTO: return "auto";
   case LV_TRAVEL_INTEGRATOR_BDF: return "bdf";
   case LV_TRAVEL_INTEGRATOR_ERK: return "erk";
+  case LV_TRAVEL_INTEGRATOR_BDF_GMRES: return "bdf-gmres";
   }
   return "unknown";
 }
 
 bool lv_travel_integrator_parse(const char *name, lv_travel_integrator *m) {
   const lv_travel_integrator all[] = {LV_TRAVEL_INTEGRATOR_AUTO, LV_TRAVEL_INTEGRATOR_BDF,
-                                      LV_TRAVEL_INTEGRATOR_ERK};
+                                      LV_TRAVEL_INTEGRATOR_ERK, LV_TRAVEL_INTEGRATOR_BDF_GMRES};
   for (size_t k = 0; k < sizeof all / sizeof all[0]; k++)
     if (name && strcmp(name, lv_travel_integrator_name(all[k])) == 0) {
       *m = all[k];
@@ -261,7 +262,7 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
     return lv_error_set(err, LV_ERR_INPUT, "travel: rtol %g must be in [1e-13, 1e-2]", opt.rtol);
   if (opt.max_order < 0 || opt.max_order > 5)
     return lv_error_set(err, LV_ERR_INPUT, "travel: BDF order %d must be in 0..5", opt.max_order);
-  if ((int)opt.integrator < 0 || (int)opt.integrator > (int)LV_TRAVEL_INTEGRATOR_ERK)
+  if ((int)opt.integrator < 0 || (int)opt.integrator > (int)LV_TRAVEL_INTEGRATOR_BDF_GMRES)
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator", "unknown integrator %d",
                        (int)opt.integrator);
   if (!inst->has_travel)

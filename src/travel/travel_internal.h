@@ -71,6 +71,10 @@ void trv_mech_static(trv_mech *m, double rho, double *q, double *torque);
  * matrix at q (ndof x ndof, row-major), for the linearisation. */
 void trv_mech_force_at_rest(trv_mech *m, const double *q, double tau, double *f);
 void trv_mech_mass_matrix(trv_mech *m, const double *q, double *mass);
+/* The same in its bands: m_rr, border b, tridiagonal blocks td (diagonal)
+ * and to (super-diagonal), side-major, 2 n values each. */
+void trv_mech_mass_bands(trv_mech *m, const double *q, double *mrr, double *b, double *td,
+                         double *to);
 
 /* Energies and dissipation power at (q, qd) alone, without the
  * accelerations: the cheap per-output-sample evaluation (car_height and
@@ -92,6 +96,8 @@ double trv_ripple_eval(const trv_ripple *rp, double theta_m, double i_q, double 
 /* lv_drive_dq_to_abc with one sin/cos pair */
 void trv_dq_to_abc(double theta_s, double d, double q, double *a, double *b, double *c);
 
+typedef struct trv_prec trv_prec;
+
 /* Everything the right-hand side needs. State vector:
  * y = [q (nd), q_dot (nd), drive ODE states (ndrive), W, D_int]. */
 typedef struct {
@@ -104,10 +110,20 @@ typedef struct {
   size_t nd, ndrive, ny;
   double spc; /* shaft speed per car speed */
   double *qdd;
+  trv_prec *prec; /* preconditioner of the GMRES method (precond.c), else unused */
 } trv_sim;
 
 /* The ODE right-hand side (CVRhsFn / ARKRhsFn signature; user = trv_sim). */
 int trv_sim_rhs(double t, N_Vector y, N_Vector ydot, void *user);
+
+/* ---- preconditioner of BDF + GMRES (precond.c) ------------------------ */
+trv_prec *trv_prec_create(const trv_sim *sim);
+void trv_prec_free(trv_prec *p);
+/* CVLsPrecSetupFn and CVLsPrecSolveFn (user = trv_sim) */
+int trv_prec_setup(double t, N_Vector y, N_Vector fy, sunbooleantype jok, sunbooleantype *jcur,
+                   double gamma, void *user);
+int trv_prec_solve(double t, N_Vector y, N_Vector fy, N_Vector r, N_Vector z, double gamma,
+                   double delta, int lr, void *user);
 
 /* ---- integrators (integrator.c) -------------------------------------- */
 
