@@ -1,9 +1,10 @@
-/* The BDF + GMRES path of the travel simulation (--integrator bdf-gmres,
- * the structured O(N) preconditioner of src/travel/precond.c) against the
- * original BDF method with the dense direct Newton solver: both integrate
- * the same equations at the same tolerance, only the linear algebra of the
- * Newton iteration differs, so their outputs differ by the integration
- * error alone. Also the energy balance with the new path. */
+/* The two structured-Newton paths of the travel simulation (--integrator
+ * bdf-gmres: GMRES preconditioned by the structured O(N) solve of
+ * src/travel/precond.c; bdf-structured: modified Newton with that solve as
+ * the Newton matrix) against the original BDF method with the dense direct
+ * Newton solver: all integrate the same equations at the same tolerance,
+ * only the linear algebra of the Newton iteration differs, so their outputs
+ * differ by the integration error alone. Also the energy balance. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -40,7 +41,8 @@ static double max_abs(const double *a, size_t n) {
  * The direct difference of the two is then bounded by the sum of their
  * errors (observed: the original's error is 4-6e-4 of the amplitude in a_cw,
  * the difference 1.5e-4). Energy: the issue's bound 1e-6. */
-static void compare(int masses, double t_end, lv_travel_integrator ref_method) {
+static void compare(int masses, double t_end, lv_travel_integrator ref_method,
+                    lv_travel_integrator method) {
   lv_installation in;
   lv_installation_default(&in);
   lv_travel_options o = lv_travel_options_default();
@@ -54,9 +56,9 @@ static void compare(int masses, double t_end, lv_travel_integrator ref_method) {
   o.rtol = LV_TRAVEL_DEFAULT_RTOL;
   o.integrator = LV_TRAVEL_INTEGRATOR_BDF;
   run(&in, &o, &dn);
-  o.integrator = LV_TRAVEL_INTEGRATOR_BDF_GMRES;
+  o.integrator = method;
   run(&in, &o, &gm);
-  assert_int_equal(gm.integrator, LV_TRAVEL_INTEGRATOR_BDF_GMRES);
+  assert_int_equal(gm.integrator, method);
   assert_int_equal(gm.n, ref.n);
   assert_int_equal(dn.n, ref.n);
   const size_t n = ref.n;
@@ -64,10 +66,10 @@ static void compare(int masses, double t_end, lv_travel_integrator ref_method) {
   const double ec_d = max_diff(dn.a_car, ref.a_car, n), ew_d = max_diff(dn.a_cw, ref.a_cw, n);
   const double ec_g = max_diff(gm.a_car, ref.a_car, n), ew_g = max_diff(gm.a_cw, ref.a_cw, n);
   const double dc = max_diff(gm.a_car, dn.a_car, n), dw = max_diff(gm.a_cw, dn.a_cw, n);
-  print_message("N = %d, %g s (amplitudes a_car %.3g, a_cw %.3g): error of dense a_car %.3g "
-                "a_cw %.3g, of gmres a_car %.3g a_cw %.3g; gmres - dense a_car %.3g a_cw %.3g; "
+  print_message("%s, N = %d, %g s (amplitudes a_car %.3g, a_cw %.3g): error of dense a_car %.3g "
+                "a_cw %.3g, of new a_car %.3g a_cw %.3g; new - dense a_car %.3g a_cw %.3g; "
                 "energy residual %.3g (dense %.3g)\n",
-                masses, t_end, aa, aw, ec_d, ew_d, ec_g, ew_g, dc, dw,
+                lv_travel_integrator_name(method), masses, t_end, aa, aw, ec_d, ew_d, ec_g, ew_g, dc, dw,
                 gm.summary.energy_residual_rel, dn.summary.energy_residual_rel);
   assert_true(aa > 0.1); /* the run does include the start of motion */
   assert_true(ec_g <= 1.5 * ec_d);
@@ -82,21 +84,26 @@ static void compare(int masses, double t_end, lv_travel_integrator ref_method) {
 
 static void test_gmres_matches_dense_n8(void **state) {
   (void)state;
-  compare(8, 2.5, LV_TRAVEL_INTEGRATOR_BDF);
+  compare(8, 2.5, LV_TRAVEL_INTEGRATOR_BDF, LV_TRAVEL_INTEGRATOR_BDF_GMRES);
+  compare(8, 2.5, LV_TRAVEL_INTEGRATOR_BDF, LV_TRAVEL_INTEGRATOR_BDF_STRUCT);
 }
 
 static void test_gmres_matches_dense_n50(void **state) {
   (void)state;
-  compare(50, 2.5, LV_TRAVEL_INTEGRATOR_BDF_GMRES);
+  compare(50, 2.5, LV_TRAVEL_INTEGRATOR_BDF_GMRES, LV_TRAVEL_INTEGRATOR_BDF_GMRES);
+  compare(50, 2.5, LV_TRAVEL_INTEGRATOR_BDF_GMRES, LV_TRAVEL_INTEGRATOR_BDF_STRUCT);
 }
 
-/* The name round trip of the new method. */
+/* The name round trip of the new methods. */
 static void test_gmres_name(void **state) {
   (void)state;
   lv_travel_integrator m = LV_TRAVEL_INTEGRATOR_AUTO;
   assert_true(lv_travel_integrator_parse("bdf-gmres", &m));
   assert_int_equal(m, LV_TRAVEL_INTEGRATOR_BDF_GMRES);
   assert_string_equal(lv_travel_integrator_name(m), "bdf-gmres");
+  assert_true(lv_travel_integrator_parse("bdf-structured", &m));
+  assert_int_equal(m, LV_TRAVEL_INTEGRATOR_BDF_STRUCT);
+  assert_string_equal(lv_travel_integrator_name(m), "bdf-structured");
 }
 
 int main(void) {

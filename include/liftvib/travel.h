@@ -45,8 +45,10 @@ typedef enum {
   LV_TRAVEL_INTEGRATOR_ERK,      /* ARKODE explicit Runge-Kutta (ARK4(3)6L explicit table),
                                     step capped at its stability limit; N <= 2 only; the
                                     fast choice for the 5-DOF model */
-  LV_TRAVEL_INTEGRATOR_BDF_GMRES /* CVODE BDF, matrix-free GMRES Newton solver with an O(N)
-                                    structured preconditioner: the fast choice for many nodes */
+  LV_TRAVEL_INTEGRATOR_BDF_GMRES, /* CVODE BDF, matrix-free GMRES Newton solver with the O(N)
+                                     structured preconditioner */
+  LV_TRAVEL_INTEGRATOR_BDF_STRUCT /* CVODE BDF, modified Newton whose matrix is that structured
+                                     O(N) approximation: the fast choice for many nodes */
 } lv_travel_integrator;
 #define LV_TRAVEL_ERK_MAX_MASSES 2
 

@@ -67,6 +67,8 @@ const char *trv_integ_method(int kind) {
   case LV_TRAVEL_INTEGRATOR_BDF: return "CVODE BDF, dense Newton";
   case LV_TRAVEL_INTEGRATOR_BDF_GMRES:
     return "CVODE BDF, GMRES Newton with the structured O(N) preconditioner";
+  case LV_TRAVEL_INTEGRATOR_BDF_STRUCT:
+    return "CVODE BDF, modified Newton with the structured O(N) Newton matrix";
   case LV_TRAVEL_INTEGRATOR_ERK: return "ARKODE ERK, ARK4(3)6L explicit table, Hermite dense output";
   default: return "unknown";
   }
@@ -126,9 +128,74 @@ static void hermite_eval(const trv_integ *ig, double t, double *y, double *yd) {
   }
 }
 
-static bool is_cvode(int kind) {
-  return kind == LV_TRAVEL_INTEGRATOR_BDF || kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES;
+/* Modified Newton with the structured preconditioner as the Newton matrix
+ * itself (LV_TRAVEL_INTEGRATOR_BDF_STRUCT): a linear solver whose set-up and
+ * solve are the preconditioner's (CVODE hands it its own wrappers, which
+ * pass y, f and gamma). It declares itself "iterative" because CVODE never
+ * calls the set-up of a matrix-embedded solver; it ignores the Jacobian-
+ * vector product and the tolerance: one structured solve is its answer, and
+ * an inexact Newton matrix only slows the Newton convergence, which CVODE
+ * monitors (and then refreshes the set-up or cuts the step). */
+typedef struct {
+  void *pdata;
+  SUNPSetupFn pset;
+  SUNPSolveFn psol;
+} pn_content;
+static SUNLinearSolver_Type pn_type(SUNLinearSolver S) {
+  (void)S;
+  return SUNLINEARSOLVER_ITERATIVE;
 }
+static int pn_setatimes(SUNLinearSolver S, void *adata, SUNATimesFn atimes) {
+  (void)S;
+  (void)adata;
+  (void)atimes;
+  return SUNLS_SUCCESS;
+}
+static int pn_setprec(SUNLinearSolver S, void *pdata, SUNPSetupFn pset, SUNPSolveFn psol) {
+  pn_content *c = S->content;
+  c->pdata = pdata;
+  c->pset = pset;
+  c->psol = psol;
+  return SUNLS_SUCCESS;
+}
+static int pn_setup(SUNLinearSolver S, SUNMatrix A) {
+  (void)A;
+  pn_content *c = S->content;
+  return c->pset ? c->pset(c->pdata) : SUNLS_SUCCESS;
+}
+static int pn_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, double tol) {
+  (void)A;
+  pn_content *c = S->content;
+  return c->psol(c->pdata, b, x, tol, SUN_PREC_LEFT);
+}
+static int pn_free(SUNLinearSolver S) {
+  if (!S) return 0;
+  free(S->content);
+  S->content = NULL;
+  SUNLinSolFreeEmpty(S);
+  return 0;
+}
+static SUNLinearSolver pn_create(SUNContext sctx) {
+  SUNLinearSolver S = SUNLinSolNewEmpty(sctx);
+  if (!S) return NULL;
+  S->content = calloc(1, sizeof(pn_content));
+  if (!S->content) {
+    SUNLinSolFreeEmpty(S);
+    return NULL;
+  }
+  S->ops->gettype = pn_type;
+  S->ops->setpreconditioner = pn_setprec;
+  S->ops->setatimes = pn_setatimes;
+  S->ops->setup = pn_setup;
+  S->ops->solve = pn_solve;
+  S->ops->free = pn_free;
+  return S;
+}
+
+static bool uses_prec(int kind) {
+  return kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES || kind == LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
+}
+static bool is_cvode(int kind) { return kind == LV_TRAVEL_INTEGRATOR_BDF || uses_prec(kind); }
 
 lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max, trv_sim *sim,
                            const double *y0, double t0, double rtol, const double *atol,
@@ -159,6 +226,10 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
       sim->prec = trv_prec_create(sim);
       if (!sim->prec) return lv_error_set(err, LV_ERR_NOMEM, "travel: preconditioner");
       ig->LS = SUNLinSol_SPGMR(ig->y, SUN_PREC_LEFT, GMRES_MAXL, ig->sctx);
+    } else if (kind == LV_TRAVEL_INTEGRATOR_BDF_STRUCT) {
+      sim->prec = trv_prec_create(sim);
+      if (!sim->prec) return lv_error_set(err, LV_ERR_NOMEM, "travel: preconditioner");
+      ig->LS = pn_create(ig->sctx);
     } else {
       ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
       ig->LS = ig->A ? SUNLinSol_Dense(ig->y, ig->A, ig->sctx) : NULL;
@@ -170,7 +241,7 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
          CVodeSetMaxNumSteps(ig->mem, 100000000L) == CV_SUCCESS &&
          CVodeSetMaxStep(ig->mem, LV_TRAVEL_MAX_STEP) == CV_SUCCESS &&
          CVodeSetMaxOrd(ig->mem, max_order) == CV_SUCCESS &&
-         (kind != LV_TRAVEL_INTEGRATOR_BDF_GMRES ||
+         (!uses_prec(kind) ||
           CVodeSetPreconditioner(ig->mem, trv_prec_setup, trv_prec_solve) == CV_SUCCESS);
   } else {
     ig->mem = ERKStepCreate(trv_sim_rhs, t0, ig->y, ig->sctx);
@@ -286,7 +357,7 @@ void trv_integ_free(trv_integ *ig) {
   }
   if (ig->LS) SUNLinSolFree(ig->LS);
   if (ig->A) SUNMatDestroy(ig->A);
-  if (ig->kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES && ig->sim) {
+  if (uses_prec(ig->kind) && ig->sim) {
     trv_prec_free(ig->sim->prec);
     ig->sim->prec = NULL;
   }
