@@ -1,7 +1,8 @@
 /* Travel simulation: simulated seconds per wall second of the default 1:1
  * travel (LPM N = 1, ripple on, output at 16384 Hz, samples and summary in
  * memory) with the explicit method and with the original BDF method (the
- * baseline), a discrete-controller run, an N = 50 run, and separately the
+ * baseline), a discrete-controller run, N = 50 and N = 8 runs with the
+ * dense and the structured Newton solvers, and separately the
  * time to write the 16384 Hz CSV. Issue 4 targets (one core): N = 1 >= 200x
  * real time, N = 50 >= 10x, CSV < 1 s. The machine is shared: each short
  * case is the best of 3 runs. */
@@ -33,7 +34,7 @@ static void one(const lv_installation *in, lv_travel_integrator method, int mass
     if (w < best) best = w;
   }
   const double sim = r.t[r.n - 1];
-  printf("%-34s N = %-2d %5.2f s at %5.0f Hz: %7.3f s wall, %6.1fx real time (%s: %ld steps, "
+  printf("%-36s N = %-2d %5.2f s at %5.0f Hz: %7.3f s wall, %6.1fx real time (%s: %ld steps, "
          "%ld RHS, %ld Jacobians, %zu restarts; energy residual %.2g)\n",
          label, masses, sim, rate, best, sim / best, lv_travel_integrator_name(r.integrator),
          r.summary.steps, r.summary.rhs_evals, r.summary.jac_evals, r.restarts,
@@ -66,8 +67,16 @@ void bench_travel_lpm(void) {
   /* N = 50 only over the start (dwell, acceleration, early cruise): the
    * whole travel takes ~25 s with the present integrator */
   one(&in, LV_TRAVEL_INTEGRATOR_BDF, 50, 2048.0, 3.0, 1, "start of travel, bdf", NULL);
+  /* the structured O(N) Newton solvers (src/travel/precond.c); bdf-gmres is
+   * the default for N > 2 */
   one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 50, 2048.0, 3.0, 3, "start of travel, bdf-gmres", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF_STRUCT, 50, 2048.0, 3.0, 3, "start of travel, bdf-structured",
+      NULL);
   one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 50, 2048.0, 0.0, 1, "default travel, bdf-gmres", NULL);
-  one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 8, 2048.0, 0.0, 1, "default travel, bdf-gmres", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF_STRUCT, 50, 2048.0, 0.0, 1, "default travel, bdf-structured",
+      NULL);
   one(&in, LV_TRAVEL_INTEGRATOR_BDF, 8, 2048.0, 0.0, 1, "default travel, bdf", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 8, 2048.0, 0.0, 1, "default travel, bdf-gmres", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF_STRUCT, 8, 2048.0, 0.0, 1, "default travel, bdf-structured",
+      NULL);
 }
