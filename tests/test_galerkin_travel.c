@@ -133,6 +133,53 @@ static void test_against_lpm(void **state) {
   lv_travel_result_free(&rd);
 }
 
+/* The lab rig's modes 1 and 2 (11.4 and 16.7 Hz) come closest (5.4 Hz
+ * apart) near l_c = 3.36 m, crossed at t = 9.5-11 s of the default travel;
+ * the car then sits near an antiresonance of the 12 Hz ripple response. The
+ * --compare figure showed DPM n = 3 differing from the LPM there: that is the
+ * DPM's extra modal damping (the LPM has point dampers only), not the
+ * tracking. With the same dampers, DPM n = 3 equals the LPM N = 20 over a
+ * window across the approach: RMS difference of the car and counterweight
+ * accelerations per 0.5 s < 5 % of the vibration RMS (observed ~2e-4: both
+ * models converge to the same continuum; the two body modes carry the
+ * response). */
+static void test_veering_window(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  lv_travel_options lo = lv_travel_options_default();
+  lo.masses = 20;
+  lo.max_order = 2;
+  lo.rtol = 1e-9;
+  lo.t_end = 11.5;
+  lv_travel_result rl, rd;
+  lv_error e = {0};
+  if (lv_travel_simulate(&in, &lo, &rl, &e) != LV_OK) fail_msg("lpm: %s", e.message);
+  lv_galerkin_options o = lv_galerkin_options_default();
+  o.modes = 3;
+  o.t_end = 11.5;
+  o.modal_damping = false;
+  run(&in, &o, &rd);
+  assert_int_equal(rl.n, rd.n);
+  for (double t0 = 8.5; t0 < 11.5 - 1e-9; t0 += 0.5) {
+    for (int body = 0; body < 2; body++) {
+      const double *x = body ? rl.a_cw : rl.a_car, *y = body ? rd.a_cw : rd.a_car;
+      double sd = 0.0, ss = 0.0;
+      for (size_t k = 0; k < rl.n; k++) {
+        if (rl.t[k] < t0 || rl.t[k] >= t0 + 0.5) continue;
+        const double ref = body ? -rl.a_ref[k] : rl.a_ref[k];
+        sd += (x[k] - y[k]) * (x[k] - y[k]);
+        ss += (x[k] - ref) * (x[k] - ref);
+      }
+      printf("t %.1f-%.1f s %s: rms difference / rms vibration = %.2g\n", t0, t0 + 0.5,
+             body ? "counterweight" : "car", sqrt(sd / ss));
+      if (!(sqrt(sd / ss) < 0.05)) fail_msg("t %.1f: DPM and LPM differ by %.3f", t0, sqrt(sd / ss));
+    }
+  }
+  lv_travel_result_free(&rl);
+  lv_travel_result_free(&rd);
+}
+
 /* The modal table across the veering of the lab rig's modes 2 and 3 (closest
  * approach 5.4 Hz near l_c = 3.36 m, inside the travel): tracked modes have
  * overlaps near 1 between neighbours (no jump), the interpolation error is
@@ -177,6 +224,42 @@ static void test_veering_table(void **state) {
   lv_galerkin_table_free(t);
 }
 
+/* Lab rig with n = 5: the tracked rope modes 3 and 4 (car-side rope modes,
+ * 240-1600 Hz) cross counterweight-side modes at near-crossings 0.2-0.4 Hz
+ * apart, passed diabatically by the table (docs/model-travel-dpm.md s. 5).
+ * The table meets its tolerance, the whole travel closes the energy balance
+ * (relative residual < 1e-6, as for n = 2, 3: the model stays Lagrangian),
+ * and n = 5 equals n = 3 to < 5 % of the vibration RMS (the thesis finds
+ * n = 2 and n = 5 nearly identical for the lab rig: the bodies sit near
+ * nodes of the rope modes, whose static and dynamic share is tiny). */
+static void test_lab_five(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  lv_travel_result r[2];
+  for (int k = 0; k < 2; k++) {
+    lv_galerkin_options o = lv_galerkin_options_default();
+    o.modes = k ? 5 : 3;
+    run(&in, &o, &r[k]);
+    printf("lab n = %d: energy %.3g\n", o.modes, r[k].summary.energy_residual_rel);
+    assert_true(r[k].summary.energy_residual_rel < 1e-6);
+  }
+  assert_int_equal(r[0].n, r[1].n);
+  for (int body = 0; body < 2; body++) {
+    double sd = 0.0, ss = 0.0;
+    for (size_t k = 0; k < r[0].n; k++) {
+      const double x = body ? r[0].a_cw[k] : r[0].a_car[k], y = body ? r[1].a_cw[k] : r[1].a_car[k];
+      const double ref = body ? -r[1].a_ref[k] : r[1].a_ref[k];
+      sd += (x - y) * (x - y);
+      ss += (y - ref) * (y - ref);
+    }
+    printf("lab %s: rms(n=3 - n=5) / rms(vibration n=5) = %.3g\n", body ? "counterweight" : "car",
+           sqrt(sd / ss));
+    assert_true(sqrt(sd / ss) < 0.05);
+  }
+  for (int k = 0; k < 2; k++) lv_travel_result_free(&r[k]);
+}
+
 /* n = 2 against n = 5 on the realistic example (passenger lift): the
  * thesis finds them nearly identical for the lab rig because the bodies sit
  * near nodes of the higher modes. Reported, with a loose bound (the higher
@@ -209,7 +292,8 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rest),          cmocka_unit_test(test_cruise),
       cmocka_unit_test(test_veering_table), cmocka_unit_test(test_against_lpm),
-      cmocka_unit_test(test_two_vs_five),
+      cmocka_unit_test(test_veering_window),
+      cmocka_unit_test(test_lab_five),       cmocka_unit_test(test_two_vs_five),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -19,8 +19,11 @@
 #include "galerkin_internal.h"
 
 #define GQ 64          /* Gauss points per side */
-#define EXTRA_CAND 4   /* candidate modes beyond the tracked ones: a tracked mode
-                          can climb in frequency rank along the travel */
+#define EXTRA_CAND 4   /* least number of candidate modes beyond the tracked ones */
+#define MAX_CAND 96    /* most candidates: a tracked mode climbs in frequency rank
+                          along the travel (a car-side rope mode rises while the
+                          counterweight-side ones fall and cross it), so the pool
+                          grows until it reaches 1.3 x the highest tracked frequency */
 #define MAX_NODES 8193
 
 /* One mode sampled in the elongation representation of docs/model-travel-dpm.md. */
@@ -45,7 +48,8 @@ struct lv_galerkin_table {
 typedef struct {
   const lv_installation *inst;
   double car_rope0, lt;
-  size_t m, ncand;
+  size_t m, ncand;          /* candidates of the last solve (grows only) */
+  shape *pool;              /* MAX_CAND candidate shapes */
   const double *xq, *wq;
   double hfd;
   size_t solves;
@@ -54,8 +58,30 @@ typedef struct {
   lv_modes modes;
 } builder;
 
-/* Stationary candidate modes at rho (elastic modes 1..ncand). */
-static lv_status candidates(builder *b, double rho, shape *out, lv_error *err) {
+/* Stationary candidate modes at rho (elastic modes 1..ncand), enough of them
+ * that the highest is at least 1.3 x wmax (rad/s, the highest tracked
+ * frequency; 0 at the first node). */
+static lv_status candidates_n(builder *b, double rho, shape *out, lv_error *err);
+static lv_status candidates(builder *b, double rho, double wmax, shape *out, lv_error *err) {
+  for (;;) {
+    lv_status st = candidates_n(b, rho, out, err);
+    if (st != LV_OK) return st;
+    if (out[b->ncand - 1].omega >= 1.3 * wmax) return LV_OK;
+    if (b->ncand >= MAX_CAND)
+      return lv_error_set(err, LV_ERR_NUMERIC,
+                          "galerkin: tracked mode at %.1f Hz above the %d candidates at rho = %g m",
+                          wmax / (2.0 * M_PI), MAX_CAND, rho);
+    b->ncand = b->ncand * 2 > MAX_CAND ? MAX_CAND : b->ncand * 2;
+  }
+}
+
+static double max_omega(const shape *s, size_t m) {
+  double w = 0.0;
+  for (size_t j = 0; j < m; j++) w = fmax(w, s[j].omega);
+  return w;
+}
+
+static lv_status candidates_n(builder *b, double rho, shape *out, lv_error *err) {
   lv_position pos;
   lv_network net;
   lv_status st = lv_position_from_car_rope(b->inst, b->car_rope0 - rho, &pos, err);
@@ -133,71 +159,134 @@ static void scale_shape(shape *s, double f) {
   s->delta *= f;
 }
 
-/* Smooth weight in [0, 1] of a partner mode whose overlap with the tracked
- * one is o: 0 below 0.01, 1 above 0.05 (C1 ramp). */
-static double partner_weight(double o) {
-  const double x = (fabs(o) - 0.01) / 0.04;
+/* Smooth step, 0 for x <= 0, 1 for x >= 1, C4 (degree-9 smoothstep): the
+ * cubic table needs bounded fourth derivatives (a C1 ramp leaves kinks in
+ * the shape derivatives chi; an exp(-1/x) step has huge ones near its ends). */
+static double smooth_step(double x) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
-  return x * x * (3.0 - 2.0 * x);
+  const double x5 = x * x * x * x * x;
+  return x5 * (126.0 + x * (-420.0 + x * (540.0 + x * (-315.0 + x * 70.0))));
+}
+
+/* Relative frequency window of a near-crossing: the nearest candidate in
+ * frequency within GAP_FULL of the followed one is fully mixed in, none
+ * beyond GAP_NONE (smooth in between). Wide veerings (the lab rig's modes
+ * 1-2, 5.4 Hz at 14 Hz = 38 %) stay outside: there the eigenvector itself is
+ * followed (it changes smoothly with rho and the grid resolves it). */
+#define GAP_NONE 0.05
+#define GAP_FULL 0.015
+/* Relative coupling (closest-approach gap) below which a near-crossing is
+ * passed diabatically (lab rig: 2.6e-4 to 1.2e-3), above which not. */
+#define CPL_FULL 2e-3
+#define CPL_NONE 4e-3
+
+/* Kinetic share of the car-side rope of two shapes (the side-localisation
+ * operator of a near-crossing pair). */
+static double car_side(const builder *b, const shape *x, const shape *y, double lc) {
+  double acc = 0.0;
+  for (int q = 0; q < GQ; q++) acc += b->wq[q] * (x->delta - x->psi[0][q]) * (y->delta - y->psi[0][q]);
+  return b->inst->rope.linear_density * lc * acc;
 }
 
 /* Tracks the reference modes ref[0..m-1] among the candidates at rho. Each
- * reference follows its candidate of largest |overlap| (sign: positive
- * overlap). Where a second candidate overlaps it too (a close approach of
- * two frequencies, where the computed eigenvectors mix), the tracked shape is
- * the reference projected onto the span of both (weighted smoothly), i.e. the
- * shape that follows identity through the close approach (diabatic); its
- * frequency is the Rayleigh quotient. Away from close approaches it is the
- * stationary mode itself. */
+ * reference follows its candidate k1 of largest |overlap| (sign: positive
+ * overlap). Near-crossings of a car-side and a counterweight-side rope mode
+ * (lab rig: pairs 0.2-0.4 Hz apart at 250-1500 Hz) are passed diabatically,
+ * as the travel passes them: with k2 the candidate nearest in frequency, the
+ * pair is rotated within its span to the states that diagonalise the
+ * car-side kinetic share (one car-side, one counterweight-side state: smooth
+ * in rho, whereas the eigenvectors turn by 90 degrees within millimetres),
+ * and the reference follows the rotated state nearest to it. The rotation is
+ * blended in smoothly by the frequency gap, so the tracked shape is a smooth
+ * function of rho that does not depend on the grid (the reference only
+ * chooses between two orthogonal states and the sign). Its frequency is the
+ * Rayleigh quotient. */
 static lv_status track(builder *b, const shape *ref, shape *cand, double rho, shape *out,
                        bool count_swaps, lv_error *err) {
   const double lc = b->car_rope0 - rho, lw = b->lt - lc;
+  double o[MAX_CAND];
   for (size_t j = 0; j < b->m; j++) {
-    double o1 = 0.0, o2 = 0.0;
-    size_t k1 = 0, k2 = 0;
+    size_t k1 = 0;
     for (size_t k = 0; k < b->ncand; k++) {
-      const double o = overlap(b, &ref[j], &cand[k], lc, lw);
-      if (fabs(o) > fabs(o1)) {
-        o2 = o1;
-        k2 = k1;
-        o1 = o;
-        k1 = k;
-      } else if (fabs(o) > fabs(o2)) {
-        o2 = o;
+      o[k] = overlap(b, &ref[j], &cand[k], lc, lw);
+      if (fabs(o[k]) > fabs(o[k1])) k1 = k;
+    }
+    /* nearest candidate in frequency */
+    size_t k2 = k1;
+    double gap = INFINITY;
+    for (size_t k = 0; k < b->ncand; k++) {
+      const double g = fabs(cand[k].omega - cand[k1].omega) / cand[k1].omega;
+      if (k != k1 && g < gap) {
+        gap = g;
         k2 = k;
       }
     }
-    /* only a close approach (frequencies within 1 %) is followed by
-     * identity; a wide veering is resolved by the grid and followed by the
-     * eigenvector itself (its shape changes smoothly there) */
-    const double gap = fabs(cand[k1].omega - cand[k2].omega) / cand[k1].omega;
-    const double xg = (0.01 - gap) / 0.005;
-    const double wg = xg <= 0.0 ? 0.0 : xg >= 1.0 ? 1.0 : xg * xg * (3.0 - 2.0 * xg);
-    const double w2 = partner_weight(o2) * wg;
-    const double nrm = sqrt(o1 * o1 + w2 * o2 * o2);
-    if (nrm < 0.5)
+    double w = k2 == k1 ? 0.0 : smooth_step((GAP_NONE - gap) / (GAP_NONE - GAP_FULL));
+    const double sg1 = o[k1] < 0.0 ? -1.0 : 1.0;
+    double al = 1.0, be = 0.0; /* s = al (sg1 phi_k1) + be phi_k2 */
+    double ph0 = 0.0;
+    if (w > 0.0) {
+      const shape *c1 = &cand[k1], *c2 = &cand[k2];
+      const double s11 = car_side(b, c1, c1, lc), s22 = car_side(b, c2, c2, lc);
+      const double s12 = car_side(b, c1, c2, lc);
+      ph0 = 0.5 * atan2(2.0 * s12, s11 - s22);
+      /* coupling of the two side states, V = (w1^2 - w2^2) sin(2 phi) / 2,
+       * relative to w1 w2: the relative gap at the closest approach, nearly
+       * constant through it. Only weak couplings are passed diabatically
+       * (as the travel passes them); a strong one (a wide veering) is
+       * followed by the eigenvector. */
+      const double cpl = fabs(0.5 * (c1->omega * c1->omega - c2->omega * c2->omega) * sin(2.0 * ph0)) /
+                         (c1->omega * c2->omega);
+      w *= smooth_step((CPL_NONE - cpl) / (CPL_NONE - CPL_FULL));
+    }
+    if (w > 0.0) {
+      /* reference direction in the plane of (sg1 phi_k1, phi_k2) */
+      const double pr = atan2(o[k2], fabs(o[k1]));
+      double best = -2.0, ph = 0.0;
+      for (int r = -2; r <= 2; r++) {
+        const double cand_ph = ph0 + 0.5 * M_PI * r;
+        /* state (cos, sin) in the (phi_k1, phi_k2) frame; in the sign-fixed frame
+         * (sg1 phi_k1, phi_k2) its direction is (sg1 cos, sin) */
+        const double c = cos(cand_ph - (sg1 > 0 ? pr : M_PI - pr));
+        if (c > best) {
+          best = c;
+          ph = cand_ph;
+        }
+      }
+      /* the chosen rotated state in the sign-fixed frame */
+      double dc = sg1 * cos(ph), ds = sin(ph);
+      if (dc < 0.0) {
+        dc = -dc;
+        ds = -ds;
+      }
+      al = (1.0 - w) + w * dc;
+      be = w * ds;
+      const double n = sqrt(al * al + be * be);
+      al /= n;
+      be /= n;
+    }
+    const double nrm = fabs(al * o[k1] * sg1 + be * o[k2]);
+    if (!(fabs(o[k1]) >= 0.5 || nrm >= 0.5))
       return lv_error_set(err, LV_ERR_NUMERIC,
                           "galerkin: mode %zu lost at rho = %g m (overlap %.3f)", j + 1, rho,
-                          nrm);
-    if (fabs(o1) < b->min_overlap) b->min_overlap = fabs(o1);
+                          fabs(o[k1]));
+    if (fabs(o[k1]) < b->min_overlap) b->min_overlap = fabs(o[k1]);
     if (count_swaps && k1 != j) b->swaps++;
     shape *s = &out[j];
     *s = cand[k1];
-    scale_shape(s, o1 / nrm);
-    if (w2 > 0.0) {
+    scale_shape(s, sg1 * al);
+    if (be != 0.0) {
       const shape *p = &cand[k2];
-      const double f = w2 * o2 / nrm;
       for (int side = 0; side < 2; side++) {
         for (int q = 0; q < GQ; q++) {
-          s->psi[side][q] += f * p->psi[side][q];
-          s->dpsi[side][q] += f * p->dpsi[side][q];
+          s->psi[side][q] += be * p->psi[side][q];
+          s->dpsi[side][q] += be * p->dpsi[side][q];
         }
-        s->psi1[side] += f * p->psi1[side];
+        s->psi1[side] += be * p->psi1[side];
       }
-      s->delta += f * p->delta;
-      const double c1 = o1 * o1 / (nrm * nrm), c2 = w2 * o2 * o2 / (nrm * nrm);
-      s->omega = sqrt(c1 * cand[k1].omega * cand[k1].omega + c2 * p->omega * p->omega);
+      s->delta += be * p->delta;
+      s->omega = sqrt(al * al * cand[k1].omega * cand[k1].omega + be * be * p->omega * p->omega);
     }
   }
   return LV_OK;
@@ -262,16 +351,15 @@ static void integrals(const builder *b, const gk_layout *L, double rho, const sh
 /* Tracked shapes at rho (given the reference) and the integrals there. */
 static lv_status node_eval(builder *b, const gk_layout *L, double rho, const shape *ref,
                            shape *tracked, double *v, lv_error *err) {
-  shape cand[LV_GALERKIN_MAX_MODES + EXTRA_CAND], lo[LV_GALERKIN_MAX_MODES],
-      hi[LV_GALERKIN_MAX_MODES];
-  lv_status st = candidates(b, rho, cand, err);
+  shape *cand = b->pool, lo[LV_GALERKIN_MAX_MODES], hi[LV_GALERKIN_MAX_MODES];
+  lv_status st = candidates(b, rho, ref ? max_omega(ref, b->m) : 0.0, cand, err);
   if (st == LV_OK) {
     if (ref) st = track(b, ref, cand, rho, tracked, true, err);
     else memcpy(tracked, cand, b->m * sizeof *tracked);
   }
-  if (st == LV_OK) st = candidates(b, rho - b->hfd, cand, err);
+  if (st == LV_OK) st = candidates(b, rho - b->hfd, max_omega(tracked, b->m), cand, err);
   if (st == LV_OK) st = track(b, tracked, cand, rho - b->hfd, lo, false, err);
-  if (st == LV_OK) st = candidates(b, rho + b->hfd, cand, err);
+  if (st == LV_OK) st = candidates(b, rho + b->hfd, max_omega(tracked, b->m), cand, err);
   if (st == LV_OK) st = track(b, tracked, cand, rho + b->hfd, hi, false, err);
   if (st == LV_OK) integrals(b, L, rho, tracked, lo, hi, v);
   return st;
@@ -405,10 +493,11 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
   if (nint < 8) nint = 8;
   const size_t len = L->len;
   double *val = NULL, *mid = NULL, *der = NULL, *scratch = malloc(len * sizeof *scratch);
+  b.pool = malloc(MAX_CAND * sizeof *b.pool);
   shape *tr = NULL;
   lv_status st = LV_OK;
   double errv = INFINITY;
-  if (!scratch) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+  if (!scratch || !b.pool) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
   bool have_nodes = false;
   while (st == LV_OK) {
     const size_t n = nint + 1;
@@ -470,6 +559,7 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
   free(mid);
   free(tr);
   free(scratch);
+  free(b.pool);
   if (st != LV_OK) {
     free(val);
     free(der);

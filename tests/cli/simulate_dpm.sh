@@ -1,6 +1,7 @@
 #!/bin/bash
 # liftvib simulate --model dpm: summary JSON names the model, CSV columns as
-# for the LPM, bad --modes rejected with exit 2, --compare writes the figure.
+# for the LPM, bad --modes rejected with exit 2, --compare writes the figure
+# with DPM n = 5 on the lab rig.
 set -euo pipefail
 BIN=$1; SRC=$2; OUT=$3
 mkdir -p "$OUT"
@@ -21,4 +22,7 @@ set -e
 "$BIN" simulate "$SRC/examples/lab-1to1.yaml" --compare "$OUT/cmp" --duration 2 > "$OUT/cmp.txt" 2>&1
 [ -s "$OUT/cmp-compare.png" ]
 grep -q 'DPM n=2' "$OUT/cmp.txt"
+# the lab rig's n = 5 table passes the rope-mode near-crossings: no fallback to n = 3
+grep -q 'DPM n=5' "$OUT/cmp.txt"
+if grep -q 'instead' "$OUT/cmp.txt"; then exit 1; fi
 echo ok
