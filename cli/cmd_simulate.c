@@ -36,9 +36,12 @@ static const char *HELP =
     "  --plot PREFIX           PREFIX-speed.png, PREFIX-accel.png, PREFIX-torque.png\n"
     "  --rtol TOL              integrator relative tolerance, 1e-13..1e-2 (default 1e-8)\n"
     "  --bdf-order K           highest BDF order 1..5 (default: 5 for N <= 2, else 2)\n"
-    "  --integrator M          bdf (default: CVODE BDF, dense Newton) or erk (explicit\n"
-    "                          Runge-Kutta capped at its stability limit, N <= 2 only;\n"
-    "                          ~3x faster for the 5-DOF model)\n"
+    "  --integrator M          CVODE BDF with: bdf (dense Newton; the default for N <= 2),\n"
+    "                          bdf-gmres (GMRES with a structured O(N) preconditioner; the\n"
+    "                          default for N > 2), bdf-structured (modified Newton on the\n"
+    "                          structured matrix, fastest for large N); or erk (explicit\n"
+    "                          Runge-Kutta at its stability limit, N <= 2 only, ~2x faster\n"
+    "                          for the 5-DOF model)\n"
     "  --no-ripple             leave the installation's torque ripple out\n"
     "  --duration T            simulate T s instead of the whole travel\n"
     "  --digits D              significant digits in the CSV, 1..17 (default 10)\n"
@@ -213,7 +216,8 @@ int cmd_simulate(int argc, char **argv) {
       break;
     case 'I':
       if (!lv_travel_integrator_parse(optarg, &opt.integrator)) {
-        cli_error("simulate", "--integrator: expected bdf or erk, got '%s'", optarg);
+        cli_error("simulate", "--integrator: expected bdf, bdf-gmres, bdf-structured or erk, got '%s'",
+                  optarg);
         return CLI_BAD_INPUT;
       }
       break;
