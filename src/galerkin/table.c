@@ -1,7 +1,9 @@
 /* Table of the modal quantities of the DPM Galerkin travel model over the
  * travel: at each grid position the stationary 1:1 modes (exact DPM,
  * include/liftvib/modal.h), tracked by their mass-weighted overlap with the
- * previous position, their rho-derivatives by central differences of the
+ * previous position (weakly coupled near-crossings of car-side and
+ * counterweight-side rope modes passed diabatically, section 5 of the
+ * doc), their rho-derivatives by central differences of the
  * tracked shapes, and the shape integrals by Gauss-Legendre quadrature.
  * Between grid points every quantity is a cubic Hermite polynomial with
  * fourth-order node derivatives; the error is measured at every
