@@ -224,6 +224,55 @@ static void test_veering_table(void **state) {
   lv_galerkin_table_free(t);
 }
 
+/* The n = 5 table of the lab rig across the near-crossing of the car-side
+ * first rope mode (tracked mode 3) with the counterweight-side third one
+ * (0.2 Hz apart at 755 Hz near l_c = 2.15 m): the table meets its
+ * tolerance, and on both sides of the crossing, outside the mixing window
+ * (frequency gap > 5 %), the tracked frequencies equal directly computed
+ * DPM frequencies (1e-5: table tolerance with margin), with mode 3 below its
+ * partner at l_c = 2.3 m and above it at 2.0 m: identity kept through the
+ * crossing (diabatic), the frequency rank changed. */
+static void test_near_crossing_table(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  lv_galerkin_table *t = NULL;
+  lv_error e = {0};
+  const double l0 = in.travel.from_car_rope;
+  if (lv_galerkin_table_build(&in, 5, l0, -0.2, l0 - in.travel.to_car_rope + 0.2, 1e-6, &t, &e) !=
+      LV_OK)
+    fail_msg("table: %s", e.message);
+  lv_galerkin_table_info info;
+  lv_galerkin_table_get_info(t, &info);
+  printf("n = 5 table: %zu nodes, error %.3g, %zu solves\n", info.nodes, info.max_interp_error,
+         info.solves);
+  assert_true(info.max_interp_error <= 1e-6);
+  const double lc[] = {2.3, 2.0};
+  size_t rank[2];
+  for (int i = 0; i < 2; i++) {
+    double f[4];
+    assert_int_equal(lv_galerkin_table_frequencies(t, l0 - lc[i], f, NULL, &e), LV_OK);
+    lv_position pos;
+    lv_network net;
+    lv_modes md;
+    assert_int_equal(lv_position_from_car_rope(&in, lc[i], &pos, &e), LV_OK);
+    assert_int_equal(lv_network_build(&in, &pos, &net, &e), LV_OK);
+    lv_modal_options mo = lv_modal_options_default();
+    mo.count = 10;
+    mo.shapes = false;
+    assert_int_equal(lv_modal_solve(&net, &mo, &md, &e), LV_OK);
+    rank[i] = 0;
+    for (size_t k = 1; k < md.n_modes; k++)
+      if (fabs(md.frequency_hz[k] - f[2]) <= 1e-5 * f[2]) rank[i] = k;
+    printf("l_c %.2f: tracked mode 3 %.4f Hz = direct mode %zu (%.4f Hz)\n", lc[i], f[2], rank[i],
+           md.frequency_hz[rank[i]]);
+    assert_true(rank[i] > 0);
+    lv_modes_free(&md);
+  }
+  assert_true(rank[1] > rank[0]);
+  lv_galerkin_table_free(t);
+}
+
 /* Lab rig with n = 5: the tracked rope modes 3 and 4 (car-side rope modes,
  * 240-1600 Hz) cross counterweight-side modes at near-crossings 0.2-0.4 Hz
  * apart, passed diabatically by the table (docs/model-travel-dpm.md s. 5).
@@ -293,7 +342,7 @@ int main(void) {
       cmocka_unit_test(test_rest),          cmocka_unit_test(test_cruise),
       cmocka_unit_test(test_veering_table), cmocka_unit_test(test_against_lpm),
       cmocka_unit_test(test_veering_window),
-      cmocka_unit_test(test_lab_five),       cmocka_unit_test(test_two_vs_five),
+      cmocka_unit_test(test_near_crossing_table), cmocka_unit_test(test_lab_five),       cmocka_unit_test(test_two_vs_five),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
