@@ -30,8 +30,8 @@
 
 /* Always missing in this build; the travel section adds its own when it is skipped. */
 static const char *const GAPS[] = {
-    "the distributed-parameter (Galerkin) travel with more than two modes: where modes veer "
-    "during the travel the mode tracking of this build is not accurate enough",
+    "the same damping in both travel models: the DPM adds the modal damping ratio beyond the "
+    "point dampers, the LPM has the point dampers only",
 };
 #define N_GAPS (sizeof GAPS / sizeof GAPS[0])
 

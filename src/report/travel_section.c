@@ -118,14 +118,14 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
   return st;
 }
 
-/* The same travel with the distributed-parameter (Galerkin) rope model on two
- * modes (the rigid-body mode and the first elastic one, the thesis's n = 2),
- * overlaid on the LPM (thesis Figs 5.10-5.11). Two, because with three the
- * tracked modes 2 and 3 veer within the lab rig's travel and this build's
- * tracking leaves an error there (issue 5). A DPM that cannot run is stated. */
+/* The same travel with the distributed-parameter (Galerkin) rope model on three
+ * tracked modes (the rigid-body mode and both body modes), or two if three cannot
+ * be set up, overlaid on the LPM (thesis Figs 5.10-5.11). Five modes would need
+ * about 15 s of modal table on the lab rig (docs/model-travel-dpm.md), beyond the
+ * report's time budget. A DPM that cannot run is stated, not an error. */
 static lv_status dpm_travel(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
-  for (int modes = 2; modes >= 2 && !tr->dpm_done; modes--) {
+  for (int modes = 3; modes >= 2 && !tr->dpm_done; modes--) {
     lv_galerkin_options o = lv_galerkin_options_default();
     o.modes = modes;
     lv_error e;
@@ -245,6 +245,9 @@ void lv_report_travel_html(FILE *fp, const report *r) {
       lv_html_text(fp, tr->dpm_note);
     }
     fputs("</p>\n", fp);
+    fputs("<p>The DPM adds the installation's modal damping ratio where the point dampers give "
+          "less (docs/model-travel-dpm.md); the LPM has the point dampers only, so the two differ "
+          "most where the car response is small (near an antiresonance).</p>\n", fp);
     lv_html_figure(fp, "travel-compare.png", "Car and counterweight accelerations of the LPM and "
                                              "the DPM overlaid (thesis Figs 5.10-5.11)");
   } else {
