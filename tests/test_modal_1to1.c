@@ -22,20 +22,6 @@ static lv_network lab_network(double lw) {
   return net;
 }
 
-static lv_modes solve(const lv_network *net, lv_modal_model model, int elements, size_t count,
-                      bool shapes) {
-  lv_modal_options o = lv_modal_options_default();
-  o.model = model;
-  o.elements = elements;
-  o.count = count;
-  o.shapes = shapes;
-  lv_modes m;
-  lv_error e;
-  lv_status st = lv_modal_solve(net, &o, &m, &e);
-  if (st != LV_OK) fail_msg("%s", e.message);
-  return m;
-}
-
 /* ---- the thesis's characteristic equation 4.26, multiplied by
  * (m_w gamma / mu)(m_c gamma / mu) so that it has no poles ---------------- */
 typedef struct {
@@ -66,23 +52,6 @@ static double thesis_char(double omega, void *p) {
   return -G1 * G2p + G2 * G1p - r->msh / r->mu * g * g * G1 * G2;
 }
 
-static double brent(double (*f)(double, void *), void *p, double lo, double hi) {
-  gsl_function F = {f, p};
-  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  assert_true(f(lo, p) * f(hi, p) < 0.0);
-  gsl_root_fsolver_set(s, &F, lo, hi);
-  double x = 0.5 * (lo + hi);
-  for (int i = 0; i < 200; i++) {
-    gsl_root_fsolver_iterate(s);
-    x = gsl_root_fsolver_root(s);
-    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0,
-                               1e-15) == GSL_SUCCESS)
-      break;
-  }
-  gsl_root_fsolver_free(s);
-  return x;
-}
-
 /* The DPM frequencies are roots of the thesis's (corrected, pole-free)
  * characteristic function to 1e-12: an independent closed form. */
 static void test_dpm_matches_thesis_characteristic(void **state) {
@@ -91,12 +60,12 @@ static void test_dpm_matches_thesis_characteristic(void **state) {
   for (size_t k = 0; k < sizeof lws / sizeof lws[0]; k++) {
     lv_network net = lab_network(lws[k]);
     rig r = rig_of(&net);
-    lv_modes m = solve(&net, LV_MODAL_DPM, 0, 12, false);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 12, false);
     assert_int_equal(m.n_rigid, 1);
     assert_true(m.frequency_hz[0] == 0.0);
     for (size_t i = 1; i < m.n_modes; i++) {
       double w = 2.0 * M_PI * m.frequency_hz[i];
-      double root = brent(thesis_char, &r, w * (1 - 1e-7), w * (1 + 1e-7));
+      double root = test_brent(thesis_char, &r, w * (1 - 1e-7), w * (1 + 1e-7));
       assert_close(w, root, 1e-12, 0.0);
     }
     lv_modes_free(&m);
@@ -107,7 +76,7 @@ static void test_dpm_matches_thesis_characteristic(void **state) {
 static void test_lab_second_frequency(void **state) {
   (void)state;
   lv_network net = lab_network(2.0);
-  lv_modes m = solve(&net, LV_MODAL_DPM, 0, 3, false);
+  lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 3, false);
   assert_close(m.frequency_hz[1], 9.2499, 1e-5, 0.0);
   lv_modes_free(&m);
 }
@@ -118,7 +87,7 @@ static void test_count_matches_roots(void **state) {
   const double lws[] = {0.5, 2.0, 4.3, 7.0};
   for (size_t k = 0; k < 4; k++) {
     lv_network net = lab_network(lws[k]);
-    lv_modes m = solve(&net, LV_MODAL_DPM, 0, 20, false);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 20, false);
     lv_error e;
     for (size_t i = 1; i < m.n_modes; i++) {
       double w = 2.0 * M_PI * m.frequency_hz[i];
@@ -137,10 +106,10 @@ static void test_count_matches_roots(void **state) {
 static void test_fe_converges_at_second_order(void **state) {
   (void)state;
   lv_network net = lab_network(2.0);
-  lv_modes d = solve(&net, LV_MODAL_DPM, 0, 7, false);
+  lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 7, false);
   double err_prev[7] = {0};
   for (int n = 10; n <= 160; n *= 2) {
-    lv_modes f = solve(&net, LV_MODAL_FE, n, 7, false);
+    lv_modes f = test_solve_modes(&net, LV_MODAL_FE, n, 7, false);
     for (size_t i = 1; i < 7; i++) {
       double e = (f.frequency_hz[i] - d.frequency_hz[i]) / d.frequency_hz[i];
       assert_true(e > -1e-13); /* upper bound */
@@ -161,9 +130,9 @@ static void test_fe_converges_at_second_order(void **state) {
 static void test_fe_richardson_agrees_with_dpm(void **state) {
   (void)state;
   lv_network net = lab_network(6.1);
-  lv_modes d = solve(&net, LV_MODAL_DPM, 0, 6, false);
-  lv_modes f1 = solve(&net, LV_MODAL_FE, 200, 6, false);
-  lv_modes f2 = solve(&net, LV_MODAL_FE, 400, 6, false);
+  lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 6, false);
+  lv_modes f1 = test_solve_modes(&net, LV_MODAL_FE, 200, 6, false);
+  lv_modes f2 = test_solve_modes(&net, LV_MODAL_FE, 400, 6, false);
   for (size_t i = 1; i < 6; i++) {
     double rich = (4.0 * f2.frequency_hz[i] - f1.frequency_hz[i]) / 3.0;
     assert_close(rich, d.frequency_hz[i], 2e-9, 0.0);
@@ -179,13 +148,13 @@ static void test_thesis_lpm_first_three(void **state) {
   (void)state;
   for (double lw = 0.2; lw < 8.5; lw += 0.7) {
     lv_network net = lab_network(lw);
-    lv_modes d = solve(&net, LV_MODAL_DPM, 0, 5, false);
-    lv_modes l1 = solve(&net, LV_MODAL_LPM, 1, 3, false);
+    lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 5, false);
+    lv_modes l1 = test_solve_modes(&net, LV_MODAL_LPM, 1, 3, false);
     for (size_t i = 1; i < 3; i++)
       assert_true(fabs(l1.frequency_hz[i] - d.frequency_hz[i]) < 0.01 * d.frequency_hz[i]);
     double prev[5] = {0};
     for (int n = 8; n <= 128; n *= 2) {
-      lv_modes l = solve(&net, LV_MODAL_LPM, n, 5, false);
+      lv_modes l = test_solve_modes(&net, LV_MODAL_LPM, n, 5, false);
       for (size_t i = 1; i < 5; i++) {
         double e = fabs(l.frequency_hz[i] - d.frequency_hz[i]) / d.frequency_hz[i];
         if (n > 8) {
@@ -218,7 +187,7 @@ static void test_lpm_matches_thesis_matrices(void **state) {
    * characteristic polynomial: det(K - lambda M) must vanish at each LPM
    * eigenvalue. Evaluate it by Gaussian elimination (5x5, no pivoting needed
    * away from the root; relative residual compared to a nearby value). */
-  lv_modes l = solve(&net, LV_MODAL_LPM, 1, 5, false);
+  lv_modes l = test_solve_modes(&net, LV_MODAL_LPM, 1, 5, false);
   for (size_t i = 1; i < 5; i++) {
     double lam = pow(2 * M_PI * l.frequency_hz[i], 2);
     double vals[2];
@@ -272,7 +241,7 @@ static void test_heavy_sheave_limit(void **state) {
     double l = side ? r.lt - r.lw : r.lw, m = side ? r.mc : r.mw;
     bt_ctx c = {r.mu * l / m};
     for (int k = 0; k < 6; k++) { /* 6 per side: the lowest 6 overall are among them */
-      double b = brent(beta_tan, &c, k * M_PI + 1e-12, k * M_PI + M_PI / 2 - 1e-12);
+      double b = test_brent(beta_tan, &c, k * M_PI + 1e-12, k * M_PI + M_PI / 2 - 1e-12);
       expected[ne++] = b / (2 * M_PI * l) * sqrt(r.ea / r.mu);
     }
   }
@@ -286,7 +255,7 @@ static void test_heavy_sheave_limit(void **state) {
       }
   /* Modes: rigid (all bodies together), then the decoupled rod modes with the
    * sheave standing still. Coupling error is O(m_side / m_sheave) = 1e-10. */
-  lv_modes m = solve(&net, LV_MODAL_DPM, 0, 1 + 6, false);
+  lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 1 + 6, false);
   for (size_t i = 0; i < 6; i++) assert_close(m.frequency_hz[1 + i], expected[i], 1e-8, 0.0);
   lv_modes_free(&m);
 }
@@ -303,7 +272,7 @@ static void test_light_rope_limit(void **state) {
   double b = kw * (1 / r.mw + 1 / r.msh) + kc * (1 / r.msh + 1 / r.mc);
   double c = kw * kc * (r.mw + r.msh + r.mc) / (r.mw * r.msh * r.mc);
   double l1 = (b - sqrt(b * b - 4 * c)) / 2, l2 = (b + sqrt(b * b - 4 * c)) / 2;
-  lv_modes m = solve(&net, LV_MODAL_DPM, 0, 3, false);
+  lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 3, false);
   /* rope mass / body mass ~ 1e-10: that is the size of the neglected effect */
   assert_close(m.frequency_hz[1], sqrt(l1) / (2 * M_PI), 1e-8, 0.0);
   assert_close(m.frequency_hz[2], sqrt(l2) / (2 * M_PI), 1e-8, 0.0);
@@ -317,7 +286,7 @@ static void test_mirror_symmetry(void **state) {
     lv_network a = lab_network(lw), b = lab_network(8.6 - lw);
     a.coords[0].mass = a.coords[2].mass = 50.0;
     b.coords[0].mass = b.coords[2].mass = 50.0;
-    lv_modes ma = solve(&a, LV_MODAL_DPM, 0, 10, false), mb = solve(&b, LV_MODAL_DPM, 0, 10, false);
+    lv_modes ma = test_solve_modes(&a, LV_MODAL_DPM, 0, 10, false), mb = test_solve_modes(&b, LV_MODAL_DPM, 0, 10, false);
     for (size_t i = 1; i < 10; i++) assert_close(ma.frequency_hz[i], mb.frequency_hz[i], 1e-12, 0.0);
     lv_modes_free(&ma), lv_modes_free(&mb);
   }
@@ -328,7 +297,7 @@ static void test_mirror_symmetry(void **state) {
 static void test_close_pair_found(void **state) {
   (void)state;
   lv_network net = lab_network(4.3);
-  lv_modes d = solve(&net, LV_MODAL_DPM, 0, 12, false);
+  lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 12, false);
   double min_gap = 1e9;
   size_t at = 0;
   for (size_t i = 2; i < d.n_modes; i++) {
@@ -343,7 +312,7 @@ static void test_close_pair_found(void **state) {
   lv_dpm_count_below(&net, 2 * M_PI * (f_lo - 0.01 * min_gap), &c_lo, &e);
   lv_dpm_count_below(&net, 2 * M_PI * (f_hi + 0.01 * min_gap), &c_hi, &e);
   assert_int_equal(c_hi - c_lo, 2);
-  lv_modes f = solve(&net, LV_MODAL_FE, 800, 12, false); /* O(h^2) error ~1e-5 here */
+  lv_modes f = test_solve_modes(&net, LV_MODAL_FE, 800, 12, false); /* O(h^2) error ~1e-5 here */
   for (size_t i = 1; i < d.n_modes; i++) assert_close(f.frequency_hz[i], d.frequency_hz[i], 2e-5, 0.0);
   lv_modes_free(&d), lv_modes_free(&f);
 }
@@ -372,7 +341,7 @@ static void test_orthogonality(void **state) {
   const double lws[] = {2.0, 4.3, 7.7};
   for (size_t k = 0; k < 3; k++) {
     lv_network net = lab_network(lws[k]);
-    lv_modes m = solve(&net, LV_MODAL_DPM, 0, 8, true);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 8, true);
     for (size_t i = 0; i < m.n_modes; i++)
       for (size_t j = 0; j <= i; j++) {
         double p = quad_product(&m, &net, i, j);
@@ -399,7 +368,7 @@ typedef struct {
 } deg_ctx;
 static double side_freq(double l, double m, const rig *r) {
   bt_ctx c = {r->mu * l / m};
-  double b = brent(beta_tan, &c, 1e-12, M_PI / 2 - 1e-12);
+  double b = test_brent(beta_tan, &c, 1e-12, M_PI / 2 - 1e-12);
   return b / (2 * M_PI * l) * sqrt(r->ea / r->mu);
 }
 static double freq_gap(double lw, void *p) {
@@ -411,10 +380,10 @@ static void test_sheave_at_node(void **state) {
   (void)state;
   lv_network net0 = lab_network(2.0);
   deg_ctx c = {rig_of(&net0)};
-  double lw = brent(freq_gap, &c, 0.5, 8.0);
+  double lw = test_brent(freq_gap, &c, 0.5, 8.0);
   double f_node = side_freq(lw, c.r.mw, &c.r);
   lv_network net = lab_network(lw);
-  lv_modes m = solve(&net, LV_MODAL_DPM, 0, 8, true);
+  lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 8, true);
   size_t hit = 99;
   for (size_t i = 0; i < m.n_modes; i++)
     if (fabs(m.frequency_hz[i] - f_node) < 1e-9 * f_node) hit = i;
@@ -432,8 +401,8 @@ static void test_sheave_at_node(void **state) {
 static void test_discrete_shapes_match_dpm(void **state) {
   (void)state;
   lv_network net = lab_network(2.0);
-  lv_modes d = solve(&net, LV_MODAL_DPM, 0, 5, true);
-  lv_modes f = solve(&net, LV_MODAL_FE, 200, 5, true);
+  lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 5, true);
+  lv_modes f = test_solve_modes(&net, LV_MODAL_FE, 200, 5, true);
   for (size_t i = 0; i < 5; i++) {
     double scale = 0.0, diff = 0.0;
     for (size_t s = 0; s < 2; s++)
@@ -461,7 +430,7 @@ static void test_fmax_mode(void **state) {
   lv_modes m;
   lv_error e;
   assert_int_equal(lv_modal_solve(&net, &o, &m, &e), LV_OK);
-  lv_modes c = solve(&net, LV_MODAL_DPM, 0, m.n_modes + 1, false);
+  lv_modes c = test_solve_modes(&net, LV_MODAL_DPM, 0, m.n_modes + 1, false);
   for (size_t i = 0; i < m.n_modes; i++) assert_close(m.frequency_hz[i], c.frequency_hz[i], 1e-14, 1e-300);
   assert_true(m.frequency_hz[m.n_modes - 1] <= 750.0);
   assert_true(c.frequency_hz[m.n_modes] > 750.0);

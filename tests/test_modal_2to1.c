@@ -39,20 +39,6 @@ static lv_network lab_net(double l1) {
   return net_at(&in, l1);
 }
 
-static lv_modes solve(const lv_network *net, lv_modal_model model, int elements, size_t count,
-                      bool shapes) {
-  lv_modal_options o = lv_modal_options_default();
-  o.model = model;
-  o.elements = elements;
-  o.count = count;
-  o.shapes = shapes;
-  lv_modes m;
-  lv_error e;
-  lv_status st = lv_modal_solve(net, &o, &m, &e);
-  if (st != LV_OK) fail_msg("%s", e.message);
-  return m;
-}
-
 /* Coordinate indices of the 2:1 builder (path order). */
 enum { Y1 = 0, PHI1, THETA, Y2, PHI2 };
 
@@ -86,23 +72,6 @@ static lv_network net_of(const rig21 *g) {
   lv_error e;
   if (lv_network_build(&in, &p, &net, &e) != LV_OK) fail_msg("%s", e.message);
   return net;
-}
-
-static double brent(double (*f)(double, void *), void *p, double lo, double hi) {
-  gsl_function F = {f, p};
-  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  assert_true(f(lo, p) * f(hi, p) < 0.0);
-  gsl_root_fsolver_set(s, &F, lo, hi);
-  double x = 0.5 * (lo + hi);
-  for (int i = 0; i < 200; i++) {
-    gsl_root_fsolver_iterate(s);
-    x = gsl_root_fsolver_root(s);
-    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0,
-                               1e-15) == GSL_SUCCESS)
-      break;
-  }
-  gsl_root_fsolver_free(s);
-  return x;
 }
 
 /* Determinant of a small dense matrix (column-major) by LAPACK LU. */
@@ -158,7 +127,7 @@ static void test_rigid_body_mode(void **state) {
   for (size_t k = 0; k < 4; k++) {
     rig21 g = rig_of(&in, l1s[k]);
     lv_network net = net_at(&in, l1s[k]);
-    lv_modes m = solve(&net, LV_MODAL_DPM, 0, 3, true);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 3, true);
     assert_int_equal(m.n_rigid, 1);
     assert_true(m.frequency_hz[0] == 0.0 && m.frequency_hz[1] > 1.0);
     double M = g.m1 + g.m2 + g.I1 / (g.r1 * g.r1) + g.I2 / (g.r2 * g.r2) + 4 * g.I3 / (g.r * g.r) +
@@ -274,7 +243,7 @@ static void test_dpm_roots_of_both_determinants(void **state) {
       rig21 g = rig_of(&in, l1s[k]);
       if (variant) g.m2 = 130.0, g.I2 = 0.006; /* unequal sides too */
       lv_network net = net_of(&g);
-      lv_modes m = solve(&net, LV_MODAL_DPM, 0, 14, false);
+      lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 14, false);
       for (size_t i = 1; i < m.n_modes; i++) {
         double w = 2 * M_PI * m.frequency_hz[i], gm = w * sqrt(g.mu / g.ea);
         double lo = thesis_det(&g, gm * (1 - 1e-9), NULL, NULL);
@@ -308,7 +277,7 @@ static void test_dpm_complete_against_thesis_scan(void **state) {
   for (size_t k = 0; k < 2; k++) {
     rig21 g = rig_of(&in, l1s[k]);
     lv_network net = net_at(&in, l1s[k]);
-    lv_modes m = solve(&net, LV_MODAL_DPM, 0, 16, false);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 16, false);
     double fmax = 0.5 * (m.frequency_hz[14] + m.frequency_hz[15]), df = 0.002;
     size_t found = 0, next = 1;
     double prev = thesis_det(&g, 2 * M_PI * 1.0 * sqrt(g.mu / g.ea), NULL, NULL);
@@ -342,7 +311,7 @@ static void test_shapes_match_thesis(void **state) {
       rig21 g = rig_of(&in, l1s[k]);
       if (variant) g.m2 = 130.0;
       lv_network net = net_of(&g);
-      lv_modes m = solve(&net, LV_MODAL_DPM, 0, 8, true);
+      lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 8, true);
       for (size_t i = 1; i < m.n_modes; i++) {
         double gm = 2 * M_PI * m.frequency_hz[i] * sqrt(g.mu / g.ea), b[6];
         thesis_det(&g, gm, NULL, b);
@@ -382,7 +351,7 @@ static void test_count_matches_roots(void **state) {
   const double l1s[] = {0.5, 3.1, 5.5, 9.0};
   for (size_t k = 0; k < 4; k++) {
     lv_network net = lab_net(l1s[k]);
-    lv_modes m = solve(&net, LV_MODAL_DPM, 0, 20, false);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 20, false);
     lv_error e;
     for (size_t i = 1; i < m.n_modes; i++) {
       double w = 2.0 * M_PI * m.frequency_hz[i];
@@ -406,10 +375,10 @@ static void test_fe_converges_at_second_order(void **state) {
   const double l1s[] = {2.3, 7.1};
   for (size_t k = 0; k < 2; k++) {
     lv_network net = lab_net(l1s[k]);
-    lv_modes d = solve(&net, LV_MODAL_DPM, 0, 9, false);
+    lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 9, false);
     double err_prev[9] = {0};
     for (int n = 20; n <= 320; n *= 2) {
-      lv_modes f = solve(&net, LV_MODAL_FE, n, 9, false);
+      lv_modes f = test_solve_modes(&net, LV_MODAL_FE, n, 9, false);
       for (size_t i = 1; i < 9; i++) {
         double e = (f.frequency_hz[i] - d.frequency_hz[i]) / d.frequency_hz[i];
         assert_true(e > -1e-13); /* upper bound */
@@ -431,9 +400,9 @@ static void test_fe_converges_at_second_order(void **state) {
 static void test_fe_richardson_agrees_with_dpm(void **state) {
   (void)state;
   lv_network net = lab_net(3.7);
-  lv_modes d = solve(&net, LV_MODAL_DPM, 0, 8, false);
-  lv_modes f1 = solve(&net, LV_MODAL_FE, 200, 8, false);
-  lv_modes f2 = solve(&net, LV_MODAL_FE, 400, 8, false);
+  lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 8, false);
+  lv_modes f1 = test_solve_modes(&net, LV_MODAL_FE, 200, 8, false);
+  lv_modes f2 = test_solve_modes(&net, LV_MODAL_FE, 400, 8, false);
   for (size_t i = 1; i < 8; i++) {
     double rich = (4.0 * f2.frequency_hz[i] - f1.frequency_hz[i]) / 3.0;
     assert_close(rich, d.frequency_hz[i], 2e-9, 0.0);
@@ -451,10 +420,10 @@ static void test_lpm_converges_at_first_order(void **state) {
   const double l1s[] = {1.9, 5.5, 8.5};
   for (size_t k = 0; k < 3; k++) {
     lv_network net = lab_net(l1s[k]);
-    lv_modes d = solve(&net, LV_MODAL_DPM, 0, 9, false);
+    lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 9, false);
     double prev[9] = {0};
     for (int n = 40; n <= 320; n *= 2) {
-      lv_modes l = solve(&net, LV_MODAL_LPM, n, 9, false);
+      lv_modes l = test_solve_modes(&net, LV_MODAL_LPM, n, 9, false);
       for (size_t i = 1; i < 9; i++) {
         double e = fabs(l.frequency_hz[i] - d.frequency_hz[i]) / d.frequency_hz[i];
         if (n > 40) {
@@ -480,11 +449,11 @@ static void test_mirror_symmetry(void **state) {
   lv_installation in = lab21();
   for (double l1 = 0.3; l1 < 5.5; l1 += 0.85) {
     lv_network a = net_at(&in, l1), b = net_at(&in, 11.0 - l1);
-    lv_modes ma = solve(&a, LV_MODAL_DPM, 0, 12, false), mb = solve(&b, LV_MODAL_DPM, 0, 12, false);
+    lv_modes ma = test_solve_modes(&a, LV_MODAL_DPM, 0, 12, false), mb = test_solve_modes(&b, LV_MODAL_DPM, 0, 12, false);
     for (size_t i = 1; i < 12; i++) assert_close(ma.frequency_hz[i], mb.frequency_hz[i], 1e-12, 0.0);
     lv_modes_free(&ma), lv_modes_free(&mb);
     a.coords[Y2].mass = b.coords[Y2].mass = 120.0;
-    ma = solve(&a, LV_MODAL_DPM, 0, 3, false), mb = solve(&b, LV_MODAL_DPM, 0, 3, false);
+    ma = test_solve_modes(&a, LV_MODAL_DPM, 0, 3, false), mb = test_solve_modes(&b, LV_MODAL_DPM, 0, 3, false);
     assert_true(fabs(ma.frequency_hz[1] - mb.frequency_hz[1]) > 1e-4 * ma.frequency_hz[1]);
     lv_modes_free(&ma), lv_modes_free(&mb);
   }
@@ -497,8 +466,8 @@ static void test_mirror_symmetry(void **state) {
 static void test_close_pairs_at_level(void **state) {
   (void)state;
   lv_network net = lab_net(5.5);
-  lv_modes d = solve(&net, LV_MODAL_DPM, 0, 12, false);
-  lv_modes f = solve(&net, LV_MODAL_FE, 400, 12, false);
+  lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 12, false);
+  lv_modes f = test_solve_modes(&net, LV_MODAL_FE, 400, 12, false);
   size_t pairs = 0;
   lv_error e;
   for (size_t i = 2; i < d.n_modes; i++) {
@@ -536,7 +505,7 @@ static void test_stiffness_scaling(void **state) {
   lv_network a = net_of(&g);
   g.ea *= 100.0;
   lv_network b = net_of(&g);
-  lv_modes ma = solve(&a, LV_MODAL_DPM, 0, 12, false), mb = solve(&b, LV_MODAL_DPM, 0, 12, false);
+  lv_modes ma = test_solve_modes(&a, LV_MODAL_DPM, 0, 12, false), mb = test_solve_modes(&b, LV_MODAL_DPM, 0, 12, false);
   assert_int_equal(mb.n_rigid, 1);
   for (size_t i = 1; i < 12; i++) assert_close(mb.frequency_hz[i], 10.0 * ma.frequency_hz[i], 1e-12, 0.0);
   lv_modes_free(&ma), lv_modes_free(&mb);
@@ -571,7 +540,7 @@ static void test_light_rope_limit(void **state) {
     char jobz = 'N', uplo = 'U';
     LAPACK_dsygv(&itype, &jobz, &uplo, &n, K, &n, M, &n, W, work, &lwork, &info);
     assert_int_equal(info, 0);
-    lv_modes m = solve(&net, LV_MODAL_DPM, 0, 5, false);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 5, false);
     assert_int_equal(m.n_rigid, 1);
     assert_true(fabs(W[0]) < 1e-9 * W[4]); /* the rigid mode of the spring model */
     for (int i = 1; i < 5; i++) assert_close(m.frequency_hz[i], sqrt(W[i]) / (2 * M_PI), 1e-7, 0.0);
@@ -606,7 +575,7 @@ static size_t half_roots(half *h, double fmax, double *out, size_t cap) {
   double df = 0.005, prev = half_char(2 * M_PI * 0.5, h);
   for (double f = 0.5 + df; f < fmax && n < cap; f += df) {
     double v = half_char(2 * M_PI * f, h);
-    if (v * prev < 0.0) out[n++] = brent(half_char, h, 2 * M_PI * (f - df), 2 * M_PI * f) / (2 * M_PI);
+    if (v * prev < 0.0) out[n++] = test_brent(half_char, h, 2 * M_PI * (f - df), 2 * M_PI * f) / (2 * M_PI);
     prev = v;
   }
   return n;
@@ -620,7 +589,7 @@ static void test_heavy_sheave_limit(void **state) {
     rig21 g = rig_of(&in, l1s[k]);
     g.I3 = 1e12 * g.r * g.r;
     lv_network net = net_of(&g);
-    lv_modes m = solve(&net, LV_MODAL_DPM, 0, 11, false);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 11, false);
     double fmax = m.frequency_hz[10] * 1.001, ex[64];
     half car = {g.ea, g.mu, g.m1, g.I1, g.r1, g.l1, g.l1 + g.h};
     half cw = {g.ea, g.mu, g.m2, g.I2, g.r2, g.l2 + g.h, g.l2};
@@ -666,7 +635,7 @@ static void test_orthogonality(void **state) {
   const double l1s[] = {2.3, 5.5, 8.5};
   for (size_t k = 0; k < 3; k++) {
     lv_network net = lab_net(l1s[k]);
-    lv_modes m = solve(&net, LV_MODAL_DPM, 0, 10, true);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 10, true);
     for (size_t i = 0; i < m.n_modes; i++)
       for (size_t j = 0; j <= i; j++) {
         double p = quad_product(&m, &net, i, j);
@@ -698,8 +667,8 @@ static void test_orthogonality(void **state) {
 static void test_discrete_shapes_match_dpm(void **state) {
   (void)state;
   lv_network net = lab_net(2.3);
-  lv_modes d = solve(&net, LV_MODAL_DPM, 0, 7, true);
-  lv_modes f = solve(&net, LV_MODAL_FE, 200, 7, true);
+  lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 7, true);
+  lv_modes f = test_solve_modes(&net, LV_MODAL_FE, 200, 7, true);
   for (size_t i = 0; i < 7; i++) {
     double scale = 0.0, diff = 0.0;
     for (size_t s = 0; s < 4; s++)
@@ -731,14 +700,14 @@ static void test_mrl_example(void **state) {
                                   in.travel.to_car_rope, 21, &o, &s, &e),
                    LV_OK);
   lv_network net = net_at(&in, s.car_rope[7]);
-  lv_modes m = solve(&net, LV_MODAL_DPM, 0, 6, false);
+  lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 6, false);
   for (size_t i = 0; i < 6; i++) assert_close(s.frequency_hz[7 * 6 + i], m.frequency_hz[i], 1e-14, 1e-300);
   /* a tall lift: the lowest elastic mode is a few Hz, the sixth above it */
   for (size_t p = 0; p < s.n_points; p++) {
     assert_true(s.frequency_hz[p * 6 + 1] > 0.5 && s.frequency_hz[p * 6 + 1] < 20.0);
     for (size_t i = 2; i < 6; i++) assert_true(s.frequency_hz[p * 6 + i] > s.frequency_hz[p * 6 + i - 1]);
   }
-  lv_modes f = solve(&net, LV_MODAL_FE, 200, 6, false);
+  lv_modes f = test_solve_modes(&net, LV_MODAL_FE, 200, 6, false);
   for (size_t i = 1; i < 6; i++) assert_close(f.frequency_hz[i], m.frequency_hz[i], 1e-4, 0.0);
   lv_modes_free(&m), lv_modes_free(&f);
   lv_sweep_free(&s);
@@ -774,14 +743,14 @@ static void test_1to1_regression(void **state) {
     assert_int_equal(lv_network_build(&in, &p, &net, &e), LV_OK);
     assert_int_equal(net.n_coords, 3);
     assert_int_equal(net.n_spans, 2);
-    lv_modes m = solve(&net, LV_MODAL_DPM, 0, 8, false);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 8, false);
     for (int i = 0; i < 8; i++) assert_close(m.frequency_hz[i], dpm[k][i], 1e-11, 1e-300);
     lv_modes_free(&m);
     if (k) continue;
-    m = solve(&net, LV_MODAL_FE, 20, 8, false);
+    m = test_solve_modes(&net, LV_MODAL_FE, 20, 8, false);
     for (int i = 0; i < 8; i++) assert_close(m.frequency_hz[i], fe20[i], 1e-11, 1e-300);
     lv_modes_free(&m);
-    m = solve(&net, LV_MODAL_LPM, 1, 5, false);
+    m = test_solve_modes(&net, LV_MODAL_LPM, 1, 5, false);
     assert_int_equal(m.n_modes, 5);
     for (int i = 0; i < 5; i++) assert_close(m.frequency_hz[i], lpm1[i], 1e-11, 1e-300);
     lv_modes_free(&m);

@@ -1,6 +1,8 @@
 /* See test_support.h. */
 #include "test_support.h"
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -24,4 +26,35 @@ int test_close(double a, double b, double rel_tol, double abs_floor) {
   if (!isfinite(a) || !isfinite(b)) return 0;
   double scale = fabs(b) > abs_floor ? fabs(b) : abs_floor;
   return fabs(a - b) <= rel_tol * scale;
+}
+
+lv_modes test_solve_modes(const lv_network *net, lv_modal_model model, int elements, size_t count,
+                          bool shapes) {
+  lv_modal_options o = lv_modal_options_default();
+  o.model = model;
+  o.elements = elements;
+  o.count = count;
+  o.shapes = shapes;
+  lv_modes m;
+  lv_error e;
+  lv_status st = lv_modal_solve(net, &o, &m, &e);
+  if (st != LV_OK) fail_msg("%s", e.message);
+  return m;
+}
+
+double test_brent(double (*f)(double, void *), void *p, double lo, double hi) {
+  gsl_function F = {f, p};
+  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  assert_true(f(lo, p) * f(hi, p) < 0.0);
+  gsl_root_fsolver_set(s, &F, lo, hi);
+  double x = 0.5 * (lo + hi);
+  for (int i = 0; i < 200; i++) {
+    gsl_root_fsolver_iterate(s);
+    x = gsl_root_fsolver_root(s);
+    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0,
+                               1e-15) == GSL_SUCCESS)
+      break;
+  }
+  gsl_root_fsolver_free(s);
+  return x;
 }

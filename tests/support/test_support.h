@@ -18,6 +18,18 @@ const char *test_source_path(const char *rel);
 /* |a - b| <= tol * max(|b|, floor): relative comparison with an absolute floor. */
 int test_close(double a, double b, double rel_tol, double abs_floor);
 
+#include <stdbool.h>
+
+#include "liftvib/modal.h"
+
+/* Modes of a network by one model (fails the test on error): count modes,
+ * `elements` per span for LPM/FE, shapes when asked. */
+lv_modes test_solve_modes(const lv_network *net, lv_modal_model model, int elements, size_t count,
+                          bool shapes);
+
+/* Root of f in [lo, hi] (a sign change is asserted) by GSL's Brent, to 1e-15. */
+double test_brent(double (*f)(double, void *), void *p, double lo, double hi);
+
 #define assert_close(a, b, rel, floor_)                                                          \
   do {                                                                                          \
     double a_ = (a), b_ = (b);                                                                  \
