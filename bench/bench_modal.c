@@ -9,10 +9,8 @@
 #include "liftvib/liftvib.h"
 #include "modal/dynstiff.h"
 
-/* Baseline for the DPM: scan the characteristic function on a uniform 0.05 Hz
- * grid to 1 kHz and count sign changes, as a naive root finder would (it cannot
- * guarantee completeness and has no accuracy beyond the grid). */
-static size_t naive_scan(const lv_network *net, double fmax, double df) {
+/* See bench.h: what a naive root finder would do, shared by the 1:1 and 2:1 benches. */
+size_t bench_sign_change_scan(const lv_network *net, double fmax, double df) {
   size_t roots = 0;
   double prev = lv_dpm_characteristic(net, 2 * M_PI * df * 0.5);
   for (double f = df * 1.5; f < fmax; f += df) {
@@ -48,7 +46,7 @@ static void bench_sweep(void) {
     lv_position_from_counterweight_rope(&in, 0.05 + 8.5 * p / 49.0, &pos, &e);
     lv_network net;
     lv_network_build(&in, &pos, &net, &e);
-    found += naive_scan(&net, fmax, 0.05);
+    found += bench_sign_change_scan(&net, fmax, 0.05);
   }
   double tb = (bench_cpu() - t0) * 1000.0 / 50.0;
   printf("DPM sweep, 1000 positions x 8 modes (lab rig): %.4f s (target < 0.1 s)\n", t);

@@ -8,20 +8,8 @@
 #include "bench.h"
 #include "liftvib/liftvib.h"
 
-/* Baseline: sign changes of the pole-free characteristic function on a
- * uniform 0.05 Hz grid up to fmax: no completeness guarantee (it misses the
- * close pairs at the level position, 0.13 Hz apart near 337 Hz, whenever both
- * fall into one cell) and no accuracy beyond the grid. */
-static size_t naive_scan(const lv_network *net, double fmax, double df) {
-  size_t roots = 0;
-  double prev = lv_dpm_characteristic(net, 2 * M_PI * df * 0.5);
-  for (double f = df * 1.5; f < fmax; f += df) {
-    double v = lv_dpm_characteristic(net, 2 * M_PI * f);
-    if (v * prev < 0) roots++;
-    prev = v;
-  }
-  return roots;
-}
+/* Baseline: bench_sign_change_scan (bench_modal.c). It misses the close pairs at the
+ * level position, 0.13 Hz apart near 337 Hz, whenever both fall into one cell. */
 
 /* The thesis's 2:1 rig (examples/lab-2to1.yaml, section 7.2), built in code so
  * that the benchmark runs from any directory. */
@@ -65,7 +53,7 @@ void bench_modal_2to1(void) {
     lv_network net;
     lv_position_from_car_rope(&in, 0.05 + 10.9 * p / 49.0, &pos, &e);
     lv_network_build(&in, &pos, &net, &e);
-    found += naive_scan(&net, ftop, 0.05);
+    found += bench_sign_change_scan(&net, ftop, 0.05);
   }
   double tb = (bench_cpu() - t0) * 1000.0 / 50.0;
   for (int p = 0; p < 50; p++) { /* the true number (Wittrick-Williams), not timed */
