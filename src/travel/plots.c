@@ -60,6 +60,30 @@ static lv_status save(lv_figure *fig, const char *prefix, const char *what, lv_e
   return lv_figure_save_png(fig, path, err);
 }
 
+/* One series per panel, two panels stacked: PREFIX-WHAT.png. */
+typedef struct {
+  const char *ylabel, *title;
+  const double *y;
+  lv_color color;
+} panel_spec;
+
+static lv_status two_panels(const lv_travel_result *r, const char *title, const panel_spec sp[2],
+                            const char *prefix, const char *what, double *tx, double *yx,
+                            lv_error *err) {
+  lv_figure *fig = lv_figure_create(2, 1, 1200, 900, err);
+  if (!fig) return err ? err->status : LV_ERR_NOMEM;
+  lv_figure_set_title(fig, title);
+  for (int k = 0; k < 2; k++) {
+    lv_panel *p = lv_figure_panel(fig, k);
+    stages(p, r);
+    lv_panel_set_labels(p, "time (s)", sp[k].ylabel, sp[k].title);
+    add_line(p, r, sp[k].y, tx, yx, sp[k].color, LV_LINE_SOLID, NULL);
+  }
+  lv_status st = save(fig, prefix, what, err);
+  lv_figure_free(fig);
+  return st;
+}
+
 lv_status lv_travel_plot(const lv_travel_result *r, const char *prefix, lv_error *err) {
   if (!r || !r->t || !prefix) return lv_error_set(err, LV_ERR_INPUT, "travel plot: no data");
   double *tx = malloc(2 * (r->n > MAX_PLOT_POINTS ? MAX_PLOT_POINTS : r->n) * sizeof *tx);
@@ -67,7 +91,9 @@ lv_status lv_travel_plot(const lv_travel_result *r, const char *prefix, lv_error
   double *yx = tx + (r->n > MAX_PLOT_POINTS ? MAX_PLOT_POINTS : r->n);
   lv_status st = LV_OK;
   char title[128];
-  snprintf(title, sizeof title, "Travel simulation, LPM N = %d", r->masses);
+  /* masses < 0 marks a Galerkin DPM result with -masses modes (galerkin.h) */
+  if (r->masses >= 0) snprintf(title, sizeof title, "Travel simulation, LPM N = %d", r->masses);
+  else snprintf(title, sizeof title, "Travel simulation, DPM n = %d modes", -r->masses);
 
   /* speed and rope lengths */
   lv_figure *fig = lv_figure_create(2, 1, 1200, 900, err);
@@ -90,45 +116,15 @@ lv_status lv_travel_plot(const lv_travel_result *r, const char *prefix, lv_error
   st = save(fig, prefix, "speed", err);
   lv_figure_free(fig);
 
-  /* accelerations */
-  if (st == LV_OK) {
-    fig = lv_figure_create(2, 1, 1200, 900, err);
-    if (!fig) {
-      free(tx);
-      return err ? err->status : LV_ERR_NOMEM;
-    }
-    lv_figure_set_title(fig, title);
-    p = lv_figure_panel(fig, 0);
-    stages(p, r);
-    lv_panel_set_labels(p, "time (s)", "acceleration (m/s²)", "a) counterweight");
-    add_line(p, r, r->a_cw, tx, yx, LV_COLOR_GREEN, LV_LINE_SOLID, NULL);
-    p = lv_figure_panel(fig, 1);
-    stages(p, r);
-    lv_panel_set_labels(p, "time (s)", "acceleration (m/s²)", "b) car");
-    add_line(p, r, r->a_car, tx, yx, LV_COLOR_BLUE, LV_LINE_SOLID, NULL);
-    st = save(fig, prefix, "accel", err);
-    lv_figure_free(fig);
-  }
-
-  /* torque */
-  if (st == LV_OK) {
-    fig = lv_figure_create(2, 1, 1200, 900, err);
-    if (!fig) {
-      free(tx);
-      return err ? err->status : LV_ERR_NOMEM;
-    }
-    lv_figure_set_title(fig, title);
-    p = lv_figure_panel(fig, 0);
-    stages(p, r);
-    lv_panel_set_labels(p, "time (s)", "torque (N m)", "a) machine air-gap torque");
-    add_line(p, r, r->torque, tx, yx, LV_COLOR_RED, LV_LINE_SOLID, NULL);
-    p = lv_figure_panel(fig, 1);
-    stages(p, r);
-    lv_panel_set_labels(p, "time (s)", "torque (N m)", "b) ripple part");
-    add_line(p, r, r->torque_ripple, tx, yx, LV_COLOR_PURPLE, LV_LINE_SOLID, NULL);
-    st = save(fig, prefix, "torque", err);
-    lv_figure_free(fig);
-  }
+  /* accelerations (thesis Figs 5.10-5.11), torque */
+  const panel_spec accel[2] = {
+      {"acceleration (m/s²)", "a) counterweight", r->a_cw, LV_COLOR_GREEN},
+      {"acceleration (m/s²)", "b) car", r->a_car, LV_COLOR_BLUE}};
+  const panel_spec torque[2] = {
+      {"torque (N m)", "a) machine air-gap torque", r->torque, LV_COLOR_RED},
+      {"torque (N m)", "b) ripple part", r->torque_ripple, LV_COLOR_PURPLE}};
+  if (st == LV_OK) st = two_panels(r, title, accel, prefix, "accel", tx, yx, err);
+  if (st == LV_OK) st = two_panels(r, title, torque, prefix, "torque", tx, yx, err);
   free(tx);
   return st;
 }
