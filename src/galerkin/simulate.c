@@ -13,6 +13,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "core/nvector_fast.h"
 #include "galerkin_internal.h"
 
 typedef struct {
@@ -249,6 +250,7 @@ lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_op
     goto done;
   }
   y = N_VNew_Serial((sunindextype)c.ny, sctx);
+  lv_nvec_use_fast_kernels(y); /* CVODE's vectors are clones of y */
   yout = N_VNew_Serial((sunindextype)c.ny, sctx);
   av = N_VNew_Serial((sunindextype)c.ny, sctx);
   mem = CVodeCreate(CV_BDF, sctx);

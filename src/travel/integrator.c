@@ -16,6 +16,7 @@
 #include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "core/nvector_fast.h"
 #include "travel_internal.h"
 
 /* Explicit method: the 6-stage 4(3) ERK of Kennedy and Carpenter's
@@ -216,6 +217,7 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
   /* fused vector operations (one pass for a linear combination instead of
    * a chain of pairwise sums); the integrators' vectors are clones of y */
   N_VEnableFusedOps_Serial(ig->y, SUNTRUE);
+  lv_nvec_use_fast_kernels(ig->y);
   memcpy(N_VGetArrayPointer(ig->y), y0, sim->ny * sizeof *y0);
   memcpy(N_VGetArrayPointer(ig->atol), atol, sim->ny * sizeof *atol);
   int ok = 1;
