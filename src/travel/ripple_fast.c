@@ -1,9 +1,12 @@
 /* Torque ripple and phase currents for the travel's hot loops. The drive's
  * lv_drive_ripple calls sin once per harmonic; with integer orders (the
  * usual case: orders are harmonics of the shaft or electrical revolution)
- * every harmonic follows from ONE sin/cos pair per reference angle: the
- * powers e^{i 2^j theta} by squaring, e^{i k theta} as the product of those
- * of k's binary digits (a few multiplications; rounding ~ 10 eps). Other
+ * every harmonic follows from ONE sin/cos pair of the shaft angle: the
+ * electrical angle is p times it (p, the pole pairs, is an integer), the
+ * powers e^{i 2^j theta} come by squaring and e^{i k theta} as the product
+ * of those of k's binary digits (a few multiplications; rounding ~ 100 eps
+ * for the 72nd harmonic of the shaft, order 12 electrical of 6 pole
+ * pairs). Other
  * cases (non-integer orders, a measured ripple signal) use lv_drive_ripple. */
 #include <math.h>
 #include <string.h>
@@ -11,11 +14,12 @@
 #include "travel_internal.h"
 
 #define FAST_MAX_ORDER 64
+#define POW2 7 /* binary powers kept: orders and pole pairs below 2^7 */
 
 void trv_ripple_init(trv_ripple *rp, const lv_drive_params *par) {
   memset(rp, 0, sizeof *rp);
   rp->par = par;
-  rp->fast = par->ripple_signal == NULL;
+  rp->fast = par->ripple_signal == NULL && par->pole_pairs >= 1 && par->pole_pairs < (1 << POW2);
   for (size_t k = 0; k < par->n_ripple && rp->fast; k++) {
     const double o = par->ripple[k].order;
     if (!(fabs(o) <= FAST_MAX_ORDER) || o != floor(o) || o == 0.0) {
@@ -33,12 +37,11 @@ void trv_ripple_init(trv_ripple *rp, const lv_drive_params *par) {
   }
 }
 
-/* e^{i theta 2^j} for j = 0..5 by repeated squaring (6 values cover
- * orders up to 63; 64 needs one more) */
-#define POW2 7
-static void powers(double theta, int kmax, double *c, double *s) {
-  c[0] = cos(theta);
-  s[0] = sin(theta);
+/* e^{i theta 2^j} for j = 0..6 by repeated squaring from (c0, s0) =
+ * e^{i theta} (7 values cover orders up to 127) */
+static void powers(double c0, double s0, int kmax, double *c, double *s) {
+  c[0] = c0;
+  s[0] = s0;
   for (int j = 1; j < POW2 && (1 << j) <= kmax; j++) {
     c[j] = c[j - 1] * c[j - 1] - s[j - 1] * s[j - 1];
     s[j] = 2.0 * s[j - 1] * c[j - 1];
@@ -63,8 +66,15 @@ double trv_ripple_eval(const trv_ripple *rp, double theta_m, double i_q, double 
   if (par->n_ripple == 0 && !par->ripple_signal) return 0.0;
   if (!rp->fast) return lv_drive_ripple(par, theta_m, i_q, t);
   double cm[POW2], sm[POW2], ce[POW2], se[POW2];
-  if (rp->kmax_m) powers(theta_m, rp->kmax_m, cm, sm);
-  if (rp->kmax_e) powers(par->pole_pairs * theta_m, rp->kmax_e, ce, se);
+  const double c1 = cos(theta_m), s1 = sin(theta_m);
+  if (rp->kmax_m) powers(c1, s1, rp->kmax_m, cm, sm);
+  if (rp->kmax_e) {
+    /* e^{i p theta}: p's binary digits over the shaft angle's powers */
+    double pc[POW2], ps[POW2], ce1, se1;
+    powers(c1, s1, par->pole_pairs, pc, ps);
+    harmonic(pc, ps, par->pole_pairs, &ce1, &se1);
+    powers(ce1, se1, rp->kmax_e, ce, se);
+  }
   double sum = 0.0;
   for (size_t k = 0; k < par->n_ripple; k++) {
     const lv_ripple_term *r = &par->ripple[k];
