@@ -4,6 +4,8 @@
 #include <string.h>
 #include <time.h>
 
+#include <cblas.h>
+
 #include "bench.h"
 
 double bench_now(void) {
@@ -34,6 +36,9 @@ static const struct {
 };
 
 int main(int argc, char **argv) {
+  /* the targets are on one core: no OpenBLAS worker threads (they spin
+   * between the small LAPACK calls and compete with the measured thread) */
+  openblas_set_num_threads(1);
   size_t n = sizeof benches / sizeof benches[0];
   int ran = 0;
   for (size_t i = 0; i < n; i++) {

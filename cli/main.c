@@ -2,6 +2,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <cblas.h>
+
 #include "cli.h"
 #include "commands.h"
 #include "liftvib_version.h"
@@ -37,6 +39,11 @@ static void usage(FILE *out) {
 }
 
 int main(int argc, char **argv) {
+  /* liftvib's LAPACK calls are small (banded and dense matrices of tens to
+   * a few thousand rows): OpenBLAS's worker threads gain nothing there and
+   * spin (sched_yield) between calls, taking a second core (measured: 22 %
+   * of a travel simulation's samples in the kernel). */
+  openblas_set_num_threads(1);
   if (argc < 2) {
     usage(stderr);
     return CLI_BAD_INPUT;
