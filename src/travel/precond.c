@@ -8,9 +8,19 @@
  * one bordered tridiagonal solve (rho couples to every node, each side's
  * node block is tridiagonal) by the Schur complement on rho, O(N). The
  * drive states get the exact 2-5 x 2-5 diagonal block (I - gamma J_dd, J_dd
- * by differences of the right-hand side at set-up); the neglected couplings
- * (gyroscopic and transport terms, gravity stiffness, motor torque and
- * speed feedback) are left to GMRES. docs/model-travel.md, section 9. */
+ * by differences of the right-hand side at set-up), and the drive couples to
+ * the mechanics exactly where it does: the motor force on rho (g = dF_rho/dx_d)
+ * and the drive's dependence on the shaft angle and speed (J_dq, J_dv, the
+ * columns of rho and rho_dot), also by differences. With
+ * A = I - gamma J_dd the drive correction is z_d = z_d0 + w z_v,rho,
+ * z_d0 = A^-1 (r_d + gamma J_dq r_q,rho), w = gamma A^-1 (gamma J_dq + J_dv),
+ * and the rho equation of the mechanics gains gamma g.z_d: the Schur
+ * complement on rho takes -gamma g.w and its right-hand side gamma g.z_d0.
+ * Without this coupling the modified Newton iteration converged only
+ * linearly at large steps (the speed loop) and a lift at rest drifted by
+ * the Newton residual. The neglected couplings (gyroscopic and transport
+ * terms, gravity stiffness) are left to GMRES or to the modified Newton
+ * iteration. docs/model-travel.md, section 9. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,6 +35,8 @@ struct trv_prec {
   double mrr, *b, *td, *to, kst[2], damper[2], kappa[2], c_sheave;
   /* drive block J_dd (row-major) and its LU of I - gamma J_dd */
   double jdd[MAXD * MAXD], lu[MAXD * MAXD], lu_gamma;
+  /* drive-mechanics coupling: g (force on rho per drive state), J_dq, J_dv */
+  double g[MAXD], jdq[MAXD], jdv[MAXD];
   int piv[MAXD];
   /* scratch */
   double *sd, *so, *sb, *cp, *x, *yv, *rw, *y1, *f1;
@@ -125,8 +137,7 @@ int trv_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jok, sunbo
     p->damper[k] = s->damper;
     p->kappa[k] = s->kappa;
   }
-  (void)n;
-  /* drive block by forward differences of the right-hand side */
+  /* drive block and its coupling by forward differences of the right-hand side */
   const size_t d = p->ndrive, i0 = 2 * p->nd;
   const double *f0 = N_VGetArrayPointer(fy);
   N_Vector y1v = N_VMake_Serial((sunindextype)p->ny, p->y1, yv->sunctx);
@@ -138,6 +149,7 @@ int trv_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jok, sunbo
   }
   int ret = 0;
   memcpy(p->y1, y, p->ny * sizeof *y);
+  const size_t nd = p->nd, m = 2 * n;
   for (size_t j = 0; j < d && ret == 0; j++) {
     const double yj = y[i0 + j];
     const double inc = sqrt(2.2e-16) * fmax(fabs(yj), 1e-3);
@@ -145,6 +157,22 @@ int trv_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jok, sunbo
     ret = trv_sim_rhs(t, y1v, f1v, sim);
     p->y1[i0 + j] = yj;
     for (size_t i = 0; i < d; i++) p->jdd[i * d + j] = (p->f1[i0 + i] - f0[i0 + i]) / inc;
+    /* the force: the rho row of M times the change of the accelerations */
+    double gj = p->mrr * (p->f1[nd] - f0[nd]);
+    for (size_t i = 0; i < m; i++) gj += p->b[i] * (p->f1[nd + 1 + i] - f0[nd + 1 + i]);
+    p->g[j] = gj / inc;
+  }
+  /* the drive rows' dependence on rho (angle) and rho_dot (speed) */
+  const size_t cols[2] = {0, nd};
+  double *jcol[2] = {p->jdq, p->jdv};
+  for (int c = 0; c < 2 && ret == 0; c++) {
+    const size_t j = cols[c];
+    const double yj = y[j];
+    const double inc = sqrt(2.2e-16) * fmax(fabs(yj), c ? 1e-3 : 1e-2);
+    p->y1[j] = yj + inc;
+    ret = trv_sim_rhs(t, y1v, f1v, sim);
+    p->y1[j] = yj;
+    for (size_t i = 0; i < d; i++) jcol[c][i] = (p->f1[i0 + i] - f0[i0 + i]) / inc;
   }
   N_VDestroy(y1v);
   N_VDestroy(f1v);
@@ -224,14 +252,25 @@ int trv_prec_solve(double t, N_Vector yv, N_Vector fy, N_Vector rv, N_Vector zv,
       rhs -= sb[j] * x[j];
     }
   }
+  /* the drive: z_d = z_d0 + w z_v,rho, and its force on the rho equation */
+  const size_t i0 = 2 * nd, d = p->ndrive;
+  if (gamma != p->lu_gamma) drive_factor(p, gamma);
+  double w[MAXD];
+  memcpy(z + i0, r + i0, (p->ny - i0) * sizeof *z); /* work and dissipation: identity */
+  for (size_t i = 0; i < d; i++) {
+    z[i0 + i] += gamma * p->jdq[i] * rq[0];
+    w[i] = gamma * (gamma * p->jdq[i] + p->jdv[i]);
+  }
+  drive_solve(p, z + i0);
+  drive_solve(p, w);
+  for (size_t i = 0; i < d; i++) {
+    schur -= gamma * p->g[i] * w[i];
+    rhs += gamma * p->g[i] * z[i0 + i];
+  }
   const double zr = rhs / schur;
   z[nd] = zr;
   for (size_t i = 0; i < m; i++) z[nd + 1 + i] = p->x[i] - p->yv[i] * zr;
   for (size_t i = 0; i < nd; i++) z[i] = rq[i] + gamma * z[nd + i];
-  /* drive block, then work and dissipation (identity) */
-  const size_t i0 = 2 * nd;
-  if (gamma != p->lu_gamma) drive_factor(p, gamma);
-  memcpy(z + i0, r + i0, (p->ny - i0) * sizeof *z);
-  drive_solve(p, z + i0);
+  for (size_t i = 0; i < d; i++) z[i0 + i] += w[i] * zr;
   return 0;
 }
