@@ -39,6 +39,16 @@ static inline size_t gk_w(const gk_layout *L) { return 2 * L->side_len + L->m; }
  * the table range; returns -1 outside it). */
 int gk_table_eval(const lv_galerkin_table *t, double rho, double *val, double *der);
 const gk_layout *gk_table_layout(const lv_galerkin_table *t);
+/* All tabulated quantities computed directly at rho (stationary modes there,
+ * tracked from the nodes around rho as an inserted node would be): the
+ * reference the interpolation is checked against. */
+lv_status gk_table_direct(const lv_galerkin_table *t, double rho, double *val, lv_error *err);
+/* The adaptive grid: finest and coarsest interval (m) and the least overlap
+ * of the two trackings of an inserted node from its neighbours (1: the
+ * same identity, sign and diabatic state from both sides). */
+void gk_table_grid(const lv_galerkin_table *t, double *h_min, double *h_max, double *agree);
+/* Number of nodes; *x receives their positions (ascending). */
+size_t gk_table_nodes(const lv_galerkin_table *t, const double **x);
 
 /* The mechanics at one state. */
 typedef struct {
@@ -49,6 +59,8 @@ typedef struct {
   double mass[2], damper[2];
   double mu, ea, g, radius, m_sheave, c_sheave;
   double cm_on;              /* 1: apply the extra modal damping, 0: not */
+  const lv_installation *inst; /* damping values; modes 0..cm_modes-1 get modal damping */
+  size_t cm_modes;
   double *mem;               /* scratch */
   double *val, *der, *M, *Mr, *Ma, *h, *f, *work;
 } gk_mech;

@@ -1,15 +1,17 @@
 /* Table of the modal quantities of the DPM Galerkin travel model over the
  * travel: at each grid position the stationary 1:1 modes (exact DPM,
  * include/liftvib/modal.h), tracked by their mass-weighted overlap with the
- * previous position (weakly coupled near-crossings of car-side and
+ * neighbouring position (weakly coupled near-crossings of car-side and
  * counterweight-side rope modes passed diabatically, section 5 of the
  * doc), their rho-derivatives by central differences of the
  * tracked shapes, and the shape integrals by Gauss-Legendre quadrature.
  * Between grid points every quantity is a cubic Hermite polynomial with
- * fourth-order node derivatives; the error is measured at every
- * interval midpoint against a direct computation and the grid is doubled
- * until it is below the tolerance (docs/model-travel-dpm.md, section 5). */
+ * fourth-order node derivatives (quartic through five neighbouring nodes);
+ * the error is measured at every interval midpoint against a direct
+ * computation and only the intervals above the tolerance are bisected
+ * (locally adaptive, non-uniform grid; docs/model-travel-dpm.md, section 5). */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,6 +28,7 @@
                           along the travel (a car-side rope mode rises while the
                           counterweight-side ones fall and cross it), so the pool
                           grows until it reaches 1.3 x the highest tracked frequency */
+#define CAND_MARGIN 2 /* candidates asked for beyond the last solve's need */
 #define MAX_NODES 8193
 
 /* One mode sampled in the elongation representation of docs/model-travel-dpm.md. */
@@ -38,8 +41,12 @@ typedef struct {
 struct lv_galerkin_table {
   gk_layout L;
   size_t nodes;
-  double rho0, drho;       /* uniform grid */
-  double *val, *der;       /* [node * len] */
+  double *x;               /* [nodes] ascending, non-uniform */
+  double *val, *der, *dd;  /* [node * len]: values, first, second rho-derivatives */
+  shape *tr;               /* [node * m] tracked shapes at the nodes */
+  double hmin, hmax;       /* finest and coarsest interval, m */
+  double agree;            /* least overlap of a node's two trackings (node_eval) */
+  size_t ncand;            /* candidate pool size at the end of the build */
   lv_galerkin_table_info info;
   /* what the direct computation needs */
   lv_installation inst;
@@ -50,7 +57,9 @@ struct lv_galerkin_table {
 typedef struct {
   const lv_installation *inst;
   double car_rope0, lt;
-  size_t m, ncand;          /* candidates of the last solve (grows only) */
+  size_t m, ncand;          /* candidates of the last solve */
+  size_t want;              /* candidates the next solve asks for */
+  size_t kused;             /* highest candidate index the last tracking used */
   shape *pool;              /* MAX_CAND candidate shapes */
   const double *xq, *wq;
   double hfd;
@@ -62,19 +71,38 @@ typedef struct {
 
 /* Stationary candidate modes at rho (elastic modes 1..ncand), enough of them
  * that the highest is at least 1.3 x wmax (rad/s, the highest tracked
- * frequency; 0 at the first node). */
+ * frequency; 0 at the first node). The count starts from what the previous
+ * solve needed (plus a margin) and doubles when short. */
 static lv_status candidates_n(builder *b, double rho, shape *out, lv_error *err);
 static lv_status candidates(builder *b, double rho, double wmax, shape *out, lv_error *err) {
+  b->ncand = b->want;
   for (;;) {
     lv_status st = candidates_n(b, rho, out, err);
     if (st != LV_OK) return st;
-    if (out[b->ncand - 1].omega >= 1.3 * wmax) return LV_OK;
+    if (out[b->ncand - 1].omega >= 1.3 * wmax) break;
     if (b->ncand >= MAX_CAND)
       return lv_error_set(err, LV_ERR_NUMERIC,
                           "galerkin: tracked mode at %.1f Hz above the %d candidates at rho = %g m",
                           wmax / (2.0 * M_PI), MAX_CAND, rho);
     b->ncand = b->ncand * 2 > MAX_CAND ? MAX_CAND : b->ncand * 2;
   }
+  /* the next solve (nearby, about the same frequencies) asks for as many
+   * candidates as this one needed plus a margin: the solve's cost grows with
+   * the count, and a tracked mode's rank changes along the travel */
+  size_t need = 0;
+  while (need < b->ncand && out[need].omega < 1.3 * wmax) need++;
+  need += 1 + CAND_MARGIN;
+  b->want = need < b->m + EXTRA_CAND ? b->m + EXTRA_CAND : (need > MAX_CAND ? MAX_CAND : need);
+  return LV_OK;
+}
+
+/* Exactly n candidates at rho (for the shapes at rho -+ hfd, tracked from
+ * the shapes at rho: only the candidates the tracking at rho used can be
+ * followed over 1e-5 of the rope, plus a margin for an order change). */
+static lv_status candidates_fixed(builder *b, double rho, size_t n, shape *out, lv_error *err) {
+  if (n < b->m + EXTRA_CAND) n = b->m + EXTRA_CAND;
+  b->ncand = n > MAX_CAND ? MAX_CAND : n;
+  return candidates_n(b, rho, out, err);
 }
 
 static double max_omega(const shape *s, size_t m) {
@@ -208,6 +236,7 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
                        bool count_swaps, lv_error *err) {
   const double lc = b->car_rope0 - rho, lw = b->lt - lc;
   double o[MAX_CAND];
+  b->kused = 0;
   for (size_t j = 0; j < b->m; j++) {
     size_t k1 = 0;
     for (size_t k = 0; k < b->ncand; k++) {
@@ -224,6 +253,8 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
         k2 = k;
       }
     }
+    if (k1 > b->kused) b->kused = k1;
+    if (k2 > b->kused) b->kused = k2;
     double w = k2 == k1 ? 0.0 : smooth_step((GAP_NONE - gap) / (GAP_NONE - GAP_FULL));
     const double sg1 = o[k1] < 0.0 ? -1.0 : 1.0;
     double al = 1.0, be = 0.0; /* s = al (sg1 phi_k1) + be phi_k2 */
@@ -350,101 +381,332 @@ static void integrals(const builder *b, const gk_layout *L, double rho, const sh
   }
 }
 
-/* Tracked shapes at rho (given the reference) and the integrals there. */
+/* Tracked shapes at rho, followed from the reference ref (NULL at the first
+ * node: the lowest candidates), and the integrals there. When ref2 is given
+ * (the node on the other side of an inserted node), the candidates are also
+ * tracked from it and *agree receives the least overlap of the two tracked
+ * sets (1 when both neighbours give the same identity, sign and diabatic
+ * state; a disagreement is an identity ambiguity, not an interpolation
+ * error, and no refinement would cure it). */
 static lv_status node_eval(builder *b, const gk_layout *L, double rho, const shape *ref,
-                           shape *tracked, double *v, lv_error *err) {
+                           const shape *ref2, shape *tracked, double *v, double *agree,
+                           lv_error *err) {
   shape *cand = b->pool, lo[LV_GALERKIN_MAX_MODES], hi[LV_GALERKIN_MAX_MODES];
-  lv_status st = candidates(b, rho, ref ? max_omega(ref, b->m) : 0.0, cand, err);
-  if (st == LV_OK) {
-    if (ref) st = track(b, ref, cand, rho, tracked, true, err);
-    else memcpy(tracked, cand, b->m * sizeof *tracked);
+  double wmax = ref ? max_omega(ref, b->m) : 0.0;
+  if (ref2) wmax = fmax(wmax, max_omega(ref2, b->m));
+  lv_status st = candidates(b, rho, wmax, cand, err);
+  size_t kc = b->m - 1;
+  if (st == LV_OK && ref) {
+    st = track(b, ref, cand, rho, tracked, true, err);
+    kc = b->kused;
+  } else if (st == LV_OK) {
+    memcpy(tracked, cand, b->m * sizeof *tracked);
   }
-  if (st == LV_OK) st = candidates(b, rho - b->hfd, max_omega(tracked, b->m), cand, err);
+  if (st == LV_OK && ref2) {
+    /* lo as scratch: the same candidates tracked from the other neighbour */
+    st = track(b, ref2, cand, rho, lo, false, err);
+    if (b->kused > kc) kc = b->kused;
+    const double lc = b->car_rope0 - rho, lw = b->lt - lc;
+    for (size_t j = 0; st == LV_OK && j < b->m; j++) {
+      const double o = overlap(b, &tracked[j], &lo[j], lc, lw);
+      if (o < *agree) *agree = o;
+    }
+  }
+  if (st == LV_OK) st = candidates_fixed(b, rho - b->hfd, kc + 2 + CAND_MARGIN, cand, err);
   if (st == LV_OK) st = track(b, tracked, cand, rho - b->hfd, lo, false, err);
-  if (st == LV_OK) st = candidates(b, rho + b->hfd, max_omega(tracked, b->m), cand, err);
+  if (st == LV_OK) st = candidates_fixed(b, rho + b->hfd, kc + 2 + CAND_MARGIN, cand, err);
   if (st == LV_OK) st = track(b, tracked, cand, rho + b->hfd, hi, false, err);
   if (st == LV_OK) integrals(b, L, rho, tracked, lo, hi, v);
   return st;
 }
 
-/* Node derivatives of every quantity by fourth-order finite differences on
- * the uniform grid (one-sided at the ends), so that the cubic Hermite
- * interpolant between the nodes is fourth-order accurate everywhere (a
- * natural spline is only second-order near the ends). Needs n >= 5. */
-static lv_status node_derivs(size_t n, double dx, const double *val, size_t len, double *der,
-                             lv_error *err) {
-  if (n < 5) return lv_error_set(err, LV_ERR_INPUT, "galerkin: table needs 5 nodes");
-  const double s = 1.0 / (12.0 * dx);
-#define F(i) val[(i) * len + c]
-  for (size_t c = 0; c < len; c++) {
-    der[c] = s * (-25 * F(0) + 48 * F(1) - 36 * F(2) + 16 * F(3) - 3 * F(4));
-    der[len + c] = s * (-3 * F(0) - 10 * F(1) + 18 * F(2) - 6 * F(3) + F(4));
-    for (size_t i = 2; i + 2 < n; i++)
-      der[i * len + c] = s * (F(i - 2) - 8 * F(i - 1) + 8 * F(i + 1) - F(i + 2));
-    const size_t e = n - 1;
-    der[(e - 1) * len + c] = -s * (-3 * F(e) - 10 * F(e - 1) + 18 * F(e - 2) - 6 * F(e - 3) + F(e - 4));
-    der[e * len + c] = -s * (-25 * F(e) + 48 * F(e - 1) - 36 * F(e - 2) + 16 * F(e - 3) - 3 * F(e - 4));
+/* Finite-difference weights c[k][j] (k = 0..2: value, first and second
+ * derivative) at z from the values at the nodes x[0..np-1], arbitrary
+ * spacing (Fornberg's recursion, Math. Comp. 51, 1988). */
+#define STENCIL 7
+static void fd_weights(double z, const double *x, size_t np, double c[3][STENCIL]) {
+  memset(c, 0, 3 * sizeof c[0]);
+  double c1 = 1.0, c4 = x[0] - z;
+  c[0][0] = 1.0;
+  for (size_t i = 1; i < np; i++) {
+    const size_t mn = i < 2 ? i : 2;
+    double c2 = 1.0;
+    const double c5 = c4;
+    c4 = x[i] - z;
+    for (size_t j = 0; j < i; j++) {
+      const double c3 = x[i] - x[j];
+      c2 *= c3;
+      if (j == i - 1) {
+        for (size_t k = mn; k >= 1; k--)
+          c[k][i] = c1 * ((double)k * c[k - 1][i - 1] - c5 * c[k][i - 1]) / c2;
+        c[0][i] = -c1 * c5 * c[0][i - 1] / c2;
+      }
+      for (size_t k = mn; k >= 1; k--) c[k][j] = (c4 * c[k][j] - (double)k * c[k - 1][j]) / c3;
+      c[0][j] = c4 * c[0][j] / c3;
+    }
+    c1 = c2;
   }
-#undef F
-  return LV_OK;
 }
 
+/* First and second node derivatives of every quantity: those of the sextic
+ * through the seven nodes around the node (i-3..i+3, shifted inwards at the
+ * ends), accurate to O(h^6) and O(h^5), so that the quintic Hermite
+ * interpolant between the nodes is sixth-order accurate on the non-uniform
+ * grid. Sixth order rather than the cubic's fourth because the tabulated
+ * quantities change over a few centimetres where a near-crossing's
+ * diabatic blend switches on (a degree-9 smoothstep in the frequency gap,
+ * section 5 of the doc): the cubic needed 0.7 mm intervals there. The grid
+ * may jump in spacing between neighbouring intervals; the stencil's error
+ * there is governed by the product of the distances, small on the fine
+ * side, and every interval's error is measured anyway. Needs n >= 7. */
+static void node_derivs(size_t n, const double *x, const double *val, size_t len, double *der,
+                        double *dd) {
+  for (size_t i = 0; i < n; i++) {
+    const size_t h = STENCIL / 2;
+    const size_t s = i < h ? 0 : (i + h >= n ? n - STENCIL : i - h);
+    double c[3][STENCIL];
+    fd_weights(x[i], x + s, STENCIL, c);
+    double *d1 = der + i * len, *d2 = dd + i * len;
+    for (size_t k = 0; k < len; k++) d1[k] = d2[k] = 0.0;
+    for (size_t j = 0; j < STENCIL; j++) {
+      const double *f = val + (s + j) * len;
+      for (size_t k = 0; k < len; k++) {
+        d1[k] += c[1][j] * f[k];
+        d2[k] += c[2][j] * f[k];
+      }
+    }
+  }
+}
+
+/* Quintic Hermite interpolant on interval i (values, first and second
+ * derivatives at both nodes) at u in [0, 1], and its exact rho-derivative. */
 static void hermite(const lv_galerkin_table *t, size_t i, double u, double *val, double *der) {
   const size_t len = t->L.len;
-  const double h = t->drho;
+  const double h = t->x[i + 1] - t->x[i];
   const double *f0 = t->val + i * len, *f1 = f0 + len, *d0 = t->der + i * len, *d1 = d0 + len;
-  const double u2 = u * u, u3 = u2 * u;
-  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2,
-               h11 = u3 - u2;
-  const double g00 = (6 * u2 - 6 * u) / h, g10 = 3 * u2 - 4 * u + 1, g01 = (-6 * u2 + 6 * u) / h,
-               g11 = 3 * u2 - 2 * u;
-  for (size_t c = 0; c < len; c++) {
-    val[c] = h00 * f0[c] + h10 * h * d0[c] + h01 * f1[c] + h11 * h * d1[c];
-    if (der) der[c] = g00 * f0[c] + g10 * d0[c] + g01 * f1[c] + g11 * d1[c];
+  const double *s0 = t->dd + i * len, *s1 = s0 + len;
+  const double u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
+  const double a0 = 1.0 - 10.0 * u3 + 15.0 * u4 - 6.0 * u5, a1 = 1.0 - a0;
+  const double b0 = (u - 6.0 * u3 + 8.0 * u4 - 3.0 * u5) * h, b1 = (-4.0 * u3 + 7.0 * u4 - 3.0 * u5) * h;
+  const double c0 = 0.5 * (u2 - 3.0 * u3 + 3.0 * u4 - u5) * h * h, c1 = 0.5 * (u3 - 2.0 * u4 + u5) * h * h;
+  for (size_t k = 0; k < len; k++)
+    val[k] = a0 * f0[k] + a1 * f1[k] + b0 * d0[k] + b1 * d1[k] + c0 * s0[k] + c1 * s1[k];
+  if (der) {
+    const double p0 = (-30.0 * u2 + 60.0 * u3 - 30.0 * u4) / h;
+    const double q0 = 1.0 - 18.0 * u2 + 32.0 * u3 - 15.0 * u4, q1 = -12.0 * u2 + 28.0 * u3 - 15.0 * u4;
+    const double r0 = (u - 4.5 * u2 + 6.0 * u3 - 2.5 * u4) * h, r1 = (1.5 * u2 - 4.0 * u3 + 2.5 * u4) * h;
+    for (size_t k = 0; k < len; k++)
+      der[k] = p0 * (f0[k] - f1[k]) + q0 * d0[k] + q1 * d1[k] + r0 * s0[k] + r1 * s1[k];
   }
+}
+
+/* Interval i with x_i <= rho <= x_{i+1} by bisection (O(log nodes); the
+ * Hermite evaluation over all quantities costs far more), or -1 outside
+ * the table (with a rounding margin at the ends). */
+static long find_interval(const lv_galerkin_table *t, double rho) {
+  const double *x = t->x;
+  const size_t n = t->nodes;
+  if (!(rho >= x[0] - 1e-9 * (x[1] - x[0])) || !(rho <= x[n - 1] + 1e-9 * (x[n - 1] - x[n - 2])))
+    return -1;
+  size_t lo = 0, hi = n - 1; /* x[lo] <= rho < x[hi] unless rho is at an end */
+  while (hi - lo > 1) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (rho >= x[mid]) lo = mid;
+    else hi = mid;
+  }
+  return (long)lo;
 }
 
 int gk_table_eval(const lv_galerkin_table *t, double rho, double *val, double *der) {
-  const double x = (rho - t->rho0) / t->drho;
-  if (!(x >= -1e-9) || !(x <= (double)(t->nodes - 1) + 1e-9)) return -1;
-  size_t i = x <= 0.0 ? 0 : (size_t)x;
-  if (i > t->nodes - 2) i = t->nodes - 2;
-  hermite(t, i, x - (double)i, val, der);
+  const long i = find_interval(t, rho);
+  if (i < 0) return -1;
+  const double h = t->x[i + 1] - t->x[i];
+  hermite(t, (size_t)i, (rho - t->x[i]) / h, val, der);
   return 0;
 }
 
 const gk_layout *gk_table_layout(const lv_galerkin_table *t) { return &t->L; }
 
-/* Relative error of the interpolant at the midpoints (exact values mid), per
- * group of quantities (one vector or matrix of one side), relative to the
- * group's largest magnitude over the table. */
-static double midpoint_error(const lv_galerkin_table *t, const double *mid, double *scratch) {
-  const gk_layout *L = &t->L;
-  const size_t len = L->len, m = L->m;
-  double worst = 0.0;
-  for (int grp = 0; grp < 2 * (GK_NVEC + GK_NMAT) + 2; grp++) {
+/* Largest magnitude over the nodes of every group of quantities (one vector
+ * or matrix of one side, the modal damping, the frequencies): the scale of
+ * the relative error. */
+#define N_GROUPS (2 * (GK_NVEC + GK_NMAT) + 2)
+static void group_span(const gk_layout *L, int grp, size_t *off, size_t *cnt) {
+  if (grp < 2 * (GK_NVEC + GK_NMAT)) {
+    const int s = grp / (GK_NVEC + GK_NMAT), w = grp % (GK_NVEC + GK_NMAT);
+    *off = w < GK_NVEC ? gk_vec(L, s, w) : gk_mat(L, s, w - GK_NVEC);
+    *cnt = w < GK_NVEC ? L->m : L->m * L->m;
+  } else {
+    *off = grp == 2 * (GK_NVEC + GK_NMAT) ? gk_cm(L) : gk_w(L);
+    *cnt = L->m;
+  }
+}
+
+static void group_scales(const lv_galerkin_table *t, double *scale) {
+  const size_t len = t->L.len;
+  for (int grp = 0; grp < N_GROUPS; grp++) {
     size_t off, cnt;
-    if (grp < 2 * (GK_NVEC + GK_NMAT)) {
-      const int s = grp / (GK_NVEC + GK_NMAT), w = grp % (GK_NVEC + GK_NMAT);
-      off = w < GK_NVEC ? gk_vec(L, s, w) : gk_mat(L, s, w - GK_NVEC);
-      cnt = w < GK_NVEC ? m : m * m;
-    } else {
-      off = grp == 2 * (GK_NVEC + GK_NMAT) ? gk_cm(L) : gk_w(L);
-      cnt = m;
-    }
-    double scale = 0.0;
+    group_span(&t->L, grp, &off, &cnt);
+    scale[grp] = 0.0;
     for (size_t i = 0; i < t->nodes; i++)
-      for (size_t c = 0; c < cnt; c++) scale = fmax(scale, fabs(t->val[i * len + off + c]));
-    if (scale == 0.0) continue;
-    for (size_t i = 0; i + 1 < t->nodes; i++) {
-      hermite(t, i, 0.5, scratch, NULL);
-      for (size_t c = 0; c < cnt; c++) {
-        const double e = fabs(scratch[off + c] - mid[i * len + off + c]) / scale;
-        if (e > worst) worst = e;
-      }
-    }
+      for (size_t c = 0; c < cnt; c++) scale[grp] = fmax(scale[grp], fabs(t->val[i * len + off + c]));
+  }
+}
+
+/* Relative error of the interpolated values v against the exact ones ex:
+ * the largest over the groups of max |v - ex| / group scale. */
+static double rel_error(const gk_layout *L, const double *scale, const double *v, const double *ex) {
+  double worst = 0.0;
+  for (int grp = 0; grp < N_GROUPS; grp++) {
+    if (scale[grp] == 0.0) continue;
+    size_t off, cnt;
+    group_span(L, grp, &off, &cnt);
+    for (size_t c = 0; c < cnt; c++) worst = fmax(worst, fabs(v[off + c] - ex[off + c]) / scale[grp]);
   }
   return worst;
+}
+
+/* The grid under construction. Every direct computation is a point of an
+ * append-only pool (position, values, tracked shapes); the grid is the
+ * ascending list of its node points and, per interval, the point at its
+ * midpoint with the measured interpolation error there. Bisecting an
+ * interval turns its midpoint into a node and appends the two new
+ * midpoints: nothing computed is moved or recomputed. */
+typedef struct {
+  size_t len, m;
+  size_t np, cap;            /* points */
+  double *px, *pval;         /* [cap], [cap * len] */
+  shape *ptr;                /* [cap * m] */
+  size_t n;                  /* nodes */
+  size_t *node, *mid;        /* [n], [n - 1]: point indices */
+  double *merr;              /* [n - 1] */
+  double *x, *val, *der, *dd; /* the nodes gathered for interpolation */
+} grid;
+
+static void grid_free(grid *g) {
+  free(g->px);
+  free(g->pval);
+  free(g->ptr);
+  free(g->node);
+  free(g->mid);
+  free(g->merr);
+  free(g->x);
+  free(g->val);
+  free(g->der);
+  free(g->dd);
+  memset(g, 0, sizeof *g);
+}
+
+/* Room for `more` further points; returns false when out of memory. */
+static bool grid_reserve(grid *g, size_t more) {
+  if (g->np + more <= g->cap) return true;
+  size_t cap = g->cap ? 2 * g->cap : 64;
+  while (cap < g->np + more) cap *= 2;
+  double *px = realloc(g->px, cap * sizeof *px);
+  if (px) g->px = px;
+  double *pv = realloc(g->pval, cap * g->len * sizeof *pv);
+  if (pv) g->pval = pv;
+  shape *pt = realloc(g->ptr, cap * g->m * sizeof *pt);
+  if (pt) g->ptr = pt;
+  if (!px || !pv || !pt) return false;
+  g->cap = cap;
+  return true;
+}
+
+/* New point at rho: the direct computation tracked from the point ref
+ * (SIZE_MAX: none, the first node) and checked against ref2 (SIZE_MAX: no
+ * check). Its index is *idx. */
+static lv_status grid_point(builder *b, const gk_layout *L, grid *g, double rho, size_t ref,
+                            size_t ref2, double *agree, size_t *idx, lv_error *err) {
+  if (!grid_reserve(g, 1)) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+  const size_t k = g->np, m = g->m;
+  g->px[k] = rho;
+  lv_status st = node_eval(b, L, rho, ref == SIZE_MAX ? NULL : g->ptr + ref * m,
+                           ref2 == SIZE_MAX ? NULL : g->ptr + ref2 * m, g->ptr + k * m,
+                           g->pval + k * g->len, agree, err);
+  if (st == LV_OK) {
+    g->np++;
+    *idx = k;
+  }
+  return st;
+}
+
+/* The nodes gathered into contiguous arrays with their derivatives. */
+static lv_status grid_gather(grid *g, lv_error *err) {
+  const size_t n = g->n, len = g->len;
+  free(g->x);
+  free(g->val);
+  free(g->der);
+  free(g->dd);
+  g->x = malloc(n * sizeof *g->x);
+  g->val = malloc(n * len * sizeof *g->val);
+  g->der = malloc(n * len * sizeof *g->der);
+  g->dd = malloc(n * len * sizeof *g->dd);
+  if (!g->x || !g->val || !g->der || !g->dd)
+    return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+  for (size_t i = 0; i < n; i++) {
+    g->x[i] = g->px[g->node[i]];
+    memcpy(g->val + i * len, g->pval + g->node[i] * len, len * sizeof *g->val);
+  }
+  node_derivs(n, g->x, g->val, len, g->der, g->dd);
+  return LV_OK;
+}
+
+/* Every interval whose error exceeds tol bisected: its midpoint becomes a
+ * node (already computed, tracked between its neighbours) and the two
+ * halves get their midpoints computed (tracked from their left node,
+ * checked against their right one). */
+static lv_status refine(builder *b, const gk_layout *L, grid *g, double tol, size_t nsplit,
+                        double *agree, lv_error *err) {
+  const size_t n = g->n + nsplit;
+  size_t *node = malloc(n * sizeof *node), *mid = malloc((n - 1) * sizeof *mid);
+  double *merr = malloc((n - 1) * sizeof *merr);
+  lv_status st = LV_OK;
+  if (!node || !mid || !merr) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+  size_t k = 0;
+  for (size_t i = 0; st == LV_OK && i < g->n; i++) {
+    node[k] = g->node[i];
+    if (i + 1 == g->n) break;
+    if (g->merr[i] > tol) {
+      node[k + 1] = g->mid[i];
+      const size_t a = g->node[i], c = g->mid[i], e = g->node[i + 1];
+      st = grid_point(b, L, g, 0.5 * (g->px[a] + g->px[c]), a, c, agree, &mid[k], err);
+      if (st == LV_OK)
+        st = grid_point(b, L, g, 0.5 * (g->px[c] + g->px[e]), c, e, agree, &mid[k + 1], err);
+      k += 2;
+    } else {
+      mid[k] = g->mid[i];
+      k++;
+    }
+  }
+  if (st != LV_OK) {
+    free(node);
+    free(mid);
+    free(merr);
+    return st;
+  }
+  free(g->node);
+  free(g->mid);
+  free(g->merr);
+  g->node = node;
+  g->mid = mid;
+  g->merr = merr;
+  g->n = n;
+  return LV_OK;
+}
+
+/* The builder state of a finished table (for the direct computations). */
+static void builder_init(builder *b, const lv_galerkin_table *t, const lv_installation *inst) {
+  memset(b, 0, sizeof *b);
+  b->inst = inst;
+  b->car_rope0 = t->car_rope0;
+  b->lt = inst->rope.length;
+  b->m = t->L.m;
+  b->ncand = b->want = t->L.m + EXTRA_CAND;
+  b->xq = t->xq;
+  b->wq = t->wq;
+  b->hfd = 1e-5 * b->lt;
+  b->min_overlap = 1.0;
 }
 
 lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double car_rope0,
@@ -480,94 +742,102 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
   for (size_t q = 0; q < GQ; q++) gsl_integration_glfixed_point(0.0, 1.0, q, &t->xq[q], &t->wq[q], gl);
   gsl_integration_glfixed_table_free(gl);
   builder b;
-  memset(&b, 0, sizeof b);
-  b.inst = inst;
-  b.car_rope0 = car_rope0;
-  b.lt = lt;
-  b.m = L->m;
-  b.ncand = L->m + EXTRA_CAND;
-  b.xq = t->xq;
-  b.wq = t->wq;
-  b.hfd = 1e-5 * lt;
-  b.min_overlap = 1.0;
+  builder_init(&b, t, inst);
+  const size_t len = L->len, m = L->m;
   /* initial grid: about 1 % of the rope per interval, at least 8 intervals */
   size_t nint = (size_t)ceil((rho_max - rho_min) / (0.01 * lt));
   if (nint < 8) nint = 8;
-  const size_t len = L->len;
-  double *val = NULL, *mid = NULL, *der = NULL, *scratch = malloc(len * sizeof *scratch);
+  /* the finest interval refinement may reach (a guard against a quantity
+   * that is not smooth, which no grid resolves) */
+  const double hmin = 1e-7 * lt;
+  double *scratch = malloc(len * sizeof *scratch);
   b.pool = malloc(MAX_CAND * sizeof *b.pool);
-  shape *tr = NULL;
+  grid g;
+  memset(&g, 0, sizeof g);
+  g.len = len;
+  g.m = m;
+  g.n = nint + 1;
+  g.node = malloc(g.n * sizeof *g.node);
+  g.mid = malloc(nint * sizeof *g.mid);
+  g.merr = malloc(nint * sizeof *g.merr);
   lv_status st = LV_OK;
-  double errv = INFINITY;
-  if (!scratch || !b.pool) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
-  bool have_nodes = false;
+  double errv = INFINITY, agree = 1.0;
+  double scale[N_GROUPS];
+  if (!scratch || !b.pool || !g.node || !g.mid || !g.merr || !grid_reserve(&g, 2 * nint + 1))
+    st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+  /* coarse nodes in order, each tracked from the previous one; then the
+   * midpoints */
+  for (size_t i = 0; st == LV_OK && i <= nint; i++) {
+    const double x = i == nint ? rho_max : rho_min + (rho_max - rho_min) * (double)i / (double)nint;
+    st = grid_point(&b, L, &g, x, i ? g.node[i - 1] : SIZE_MAX, SIZE_MAX, NULL, &g.node[i], err);
+  }
+  for (size_t i = 0; st == LV_OK && i < nint; i++)
+    st = grid_point(&b, L, &g, 0.5 * (g.px[g.node[i]] + g.px[g.node[i + 1]]), g.node[i],
+                    g.node[i + 1], &agree, &g.mid[i], err);
   while (st == LV_OK) {
-    const size_t n = nint + 1;
-    const double dx = (rho_max - rho_min) / (double)nint;
-    double *nval = malloc(n * len * sizeof *nval), *nmid = malloc(nint * len * sizeof *nmid);
-    double *nder = malloc(n * len * sizeof *nder);
-    shape *ntr = malloc((2 * nint + 1) * b.m * sizeof *ntr);
-    if (!nval || !nmid || !nder || !ntr) {
-      free(nval);
-      free(nmid);
-      free(nder);
-      free(ntr);
-      st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+    if (agree < 0.9) {
+      st = lv_error_set(err, LV_ERR_NUMERIC,
+                        "galerkin: mode identity ambiguous (neighbouring nodes track a mode to "
+                        "states with overlap %.3f)", agree);
       break;
     }
-    /* tracked shapes in order along the grid: node i at 2i, midpoint i at 2i+1 */
-    b.min_overlap = 1.0;
-    b.swaps = 0;
-    for (size_t i = 0; st == LV_OK && i < n; i++) {
-      if (have_nodes) { /* old nodes and midpoints become the new nodes */
-        const size_t oi = i / 2;
-        memcpy(nval + i * len, (i % 2 ? mid + oi * len : val + oi * len), len * sizeof *nval);
-        memcpy(ntr + 2 * i * b.m, tr + i * b.m, b.m * sizeof *ntr);
-      } else {
-        st = node_eval(&b, L, rho_min + dx * (double)i, i ? ntr + 2 * (i - 1) * b.m : NULL,
-                       ntr + 2 * i * b.m, nval + i * len, err);
+    if ((st = grid_gather(&g, err)) != LV_OK) break;
+    t->nodes = g.n;
+    t->x = g.x;
+    t->val = g.val;
+    t->der = g.der;
+    t->dd = g.dd;
+    group_scales(t, scale);
+    errv = 0.0;
+    size_t nsplit = 0;
+    double hsplit = INFINITY;
+    for (size_t i = 0; i + 1 < g.n; i++) {
+      hermite(t, i, 0.5, scratch, NULL);
+      g.merr[i] = rel_error(L, scale, scratch, g.pval + g.mid[i] * len);
+      errv = fmax(errv, g.merr[i]);
+      if (g.merr[i] > tol) {
+        nsplit++;
+        hsplit = fmin(hsplit, g.x[i + 1] - g.x[i]);
       }
     }
-    for (size_t i = 0; st == LV_OK && i < nint; i++)
-      st = node_eval(&b, L, rho_min + dx * ((double)i + 0.5), ntr + 2 * i * b.m,
-                     ntr + (2 * i + 1) * b.m, nmid + i * len, err);
-    free(val);
-    free(mid);
-    free(der);
-    free(tr);
-    val = nval;
-    mid = nmid;
-    der = nder;
-    tr = ntr;
-    have_nodes = true;
-    if (st != LV_OK) break;
-    st = node_derivs(n, dx, val, len, der, err);
-    if (st != LV_OK) break;
-    t->nodes = n;
-    t->rho0 = rho_min;
-    t->drho = dx;
-    t->val = val;
-    t->der = der;
-    errv = midpoint_error(t, mid, scratch);
-    if (errv <= tol) break;
-    if (2 * nint + 1 > MAX_NODES) {
+    t->x = t->val = t->der = t->dd = NULL;
+    if (nsplit == 0) break;
+    if (g.n + nsplit > MAX_NODES || 0.5 * hsplit < hmin) {
       st = lv_error_set(err, LV_ERR_NUMERIC,
-                        "galerkin: modal table error %.2g above %.2g with %zu nodes", errv, tol,
-                        n);
+                        "galerkin: modal table error %.2g above %.2g with %zu nodes (finest "
+                        "interval %.3g m)", errv, tol, g.n, hsplit);
       break;
     }
-    nint *= 2;
+    st = refine(&b, L, &g, tol, nsplit, &agree, err);
   }
-  free(mid);
-  free(tr);
   free(scratch);
   free(b.pool);
+  if (st == LV_OK) {
+    t->tr = malloc(g.n * m * sizeof *t->tr);
+    if (!t->tr) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+  }
   if (st != LV_OK) {
-    free(val);
-    free(der);
+    grid_free(&g);
     free(t);
     return st;
   }
+  for (size_t i = 0; i < g.n; i++) memcpy(t->tr + i * m, g.ptr + g.node[i] * m, m * sizeof *t->tr);
+  t->nodes = g.n;
+  t->x = g.x;
+  t->val = g.val;
+  t->der = g.der;
+  t->dd = g.dd;
+  g.x = g.val = g.der = g.dd = NULL;
+  t->ncand = b.want > b.ncand ? b.want : b.ncand;
+  double hmn = INFINITY, hmx = 0.0;
+  for (size_t i = 0; i + 1 < t->nodes; i++) {
+    hmn = fmin(hmn, t->x[i + 1] - t->x[i]);
+    hmx = fmax(hmx, t->x[i + 1] - t->x[i]);
+  }
+  grid_free(&g);
+  t->hmin = hmn;
+  t->hmax = hmx;
+  t->agree = agree;
   t->info.nodes = t->nodes;
   t->info.rho_min = rho_min;
   t->info.rho_max = rho_max;
@@ -581,13 +851,50 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
 
 void lv_galerkin_table_free(lv_galerkin_table *t) {
   if (!t) return;
+  free(t->x);
   free(t->val);
   free(t->der);
+  free(t->dd);
+  free(t->tr);
   free(t);
 }
 
 void lv_galerkin_table_get_info(const lv_galerkin_table *t, lv_galerkin_table_info *info) {
   *info = t->info;
+}
+
+void gk_table_grid(const lv_galerkin_table *t, double *h_min, double *h_max, double *agree) {
+  if (h_min) *h_min = t->hmin;
+  if (h_max) *h_max = t->hmax;
+  if (agree) *agree = t->agree;
+}
+
+size_t gk_table_nodes(const lv_galerkin_table *t, const double **x) {
+  *x = t->x;
+  return t->nodes;
+}
+
+lv_status gk_table_direct(const lv_galerkin_table *t, double rho, double *val, lv_error *err) {
+  const long i = find_interval(t, rho);
+  if (i < 0) return lv_error_set(err, LV_ERR_INPUT, "galerkin: rho %g m outside the table", rho);
+  builder b;
+  builder_init(&b, t, &t->inst);
+  b.want = t->ncand;
+  b.pool = malloc(MAX_CAND * sizeof *b.pool);
+  shape *tr = malloc(b.m * sizeof *tr);
+  lv_status st = LV_OK;
+  if (!b.pool || !tr) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+  double agree = 1.0;
+  /* as an inserted node: tracked from the interval's left node, checked
+   * against its right one */
+  if (st == LV_OK)
+    st = node_eval(&b, &t->L, rho, t->tr + (size_t)i * b.m, t->tr + (size_t)(i + 1) * b.m, tr, val,
+                   &agree, err);
+  if (st == LV_OK && agree < 0.9)
+    st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: mode identity ambiguous at rho = %g m", rho);
+  free(b.pool);
+  free(tr);
+  return st;
 }
 
 lv_status lv_galerkin_table_frequencies(const lv_galerkin_table *t, double rho,
@@ -600,7 +907,11 @@ lv_status lv_galerkin_table_frequencies(const lv_galerkin_table *t, double rho,
     st = lv_error_set(err, LV_ERR_INPUT, "galerkin: rho %g m outside the table", rho);
   if (st == LV_OK && interp_hz)
     for (size_t j = 0; j < L->m; j++) interp_hz[j] = v[gk_w(L) + j] / (2.0 * M_PI);
-  (void)direct_hz;
+  if (st == LV_OK && direct_hz) {
+    st = gk_table_direct(t, rho, v, err);
+    if (st == LV_OK)
+      for (size_t j = 0; j < L->m; j++) direct_hz[j] = v[gk_w(L) + j] / (2.0 * M_PI);
+  }
   free(v);
   return st;
 }

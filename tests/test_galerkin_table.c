@@ -1,0 +1,229 @@
+/* Checks of the adaptive modal table of the DPM Galerkin travel model
+ * (src/galerkin/table.c, docs/model-travel-dpm.md section 5): the
+ * interpolated quantities against a direct computation at random positions
+ * (not the midpoints the refinement measured), the locality of the
+ * refinement (spacing varying by a large factor where near-crossings need
+ * it, coarse elsewhere), the consistency of the identity tracking of the
+ * inserted nodes from both neighbours, and the interpolant's derivative. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "galerkin/galerkin_internal.h"
+#include "liftvib/liftvib.h"
+#include "test_support.h"
+
+#define TOL 1e-6
+
+static lv_galerkin_table *build(const lv_installation *in, int modes) {
+  lv_galerkin_table *t = NULL;
+  lv_error e = {0};
+  const double l0 = in->travel.from_car_rope;
+  if (lv_galerkin_table_build(in, modes, l0, -0.2, l0 - in->travel.to_car_rope + 0.2, TOL, &t,
+                              &e) != LV_OK)
+    fail_msg("table: %s", e.message);
+  return t;
+}
+
+/* Offsets and sizes of the error groups (one vector or matrix of one side,
+ * the modal damping, the frequencies), as the table's error measure. */
+static size_t groups(const gk_layout *L, size_t *off, size_t *cnt) {
+  size_t g = 0;
+  for (int s = 0; s < 2; s++) {
+    for (int w = 0; w < GK_NVEC; w++, g++) off[g] = gk_vec(L, s, w), cnt[g] = L->m;
+    for (int w = 0; w < GK_NMAT; w++, g++) off[g] = gk_mat(L, s, w), cnt[g] = L->m * L->m;
+  }
+  off[g] = gk_cm(L), cnt[g++] = L->m;
+  off[g] = gk_w(L), cnt[g++] = L->m;
+  return g;
+}
+
+/* Largest relative error of the interpolant against the direct computation
+ * at np random positions (fixed seed), relative to each group's largest
+ * magnitude over the nodes (the table's own measure). */
+static double random_error(const lv_galerkin_table *t, double lo, double hi, int np) {
+  const gk_layout *L = gk_table_layout(t);
+  const size_t len = L->len;
+  double *ip = malloc((size_t)np * len * sizeof *ip), *dv = malloc((size_t)np * len * sizeof *dv);
+  assert_non_null(ip);
+  assert_non_null(dv);
+  unsigned long long s = 20261212ULL;
+  lv_error e = {0};
+  for (int k = 0; k < np; k++) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = (double)(s >> 11) / 9007199254740992.0;
+    const double rho = lo + (hi - lo) * u;
+    assert_int_equal(gk_table_eval(t, rho, ip + (size_t)k * len, NULL), 0);
+    if (gk_table_direct(t, rho, dv + (size_t)k * len, &e) != LV_OK) fail_msg("direct: %s", e.message);
+  }
+  size_t off[2 * (GK_NVEC + GK_NMAT) + 2], cnt[2 * (GK_NVEC + GK_NMAT) + 2];
+  const size_t ng = groups(L, off, cnt);
+  const double *x;
+  const size_t nn = gk_table_nodes(t, &x);
+  double *nv = malloc(len * sizeof *nv), scale[2 * (GK_NVEC + GK_NMAT) + 2] = {0};
+  assert_non_null(nv);
+  for (size_t i = 0; i < nn; i++) {
+    assert_int_equal(gk_table_eval(t, x[i], nv, NULL), 0); /* the node's values */
+    for (size_t g = 0; g < ng; g++)
+      for (size_t c = 0; c < cnt[g]; c++) scale[g] = fmax(scale[g], fabs(nv[off[g] + c]));
+  }
+  double worst = 0.0;
+  for (size_t g = 0; g < ng; g++) {
+    double d = 0.0;
+    for (int k = 0; k < np; k++)
+      for (size_t c = 0; c < cnt[g]; c++) {
+        const size_t i = (size_t)k * len + off[g] + c;
+        d = fmax(d, fabs(ip[i] - dv[i]));
+      }
+    if (scale[g] > 0.0) worst = fmax(worst, d / scale[g]);
+  }
+  free(nv);
+  free(ip);
+  free(dv);
+  return worst;
+}
+
+/* The lab rig with n = 5: its car-side rope modes cross counterweight-side
+ * ones at near-crossings passed diabatically, where the blend of the side
+ * states switches on within a few centimetres (section 5). The refinement
+ * is local: the spacing varies by a factor >= 16 (the near-crossing windows
+ * need millimetres, the rest keeps the initial 1 % of the rope) and the
+ * grid has far fewer nodes than the uniform grid of the same tolerance
+ * (7297 nodes: bound 2000). Every inserted node is tracked to the same
+ * states from both neighbours (overlap 1 to rounding; 0.999 excludes any
+ * change of identity, sign or diabatic state, which gives <= 0.75). At 300
+ * random positions the interpolant agrees with the direct computation
+ * within 2 x the tolerance: the refinement bounds the error at every
+ * interval midpoint, where the quintic Hermite error kernel u^3 (1-u)^3 is
+ * largest, but the node derivatives' own error (same order h^6) may put
+ * an interval's maximum off the midpoint; a factor 2 allows that
+ * (observed: well below 1 x). */
+static void test_lab_five(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  lv_galerkin_table *t = build(&in, 5);
+  lv_galerkin_table_info info;
+  lv_galerkin_table_get_info(t, &info);
+  double hmin, hmax, agree;
+  gk_table_grid(t, &hmin, &hmax, &agree);
+  const double l0 = in.travel.from_car_rope;
+  const double err = random_error(t, -0.2, l0 - in.travel.to_car_rope + 0.2, 300);
+  printf("lab n = 5: %zu nodes, midpoint error %.3g, spacing %.3g..%.3g m (x%.0f), agree %.12f, "
+         "random-position error %.3g\n",
+         info.nodes, info.max_interp_error, hmin, hmax, hmax / hmin, agree, err);
+  assert_true(info.max_interp_error <= TOL);
+  assert_true(hmax / hmin >= 16.0);
+  assert_true(hmax >= 0.005 * in.rope.length);
+  assert_true(info.nodes < 2000);
+  assert_true(agree > 0.999);
+  assert_true(err <= 2.0 * TOL);
+  lv_galerkin_table_free(t);
+}
+
+/* Lab rig with n = 3: no near-crossing among the tracked modes (the modes
+ * 1-2 veering is wide and smooth), so no interval needs refining below the
+ * initial spacing's half (the refinement is local, not global), and the
+ * interpolant agrees with the direct computation as above. */
+static void test_lab_three(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  lv_galerkin_table *t = build(&in, 3);
+  lv_galerkin_table_info info;
+  lv_galerkin_table_get_info(t, &info);
+  double hmin, hmax, agree;
+  gk_table_grid(t, &hmin, &hmax, &agree);
+  const double l0 = in.travel.from_car_rope;
+  const double err = random_error(t, -0.2, l0 - in.travel.to_car_rope + 0.2, 200);
+  printf("lab n = 3: %zu nodes, midpoint error %.3g, spacing %.3g..%.3g m, random-position "
+         "error %.3g\n", info.nodes, info.max_interp_error, hmin, hmax, err);
+  assert_true(info.max_interp_error <= TOL);
+  assert_true(hmin >= 0.25 * hmax);
+  assert_true(agree > 0.999);
+  assert_true(err <= 2.0 * TOL);
+  lv_galerkin_table_free(t);
+}
+
+/* The passenger example with n = 5 (its near-crossing pairs are strongly
+ * coupled and followed by the eigenvector): tolerance met, interpolant
+ * against the direct computation as above, and the interpolated and the
+ * directly computed frequencies (lv_galerkin_table_frequencies) within the
+ * tolerance relative to the highest one (the measure of the frequency
+ * group). */
+static void test_passenger_five(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_error e = {0};
+  if (lv_installation_load(test_source_path("examples/passenger-1to1.yaml"), &in, &e) != LV_OK)
+    fail_msg("load: %s", e.message);
+  lv_galerkin_table *t = build(&in, 5);
+  lv_galerkin_table_info info;
+  lv_galerkin_table_get_info(t, &info);
+  const double l0 = in.travel.from_car_rope, lo = -0.2, hi = l0 - in.travel.to_car_rope + 0.2;
+  const double err = random_error(t, lo, hi, 150);
+  printf("passenger n = 5: %zu nodes, midpoint error %.3g, random-position error %.3g\n",
+         info.nodes, info.max_interp_error, err);
+  assert_true(info.max_interp_error <= TOL);
+  assert_true(err <= 2.0 * TOL);
+  for (int k = 0; k <= 10; k++) {
+    const double rho = lo + (hi - lo) * (k + 0.37) / 11.0;
+    double fi[4], fd[4];
+    assert_int_equal(lv_galerkin_table_frequencies(t, rho, fi, fd, &e), LV_OK);
+    const double ftop = fmax(fmax(fd[0], fd[1]), fmax(fd[2], fd[3]));
+    for (int j = 0; j < 4; j++)
+      if (!(fabs(fi[j] - fd[j]) <= 2.0 * TOL * ftop))
+        fail_msg("rho %g: mode %d %.9f Hz interpolated, %.9f direct", rho, j + 1, fi[j], fd[j]);
+  }
+  lv_galerkin_table_free(t);
+}
+
+/* The mechanics use the interpolant's rho-derivative as the exact
+ * derivative of its values (energy identity). Central differences of the
+ * interpolated values with step h = 1e-6 m agree with it to their rounding,
+ * eps |f| / h ~ 1e-10 of the largest magnitude, and truncation h^2 f'''/6
+ * (negligible on the n = 3 grid's 8.6 cm intervals): bound 1e-8 of the
+ * largest value or derivative magnitude (observed ~1e-10). */
+static void test_derivative(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  lv_galerkin_table *t = build(&in, 3);
+  const gk_layout *L = gk_table_layout(t);
+  const size_t len = L->len;
+  double *v = malloc(len * sizeof *v), *d = malloc(len * sizeof *d);
+  double *vp = malloc(len * sizeof *vp), *vm = malloc(len * sizeof *vm);
+  assert_true(v && d && vp && vm);
+  const double hs = 1e-6;
+  double worst = 0.0;
+  for (int k = 0; k < 25; k++) {
+    const double rho = -0.1 + 0.19 * k;
+    assert_int_equal(gk_table_eval(t, rho, v, d), 0);
+    assert_int_equal(gk_table_eval(t, rho + hs, vp, NULL), 0);
+    assert_int_equal(gk_table_eval(t, rho - hs, vm, NULL), 0);
+    double dmax = 0.0, fmax_ = 0.0;
+    for (size_t c = 0; c < len; c++) dmax = fmax(dmax, fabs(d[c])), fmax_ = fmax(fmax_, fabs(v[c]));
+    for (size_t c = 0; c < len; c++) {
+      const double fd = (vp[c] - vm[c]) / (2.0 * hs);
+      worst = fmax(worst, fabs(fd - d[c]) / (dmax + fmax_));
+      if (!(fabs(fd - d[c]) <= 1e-8 * (dmax + fmax_)))
+        fail_msg("rho %g component %zu: derivative %.12g, central difference %.12g", rho, c, d[c], fd);
+    }
+  }
+  printf("derivative vs central difference: %.3g of the largest magnitude\n", worst);
+  free(v);
+  free(d);
+  free(vp);
+  free(vm);
+  lv_galerkin_table_free(t);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_lab_five),
+      cmocka_unit_test(test_lab_three),
+      cmocka_unit_test(test_passenger_five),
+      cmocka_unit_test(test_derivative),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
