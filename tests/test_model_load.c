@@ -123,6 +123,7 @@ static void test_default_equals_lab_file(void **state) {
   assert_true(d.damping.car_guides == f.damping.car_guides);
   assert_true(d.damping.counterweight_guides == f.damping.counterweight_guides);
   assert_true(d.damping.sheave == f.damping.sheave);
+  assert_int_equal(d.damping.modal_modes, f.damping.modal_modes);
   assert_int_equal(d.has_motor, f.has_motor);
   assert_int_equal(d.motor.pole_pairs, f.motor.pole_pairs);
   assert_int_equal(d.motor.slots, f.motor.slots);
@@ -351,9 +352,21 @@ static void test_damping_ranges(void **state) {
                "must be in [0, 1)");
   expect_error(append(MIN, "damping:\n  modal_ratio: -0.01\n"), 14, "damping.modal_ratio",
                "[0, 1)");
+  /* damping.modal_modes: a whole number >= 1, default 4 (also without a damping block) */
+  expect_error(append(MIN, "damping:\n  modal_modes: 0\n"), 14, "damping.modal_modes",
+               "must be a whole number in [1, 10000], got 0");
+  expect_error(append(MIN, "damping:\n  modal_modes: 2.5\n"), 14, "damping.modal_modes",
+               "whole number");
+  expect_error(append(MIN, "damping:\n  modal_modes: many\n"), 14, "damping.modal_modes",
+               "");
   lv_installation in;
   load_ok(append(MIN, "damping:\n  modal_ratio: 0\n  sheave: 3\n"), &in);
   assert_true(in.damping.sheave == 3 && in.damping.counterweight_guides == 0);
+  assert_int_equal(in.damping.modal_modes, LV_DAMPING_MODAL_MODES_DEFAULT);
+  load_ok(MIN, &in);
+  assert_int_equal(in.damping.modal_modes, LV_DAMPING_MODAL_MODES_DEFAULT);
+  load_ok(append(MIN, "damping:\n  modal_modes: 2\n"), &in);
+  assert_int_equal(in.damping.modal_modes, 2);
 }
 
 static void test_gravity_range(void **state) {

@@ -49,6 +49,11 @@ typedef struct {
 /* Defaults of optional keys (docs/installation-file.md). */
 #define LV_GRAVITY_DEFAULT 9.81     /* m/s^2 */
 #define LV_TRAVEL_DWELL_DEFAULT 0.5 /* s */
+/* damping.modal_modes: the lowest elastic modes that carry the modal ratio
+ * (docs/model-damping.md). 4: all elastic modes of the 5-DOF LPM (N = 1) and
+ * of the DPM with up to 5 modes. */
+#define LV_DAMPING_MODAL_MODES_DEFAULT 4
+#define LV_DAMPING_MODAL_MODES_MAX 10000
 
 typedef struct {
   char name[256];
@@ -75,6 +80,8 @@ typedef struct {
     double car_guides;           /* kg/s */
     double counterweight_guides; /* kg/s */
     double sheave;               /* kg/s at the sheave rim */
+    int modal_modes;             /* lowest elastic modes that carry modal_ratio (both travel
+                                    models, docs/model-damping.md); 0 = the default */
   } damping;
 
   bool has_motor;

@@ -24,6 +24,7 @@ void lv_installation_default(lv_installation *in) {
   in->damping.car_guides = 148;
   in->damping.counterweight_guides = 148;
   in->damping.sheave = 3.0;
+  in->damping.modal_modes = LV_DAMPING_MODAL_MODES_DEFAULT;
 
   in->has_motor = true;
   in->motor.pole_pairs = 6;

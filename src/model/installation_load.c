@@ -158,8 +158,9 @@ static lv_status load_sheave(lv_yr *r, const yaml_node_t *root, lv_installation 
 
 static lv_status load_damping(lv_yr *r, const yaml_node_t *root, lv_installation *in) {
   static const char *const keys[] = {"modal_ratio", "car_guides", "counterweight_guides",
-                                     "sheave", NULL};
+                                     "sheave", "modal_modes", NULL};
   yaml_node_t *m;
+  in->damping.modal_modes = LV_DAMPING_MODAL_MODES_DEFAULT;
   TRY(get_block(r, root, "", "damping", false, "", &m, NULL));
   if (!m) return LV_OK;
   TRY(lv_yr_check_keys(r, m, "damping", keys));
@@ -171,6 +172,10 @@ static lv_status load_damping(lv_yr *r, const yaml_node_t *root, lv_installation
                          &in->damping.counterweight_guides, NULL, NULL));
   TRY(lv_yr_field_number(r, m, "damping", "sheave", false, LV_YR_NONNEG, "kg/s",
                          &in->damping.sheave, NULL, NULL));
+  long nm = LV_DAMPING_MODAL_MODES_DEFAULT;
+  TRY(lv_yr_field_integer(r, m, "damping", "modal_modes", false, 1, LV_DAMPING_MODAL_MODES_MAX,
+                          &nm, NULL, NULL));
+  in->damping.modal_modes = (int)nm;
   return LV_OK;
 }
 
