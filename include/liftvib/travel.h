@@ -37,6 +37,9 @@ extern "C" {
 #define LV_TRAVEL_DEFAULT_RTOL 1e-8   /* CVODE relative tolerance */
 #define LV_TRAVEL_MAX_STEP 0.01       /* s, so that no change of the input is stepped over */
 #define LV_TRAVEL_MAX_MASSES 1000     /* upper limit of N (interior nodes per side) */
+/* Modal damping table: bound of the relative force error of the interpolated
+ * damping operator (docs/model-damping.md). */
+#define LV_TRAVEL_MODAL_TOL 1e-4
 
 /* Time integrators (docs/model-travel.md, "Time integration"). */
 typedef enum {
@@ -65,6 +68,11 @@ typedef struct {
    * state (the original way) instead of the dense output's time derivative;
    * default false */
   bool accel_from_rhs;
+  /* the lowest damping.modal_modes elastic modes of the model's stationary
+   * problem at the current lengths get the excess of damping.modal_ratio
+   * over the point dampers' modal share, as in the DPM (docs/model-damping.md);
+   * false: point dampers only (the behaviour before). Default true. */
+  bool modal_damping;
 } lv_travel_options;
 
 lv_travel_options lv_travel_options_default(void);
@@ -84,7 +92,7 @@ typedef struct {
   /* energy balance at the end: work = d_kinetic + d_gravity + d_strain + dissipated */
   double work_motor;       /* J, integral of torque * omega_m */
   double d_kinetic, d_gravity, d_strain; /* J */
-  double dissipated;       /* J, guide and sheave dampers */
+  double dissipated;       /* J, guide, sheave and modal dampers */
   double energy_residual;  /* J, max over the samples of |work - dE - dissipated| */
   double energy_scale;     /* J, max |work| + max kinetic + final dissipated */
   double energy_residual_rel; /* energy_residual / energy_scale */
@@ -92,6 +100,9 @@ typedef struct {
   long steps, rhs_evals, jac_evals, newton_iters, newton_fails, error_test_fails;
   double last_step;        /* s */
   size_t n_states;
+  /* modal damping table (0 nodes: none applied) */
+  size_t modal_nodes;
+  double modal_interp_error; /* relative, outside the near-crossing intervals */
 } lv_travel_summary;
 
 /* Time series, struct of arrays, one entry per output sample. */
@@ -155,6 +166,46 @@ lv_status lv_travel_static(const lv_installation *inst, int masses, double car_r
  * rigid-body mode under the rope's own out-of-balance. */
 lv_status lv_travel_linear_frequencies(const lv_installation *inst, int masses, double car_rope,
                                        double *freq_hz, lv_error *err);
+
+/* ---- damping shared by the travel models (docs/model-damping.md) ----- */
+
+/* Extra modal damping (kg/s per unit modal mass) of one mass-normalised
+ * elastic mode of circular frequency omega whose sheave rim, car and
+ * counterweight velocities per unit modal velocity are delta, v_car, v_cw:
+ * c = max(0, 2 zeta omega - c_kk^point), c_kk^point = c_c v_car^2 +
+ * c_w v_cw^2 + c_sh delta^2 (zeta = damping.modal_ratio), so that the mode's
+ * total ratio is zeta and no loss is counted twice. */
+double lv_travel_modal_excess(const lv_installation *inst, double omega, double delta,
+                              double v_car, double v_cw);
+/* How many of `available` elastic modes carry the modal ratio:
+ * min(available, damping.modal_modes), 0 in the installation meaning the
+ * default LV_DAMPING_MODAL_MODES_DEFAULT. */
+size_t lv_travel_modal_count(const lv_installation *inst, size_t available);
+
+typedef struct {
+  size_t nodes;             /* grid points over rho */
+  size_t modes;             /* damped modes */
+  double rho_min, rho_max;  /* m */
+  double max_interp_error;  /* relative force error at the midpoints, outside near-crossings */
+  size_t crossing_intervals; /* intervals not resolving a near-crossing of modes 1..modes+1 */
+  double crossing_error;    /* largest midpoint error there */
+  size_t iterations;        /* subspace iterations in total */
+  double min_interval;      /* m, finest grid interval */
+} lv_travel_modal_info;
+
+/* Builds the modal damping table of the LPM with N = masses over the
+ * installation's travel (as lv_travel_simulate does) and describes it. */
+lv_status lv_travel_modal_damping_info(const lv_installation *inst, int masses,
+                                       lv_travel_modal_info *info, lv_error *err);
+
+/* Damped small vibrations of the mechanics about the static equilibrium at
+ * car_rope (torque held, no controller), with the point dampers and, when
+ * modal_damping, the modal damping: the oscillatory eigenvalue pairs as
+ * undamped-equivalent frequency |lambda| / 2 pi (Hz, ascending) and damping
+ * ratio -Re(lambda) / |lambda|. *count (<= 2 N + 2) pairs are written. */
+lv_status lv_travel_linear_damping(const lv_installation *inst, int masses, double car_rope,
+                                   bool modal_damping, double *freq_hz, double *zeta,
+                                   size_t *count, lv_error *err);
 
 /* ---- bookkeeping shared by the travel models ------------------------ */
 

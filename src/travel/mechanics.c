@@ -1,6 +1,7 @@
 /* Non-stationary rope mechanics of 1:1 roping: mass matrix, gyroscopic and
  * transport terms, gravity, strain, dampers and the accelerations from
- * Lagrange's equations (docs/model-travel.md, sections 3-6).
+ * Lagrange's equations (docs/model-travel.md, sections 3-6), and the modal
+ * damping of the lowest elastic modes (modal_damping.c, docs/model-damping.md).
  *
  * The mass matrix is [m_rr b^T; b T] with T block-diagonal tridiagonal (one
  * block per side): rho couples to every node, nodes only to neighbours. The
@@ -46,7 +47,7 @@ lv_status trv_mech_init(trv_mech *m, const lv_installation *inst, int masses, do
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "car_rope",
                        "%g m must be in the open interval (0, %g) m", car_rope0, lt);
   const size_t n = (size_t)masses + 1;
-  m->mem = calloc(2 * SIDE_ARRAYS * n, sizeof(double));
+  m->mem = calloc(2 * SIDE_ARRAYS * n + 2 * n, sizeof(double));
   if (!m->mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
   m->n = n;
   m->ndof = 1 + 2 * n;
@@ -59,6 +60,7 @@ lv_status trv_mech_init(trv_mech *m, const lv_installation *inst, int masses, do
   trv_side *c = &m->side[0], *w = &m->side[1];
   side_setup(c, m->mem, n);
   side_setup(w, m->mem + SIDE_ARRAYS * n, n);
+  m->fmodal = m->mem + 2 * SIDE_ARRAYS * n;
   c->kappa = 1.0;
   c->l0 = car_rope0;
   c->mass = inst->car.mass;
@@ -72,8 +74,17 @@ lv_status trv_mech_init(trv_mech *m, const lv_installation *inst, int masses, do
 
 void trv_mech_free(trv_mech *m) {
   if (!m) return;
+  trv_modal_free(m->modal);
+  m->modal = NULL;
   free(m->mem);
   m->mem = NULL;
+}
+
+lv_status trv_mech_modal_init(trv_mech *m, const lv_installation *inst, double rho_min,
+                              double rho_max, lv_error *err) {
+  trv_modal_free(m->modal);
+  m->modal = NULL;
+  return trv_modal_build(m, inst, rho_min, rho_max, LV_TRAVEL_MODAL_TOL, &m->modal, err);
 }
 
 /* One side: its share of m_rr and F_rho, its coupling column b, its
@@ -192,6 +203,14 @@ int trv_mech_accel(trv_mech *m, const double *q, const double *qd, double tau, d
   double frho = tau / m->radius - m->c_sheave * rhod;
   for (int k = 0; k < 2; k++)
     side_eval(m, &m->side[k], rho, rhod, q + 1 + k * n, qd + 1 + k * n, &mrr, &frho, en);
+  m->modal_power = 0.0;
+  if (m->modal) { /* on the elongations only: (M0 phi_k)_rho = 0 */
+    memset(m->fmodal, 0, 2 * n * sizeof *m->fmodal);
+    m->modal_power = trv_modal_force(m->modal, rho, qd + 1, m->fmodal);
+    for (int k = 0; k < 2; k++)
+      for (size_t j = 0; j < n; j++) m->side[k].fw[j] += m->fmodal[k * n + j];
+    if (en) en->dissipation += m->modal_power;
+  }
   double schur = mrr, rhs = frho;
   for (int k = 0; k < 2; k++) {
     trv_side *s = &m->side[k];
@@ -313,6 +332,7 @@ void trv_mech_energy(const trv_mech *m, const double *q, const double *qd, trv_e
   }
   en->kinetic += 0.5 * m->m_sheave * rhod * rhod;
   en->dissipation += m->c_sheave * rhod * rhod;
+  if (m->modal) en->dissipation += trv_modal_force(m->modal, rho, qd + 1, NULL);
 }
 
 /* The mass matrix at q in its bands (the preconditioner, precond.c): m_rr,

@@ -26,6 +26,7 @@ lv_travel_options lv_travel_options_default(void) {
   o.max_order = 0;
   o.integrator = LV_TRAVEL_INTEGRATOR_AUTO;
   o.accel_from_rhs = false;
+  o.modal_damping = true;
   return o;
 }
 
@@ -45,11 +46,13 @@ static void drive_eval(sim_ctx *c, double t, const double *y, lv_drive_state *ds
   out->torque += out->torque_ripple;
 }
 
+/* Point dampers at qd, and the modal damping's power of the trv_mech_accel
+ * call just made at the same state. */
 static double dissipation_power(const trv_mech *m, const double *qd) {
   const size_t n = m->n;
   const double vc = qd[0] - qd[n], vw = -qd[0] - qd[2 * n];
   return m->c_sheave * qd[0] * qd[0] + m->side[0].damper * vc * vc +
-         m->side[1].damper * vw * vw;
+         m->side[1].damper * vw * vw + m->modal_power;
 }
 
 int trv_sim_rhs(double t, N_Vector yv, N_Vector ydv, void *user) {
@@ -280,6 +283,18 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "travel.to_car_rope",
                        "%g m must be in the open interval (0, %g) m", inst->travel.to_car_rope,
                        inst->rope.length);
+  }
+  if (opt.modal_damping) {
+    double r0, r1;
+    trv_modal_travel_range(inst, &r0, &r1);
+    if ((st = trv_mech_modal_init(&c.mech, inst, r0, r1, err)) != LV_OK) {
+      trv_mech_free(&c.mech);
+      return st;
+    }
+    lv_travel_modal_info mi;
+    trv_modal_get_info(c.mech.modal, &mi);
+    res->summary.modal_nodes = mi.nodes;
+    res->summary.modal_interp_error = mi.max_interp_error;
   }
   const double rad = inst->sheave.radius;
   const double j_total = inst->sheave.inertia +

@@ -36,6 +36,17 @@ typedef struct {
   double *b, *td, *to, *fw, *cw, *kw, *dtw, *dv, *dtv, *pv, *x, *y, *cp;
 } trv_side;
 
+/* Table of the modal damping over the travel (modal_damping.c). */
+typedef struct {
+  size_t n2;            /* elongation unknowns of both sides, 2 n */
+  size_t nm;            /* damped modes */
+  size_t nodes;         /* adaptive grid in rho */
+  double *rho;          /* m, increasing */
+  double *y;            /* [node][k][n2]: sqrt(c_k) (M0 phi_k)_w */
+  double tol, max_error, cross_error;
+  size_t n_cross, iterations;
+} trv_modal;
+
 typedef struct {
   trv_side side[2]; /* 0 car, 1 counterweight */
   double mu, ea, g; /* rope linear density, EA, gravity */
@@ -45,6 +56,9 @@ typedef struct {
   size_t n;         /* nodes per side */
   size_t ndof;      /* 1 + 2 n */
   double *mem;      /* all arrays */
+  trv_modal *modal; /* modal damping (owned), NULL: point dampers only */
+  double *fmodal;   /* 2 n scratch: the modal damping force */
+  double modal_power; /* W, modal damping power at the last trv_mech_accel */
 } trv_mech;
 
 /* Energies and powers at one state. */
@@ -80,6 +94,24 @@ void trv_mech_mass_bands(trv_mech *m, const double *q, double *mrr, double *b, d
  * accelerations: the cheap per-output-sample evaluation (car_height and
  * cw_height are left 0). */
 void trv_mech_energy(const trv_mech *m, const double *q, const double *qd, trv_energy *en);
+
+/* ---- modal damping (modal_damping.c, docs/model-damping.md) ---------- */
+
+/* Builds the table of the modal damping of m's lowest elastic modes for rho
+ * in [rho_min, rho_max] (a single position when rho_max <= rho_min) with
+ * midpoint error <= tol. *out stays NULL when no mode gets any (zeta = 0). */
+lv_status trv_modal_build(trv_mech *m, const lv_installation *inst, double rho_min,
+                          double rho_max, double tol, trv_modal **out, lv_error *err);
+void trv_modal_free(trv_modal *md);
+/* Adds the modal damping force at rho for the elongation velocities v (2 n)
+ * to f (may be NULL) and returns its power v' C v (W, >= 0). */
+double trv_modal_force(const trv_modal *md, double rho, const double *v, double *f);
+void trv_modal_get_info(const trv_modal *md, lv_travel_modal_info *info);
+/* The rho range of the table: the travel of inst plus a margin. */
+void trv_modal_travel_range(const lv_installation *inst, double *rho_min, double *rho_max);
+/* Builds m->modal over [rho_min, rho_max] with LV_TRAVEL_MODAL_TOL. */
+lv_status trv_mech_modal_init(trv_mech *m, const lv_installation *inst, double rho_min,
+                              double rho_max, lv_error *err);
 
 /* ---- the simulation (simulate.c) -------------------------------------- */
 
