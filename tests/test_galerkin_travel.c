@@ -89,67 +89,75 @@ static void test_cruise(void **state) {
   }
 }
 
-/* The DPM with n modes against the LPM/FE travel with many elements: same
- * damping (modal damping off, so both have exactly the point dampers), the
- * first 3 s (start of motion, ripple on). Both converge to the same
- * continuum; the remaining difference is the FE discretisation (O(h^2),
- * frequencies ~1e-3 relative at N = 20) and the DPM truncation (modes above
- * ~250 Hz, whose share of the car acceleration is small at the ripple
- * frequencies below 75 Hz). Criterion: RMS of the difference below 5 % of
- * the RMS of the signal after removing the reference acceleration (observed
- * below 1e-4: the start transient is carried by the two lowest modes, which
- * both models resolve to ~1e-4 in frequency). */
+/* The DPM with n modes against the LPM/FE travel with many elements (N = 50
+ * per side, issue 5 item 3), the first 3 s (start of motion, ripple on), with
+ * the same damping in both: point dampers only (modal damping off) and with
+ * the modal damping on in both (docs/model-damping.md: the lowest
+ * modal_modes = 4 elastic modes get 2 zeta omega in total; the DPM n = 3 has
+ * modes 1-2 of these, the LPM also damps its rope modes 3-4 at ~250 and
+ * ~490 Hz, which carry a negligible share of the body response). Both
+ * converge to the same continuum; the remaining difference is the FE
+ * discretisation (O(h^2), frequencies ~2e-4 relative at N = 50) and the DPM
+ * truncation (modes above ~250 Hz, whose share of the car acceleration is
+ * small at the ripple frequencies below 75 Hz). Criterion: RMS of the
+ * difference below 5 % of the RMS of the signal after removing the
+ * reference acceleration (observed ~1e-4: the start transient is carried by
+ * the two lowest modes, which both models resolve to ~1e-4 in frequency). */
 static void test_against_lpm(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  lv_travel_options lo = lv_travel_options_default();
-  lo.masses = 20;
-  lo.max_order = 2;
-  lo.rtol = 1e-9;
-  lo.t_end = 3.0;
-  lv_travel_result rl, rd;
-  lv_error e = {0};
-  if (lv_travel_simulate(&in, &lo, &rl, &e) != LV_OK) fail_msg("lpm: %s", e.message);
-  lv_galerkin_options o = lv_galerkin_options_default();
-  o.modes = 3;
-  o.t_end = 3.0;
-  o.modal_damping = false;
-  run(&in, &o, &rd);
-  assert_int_equal(rl.n, rd.n);
-  for (int body = 0; body < 2; body++) {
-    const double *x = body ? rl.a_cw : rl.a_car, *y = body ? rd.a_cw : rd.a_car;
-    double sd = 0.0, ss = 0.0;
-    for (size_t k = 0; k < rl.n; k++) {
-      const double ref = body ? -rl.a_ref[k] : rl.a_ref[k];
-      sd += (x[k] - y[k]) * (x[k] - y[k]);
-      ss += (x[k] - ref) * (x[k] - ref);
+  for (int modal = 0; modal < 2; modal++) {
+    lv_travel_options lo = lv_travel_options_default();
+    lo.masses = 50;
+    lo.integrator = LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
+    lo.rtol = 1e-9;
+    lo.t_end = 3.0;
+    lo.modal_damping = modal;
+    lv_travel_result rl, rd;
+    lv_error e = {0};
+    if (lv_travel_simulate(&in, &lo, &rl, &e) != LV_OK) fail_msg("lpm: %s", e.message);
+    lv_galerkin_options o = lv_galerkin_options_default();
+    o.modes = 3;
+    o.t_end = 3.0;
+    o.modal_damping = modal;
+    run(&in, &o, &rd);
+    assert_int_equal(rl.n, rd.n);
+    for (int body = 0; body < 2; body++) {
+      const double *x = body ? rl.a_cw : rl.a_car, *y = body ? rd.a_cw : rd.a_car;
+      double sd = 0.0, ss = 0.0;
+      for (size_t k = 0; k < rl.n; k++) {
+        const double ref = body ? -rl.a_ref[k] : rl.a_ref[k];
+        sd += (x[k] - y[k]) * (x[k] - y[k]);
+        ss += (x[k] - ref) * (x[k] - ref);
+      }
+      printf("modal damping %s, %s: rms difference / rms vibration = %.2e\n", modal ? "on" : "off",
+             body ? "counterweight" : "car", sqrt(sd / ss));
+      if (!(sqrt(sd / ss) < 0.05)) fail_msg("DPM and LPM differ by %.3f", sqrt(sd / ss));
     }
-    printf("%s: rms difference / rms vibration = %.4f\n", body ? "counterweight" : "car",
-           sqrt(sd / ss));
-    if (!(sqrt(sd / ss) < 0.05)) fail_msg("DPM and LPM differ by %.3f", sqrt(sd / ss));
+    lv_travel_result_free(&rl);
+    lv_travel_result_free(&rd);
   }
-  lv_travel_result_free(&rl);
-  lv_travel_result_free(&rd);
 }
 
 /* The lab rig's modes 1 and 2 (11.4 and 16.7 Hz) come closest (5.4 Hz
  * apart) near l_c = 3.36 m, crossed at t = 9.5-11 s of the default travel;
  * the car then sits near an antiresonance of the 12 Hz ripple response. The
- * --compare figure showed DPM n = 3 differing from the LPM there: that is the
- * DPM's extra modal damping (the LPM has point dampers only), not the
- * tracking. With the same dampers, DPM n = 3 equals the LPM N = 20 over a
- * window across the approach: RMS difference of the car and counterweight
- * accelerations per 0.5 s < 5 % of the vibration RMS (observed ~2e-4: both
- * models converge to the same continuum; the two body modes carry the
- * response). */
+ * --compare figure once showed DPM n = 3 differing from the LPM there: that
+ * was the DPM's extra modal damping (the LPM had point dampers only), not the
+ * tracking. With the same damping (now the default: modal damping in both,
+ * docs/model-damping.md), DPM n = 3 equals the LPM N = 50 over a window
+ * across the approach: RMS difference of the car and counterweight
+ * accelerations per 0.5 s < 5 % of the vibration RMS (observed ~1e-4 to
+ * 1e-3: both models converge to the same continuum; the two body modes carry
+ * the response). */
 static void test_veering_window(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
   lv_travel_options lo = lv_travel_options_default();
-  lo.masses = 20;
-  lo.max_order = 2;
+  lo.masses = 50;
+  lo.integrator = LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
   lo.rtol = 1e-9;
   lo.t_end = 11.5;
   lv_travel_result rl, rd;
@@ -158,7 +166,7 @@ static void test_veering_window(void **state) {
   lv_galerkin_options o = lv_galerkin_options_default();
   o.modes = 3;
   o.t_end = 11.5;
-  o.modal_damping = false;
+  assert_true(o.modal_damping && lo.modal_damping);
   run(&in, &o, &rd);
   assert_int_equal(rl.n, rd.n);
   for (double t0 = 8.5; t0 < 11.5 - 1e-9; t0 += 0.5) {

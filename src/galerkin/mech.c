@@ -1,6 +1,7 @@
 /* Mechanics of the DPM Galerkin travel model: mass matrix M(q), its
  * derivatives, Lagrange's equations, gravity, strain and dampers
- * (docs/model-travel-dpm.md, sections 2-4 and 6). q = [rho, a_1..a_m].
+ * (docs/model-travel-dpm.md, sections 2-4 and 6; the modal damping rule shared
+ * with the LPM: docs/model-damping.md). q = [rho, a_1..a_m].
  * Every coefficient is a spline of rho (table.c) and its exact derivative,
  * so the discrete model is a Lagrangian system and the energy identity
  * d(T + V)/dt = tau omega - dissipation holds exactly. */
@@ -32,6 +33,8 @@ lv_status gk_mech_init(gk_mech *mc, const lv_installation *inst, const lv_galerk
   mc->m_sheave = inst->sheave.inertia / (mc->radius * mc->radius);
   mc->c_sheave = inst->damping.sheave;
   mc->cm_on = modal_damping ? 1.0 : 0.0;
+  mc->inst = inst;
+  mc->cm_modes = lv_travel_modal_count(inst, m);
   const size_t need = 2 * mc->L.len + nd * nd * (2 + m) + 3 * nd + nd * nd;
   mc->mem = calloc(need, sizeof(double));
   if (!mc->mem) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
@@ -200,11 +203,29 @@ static int assemble(gk_mech *mc, const double *q, const double *qd, double tau, 
       }
     }
   }
-  /* modal damping (excess over the point dampers) */
-  const double *cm = mc->val + gk_cm(L);
-  for (size_t k = 0; k < m; k++) {
-    f[1 + k] -= mc->cm_on * cm[k] * ad[k];
-    if (en) en->dissipation += mc->cm_on * cm[k] * ad[k] * ad[k];
+  /* modal damping of the lowest cm_modes modes: the excess over the point
+   * dampers' modal share (docs/model-damping.md), from the interpolated
+   * frequency W and the mode's body values E; its sheave value is
+   * delta = -M_rk / M_rr of the undeformed state (the mode is mass-orthogonal
+   * to the rigid-body mode) */
+  if (mc->cm_on != 0.0) {
+    const double *W = mc->val + gk_w(L);
+    double mrr0 = mc->m_sheave;
+    for (int s = 0; s < 2; s++) mrr0 += mu * (mc->l0[s] - mc->kappa[s] * rho) + mc->mass[s];
+    for (size_t k = 0; k < mc->cm_modes; k++) {
+      double mrk0 = 0.0;
+      for (int s = 0; s < 2; s++) {
+        const double l = mc->l0[s] - mc->kappa[s] * rho;
+        mrk0 -= mc->kappa[s] * (mu * l * mc->val[gk_vec(L, s, GK_A) + k] +
+                                mc->mass[s] * mc->val[gk_vec(L, s, GK_E) + k]);
+      }
+      const double delta = -mrk0 / mrr0;
+      const double ck = lv_travel_modal_excess(mc->inst, W[k], delta,
+                                               delta - mc->val[gk_vec(L, 0, GK_E) + k],
+                                               -delta - mc->val[gk_vec(L, 1, GK_E) + k]);
+      f[1 + k] -= ck * ad[k];
+      if (en) en->dissipation += ck * ad[k] * ad[k];
+    }
   }
   if (en) {
     en->dissipation += mc->c_sheave * rd * rd;
