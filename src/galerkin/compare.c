@@ -1,5 +1,6 @@
 /* Overlay figure of several travel results: car and counterweight
- * acceleration (thesis Figs 5.10-5.11, LPM against the DPM with n modes). */
+ * acceleration (thesis Figs 5.10-5.11, LPM against the DPM with n modes, both
+ * with the same point and modal damping: docs/model-damping.md). */
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -39,7 +40,8 @@ lv_status lv_galerkin_compare_plot(const lv_travel_result *const *res, const cha
     return lv_error_set(err, LV_ERR_INPUT, "plot prefix too long");
   lv_figure *fig = lv_figure_create(2, 1, 1200, 900, err);
   if (!fig) return LV_ERR_NOMEM;
-  lv_figure_set_title(fig, "Car and counterweight acceleration: LPM and DPM (Galerkin)");
+  /* both models carry the same damping (docs/model-damping.md) */
+  lv_figure_set_title(fig, "Car and counterweight acceleration: LPM and DPM (Galerkin), same damping");
   double *tx = malloc(MAX_POINTS * sizeof *tx), *yx = malloc(MAX_POINTS * sizeof *yx);
   lv_status st = (tx && yx) ? LV_OK : lv_error_set(err, LV_ERR_NOMEM, "plot: out of memory");
   for (int pi = 0; st == LV_OK && pi < 2; pi++) {

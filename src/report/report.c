@@ -28,12 +28,9 @@
 
 #define N_STEPS 6
 
-/* Always missing in this build; the travel section adds its own when it is skipped. */
-static const char *const GAPS[] = {
-    "the same damping in both travel models: the DPM adds the modal damping ratio beyond the "
-    "point dampers, the LPM has the point dampers only",
-};
-#define N_GAPS (sizeof GAPS / sizeof GAPS[0])
+/* The gaps are those of the installation (no motor or travel block, 2:1 travel): the
+ * travel section adds its own when it is skipped. Both travel models carry the same damping
+ * (docs/model-damping.md), which was a gap before. */
 
 void lv_report_options_default(lv_report_options *opt) {
   memset(opt, 0, sizeof *opt);
@@ -204,7 +201,6 @@ static lv_status write_summary(report *r, lv_error *err) {
   lv_report_travel_json(&j, r);
   lv_json_key(&j, "gaps");
   lv_json_begin_array(&j);
-  for (size_t g = 0; g < N_GAPS; g++) lv_json_string(&j, GAPS[g]);
   if (!r->have_map) lv_json_string(&j, "resonance map: the installation has no motor or travel block");
   if (!r->travel.done) lv_json_string(&j, r->travel.skipped);
   lv_json_end_array(&j);
@@ -235,9 +231,11 @@ static void html_installation(FILE *fp, const report *r) {
                 "above the anchors", in->car.pulley.radius, in->car.pulley.inertia,
                 in->counterweight.pulley.radius, in->counterweight.pulley.inertia,
                 in->sheave.height_above_anchors);
-  lv_html_row(fp, "damping", "modal %g, guides car %g / counterweight %g kg/s, sheave %g kg/s",
-              in->damping.modal_ratio, in->damping.car_guides, in->damping.counterweight_guides,
-              in->damping.sheave);
+  lv_html_row(fp, "damping",
+              "modal ratio %g (total, lowest %zu elastic modes), guides car %g / counterweight %g "
+              "kg/s, sheave %g kg/s",
+              in->damping.modal_ratio, lv_travel_modal_count(in, (size_t)-1),
+              in->damping.car_guides, in->damping.counterweight_guides, in->damping.sheave);
   if (in->has_motor)
     lv_html_row(fp, "motor", "%d pole pairs, R %g ohm, Ld %g H, Lq %g H, Kt %g N m/A",
                 in->motor.pole_pairs, in->motor.resistance, in->motor.inductance_d,
@@ -330,18 +328,18 @@ static lv_status write_index(report *r, lv_error *err) {
   fprintf(fp, "<p>liftvib %s &middot; %s roping &middot; numbers in <a href=\"summary.json\">"
               "summary.json</a></p>\n",
           LIFTVIB_VERSION_STRING, roping_str(r->inst));
-  fputs("<div class=gap><b>Not in this report</b> (this build of liftvib cannot compute it):<ul>", fp);
-  for (size_t g = 0; g < N_GAPS; g++) {
-    fputs("<li>", fp);
-    lv_html_text(fp, GAPS[g]);
-    fputs("</li>", fp);
+  if (!r->have_map || !r->travel.done) {
+    fputs("<div class=gap><b>Not in this report</b> (this build of liftvib cannot compute it):<ul>",
+          fp);
+    if (!r->have_map)
+      fputs("<li>resonance map: the installation has no motor or travel block</li>", fp);
+    if (!r->travel.done) {
+      fputs("<li>travel simulation, spectrograms, torque ripple spectrum and ride quality: ", fp);
+      lv_html_text(fp, r->travel.skipped);
+      fputs("</li>", fp);
+    }
+    fputs("</ul></div>\n", fp);
   }
-  if (!r->travel.done) {
-    fputs("<li>travel simulation, spectrograms, torque ripple spectrum and ride quality: ", fp);
-    lv_html_text(fp, r->travel.skipped);
-    fputs("</li>", fp);
-  }
-  fputs("</ul></div>\n", fp);
   html_installation(fp, r);
   html_modal(fp, r);
   html_resonance(fp, r);

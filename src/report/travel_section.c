@@ -245,9 +245,11 @@ void lv_report_travel_html(FILE *fp, const report *r) {
       lv_html_text(fp, tr->dpm_note);
     }
     fputs("</p>\n", fp);
-    fputs("<p>The DPM adds the installation's modal damping ratio where the point dampers give "
-          "less (docs/model-travel-dpm.md); the LPM has the point dampers only, so the two differ "
-          "most where the car response is small (near an antiresonance).</p>\n", fp);
+    fprintf(fp, "<p>Both models carry the same damping (docs/model-damping.md): the point dampers "
+                "and, on the lowest %zu elastic modes of each model's stationary problem at the "
+                "current rope lengths, the installation's modal ratio %g in total (the excess over "
+                "the point dampers' modal share is added, so no loss is counted twice).</p>\n",
+            lv_travel_modal_count(r->inst, (size_t)-1), r->inst->damping.modal_ratio);
     lv_html_figure(fp, "travel-compare.png", "Car and counterweight accelerations of the LPM and "
                                              "the DPM overlaid (thesis Figs 5.10-5.11)");
   } else {
