@@ -1,32 +1,77 @@
 /* DPM Galerkin travel: the default 1:1 travel (lab rig, ripple on) with
- * n = 2 and n = 5 modes (n = 3 when the lab rig's n = 5 table fails, see
- * docs/model-travel-dpm.md), output at 2048 Hz and the CSV written, all
- * timed together; and the passenger lift. Target: >= 100x real time. */
+ * n = 2, 3 and 5 modes and the passenger lift with n = 2 and 5, output at
+ * 2048 Hz and the CSV written, all timed together (best of 3 wall-clock
+ * runs); and the pieces: the modal table alone (built as the simulation
+ * builds it) and the CSV writing alone. Target: >= 100x real time
+ * (docs/model-travel-dpm.md section 8). */
+#include <math.h>
 #include <stdio.h>
 
 #include "bench.h"
 #include "liftvib/liftvib.h"
 
+#define REPS 3
+
+/* The simulation's table range (src/galerkin/simulate.c: the travel plus a
+ * margin, both sides at least 0.5 % of the rope). */
+static void table_range(const lv_installation *in, double *lo, double *hi) {
+  const double lt = in->rope.length;
+  const double d = in->travel.from_car_rope - in->travel.to_car_rope;
+  const double margin = fmax(0.05 * fabs(d), 0.01 * lt);
+  *lo = fmin(0.0, d) - margin;
+  *hi = fmax(0.0, d) + margin;
+  *hi = fmin(*hi, in->travel.from_car_rope - 0.005 * lt);
+  *lo = fmax(*lo, in->travel.from_car_rope - 0.995 * lt);
+}
+
 static void one(const lv_installation *in, const char *name, int modes) {
   lv_galerkin_options o = lv_galerkin_options_default();
   o.modes = modes;
-  lv_travel_result r;
   lv_error e = {0};
   const char *csv = "bench_galerkin_tmp.csv";
-  double w0 = bench_now();
-  lv_status st = lv_galerkin_simulate(in, &o, &r, &e);
-  if (st == LV_OK) st = lv_travel_write_csv(&r, csv, LV_CSV_DEFAULT_DIGITS, &e);
-  double w = bench_now() - w0;
-  remove(csv);
-  if (st != LV_OK) {
-    printf("galerkin %s n = %d: failed: %s\n", name, modes, e.message);
-  } else {
-    const double sim = r.t[r.n - 1];
-    printf("galerkin %-9s n = %d: %6.2f s at 2048 Hz with CSV in %6.3f s wall: %6.1fx real "
-           "time (%ld steps, energy residual %.2g)\n",
-           name, modes, sim, w, sim / w, r.summary.steps, r.summary.energy_residual_rel);
+  double best = INFINITY, best_csv = INFINITY, best_tab = INFINITY, sim = 0.0;
+  long steps = 0, rhs = 0;
+  double eres = 0.0;
+  lv_galerkin_table_info info = {0};
+  for (int rep = 0; rep < REPS; rep++) {
+    lv_travel_result r;
+    double w0 = bench_now();
+    lv_status st = lv_galerkin_simulate(in, &o, &r, &e);
+    double w1 = bench_now();
+    if (st == LV_OK) st = lv_travel_write_csv(&r, csv, LV_CSV_DEFAULT_DIGITS, &e);
+    double w2 = bench_now();
+    remove(csv);
+    if (st != LV_OK) {
+      printf("galerkin %s n = %d: failed: %s\n", name, modes, e.message);
+      lv_travel_result_free(&r);
+      return;
+    }
+    best = fmin(best, w2 - w0);
+    best_csv = fmin(best_csv, w2 - w1);
+    sim = r.t[r.n - 1];
+    steps = r.summary.steps;
+    rhs = r.summary.rhs_evals;
+    eres = r.summary.energy_residual_rel;
+    lv_travel_result_free(&r);
+    double lo, hi;
+    table_range(in, &lo, &hi);
+    lv_galerkin_table *t = NULL;
+    w0 = bench_now();
+    st = lv_galerkin_table_build(in, modes, in->travel.from_car_rope, lo, hi, o.table_tol, &t, &e);
+    w1 = bench_now();
+    if (st == LV_OK) {
+      best_tab = fmin(best_tab, w1 - w0);
+      lv_galerkin_table_get_info(t, &info);
+    }
+    lv_galerkin_table_free(t);
   }
-  lv_travel_result_free(&r);
+  printf("galerkin %-9s n = %d: %6.2f s at 2048 Hz with CSV in %6.3f s wall: %6.1fx real "
+         "time (%ld steps, %ld RHS, energy residual %.2g)\n",
+         name, modes, sim, best, sim / best, steps, rhs, eres);
+  printf("    of which table %.3f s (%zu nodes, error %.2g, %zu modal solves), CSV %.3f s, "
+         "integration and output %.3f s (%.1fx real time)\n",
+         best_tab, info.nodes, info.max_interp_error, info.solves, best_csv,
+         best - best_tab - best_csv, sim / (best - best_tab - best_csv));
 }
 
 void bench_galerkin(void) {

@@ -5,8 +5,8 @@
  * counterweight-side rope modes passed diabatically, section 5 of the
  * doc), their rho-derivatives by central differences of the
  * tracked shapes, and the shape integrals by Gauss-Legendre quadrature.
- * Between grid points every quantity is a cubic Hermite polynomial with
- * fourth-order node derivatives (quartic through five neighbouring nodes);
+ * Between grid points every quantity is a quintic Hermite polynomial with
+ * sixth-order node derivatives (sextic through seven neighbouring nodes);
  * the error is measured at every interval midpoint against a direct
  * computation and only the intervals above the tolerance are bisected
  * (locally adaptive, non-uniform grid; docs/model-travel-dpm.md, section 5). */
@@ -190,8 +190,10 @@ static void scale_shape(shape *s, double f) {
 }
 
 /* Smooth step, 0 for x <= 0, 1 for x >= 1, C4 (degree-9 smoothstep): the
- * cubic table needs bounded fourth derivatives (a C1 ramp leaves kinks in
- * the shape derivatives chi; an exp(-1/x) step has huge ones near its ends). */
+ * table's interpolant needs bounded high derivatives (a C1 ramp leaves kinks
+ * in the shape derivatives chi; an exp(-1/x) step has huge ones near its
+ * ends). chi, which carries the step's derivative, is only C3 at its ends:
+ * there the table refines to h^4 accuracy whatever its order. */
 static double smooth_step(double x) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
