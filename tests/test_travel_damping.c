@@ -123,9 +123,10 @@ static void test_table(void **state) {
  * balance closes (the modal dissipation is integrated with the rest;
  * bound 1e-6 relative as for every travel), the modal damping dissipates
  * (more than the point dampers alone) and the mean cruise torque is the
- * point-damper prediction: the modal force has no rho component, its only
- * torque is through the quasi-static drift of the elongations, of order
- * c_k (m g v / EA)^2 / v ~ 1e-6 N m. */
+ * point-damper value: the modal force has no rho component, its only
+ * torque comes through the damping of the quasi-static drift of the
+ * elongations (w_dot ~ m g v / EA ~ 3e-4 m/s, a small fraction of it modal):
+ * bound 1e-4 relative (3e-3 N m), observed 2e-7. */
 static void test_energy_n50(void **state) {
   (void)state;
   lv_installation in;
