@@ -26,17 +26,19 @@ static double max_abs_window(const lv_travel_result *r, const double *x, const d
 
 /* At rest in the exact static equilibrium with the drive in steady state
  * and no ripple, nothing may move. 1e-6 m/s^2 is the issue's bound; the
- * expected level is rounding (~1e-12). Also with many nodes. */
+ * expected level is rounding (~1e-12). Also with many nodes, with the modal
+ * damping (the default, docs/model-damping.md) and with point dampers only. */
 static void test_rest(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
   in.travel.to_car_rope = in.travel.from_car_rope;
-  const int masses[] = {0, 1, 20};
-  for (size_t i = 0; i < 3; i++) {
+  const int masses[] = {0, 1, 20, 1};
+  for (size_t i = 0; i < 4; i++) {
     lv_travel_options o = lv_travel_options_default();
     o.ripple = false;
     o.masses = masses[i];
+    o.modal_damping = i < 3;
     o.t_end = 2.0;
     lv_travel_result r;
     run(&in, &o, &r);
@@ -99,8 +101,9 @@ static void test_no_ripple_steady(void **state) {
 }
 
 /* Motor work = change of kinetic + gravitational + strain energy +
- * dissipation. The model is autonomous and the identity exact, so the
- * residual is integration error only; the issue's bound 1e-6 relative. */
+ * dissipation (point dampers and the modal damping, on by default). The
+ * model is autonomous and the identity exact, so the residual is integration
+ * error only; the issue's bound 1e-6 relative. */
 static void test_energy_balance(void **state) {
   (void)state;
   lv_installation in;
