@@ -202,7 +202,8 @@ lv_status lv_travel_modal_damping_info(const lv_installation *inst, int masses,
  * car_rope (torque held, no controller), with the point dampers and, when
  * modal_damping, the modal damping: the oscillatory eigenvalue pairs as
  * undamped-equivalent frequency |lambda| / 2 pi (Hz, ascending) and damping
- * ratio -Re(lambda) / |lambda|. *count (<= 2 N + 2) pairs are written. */
+ * ratio -Re(lambda) / |lambda|. *count (<= 2 N + 2) pairs are written.
+ * Dense (a (4 N + 6)^2 eigenproblem): meant for tests and N up to ~100. */
 lv_status lv_travel_linear_damping(const lv_installation *inst, int masses, double car_rope,
                                    bool modal_damping, double *freq_hz, double *zeta,
                                    size_t *count, lv_error *err);
