@@ -2,7 +2,8 @@
  * travel (LPM N = 1, ripple on, output at 16384 Hz, samples and summary in
  * memory) with the explicit method and with the original BDF method (the
  * baseline), a discrete-controller run, N = 50 and N = 8 runs with the
- * dense and the structured Newton solvers, and separately the
+ * dense and the structured Newton solvers (bdf-structured is the default
+ * for N > 2), and separately the
  * time to write the 16384 Hz CSV. Issue 4 targets (one core): N = 1 >= 200x
  * real time, N = 50 >= 10x, CSV < 1 s. The machine is shared: each short
  * case is the best of 3 runs. */
@@ -64,17 +65,16 @@ void bench_travel_lpm(void) {
   dis.control.sample_rate = 8000.0;
   one(&dis, LV_TRAVEL_INTEGRATOR_ERK, 1, 16384.0, 0.0, 1, "discrete control 8 kHz, erk", NULL);
   one(&dis, LV_TRAVEL_INTEGRATOR_BDF, 1, 16384.0, 0.0, 1, "discrete control 8 kHz, bdf", NULL);
-  /* N = 50 only over the start (dwell, acceleration, early cruise): the
-   * whole travel takes ~25 s with the present integrator */
-  one(&in, LV_TRAVEL_INTEGRATOR_BDF, 50, 2048.0, 3.0, 1, "start of travel, bdf", NULL);
-  /* the structured O(N) Newton solvers (src/travel/precond.c); bdf-gmres is
-   * the default for N > 2 */
+  /* N = 50: the dense-Newton baseline only over the start (dwell,
+   * acceleration, early cruise): its whole travel takes ~25 s */
+  one(&in, LV_TRAVEL_INTEGRATOR_BDF, 50, 2048.0, 3.0, 1, "start of travel, bdf (baseline)", NULL);
+  /* the structured O(N) Newton solvers (src/travel/precond.c); bdf-structured
+   * is the default for N > 2 */
   one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 50, 2048.0, 3.0, 3, "start of travel, bdf-gmres", NULL);
   one(&in, LV_TRAVEL_INTEGRATOR_BDF_STRUCT, 50, 2048.0, 3.0, 3, "start of travel, bdf-structured",
       NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_AUTO, 50, 2048.0, 0.0, 3, "default travel, default method", NULL);
   one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 50, 2048.0, 0.0, 1, "default travel, bdf-gmres", NULL);
-  one(&in, LV_TRAVEL_INTEGRATOR_BDF_STRUCT, 50, 2048.0, 0.0, 1, "default travel, bdf-structured",
-      NULL);
   one(&in, LV_TRAVEL_INTEGRATOR_BDF, 8, 2048.0, 0.0, 1, "default travel, bdf", NULL);
   one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 8, 2048.0, 0.0, 1, "default travel, bdf-gmres", NULL);
   one(&in, LV_TRAVEL_INTEGRATOR_BDF_STRUCT, 8, 2048.0, 0.0, 1, "default travel, bdf-structured",

@@ -211,10 +211,12 @@ bool lv_travel_integrator_parse(const char *name, lv_travel_integrator *m) {
  * not fall with rtol (docs/model-travel.md, "Time integration"), which the
  * tolerance-convergence contract of the default method requires. For N <= 2
  * the original dense Newton solver (a 13-15 state dense LU is cheap), beyond
- * the structured O(N) Newton matrix (same steps, 10x faster at N = 50). */
+ * modified Newton on the structured O(N) matrix with the drive coupling
+ * (same steps as dense Newton, 30x faster at N = 50; twice as fast as
+ * GMRES on it). */
 static lv_travel_integrator resolve_integrator(const lv_travel_options *o) {
   if (o->integrator != LV_TRAVEL_INTEGRATOR_AUTO) return o->integrator;
-  return o->masses > 2 ? LV_TRAVEL_INTEGRATOR_BDF_GMRES : LV_TRAVEL_INTEGRATOR_BDF;
+  return o->masses > 2 ? LV_TRAVEL_INTEGRATOR_BDF_STRUCT : LV_TRAVEL_INTEGRATOR_BDF;
 }
 
 /* Step cap of the explicit method: inside its stability region for the
