@@ -28,6 +28,11 @@ static void usage(FILE *out) {
 }
 
 /* Rope speed at the sheave for a car speed: twice the car speed for 2:1. */
+/* damping.modal_modes as both travel models use it (0: the default) */
+static int modal_modes(const lv_installation *in) {
+  return in->damping.modal_modes > 0 ? in->damping.modal_modes : LV_DAMPING_MODAL_MODES_DEFAULT;
+}
+
 static double rope_speed(const lv_installation *in, double car_speed) {
   return in->roping == LV_ROPING_2TO1 ? 2 * car_speed : car_speed;
 }
@@ -63,10 +68,10 @@ static void print_text(const lv_installation *in, const char *source) {
   } else {
     printf("hoist sum:      car_rope + counterweight_rope = %g m (the rope length)\n", sum);
   }
-  printf("damping:        modal ratio %g, car guides %g kg/s, counterweight guides %g kg/s, "
-         "sheave %g kg/s\n",
-         in->damping.modal_ratio, in->damping.car_guides, in->damping.counterweight_guides,
-         in->damping.sheave);
+  printf("damping:        modal ratio %g on the lowest %d elastic modes, car guides %g kg/s, "
+         "counterweight guides %g kg/s, sheave %g kg/s\n",
+         in->damping.modal_ratio, modal_modes(in), in->damping.car_guides,
+         in->damping.counterweight_guides, in->damping.sheave);
   if (in->has_motor) {
     printf("motor:          %d pole pairs, %d slots, R %g ohm, Ld %g H, Lq %g H\n",
            in->motor.pole_pairs, in->motor.slots, in->motor.resistance, in->motor.inductance_d,
@@ -173,6 +178,7 @@ static int print_json(const lv_installation *in, const char *source) {
   lv_json_key(&j, "damping");
   lv_json_begin_object(&j);
   lv_json_kv_number(&j, "modal_ratio", in->damping.modal_ratio);
+  lv_json_kv_int(&j, "modal_modes", modal_modes(in));
   lv_json_kv_number(&j, "car_guides", in->damping.car_guides);
   lv_json_kv_number(&j, "counterweight_guides", in->damping.counterweight_guides);
   lv_json_kv_number(&j, "sheave", in->damping.sheave);

@@ -43,6 +43,8 @@ static const char *HELP =
     "                          its stability limit, N <= 2 only, ~2x faster for the 5-DOF\n"
     "                          model)\n"
     "  --no-ripple             leave the installation's torque ripple out\n"
+    "  --no-modal-damping      point dampers only (guides, sheave): leave out the modal\n"
+    "                          ratio's excess, in both models (docs/model-damping.md)\n"
     "  --duration T            simulate T s instead of the whole travel\n"
     "  --digits D              significant digits in the CSV, 1..17 (default 10)\n"
     "\n"
@@ -130,6 +132,7 @@ static int simulate_compare(const lv_installation *inst, const lv_travel_options
     g.rate = opt->rate;
     g.rtol = opt->rtol;
     g.ripple = opt->ripple;
+    g.modal_damping = opt->modal_damping;
     g.t_end = opt->t_end;
     if (st == LV_OK) st = lv_galerkin_simulate(inst, &g, &r[k], &err);
     else memset(&r[k], 0, sizeof r[k]);
@@ -172,7 +175,8 @@ int cmd_simulate(int argc, char **argv) {
       {"bdf-order", required_argument, NULL, 'o'}, {"no-ripple", no_argument, NULL, 'R'},
       {"integrator", required_argument, NULL, 'I'},
       {"duration", required_argument, NULL, 'd'}, {"digits", required_argument, NULL, 'D'},
-      {"compare", required_argument, NULL, 'C'}, {NULL, 0, NULL, 0}};
+      {"compare", required_argument, NULL, 'C'},
+      {"no-modal-damping", no_argument, NULL, 'P'}, {NULL, 0, NULL, 0}};
   lv_travel_options opt = lv_travel_options_default();
   const char *csv = NULL, *json = NULL, *plot = NULL;
   long digits = LV_CSV_DEFAULT_DIGITS, lval;
@@ -226,6 +230,7 @@ int cmd_simulate(int argc, char **argv) {
       opt.max_order = (int)lval;
       break;
     case 'R': opt.ripple = false; break;
+    case 'P': opt.modal_damping = false; break;
     case 'd':
       if (!cli_parse_double("simulate", "--duration", optarg, 1e-3, 1e5, &opt.t_end))
         return CLI_BAD_INPUT;
@@ -263,6 +268,7 @@ int cmd_simulate(int argc, char **argv) {
     gopt.rate = opt.rate;
     gopt.rtol = opt.rtol;
     gopt.ripple = opt.ripple;
+    gopt.modal_damping = opt.modal_damping;
     gopt.t_end = opt.t_end;
     gopt.max_order = opt.max_order;
     st = lv_galerkin_simulate(&inst, &gopt, &res, &err);

@@ -82,6 +82,12 @@ void lv_travel_summary_json(lv_json *j, const lv_travel_result *res) {
   lv_json_kv_number(j, "residual_relative", s->energy_residual_rel);
   lv_json_end_object(j);
   lv_json_kv_number(j, "energy_balance_residual", s->energy_residual_rel);
+  /* the modal-damping table of the LPM (docs/model-damping.md); 0 nodes: none */
+  lv_json_key(j, "modal_damping");
+  lv_json_begin_object(j);
+  lv_json_kv_int(j, "table_nodes", (long long)s->modal_nodes);
+  lv_json_kv_number(j, "interpolation_error", s->modal_interp_error);
+  lv_json_end_object(j);
   lv_json_key(j, "solver");
   lv_json_begin_object(j);
   /* a result filled elsewhere (integrator AUTO = 0) came from the original method */
