@@ -12,6 +12,7 @@
 #include "liftvib/csv.h"
 #include "liftvib/json.h"
 #include "liftvib/plot.h"
+#include "liftvib/plots.h"
 #include "liftvib/signal.h"
 #include "cli.h"
 
@@ -332,7 +333,10 @@ int cmd_compare(int argc, char **argv) {
         lv_panel_line(p0, tt, s.y, s.n, &bs);
         free(tt);
       }
-      lv_panel_set_labels(p1, "frequency (Hz)", "PSD (dB re 1 unit²/Hz)", "PSD, common time span");
+      char db[64], ylab[80];
+      lv_plot_psd_db_label(col, db, sizeof db);
+      snprintf(ylab, sizeof ylab, "PSD (%s)", db);
+      lv_panel_set_labels(p1, "frequency (Hz)", ylab, "PSD, common time span");
       size_t nm = 0, ns = 0;
       while (nm < m.nf && m.f[nm] <= fhi) nm++;
       while (ns < s.nf && s.f[ns] <= fhi) ns++;
@@ -359,7 +363,7 @@ int cmd_compare(int argc, char **argv) {
                             k ? "simulated (Burg)" : "measured (Burg)");
         if (sp[k].nt >= 2 && sp[k].nf >= 2)
           lv_panel_heatmap(p, sp[k].t, sp[k].nt, sp[k].f, sp[k].nf, sp[k].psd, zmax - 80.0, zmax,
-                           "dB re 1 unit²/Hz");
+                           db);
       }
       lv_signal_spectrogram_free(&sp[0]);
       lv_signal_spectrogram_free(&sp[1]);

@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "liftvib/csv.h"
 #include "liftvib/plot.h"
+#include "liftvib/plots.h"
 #include "liftvib/signal.h"
 #include "signal_cli.h"
 
@@ -176,13 +177,21 @@ static lv_status plot_series(const char *path, psd_series *sr, size_t ns, const 
                              lv_error *err) {
   lv_figure *fig = lv_figure_create(1, 1, 0, 0, err);
   if (!fig) return err->status;
-  char title[512], ylab[256];
+  char title[512], ylab[320], db[64];
+  /* one unit on the axis: that of the first series when all share it */
+  const char *u0 = lv_plot_column_unit(sr[0].label);
+  int same = u0 != NULL;
+  for (size_t i = 1; i < ns && same; i++) {
+    const char *u = lv_plot_column_unit(sr[i].label);
+    same = u && strcmp(u, u0) == 0;
+  }
+  lv_plot_psd_db_label(same ? sr[0].label : NULL, db, sizeof db);
   if (ns == 1) {
     snprintf(title, sizeof title, "%s (%s)", sr[0].label, method);
-    snprintf(ylab, sizeof ylab, "PSD of %s (dB re 1 unit²/Hz)", sr[0].label);
+    snprintf(ylab, sizeof ylab, "PSD of %s (%s)", sr[0].label, db);
   } else {
     snprintf(title, sizeof title, "Power spectral densities (%s)", method);
-    snprintf(ylab, sizeof ylab, "PSD (dB re 1 unit²/Hz)");
+    snprintf(ylab, sizeof ylab, "PSD (%s)", db);
   }
   lv_panel *p = lv_figure_panel(fig, 0);
   lv_panel_set_labels(p, "frequency (Hz)", ylab, title);

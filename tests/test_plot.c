@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 
 #include "liftvib/plot.h"
+#include "liftvib/plots.h"
 #include "test_support.h"
 
 static const double PI = 3.14159265358979323846;
@@ -281,8 +282,30 @@ static void test_degenerate_data(void **state) {
   assert_png(path, 800, 600, 5000);
 }
 
+/* PSD axis units from the interface column names (docs/interfaces.md) */
+static void test_psd_units(void **state) {
+  (void)state;
+  const char *cases[][2] = {{"a_car", "m/s²"},     {"a_cw", "m/s²"},  {"run.csv:a_car", "m/s²"},
+                            {"v_ref", "m/s"},      {"torque", "N m"}, {"torque_ripple", "N m"},
+                            {"i_q", "A"},          {"omega_m", "rad/s"},
+                            {"car_rope", "m"},     {"x", NULL},       {"energy_residual", NULL}};
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+    const char *u = lv_plot_column_unit(cases[k][0]);
+    if (cases[k][1] == NULL)
+      assert_null(u);
+    else
+      assert_string_equal(u, cases[k][1]);
+  }
+  char buf[64];
+  lv_plot_psd_db_label("a_car", buf, sizeof buf);
+  assert_string_equal(buf, "dB re 1 (m/s²)²/Hz");
+  lv_plot_psd_db_label(NULL, buf, sizeof buf);
+  assert_string_equal(buf, "dB re 1 unit²/Hz");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_psd_units),
       cmocka_unit_test(test_line_figure),     cmocka_unit_test(test_multi_panel_bands),
       cmocka_unit_test(test_heatmap),         cmocka_unit_test(test_grid_layout),
       cmocka_unit_test(test_save_unwritable), cmocka_unit_test(test_building_errors),

@@ -3,6 +3,8 @@
 #ifndef LIFTVIB_PLOTS_H
 #define LIFTVIB_PLOTS_H
 
+#include <stddef.h>
+
 #include "liftvib/modal.h"
 #include "liftvib/resonance.h"
 #include "liftvib/signal.h"
@@ -41,14 +43,22 @@ lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
 lv_status lv_plot_resonance_map(const lv_resonance_map *map, const char *title, const char *path,
                                 lv_error *err);
 
-/* Spectrogram heat map in dB re 1 unit^2/Hz (colour range: the top
+/* SI unit of a liftvib time-series column from its name (docs/interfaces.md:
+ * a_* m/s², v_* m/s, torque* N m, i_* A, omega* rad/s, *rope* m; a
+ * "file:column" label counts by its column), NULL when unknown. */
+const char *lv_plot_column_unit(const char *column);
+/* "dB re 1 (U)²/Hz" for that unit U ("dB re 1 unit²/Hz" when unknown). */
+void lv_plot_psd_db_label(const char *column, char *buf, size_t size);
+
+/* Spectrogram heat map in dB re 1 U²/Hz, U the unit of `column` (NULL or
+ * unknown: "unit"; colour range: the top
  * dynamic_range_db below the maximum; <= 0: 80 dB), optionally with the
  * natural frequencies (solid white) and ripple excitation frequencies (dashed,
  * one colour per order) of `overlay`, whose instants are the spectrogram's
  * block times. The spectrogram's times are used as they are. */
 lv_status lv_plot_spectrogram(const lv_signal_spectrogram *s, const char *title,
-                              const lv_travel_frequencies *overlay, double dynamic_range_db,
-                              const char *path, lv_error *err);
+                              const char *column, const lv_travel_frequencies *overlay,
+                              double dynamic_range_db, const char *path, lv_error *err);
 
 #ifdef __cplusplus
 }

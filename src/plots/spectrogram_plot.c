@@ -1,5 +1,6 @@
 /* Spectrogram figure with the natural-frequency and excitation overlay. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "liftvib/plot.h"
@@ -28,8 +29,8 @@ static void draw_overlay(lv_panel *p, const lv_travel_frequencies *fr, double fm
 }
 
 lv_status lv_plot_spectrogram(const lv_signal_spectrogram *s, const char *title,
-                              const lv_travel_frequencies *overlay, double dynamic_range_db,
-                              const char *path, lv_error *err) {
+                              const char *column, const lv_travel_frequencies *overlay,
+                              double dynamic_range_db, const char *path, lv_error *err) {
   if (s->nt < 2 || s->nf < 2)
     return lv_error_set(err, LV_ERR_INPUT,
                         "a spectrogram heat map needs at least 2 blocks and 2 frequencies "
@@ -55,8 +56,11 @@ lv_status lv_plot_spectrogram(const lv_signal_spectrogram *s, const char *title,
   if (fig) {
     lv_panel *p = lv_figure_panel(fig, 0);
     lv_panel_set_labels(p, "time (s)", "frequency (Hz)", title);
+    char db_label[64], zlabel[80];
+    lv_plot_psd_db_label(column, db_label, sizeof db_label);
+    snprintf(zlabel, sizeof zlabel, "PSD (%s)", db_label);
     lv_panel_heatmap(p, s->t, s->nt, s->f, s->nf, db, isfinite(zmax) ? zmax - range : nan(""),
-                     isfinite(zmax) ? zmax : nan(""), "PSD (dB re 1 unit²/Hz)");
+                     isfinite(zmax) ? zmax : nan(""), zlabel);
     if (overlay) {
       draw_overlay(p, overlay, s->f[s->nf - 1], y);
       lv_panel_set_ylim(p, 0.0, s->f[s->nf - 1]);

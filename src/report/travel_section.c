@@ -88,7 +88,8 @@ static lv_status ripple_spectrum(report *r, lv_error *err) {
   return st;
 }
 
-static lv_status spectrogram_of(report *r, const double *x, const char *what, const char *file,
+static lv_status spectrogram_of(report *r, const double *x, const char *what, const char *column,
+                                const char *file,
                                 lv_error *err) {
   const lv_travel_result *res = &r->travel.res;
   lv_signal_spec_opts o;
@@ -111,7 +112,7 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
   char title[256];
   snprintf(title, sizeof title, "%s acceleration, simulated travel (Burg, block %zu, overlap %g, order %d)",
            what, o.block, o.overlap, o.order);
-  if (st == LV_OK) st = lv_plot_spectrogram(&s, title, &fr, 80.0, lv_report_path(r, file), err);
+  if (st == LV_OK) st = lv_plot_spectrogram(&s, title, column, &fr, 80.0, lv_report_path(r, file), err);
   if (have) lv_travel_frequencies_free(&fr);
   free(rope), free(v);
   lv_signal_spectrogram_free(&s);
@@ -174,8 +175,8 @@ lv_status lv_report_travel(report *r, lv_error *err) {
   st = lv_travel_plot(&tr->res, lv_report_path(r, "travel"), err);
   if (st == LV_OK) st = dpm_travel(r, err);
   if (st == LV_OK) st = ripple_spectrum(r, err);
-  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "Car", "spectrogram-car.png", err);
-  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_cw, "Counterweight", "spectrogram-cw.png", err);
+  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "Car", "a_car", "spectrogram-car.png", err);
+  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_cw, "Counterweight", "a_cw", "spectrogram-cw.png", err);
   if (st != LV_OK) return st;
   lv_ride_options ro;
   lv_ride_options_default(&ro);
