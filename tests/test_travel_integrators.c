@@ -66,6 +66,48 @@ static void test_erk_matches_bdf(void **state) {
   lv_travel_result_free(&erk);
 }
 
+/* With discrete controllers (8 kHz) the default method for N <= 2 is ERK
+ * (src/travel/simulate.c, resolve_integrator): it must be at least as
+ * accurate as BDF at the default tolerance, against BDF at rtol 1e-11, over
+ * the first 3 s (rest, start, early cruise), and within the 1e-4 of the
+ * amplitude of test_erk_matches_bdf. Observed: ERK 8e-7, BDF 4e-4 m/s^2 of
+ * 1.07 (a_car). */
+static void test_auto_discrete_control(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  in.control.sample_rate = 8000.0;
+  lv_travel_options o = lv_travel_options_default();
+  o.t_end = 3.0;
+  lv_travel_result ref, bdf, aut;
+  o.integrator = LV_TRAVEL_INTEGRATOR_BDF;
+  o.rtol = 1e-11;
+  run(&in, &o, &ref);
+  o.rtol = LV_TRAVEL_DEFAULT_RTOL;
+  run(&in, &o, &bdf);
+  o.integrator = LV_TRAVEL_INTEGRATOR_AUTO;
+  run(&in, &o, &aut);
+  assert_int_equal(aut.integrator, LV_TRAVEL_INTEGRATOR_ERK);
+  assert_int_equal(aut.n, ref.n);
+  const double aa = max_abs(ref.a_car, ref.n), aw = max_abs(ref.a_cw, ref.n);
+  const double ea = max_diff(aut.a_car, ref.a_car, ref.n), ew = max_diff(aut.a_cw, ref.a_cw, ref.n);
+  const double ba = max_diff(bdf.a_car, ref.a_car, ref.n), bw = max_diff(bdf.a_cw, ref.a_cw, ref.n);
+  print_message("discrete control: auto (erk) a_car %.3g, a_cw %.3g; bdf %.3g, %.3g (of %.3g, %.3g)\n",
+                ea, ew, ba, bw, aa, aw);
+  assert_true(ea < 1e-4 * aa && ew < 1e-4 * aw);
+  assert_true(ea <= ba && ew <= bw);
+  /* continuous control keeps BDF (its tolerance-convergence contract) */
+  in.control.sample_rate = 0.0;
+  o.t_end = 0.5;
+  lv_travel_result cont;
+  run(&in, &o, &cont);
+  assert_int_equal(cont.integrator, LV_TRAVEL_INTEGRATOR_BDF);
+  lv_travel_result_free(&cont);
+  lv_travel_result_free(&ref);
+  lv_travel_result_free(&bdf);
+  lv_travel_result_free(&aut);
+}
+
 /* The issue's energy bound (1e-6 relative) with the new method, N = 1 and 2
  * (the explicit path's range); observed ~2e-11. */
 static void test_erk_energy_balance(void **state) {
@@ -190,7 +232,8 @@ static void test_integrator_errors(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_erk_matches_bdf),     cmocka_unit_test(test_erk_energy_balance),
+      cmocka_unit_test(test_erk_matches_bdf),
+      cmocka_unit_test(test_auto_discrete_control),     cmocka_unit_test(test_erk_energy_balance),
       cmocka_unit_test(test_erk_rest),            cmocka_unit_test(test_dense_accelerations),
       cmocka_unit_test(test_erk_rate_independent), cmocka_unit_test(test_integrator_errors),
   };

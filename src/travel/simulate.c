@@ -207,16 +207,24 @@ bool lv_travel_integrator_parse(const char *name, lv_travel_integrator *m) {
   return false;
 }
 
-/* AUTO is BDF: the explicit method is stability-capped, so its error does
- * not fall with rtol (docs/model-travel.md, "Time integration"), which the
- * tolerance-convergence contract of the default method requires. For N <= 2
- * the original dense Newton solver (a 13-15 state dense LU is cheap), beyond
- * modified Newton on the structured O(N) matrix with the drive coupling
- * (same steps as dense Newton, 30x faster at N = 50; twice as fast as
- * GMRES on it). */
-static lv_travel_integrator resolve_integrator(const lv_travel_options *o) {
+/* AUTO with continuous controllers is BDF: the explicit method is
+ * stability-capped, so its error does not fall with rtol (docs/model-travel.md,
+ * "Time integration"), which the tolerance-convergence contract of the
+ * default method requires. For N <= 2 the original dense Newton solver (a
+ * 13-15 state dense LU is cheap), beyond modified Newton on the structured
+ * O(N) matrix with the drive coupling (same steps as dense Newton, 30x faster
+ * at N = 50; twice as fast as GMRES on it). With discrete controllers and
+ * N <= 2 it is ERK: the integration restarts at every controller sample,
+ * where a multistep BDF begins again at order 1 (5-7 steps per sample) and
+ * the one-step ERK simply continues; its step is then set by the sample
+ * period, below its stability cap. Measured (lab rig, 8 kHz control, first
+ * 4 s): ERK 4x faster than BDF and 500x closer to a BDF reference at
+ * rtol 1e-11 (a_car 8e-7 against 4e-4 m/s^2). */
+static lv_travel_integrator resolve_integrator(const lv_installation *inst,
+                                               const lv_travel_options *o) {
   if (o->integrator != LV_TRAVEL_INTEGRATOR_AUTO) return o->integrator;
-  return o->masses > 2 ? LV_TRAVEL_INTEGRATOR_BDF_STRUCT : LV_TRAVEL_INTEGRATOR_BDF;
+  if (o->masses > LV_TRAVEL_ERK_MAX_MASSES) return LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
+  return inst->control.sample_rate > 0.0 ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
 }
 
 /* Step cap of the explicit method: inside its stability region for the
@@ -322,7 +330,7 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
   res->profile = c.prof;
   res->masses = opt.masses;
   res->rate = opt.rate;
-  const lv_travel_integrator method = resolve_integrator(&opt);
+  const lv_travel_integrator method = resolve_integrator(inst, &opt);
   res->integrator = method;
 
   const double t_total = opt.t_end > 0.0 ? opt.t_end : c.prof.total_time;
