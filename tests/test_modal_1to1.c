@@ -461,8 +461,34 @@ static void test_bad_options(void **state) {
   assert_int_equal(lv_modal_solve(&net, &o, &m, &e), LV_ERR_INPUT);
 }
 
+/* no_modal_mass skips only the modal-mass scan: frequencies, coordinate
+ * shapes and span coefficients are bit-identical to the default solve. */
+static void test_no_modal_mass_changes_nothing_else(void **state) {
+  (void)state;
+  lv_network net = lab_network(2.0);
+  lv_modal_options o = lv_modal_options_default();
+  lv_modes a, b;
+  lv_error e = {0};
+  assert_int_equal(lv_modal_solve(&net, &o, &a, &e), LV_OK);
+  o.no_modal_mass = true;
+  assert_int_equal(lv_modal_solve(&net, &o, &b, &e), LV_OK);
+  assert_int_equal(a.n_modes, b.n_modes);
+  for (size_t m = 0; m < a.n_modes; m++) {
+    assert_true(a.frequency_hz[m] == b.frequency_hz[m]);
+    for (size_t k = 0; k < a.n_coords; k++)
+      assert_true(a.coord_shape[m * a.n_coords + k] == b.coord_shape[m * b.n_coords + k]);
+    for (size_t k = 0; k < 2 * net.n_spans; k++)
+      assert_true(a.dpm_coef[m * 2 * net.n_spans + k] == b.dpm_coef[m * 2 * net.n_spans + k]);
+    assert_true(b.modal_mass[m] == 0.0);
+    if (a.frequency_hz[m] > 0.0) assert_true(a.modal_mass[m] > 0.0);
+  }
+  lv_modes_free(&a);
+  lv_modes_free(&b);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_no_modal_mass_changes_nothing_else),
       cmocka_unit_test(test_dpm_matches_thesis_characteristic),
       cmocka_unit_test(test_lab_second_frequency),
       cmocka_unit_test(test_count_matches_roots),

@@ -36,6 +36,9 @@ typedef struct {
   bool shapes;       /* compute mode shapes: coord_shape, modal_mass, dpm_coef and the
                         span tables of lv_modes are filled only when this is true */
   int shape_points;  /* DPM: samples per span for the shape tables (>= 2), default 101 */
+  bool no_modal_mass; /* DPM: leave modal_mass at 0 (its maximum-displacement scan, 201
+                         points per span and mode, is a quarter of a modal solve; for callers
+                         that need the shapes only); default false */
 } lv_modal_options;
 
 /* Defaults: DPM, 8 modes, shapes on, 101 points, LPM/FE with 1/20 elements. */

@@ -121,6 +121,7 @@ static lv_status candidates_n(builder *b, double rho, shape *out, lv_error *err)
   o.count = b->ncand + 1;
   o.shapes = true;
   o.shape_points = 2;
+  o.no_modal_mass = true; /* the table takes the shapes' coefficients only */
   lv_modes *md = &b->modes;
   st = lv_modal_solve(&net, &o, md, err);
   b->solves++;

@@ -364,8 +364,10 @@ lv_status lv_dpm_solve(const lv_network *net, const lv_modal_options *opt, lv_mo
       out->frequency_hz[mode] = w / (2.0 * M_PI);
       for (size_t k = 0; k < nc; k++) out->coord_shape[mode * nc + k] = sgn * qm[k];
       for (size_t k = 0; k < 2 * ns; k++) out->dpm_coef[mode * 2 * ns + k] = sgn * cm[k];
-      double umax = max_rope_displacement(net, w, cm);
-      out->modal_mass[mode] = umax > 0.0 ? 1.0 / (umax * umax) : 0.0;
+      if (!opt->no_modal_mass) {
+        double umax = max_rope_displacement(net, w, cm);
+        out->modal_mass[mode] = umax > 0.0 ? 1.0 / (umax * umax) : 0.0;
+      }
     }
   }
   if (opt->shapes) {
