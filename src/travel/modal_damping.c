@@ -15,12 +15,13 @@
  * The lowest modes come from subspace iteration with K^-1 (a prefix-sum
  * formula, O(N)) and S (tridiagonal plus rank one), warm-started from the
  * previous position: O(N) per position instead of a dense eigen-solve. The
- * table holds y_k = sqrt(c_k) z_k at uniform nodes over the travel; between
- * nodes the MATRIX C = sum y_k y_k^T is interpolated linearly (a convex
- * combination of the two nodes' operators: positive semi-definite, and
- * independent of the order of the modes within the damped set, so modes
- * need no tracking). The grid is doubled until the midpoint error is below
- * the tolerance (near-crossings excepted, see below and the doc). */
+ * table holds y_k = sqrt(c_k) z_k at the nodes of an adaptive grid over the
+ * travel; between nodes the MATRIX C = sum y_k y_k^T is interpolated
+ * linearly (a convex combination of the two nodes' operators: positive
+ * semi-definite, and independent of the order of the modes within the
+ * damped set, so modes need no tracking). An interval is bisected while the
+ * error at its midpoint is above the tolerance (near-crossings excepted, see
+ * below and the doc). */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
