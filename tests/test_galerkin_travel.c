@@ -28,16 +28,19 @@ static void test_rest(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  for (int n = 2; n <= 3; n++) {
+  for (int variant = 0; variant < 4; variant++) {
+    /* n = 2, 3 with both integrators of the shared driver */
+    const int n = 2 + variant / 2, erk = variant % 2;
     lv_galerkin_options o = lv_galerkin_options_default();
     o.ripple = false;
     o.modes = n;
+    o.integrator = erk ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
     o.t_end = 0.45; /* inside the first dwell */
     lv_travel_result r;
     run(&in, &o, &r);
     double a = fmax(max_abs(&r, r.a_car, NULL, 0, 1e9), max_abs(&r, r.a_cw, NULL, 0, 1e9));
     a = fmax(a, max_abs(&r, r.a_sheave, NULL, 0, 1e9));
-    if (!(a < 1e-6)) fail_msg("n = %d: acceleration %g m/s^2 at rest", n, a);
+    if (!(a < 1e-6)) fail_msg("n = %d, erk %d: acceleration %g m/s^2 at rest", n, erk, a);
     const double lc = in.travel.from_car_rope, lw = in.rope.length - lc;
     const double rigid = (in.car.mass - in.counterweight.mass +
                           in.rope.linear_density * (lc - lw)) * in.gravity * in.sheave.radius;
@@ -56,17 +59,20 @@ static void test_cruise(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  for (int n = 2; n <= 3; n++) {
+  for (int variant = 0; variant < 4; variant++) {
+    /* n = 2, 3 with both integrators of the shared driver */
+    const int n = 2 + variant / 2, erk = variant % 2;
     lv_galerkin_options o = lv_galerkin_options_default();
     o.ripple = false;
     o.modes = n;
+    o.integrator = erk ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
     lv_travel_result r;
     run(&in, &o, &r);
     const lv_travel_summary *s = &r.summary;
     const double a0 = max_abs(&r, r.a_car, r.a_ref, s->t_cruise0, s->t_cruise0 + 1.0);
     const double a1 = max_abs(&r, r.a_car, r.a_ref, s->t_cruise1 - 1.0, s->t_cruise1);
-    printf("n = %d: cruise first second %.3g, last second %.3g m/s^2, energy %.3g\n", n, a0, a1,
-           s->energy_residual_rel);
+    printf("n = %d, erk %d: cruise first second %.3g, last second %.3g m/s^2, energy %.3g\n", n,
+           erk, a0, a1, s->energy_residual_rel);
     if (!(a1 < 1e-3 && a1 * 20.0 < a0 + 1e-12))
       fail_msg("n = %d: cruise not calm: %g then %g m/s^2", n, a0, a1);
     if (!(s->energy_residual_rel < 1e-6)) fail_msg("energy residual %g", s->energy_residual_rel);

@@ -43,6 +43,8 @@ typedef struct {
                            modal share (docs/model-travel-dpm.md s. 6); default true */
   double table_tol;     /* relative interpolation error bound of the modal table;
                            default 1e-6 */
+  lv_travel_integrator integrator; /* AUTO (default: ERK with a discrete controller,
+                           else BDF), BDF or ERK; the structured kinds are LPM-only */
 } lv_galerkin_options;
 
 lv_galerkin_options lv_galerkin_options_default(void);

@@ -1,20 +1,14 @@
-/* Travel simulation driver of the DPM Galerkin model: drive + Galerkin
- * mechanics integrated with CVODE (BDF, dense Newton), outputs sampled by
- * CVODE's dense output on a uniform grid, motor work and dissipated energy
- * integrated as two extra states (the same scheme as src/travel/simulate.c,
- * docs/model-travel.md section 9). */
+/* Travel simulation of the DPM Galerkin model: drive + Galerkin mechanics,
+ * run by the travel loop shared with the LPM (src/travel/driver.c: segment
+ * and controller-sample stops, restarts, uniform output by dense output),
+ * with BDF or ERK (docs/model-travel-dpm.md, section 9); motor work and
+ * dissipated energy integrated as two extra states. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-
-#include "core/nvector_fast.h"
 #include "galerkin_internal.h"
+#include "travel/driver.h"
 
 typedef struct {
   gk_mech mech;
@@ -37,6 +31,7 @@ lv_galerkin_options lv_galerkin_options_default(void) {
   o.max_order = 0;
   o.modal_damping = true;
   o.table_tol = 1e-6;
+  o.integrator = LV_TRAVEL_INTEGRATOR_AUTO;
   return o;
 }
 
@@ -53,7 +48,7 @@ static void drive_eval(sim_ctx *c, double t, const double *y, lv_drive_state *ds
   lv_drive_derivatives(&c->par, &c->st, &in, dst, out);
 }
 
-static int rhs(sunrealtype t, N_Vector yv, N_Vector ydv, void *user) {
+static int rhs(double t, N_Vector yv, N_Vector ydv, void *user) {
   sim_ctx *c = user;
   const double *y = N_VGetArrayPointer(yv);
   double *yd = N_VGetArrayPointer(ydv);
@@ -93,8 +88,13 @@ static lv_status alloc_result(lv_travel_result *r, size_t n, bool energy, lv_err
   return LV_OK;
 }
 
-static void record(sim_ctx *c, double t, const double *y, lv_travel_result *r, size_t k,
-                   lv_travel_energy_track *et) {
+/* The accelerations come from the mechanics at y (record needs the
+ * assembly's end-body quantities anyway), so the dense derivative yd is not
+ * used. */
+static void record(void *user, double t, const double *y, const double *yd, lv_travel_result *r,
+                   size_t k, lv_travel_energy_track *et) {
+  (void)yd;
+  sim_ctx *c = user;
   const size_t nd = c->nd;
   const double rad = c->mech.radius;
   lv_drive_state dst;
@@ -148,27 +148,6 @@ static void set_atol(const sim_ctx *c, double rtol, const double *y0, double tor
   atol[c->ny - 2] = atol[c->ny - 1] = rtol * 1.0;
 }
 
-static void add_stats(void *mem, lv_travel_summary *s) {
-  long v;
-  CVodeGetNumSteps(mem, &v);
-  s->steps += v;
-  CVodeGetNumRhsEvals(mem, &v);
-  s->rhs_evals += v;
-  CVodeGetNumLinRhsEvals(mem, &v);
-  s->rhs_evals += v;
-  CVodeGetNumJacEvals(mem, &v);
-  s->jac_evals += v;
-  CVodeGetNumNonlinSolvIters(mem, &v);
-  s->newton_iters += v;
-  CVodeGetNumNonlinSolvConvFails(mem, &v);
-  s->newton_fails += v;
-  CVodeGetNumErrTestFails(mem, &v);
-  s->error_test_fails += v;
-  sunrealtype hl;
-  CVodeGetLastStep(mem, &hl);
-  s->last_step = hl;
-}
-
 /* The table range: the travel plus a margin for overshoot and vibration. */
 static void table_range(const lv_installation *inst, double *lo, double *hi) {
   const double lt = inst->rope.length;
@@ -180,6 +159,41 @@ static void table_range(const lv_installation *inst, double *lo, double *hi) {
   /* keep both sides at least 0.5 % of the rope long */
   *hi = fmin(*hi, l0 - 0.005 * lt);
   *lo = fmax(*lo, l0 - 0.995 * lt);
+}
+
+/* AUTO: the LPM's rule for few unknowns (src/travel/simulate.c,
+ * resolve_integrator): with a discrete controller the integration restarts
+ * at every sample, where BDF begins again at order 1 and the one-step ERK
+ * simply continues, its step then set by the sample period below the
+ * stability cap; with continuous control BDF, whose error falls with rtol. */
+static lv_travel_integrator resolve_integrator(const lv_installation *inst,
+                                               const lv_galerkin_options *o) {
+  if (o->integrator != LV_TRAVEL_INTEGRATOR_AUTO) return o->integrator;
+  return inst->control.sample_rate > 0.0 ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
+}
+
+/* Fastest undamped mode for the ERK step cap: the highest tracked modal
+ * frequency at the table's nodes (the travel plus its margin). The Ritz
+ * basis {rigid body, elastic modes} is spanned by exact eigenvectors of the
+ * 1:1 system at the current lengths, so at rest the linearised Galerkin
+ * system has exactly these frequencies (Rayleigh-Ritz on an invariant
+ * subspace); the moving rope shifts them by terms of order v / c_wave
+ * (below 1 % here) and the drive acts on the low rigid-body mode, both
+ * well inside the factor 2 margin of trv_erk_step_cap. Between nodes the
+ * frequencies are smooth and monotone on the table's scale, so the node
+ * maximum is the maximum to the table's tolerance. */
+static double max_mode_omega(const lv_galerkin_table *tab) {
+  const gk_layout *L = gk_table_layout(tab);
+  const double *x;
+  const size_t nodes = gk_table_nodes(tab, &x);
+  double *val = malloc(2 * L->len * sizeof *val), w = 0.0;
+  if (!val) return -1.0;
+  for (size_t i = 0; i < nodes; i++) {
+    if (gk_table_eval(tab, x[i], val, val + L->len) != 0) continue;
+    for (size_t k = 0; k < L->m; k++) w = fmax(w, fabs(val[gk_w(L) + k]));
+  }
+  free(val);
+  return w;
 }
 
 lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_options *opt_in,
@@ -195,6 +209,12 @@ lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_op
   if (opt.max_order < 0 || opt.max_order > 5)
     return lv_error_set(err, LV_ERR_INPUT, "galerkin: BDF order %d must be in 0..5",
                         opt.max_order);
+  if (opt.integrator != LV_TRAVEL_INTEGRATOR_AUTO && opt.integrator != LV_TRAVEL_INTEGRATOR_BDF &&
+      opt.integrator != LV_TRAVEL_INTEGRATOR_ERK)
+    return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator",
+                       "'%s' is not available for the DPM model (auto, bdf or erk; the "
+                       "structured kinds need the LPM's structured preconditioner)",
+                       lv_travel_integrator_name(opt.integrator));
   if (!inst->has_travel)
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "travel", "the simulation needs a travel block");
   const double lt = inst->rope.length, l0 = inst->travel.from_car_rope;
@@ -217,11 +237,7 @@ lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_op
   const double j_total = inst->sheave.inertia +
                          rad * rad * (inst->car.mass + inst->counterweight.mass +
                                       inst->rope.linear_density * inst->rope.length);
-  SUNContext sctx = NULL;
-  void *mem = NULL;
-  N_Vector y = NULL, yout = NULL, av = NULL;
-  SUNMatrix A = NULL;
-  SUNLinearSolver LS = NULL;
+  double *y0 = NULL;
   if ((st = lv_drive_params_from_installation(inst, j_total, &c.par, err)) != LV_OK ||
       (st = lv_drive_profile_from_installation(inst, &c.prof, err)) != LV_OK)
     goto done;
@@ -236,30 +252,18 @@ lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_op
   res->profile = c.prof;
   res->masses = -opt.modes;
   res->rate = opt.rate;
+  const lv_travel_integrator method = resolve_integrator(inst, &opt);
+  res->integrator = method;
   const double t_total = opt.t_end > 0.0 ? opt.t_end : c.prof.total_time;
-  const size_t n_out = (size_t)floor(t_total * opt.rate + 1e-9) + 1;
-  if (n_out < 2 || n_out > (size_t)1 << 31) {
-    st = lv_error_set(err, LV_ERR_INPUT, "galerkin: %g s at %g Hz gives %zu samples", t_total,
-                      opt.rate, n_out);
+  trv_grid grid;
+  if ((st = trv_output_grid("galerkin", t_total, opt.rate, &grid, err)) != LV_OK) goto done;
+  if ((st = alloc_result(res, grid.n, opt.energy, err)) != LV_OK) goto done;
+  y0 = calloc(2 * c.ny, sizeof *y0);
+  if (!y0) {
+    st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
     goto done;
   }
-  const double t_end = (double)(n_out - 1) / opt.rate;
-  if ((st = alloc_result(res, n_out, opt.energy, err)) != LV_OK) goto done;
-  if (SUNContext_Create(NULL, &sctx) != 0) {
-    st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: SUNDIALS context");
-    goto done;
-  }
-  y = N_VNew_Serial((sunindextype)c.ny, sctx);
-  lv_nvec_use_fast_kernels(y); /* CVODE's vectors are clones of y */
-  yout = N_VNew_Serial((sunindextype)c.ny, sctx);
-  av = N_VNew_Serial((sunindextype)c.ny, sctx);
-  mem = CVodeCreate(CV_BDF, sctx);
-  if (!y || !yout || !av || !mem) {
-    st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: CVODE allocation");
-    goto done;
-  }
-  double *y0 = N_VGetArrayPointer(y);
-  memset(y0, 0, c.ny * sizeof *y0);
+  double *atol = y0 + c.ny;
   double tau0 = 0.0;
   if (gk_mech_static(&c.mech, 0.0, y0, &tau0) != 0) {
     st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: no static equilibrium");
@@ -268,109 +272,33 @@ lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_op
   res->summary.torque_static_start = tau0;
   lv_drive_state_steady(&c.par, tau0, 0.0, &c.st);
   lv_drive_state_to_array(&c.par, &c.st, y0 + 2 * c.nd);
-  set_atol(&c, opt.rtol, y0, fmax(fabs(tau0), 1.0), N_VGetArrayPointer(av));
-  A = SUNDenseMatrix((sunindextype)c.ny, (sunindextype)c.ny, sctx);
-  LS = SUNLinSol_Dense(y, A, sctx);
-  if (!A || !LS || CVodeInit(mem, rhs, 0.0, y) != CV_SUCCESS ||
-      CVodeSVtolerances(mem, opt.rtol, av) != CV_SUCCESS ||
-      CVodeSetUserData(mem, &c) != CV_SUCCESS ||
-      CVodeSetLinearSolver(mem, LS, A) != CV_SUCCESS ||
-      CVodeSetMaxNumSteps(mem, 100000000L) != CV_SUCCESS) {
-    st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: CVODE set-up failed");
-    goto done;
-  }
-  const double ts = c.par.sample_period;
-  size_t k_out = 0, k_samp = 0, k_seg = 0;
-  lv_travel_energy_track et;
-  memset(&et, 0, sizeof et);
-  double t = 0.0;
-  if (ts > 0.0) {
-    lv_drive_input in = {0};
-    lv_drive_sample(&c.par, &c.st, &in);
-    lv_drive_state_to_array(&c.par, &c.st, y0 + 2 * c.nd);
-    k_samp = 1;
-  }
-  CVodeSetMaxStep(mem, LV_TRAVEL_MAX_STEP);
-  /* BDF5 by default: the few modes keep the system small and its highest
-   * frequency moderate, so the accuracy of the high order pays (measured in
-   * docs/model-travel-dpm.md; --bdf-order 2 is the A-stable alternative) */
-  CVodeSetMaxOrd(mem, opt.max_order > 0 ? opt.max_order : 5);
-  record(&c, 0.0, y0, res, k_out++, &et);
-  for (;;) {
-    while (k_seg < 8 && c.prof.t_seg[k_seg] <= t * (1.0 + 1e-14) + 1e-12) k_seg++;
-    double t_stop = t_end;
-    bool is_sample = false;
-    if (k_seg < 8 && c.prof.t_seg[k_seg] < t_stop) t_stop = c.prof.t_seg[k_seg];
-    if (ts > 0.0 && ts * (double)k_samp <= t_stop) {
-      t_stop = ts * (double)k_samp;
-      is_sample = true;
-    }
-    CVodeSetStopTime(mem, t_stop);
-    int flag = CV_SUCCESS;
-    while (flag != CV_TSTOP_RETURN) {
-      double tret = t;
-      flag = CVode(mem, t_stop, y, &tret, CV_ONE_STEP);
-      if (flag < 0) {
-        st = lv_error_set(err, LV_ERR_NUMERIC,
-                          "galerkin: CVODE failed (flag %d: %s) at t = %.9g s", flag,
-                          CVodeGetReturnFlagName(flag), tret);
-        goto done;
-      }
-      if (flag == CV_TSTOP_RETURN) tret = t_stop;
-      t = tret;
-      while (k_out < n_out) {
-        const double tk = (k_out + 1 == n_out) ? t_end : (double)k_out / opt.rate;
-        if (tk > t) break;
-        double *yo;
-        if (flag == CV_TSTOP_RETURN && tk == t) {
-          yo = N_VGetArrayPointer(y);
-        } else {
-          if (CVodeGetDky(mem, tk, 0, yout) != CV_SUCCESS) {
-            st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: dense output failed at t = %g", tk);
-            goto done;
-          }
-          yo = N_VGetArrayPointer(yout);
-        }
-        record(&c, tk, yo, res, k_out++, &et);
-      }
-    }
-    if (k_out >= n_out || t >= t_end) break;
-    double *yp = N_VGetArrayPointer(y);
-    if (is_sample) {
-      lv_drive_state dst;
-      lv_drive_output out;
-      lv_drive_car_motion mo;
-      drive_eval(&c, t, yp, &dst, &out, &mo);
-      lv_drive_input in = {0};
-      in.t = t;
-      in.theta_m = yp[0] / rad;
-      in.omega_m = yp[c.nd] / rad;
-      in.omega_ref = mo.speed * c.spc;
-      lv_drive_sample(&c.par, &c.st, &in);
-      lv_drive_state_to_array(&c.par, &c.st, yp + 2 * c.nd);
-      k_samp++;
-    }
-    add_stats(mem, &res->summary);
-    if (CVodeReInit(mem, t, y) != CV_SUCCESS) {
-      st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: CVODE restart failed at t = %g", t);
+  set_atol(&c, opt.rtol, y0, fmax(fabs(tau0), 1.0), atol);
+  double h_max = LV_TRAVEL_MAX_STEP;
+  if (method == LV_TRAVEL_INTEGRATOR_ERK) {
+    const double w_max = max_mode_omega(tab);
+    if (w_max < 0.0) {
+      st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
       goto done;
     }
+    h_max = trv_erk_step_cap(w_max, &c.par);
   }
-  if (k_out < n_out) {
-    st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: %zu of %zu samples written", k_out, n_out);
-    goto done;
-  }
-  lv_travel_summarise(res, &et);
-  add_stats(mem, &res->summary);
-  res->summary.n_states = c.ny;
+  /* BDF5 by default: the few modes keep the system small and its highest
+   * frequency moderate, so the accuracy of the high order pays (measured in
+   * docs/model-travel-dpm.md; --bdf-order 2 is the A-stable alternative).
+   * No structured preconditioner: the kinds that need one were rejected. */
+  const trv_run run = {.model = {.name = "galerkin", .ny = c.ny, .rhs = rhs, .user = &c},
+                       .kind = (int)method,
+                       .max_order = opt.max_order > 0 ? opt.max_order : 5,
+                       .h_max = h_max,
+                       .rtol = opt.rtol,
+                       .y0 = y0,
+                       .atol = atol,
+                       .grid = grid,
+                       .drive = {&c.par, &c.prof, &c.st, c.nd, c.spc, c.mech.radius},
+                       .record = record};
+  st = trv_run_integrate(&run, res, err);
 done:
-  if (LS) SUNLinSolFree(LS);
-  if (A) SUNMatDestroy(A);
-  if (y) N_VDestroy(y);
-  if (yout) N_VDestroy(yout);
-  if (av) N_VDestroy(av);
-  if (mem) CVodeFree(&mem);
-  if (sctx) SUNContext_Free(&sctx);
+  free(y0);
   gk_mech_free(&c.mech);
   lv_galerkin_table_free(tab);
   return st;

@@ -1,7 +1,9 @@
-/* Time integrators of the travel simulation behind one small interface
- * (travel_internal.h): CVODE BDF with the dense direct Newton solver (the
- * original method, default) and ARKODE's explicit Runge-Kutta (ERKStep) for
- * few rope nodes. Choice and measurements: docs/model-travel.md, "Time
+/* Time integrators of the travel simulations behind one small interface
+ * (driver.h), for any model given by its right-hand side (trv_model): CVODE
+ * BDF with the dense direct Newton solver (the original method), with GMRES
+ * or modified Newton on a model's structured preconditioner (the LPM's,
+ * precond.c), and ARKODE's explicit Runge-Kutta (ERKStep) for small
+ * models. Choice and measurements: docs/model-travel.md, "Time
  * integration". */
 #include <complex.h>
 #include <math.h>
@@ -17,7 +19,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "core/nvector_fast.h"
-#include "travel_internal.h"
+#include "driver.h"
 
 /* Explicit method: the 6-stage 4(3) ERK of Kennedy and Carpenter's
  * ARK4(3)6L. Higher-order pairs (Verner 6(5), Fehlberg 7(8)) are unstable
@@ -82,11 +84,11 @@ const char *trv_integ_flag_name(const trv_integ *ig, int flag) {
 
 /* The Hermite data at the start of a step sequence: y and f(t, y) there. */
 static int hermite_start(trv_integ *ig, double t) {
-  const size_t ny = ig->sim->ny;
+  const size_t ny = ig->model.ny;
   memcpy(ig->hy1, N_VGetArrayPointer(ig->y), ny * sizeof *ig->hy1);
   ig->ht1 = t;
   N_Vector f = ig->ydout; /* scratch */
-  if (trv_sim_rhs(t, ig->y, f, ig->sim) != 0) return -1;
+  if (ig->model.rhs(t, ig->y, f, ig->model.user) != 0) return -1;
   memcpy(ig->hf1, N_VGetArrayPointer(f), ny * sizeof *ig->hf1);
   return 0;
 }
@@ -101,7 +103,7 @@ static int hermite_push(trv_integ *ig, double t) {
   ig->hf1 = q;
   ig->ht0 = ig->ht1;
   ig->ht1 = t;
-  const size_t ny = ig->sim->ny;
+  const size_t ny = ig->model.ny;
   memcpy(ig->hy1, N_VGetArrayPointer(ig->y), ny * sizeof *ig->hy1);
   if (ERKStepGetDky(ig->mem, t, 1, ig->ydout) != ARK_SUCCESS) return -1;
   memcpy(ig->hf1, N_VGetArrayPointer(ig->ydout), ny * sizeof *ig->hf1);
@@ -110,7 +112,7 @@ static int hermite_push(trv_integ *ig, double t) {
 
 /* Cubic Hermite value and derivative at t in [t0, t1]. */
 static void hermite_eval(const trv_integ *ig, double t, double *y, double *yd) {
-  const size_t ny = ig->sim->ny;
+  const size_t ny = ig->model.ny;
   const double h = ig->ht1 - ig->ht0;
   if (!(h > 0.0)) {
     memcpy(y, ig->hy1, ny * sizeof *y);
@@ -198,74 +200,83 @@ static bool uses_prec(int kind) {
 }
 static bool is_cvode(int kind) { return kind == LV_TRAVEL_INTEGRATOR_BDF || uses_prec(kind); }
 
-lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max, trv_sim *sim,
-                           const double *y0, double t0, double rtol, const double *atol,
-                           lv_error *err) {
+lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
+                           const trv_model *model, const double *y0, double t0, double rtol,
+                           const double *atol, lv_error *err) {
   memset(ig, 0, sizeof *ig);
   ig->kind = kind;
-  ig->sim = sim;
+  ig->model = *model;
   ig->max_order = max_order;
-  const sunindextype ny = (sunindextype)sim->ny;
+  const char *name = model->name;
+  const size_t nys = model->ny;
+  const sunindextype ny = (sunindextype)nys;
+  if (uses_prec(kind) && !(model->prec_create && model->prec_setup && model->prec_solve))
+    return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator",
+                       "%s needs a structured preconditioner, which the %s model does not have; "
+                       "use bdf or erk",
+                       kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES ? "bdf-gmres" : "bdf-structured",
+                       name);
   if (SUNContext_Create(NULL, &ig->sctx) != 0)
-    return lv_error_set(err, LV_ERR_NOMEM, "travel: SUNDIALS context");
+    return lv_error_set(err, LV_ERR_NOMEM, "%s: SUNDIALS context", name);
   ig->y = N_VNew_Serial(ny, ig->sctx);
   ig->yout = N_VNew_Serial(ny, ig->sctx);
   ig->ydout = N_VNew_Serial(ny, ig->sctx);
   ig->atol = N_VNew_Serial(ny, ig->sctx);
   if (!ig->y || !ig->yout || !ig->ydout || !ig->atol)
-    return lv_error_set(err, LV_ERR_NOMEM, "travel: SUNDIALS vectors");
+    return lv_error_set(err, LV_ERR_NOMEM, "%s: SUNDIALS vectors", name);
   /* fused vector operations (one pass for a linear combination instead of
    * a chain of pairwise sums); the integrators' vectors are clones of y */
   N_VEnableFusedOps_Serial(ig->y, SUNTRUE);
   lv_nvec_use_fast_kernels(ig->y);
-  memcpy(N_VGetArrayPointer(ig->y), y0, sim->ny * sizeof *y0);
-  memcpy(N_VGetArrayPointer(ig->atol), atol, sim->ny * sizeof *atol);
+  memcpy(N_VGetArrayPointer(ig->y), y0, nys * sizeof *y0);
+  memcpy(N_VGetArrayPointer(ig->atol), atol, nys * sizeof *atol);
   int ok = 1;
   if (is_cvode(kind)) {
     ig->mem = CVodeCreate(CV_BDF, ig->sctx);
-    if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: CVODE allocation");
+    if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "%s: CVODE allocation", name);
+    if (uses_prec(kind)) {
+      if (model->prec_create(model->user) != 0)
+        return lv_error_set(err, LV_ERR_NOMEM, "%s: preconditioner", name);
+      ig->prec_made = true;
+    }
     if (kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES) {
-      sim->prec = trv_prec_create(sim);
-      if (!sim->prec) return lv_error_set(err, LV_ERR_NOMEM, "travel: preconditioner");
       ig->LS = SUNLinSol_SPGMR(ig->y, SUN_PREC_LEFT, GMRES_MAXL, ig->sctx);
     } else if (kind == LV_TRAVEL_INTEGRATOR_BDF_STRUCT) {
-      sim->prec = trv_prec_create(sim);
-      if (!sim->prec) return lv_error_set(err, LV_ERR_NOMEM, "travel: preconditioner");
       ig->LS = pn_create(ig->sctx);
     } else {
       ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
       ig->LS = ig->A ? SUNLinSol_Dense(ig->y, ig->A, ig->sctx) : NULL;
     }
-    ok = ig->LS && CVodeInit(ig->mem, trv_sim_rhs, t0, ig->y) == CV_SUCCESS &&
+    ok = ig->LS && CVodeInit(ig->mem, model->rhs, t0, ig->y) == CV_SUCCESS &&
          CVodeSVtolerances(ig->mem, rtol, ig->atol) == CV_SUCCESS &&
-         CVodeSetUserData(ig->mem, sim) == CV_SUCCESS &&
+         CVodeSetUserData(ig->mem, model->user) == CV_SUCCESS &&
          CVodeSetLinearSolver(ig->mem, ig->LS, ig->A) == CV_SUCCESS &&
          CVodeSetMaxNumSteps(ig->mem, 100000000L) == CV_SUCCESS &&
          CVodeSetMaxStep(ig->mem, LV_TRAVEL_MAX_STEP) == CV_SUCCESS &&
          CVodeSetMaxOrd(ig->mem, max_order) == CV_SUCCESS &&
          (!uses_prec(kind) ||
-          CVodeSetPreconditioner(ig->mem, trv_prec_setup, trv_prec_solve) == CV_SUCCESS);
+          CVodeSetPreconditioner(ig->mem, model->prec_setup, model->prec_solve) == CV_SUCCESS);
   } else {
-    ig->mem = ERKStepCreate(trv_sim_rhs, t0, ig->y, ig->sctx);
-    if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: ARKODE allocation");
+    ig->mem = ERKStepCreate(model->rhs, t0, ig->y, ig->sctx);
+    if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "%s: ARKODE allocation", name);
     ok = ERKStepSVtolerances(ig->mem, rtol, ig->atol) == ARK_SUCCESS &&
-         ERKStepSetUserData(ig->mem, sim) == ARK_SUCCESS &&
+         ERKStepSetUserData(ig->mem, model->user) == ARK_SUCCESS &&
          ERKStepSetTableNum(ig->mem, ERK_TABLE) == ARK_SUCCESS &&
          ERKStepSetInterpolantType(ig->mem, ARK_INTERP_HERMITE) == ARK_SUCCESS &&
          ERKStepSetInterpolantDegree(ig->mem, ERK_INTERP_DEGREE) == ARK_SUCCESS &&
          ERKStepSetMaxNumSteps(ig->mem, 100000000L) == ARK_SUCCESS &&
          ERKStepSetMaxStep(ig->mem, fmin(h_max, LV_TRAVEL_MAX_STEP)) == ARK_SUCCESS;
   }
-  if (!ok) return lv_error_set(err, LV_ERR_NUMERIC, "travel: integrator set-up failed");
+  if (!ok) return lv_error_set(err, LV_ERR_NUMERIC, "%s: integrator set-up failed", name);
   if (kind == LV_TRAVEL_INTEGRATOR_ERK) {
-    ig->hmem = malloc(4 * sim->ny * sizeof *ig->hmem);
-    if (!ig->hmem) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
+    ig->hmem = malloc(4 * nys * sizeof *ig->hmem);
+    if (!ig->hmem) return lv_error_set(err, LV_ERR_NOMEM, "%s: out of memory", name);
     ig->hy0 = ig->hmem;
-    ig->hf0 = ig->hy0 + sim->ny;
-    ig->hy1 = ig->hf0 + sim->ny;
-    ig->hf1 = ig->hy1 + sim->ny;
+    ig->hf0 = ig->hy0 + nys;
+    ig->hy1 = ig->hf0 + nys;
+    ig->hf1 = ig->hy1 + nys;
     if (hermite_start(ig, t0) != 0)
-      return lv_error_set(err, LV_ERR_NUMERIC, "travel: right-hand side failed at the start");
+      return lv_error_set(err, LV_ERR_NUMERIC, "%s: right-hand side failed at the start", name);
   }
   return LV_OK;
 }
@@ -313,7 +324,7 @@ int trv_integ_restart(trv_integ *ig, double t) {
     return CVodeReInit(ig->mem, t, ig->y) == CV_SUCCESS ? 0 : -1;
   }
   if (ig->h_last > 0.0) ERKStepSetInitStep(ig->mem, ig->h_last);
-  if (ERKStepReInit(ig->mem, trv_sim_rhs, t, ig->y) != ARK_SUCCESS) return -1;
+  if (ERKStepReInit(ig->mem, ig->model.rhs, t, ig->y) != ARK_SUCCESS) return -1;
   return hermite_start(ig, t);
 }
 
@@ -359,10 +370,7 @@ void trv_integ_free(trv_integ *ig) {
   }
   if (ig->LS) SUNLinSolFree(ig->LS);
   if (ig->A) SUNMatDestroy(ig->A);
-  if (uses_prec(ig->kind) && ig->sim) {
-    trv_prec_free(ig->sim->prec);
-    ig->sim->prec = NULL;
-  }
+  if (ig->prec_made && ig->model.prec_free) ig->model.prec_free(ig->model.user);
   N_Vector *v[4] = {&ig->y, &ig->yout, &ig->ydout, &ig->atol};
   for (int k = 0; k < 4; k++)
     if (*v[k]) N_VDestroy(*v[k]);

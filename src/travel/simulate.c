@@ -1,9 +1,10 @@
-/* Travel simulation driver: drive + non-stationary rope mechanics, sampled
- * on a uniform output grid by the integrator's dense output, so the output
- * rate never shrinks the step. Motor work and dissipated energy are
- * integrated as two extra states so that the energy balance can be checked
- * sample by sample. The integrators are in integrator.c (choice and
- * measurements: docs/model-travel.md, "Time integration"). */
+/* Travel simulation of the LPM/FE model: drive + non-stationary rope
+ * mechanics, run by the travel loop shared with the DPM (driver.c), which
+ * samples the outputs on a uniform grid by the integrator's dense output.
+ * Motor work and dissipated energy are integrated as two extra states so
+ * that the energy balance can be checked sample by sample. The integrators
+ * are in integrator.c (choice and measurements: docs/model-travel.md, "Time
+ * integration"). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -93,8 +94,9 @@ static double **col_ptr(lv_travel_result *r, int k) {
  * accelerations come from the mechanics at y (with the torque at y). The
  * other outputs are algebraic in y: torque from the currents and the angle,
  * phase currents, energies. */
-static void record(sim_ctx *c, double t, const double *y, const double *yd, lv_travel_result *r,
+static void record(void *user, double t, const double *y, const double *yd, lv_travel_result *r,
                    size_t k, lv_travel_energy_track *et) {
+  sim_ctx *c = user;
   const size_t nd = c->nd, n = c->mech.n;
   const double rad = c->mech.radius;
   const double *q = y, *qd = y + nd, *yi = y + 2 * nd;
@@ -227,19 +229,9 @@ static lv_travel_integrator resolve_integrator(const lv_installation *inst,
   return inst->control.sample_rate > 0.0 ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
 }
 
-/* Step cap of the explicit method: inside its stability region for the
- * fastest rope mode (undamped: on the imaginary axis; the highest linearised
- * frequency at both ends of the travel, plus 10 %) and for the current loop
- * (real pole -kp / L = -2 pi f_c, plus 20 %). Without the cap the error test
- * alone holds the step near the limit, but at rest the step grows past it
- * and the undamped mode grows from rounding until the test notices:
- * observed as bursts of 2e-4 m/s^2 in the final dwell. */
-
-/* hw <= 2 on the fastest rope mode: at the computed boundary (4.0 for this
- * table) rounding noise at rest grew to 5e-5 m/s^2 (the error estimator of
- * the embedded pair loses control there); at hw <= 2 rest stays at 1e-14
- * and no step is rejected. */
-#define ERK_MARGIN 2.0
+/* Step cap of the explicit method (driver.c, trv_erk_step_cap): the
+ * fastest rope mode is the highest linearised frequency at both ends of the
+ * travel. */
 static lv_status erk_step_limit(const lv_installation *inst, int masses,
                                 const lv_drive_params *par, double *h_max, lv_error *err) {
   double f[2 * (LV_TRAVEL_ERK_MAX_MASSES + 1) + 1], w_max = 0.0;
@@ -254,16 +246,20 @@ static lv_status erk_step_limit(const lv_installation *inst, int masses,
     if (st != LV_OK) return st;
     w_max = fmax(w_max, 2.0 * M_PI * f[2 * (masses + 1)]);
   }
-  double lam = 0.0;
-  if (par->inductance_d > 0.0) lam = fmax(lam, par->current_kp_d / par->inductance_d);
-  if (par->inductance_q > 0.0) lam = fmax(lam, par->current_kp_q / par->inductance_q);
-  double yi, xr;
-  trv_erk_stability(&yi, &xr);
-  double h = LV_TRAVEL_MAX_STEP;
-  if (w_max > 0.0 && yi > 0.0) h = fmin(h, yi / (ERK_MARGIN * w_max));
-  if (lam > 0.0 && xr > 0.0) h = fmin(h, xr / (1.2 * lam));
-  *h_max = h;
+  *h_max = trv_erk_step_cap(w_max, par);
   return LV_OK;
+}
+
+/* The structured preconditioner of bdf-gmres and bdf-structured (precond.c). */
+static int prec_create(void *user) {
+  sim_ctx *c = user;
+  c->prec = trv_prec_create(c);
+  return c->prec ? 0 : -1;
+}
+static void prec_free(void *user) {
+  sim_ctx *c = user;
+  trv_prec_free(c->prec);
+  c->prec = NULL;
 }
 
 lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_options *opt_in,
@@ -334,23 +330,19 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
   res->integrator = method;
 
   const double t_total = opt.t_end > 0.0 ? opt.t_end : c.prof.total_time;
-  const size_t n_out = (size_t)floor(t_total * opt.rate + 1e-9) + 1;
-  if (n_out < 2 || n_out > (size_t)1 << 31) {
+  trv_grid grid;
+  if ((st = trv_output_grid("travel", t_total, opt.rate, &grid, err)) != LV_OK) {
     trv_mech_free(&c.mech);
-    return lv_error_set(err, LV_ERR_INPUT, "travel: %g s at %g Hz gives %zu samples", t_total,
-                        opt.rate, n_out);
+    return st;
   }
-  const double t_end = (double)(n_out - 1) / opt.rate;
 
-  trv_integ ig;
-  memset(&ig, 0, sizeof ig);
   double *y0 = calloc(2 * c.ny, sizeof *y0), *atol = y0 ? y0 + c.ny : NULL;
   c.qdd = malloc(c.nd * sizeof *c.qdd);
   if (!c.qdd || !y0) {
     st = lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
     goto done;
   }
-  if ((st = alloc_result(res, n_out, opt.energy, err)) != LV_OK) goto done;
+  if ((st = alloc_result(res, grid.n, opt.energy, err)) != LV_OK) goto done;
   /* exact static equilibrium, drive in steady state holding it */
   double tau0 = 0.0;
   trv_mech_static(&c.mech, 0.0, y0, &tau0);
@@ -358,106 +350,26 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
   lv_drive_state_steady(&c.par, tau0, 0.0, &c.st);
   lv_drive_state_to_array(&c.par, &c.st, y0 + 2 * c.nd);
   set_atol(&c, opt.rtol, y0, fmax(fabs(tau0), 1.0), atol);
-  const double ts = c.par.sample_period;
-  size_t k_out = 0, k_samp = 0, k_seg = 0;
-  lv_travel_energy_track et = {0};
-  double t = 0.0;
-  if (ts > 0.0) {
-    lv_drive_input in = {0};
-    lv_drive_sample(&c.par, &c.st, &in);
-    lv_drive_state_to_array(&c.par, &c.st, y0 + 2 * c.nd);
-    k_samp = 1;
-  }
+  double h_max = LV_TRAVEL_MAX_STEP;
+  if (method == LV_TRAVEL_INTEGRATOR_ERK &&
+      (st = erk_step_limit(inst, opt.masses, &c.par, &h_max, err)) != LV_OK)
+    goto done;
   /* BDF orders 3-5 are not A-stable: on the lightly damped rope modes
    * (up to several kHz with many nodes) they are stability-limited to steps
    * that resolve the highest mode, so the cost grows with N. BDF2 is A-stable
    * and its step is accuracy-limited by the resolved dynamics only
    * (docs/model-travel.md, "Time integration", has the measurements). */
   const int max_order = opt.max_order > 0 ? opt.max_order : (opt.masses <= 2 ? 5 : 2);
-  double h_max = LV_TRAVEL_MAX_STEP;
-  if (method == LV_TRAVEL_INTEGRATOR_ERK &&
-      (st = erk_step_limit(inst, opt.masses, &c.par, &h_max, err)) != LV_OK)
-    goto done;
-  if ((st = trv_integ_create(&ig, method, max_order, h_max, &c, y0, 0.0, opt.rtol, atol, err)) !=
-      LV_OK)
-    goto done;
-  record(&c, 0.0, y0, NULL, res, k_out++, &et);
-  /* The integration stops at the profile's segment boundaries, where the
-   * jerk of the reference jumps, and at the discrete controller's sample
-   * instants, where the held outputs jump. Stopping at the start of motion
-   * also keeps the step, grown huge while the lift rests in exact
-   * equilibrium, from jumping over it. The multistep BDF restarts at every
-   * stop (its history straddles the jump); the one-step ERK only where the
-   * right-hand side itself jumps (controller samples): at a jerk jump the
-   * right-hand side is continuous, and a step that ends there is exact. */
-  const bool restart_at_segments = method != LV_TRAVEL_INTEGRATOR_ERK;
-  for (;;) {
-    /* next stop: segment boundary, sample instant or the end */
-    while (k_seg < 8 && c.prof.t_seg[k_seg] <= t * (1.0 + 1e-14) + 1e-12) k_seg++;
-    double t_stop = t_end;
-    bool is_sample = false;
-    if (k_seg < 8 && c.prof.t_seg[k_seg] < t_stop) t_stop = c.prof.t_seg[k_seg];
-    if (ts > 0.0 && ts * (double)k_samp <= t_stop) {
-      t_stop = ts * (double)k_samp;
-      is_sample = true;
-    }
-    int at_stop = 0;
-    while (!at_stop) {
-      int flag = trv_integ_step(&ig, t_stop, &t, &at_stop);
-      if (flag < 0) {
-        st = lv_error_set(err, LV_ERR_NUMERIC, "travel: %s failed (flag %d: %s) at t = %.9g s",
-                          lv_travel_integrator_name(method), flag,
-                          trv_integ_flag_name(&ig, flag), t);
-        goto done;
-      }
-      while (k_out < n_out) {
-        const double tk = (k_out + 1 == n_out) ? t_end : (double)k_out / opt.rate;
-        if (tk > t) break;
-        if (trv_integ_dky(&ig, tk, 0) != 0 ||
-            (!opt.accel_from_rhs && trv_integ_dky(&ig, tk, 1) != 0)) {
-          st = lv_error_set(err, LV_ERR_NUMERIC, "travel: dense output failed at t = %g", tk);
-          goto done;
-        }
-        record(&c, tk, N_VGetArrayPointer(ig.yout),
-               opt.accel_from_rhs ? NULL : N_VGetArrayPointer(ig.ydout), res, k_out++, &et);
-      }
-    }
-    if (k_out >= n_out || t >= t_end) break;
-    double *yp = N_VGetArrayPointer(ig.y);
-    if (is_sample) {
-      /* discrete controller sample: new holds, integrators step */
-      lv_drive_state dst;
-      lv_drive_output out;
-      lv_drive_car_motion mo;
-      drive_eval(&c, t, yp, &dst, &out, &mo);
-      lv_drive_input in = {0};
-      in.t = t;
-      in.theta_m = yp[0] / rad;
-      in.omega_m = yp[c.nd] / rad;
-      in.omega_ref = mo.speed * c.spc;
-      lv_drive_sample(&c.par, &c.st, &in);
-      lv_drive_state_to_array(&c.par, &c.st, yp + 2 * c.nd);
-      k_samp++;
-    }
-    if (is_sample || restart_at_segments) {
-      trv_integ_stats(&ig, &res->summary);
-      if (trv_integ_restart(&ig, t) != 0) {
-        st = lv_error_set(err, LV_ERR_NUMERIC, "travel: integrator restart failed at t = %g", t);
-        goto done;
-      }
-    }
-  }
-  if (k_out < n_out) {
-    st = lv_error_set(err, LV_ERR_NUMERIC, "travel: %zu of %zu samples written", k_out, n_out);
-    goto done;
-  }
-  lv_travel_summarise(res, &et);
-  lv_travel_summary *s = &res->summary;
-  trv_integ_stats(&ig, s);
-  s->n_states = c.ny;
-  res->restarts = (size_t)ig.n_restarts;
+  const trv_run run = {
+      .model = {.name = "travel", .ny = c.ny, .rhs = trv_sim_rhs, .user = &c,
+                .prec_create = prec_create, .prec_free = prec_free,
+                .prec_setup = trv_prec_setup, .prec_solve = trv_prec_solve},
+      .kind = (int)method, .max_order = max_order,
+      .h_max = h_max, .rtol = opt.rtol, .y0 = y0, .atol = atol, .grid = grid,
+      .drive = {&c.par, &c.prof, &c.st, c.nd, c.spc, c.mech.radius},
+      .dense_derivative = !opt.accel_from_rhs, .record = record};
+  st = trv_run_integrate(&run, res, err);
 done:
-  trv_integ_free(&ig);
   free(y0);
   free(c.qdd);
   trv_mech_free(&c.mech);

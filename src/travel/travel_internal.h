@@ -1,5 +1,6 @@
 /* Internal interface of the travel module: the non-stationary rope
- * mechanics (mechanics.c) used by the simulation driver (simulate.c), the
+ * mechanics (mechanics.c) used by the simulation (simulate.c, running the
+ * shared travel loop of driver.h), the
  * linearisation (linear.c) and the static equilibrium. Derivation and
  * notation: docs/model-travel.md. */
 #ifndef LIFTVIB_TRAVEL_INTERNAL_H
@@ -17,6 +18,7 @@
 #include "liftvib/model.h"
 #include "liftvib/status.h"
 #include "liftvib/travel.h"
+#include "driver.h"
 
 /* One rope side: the unstretched length is l = l0 - kappa * rho; the
  * elongation field has nodal values w_1..w_n (n = N + 1, node n is the end
@@ -157,48 +159,6 @@ int trv_prec_setup(double t, N_Vector y, N_Vector fy, sunbooleantype jok, sunboo
 int trv_prec_solve(double t, N_Vector y, N_Vector fy, N_Vector r, N_Vector z, double gamma,
                    double delta, int lr, void *user);
 
-/* ---- integrators (integrator.c) -------------------------------------- */
-
-/* The methods behind lv_travel_integrator (resolved, never AUTO). */
-typedef struct {
-  int kind;             /* LV_TRAVEL_INTEGRATOR_* */
-  int max_order;        /* BDF only */
-  SUNContext sctx;
-  void *mem;
-  N_Vector y, yout, ydout, atol;
-  SUNMatrix A;
-  SUNLinearSolver LS;
-  double h_last;        /* s, last step taken (restarts begin with it) */
-  long n_restarts;
-  /* explicit method: cubic Hermite dense output over the last step [t0, t1]
-   * from the end values and slopes (ARKODE's own costs ~100 ns a call) */
-  trv_sim *sim;
-  double ht0, ht1, *hy0, *hf0, *hy1, *hf1, *hmem;
-  double dky_t; /* time of the last Hermite evaluation */
-} trv_integ;
-
-/* Creates the integrator for the state y0 (ny values copied) at t0; h_max
- * caps the step (besides LV_TRAVEL_MAX_STEP; the explicit method's
- * stability limit). */
-lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max, trv_sim *sim,
-                           const double *y0, double t0, double rtol, const double *atol,
-                           lv_error *err);
-/* One internal step towards t_stop (never beyond). *t gets the time
- * reached, *at_stop whether it is t_stop; the state is in ig->y. Returns 0 or
- * the (negative) SUNDIALS flag. */
-int trv_integ_step(trv_integ *ig, double t_stop, double *t, int *at_stop);
-/* Dense output at t within the last step: the state into ig->yout (k = 0)
- * or its time derivative into ig->ydout (k = 1). Returns 0 or a flag. */
-int trv_integ_dky(trv_integ *ig, double t, int k);
-/* Restart at (t, ig->y) after an input discontinuity. */
-int trv_integ_restart(trv_integ *ig, double t);
-/* Adds the counters since the last call to the summary. */
-void trv_integ_stats(trv_integ *ig, lv_travel_summary *s);
-void trv_integ_free(trv_integ *ig);
-const char *trv_integ_method(int kind);
-/* Stability limits |h lambda| of the explicit method on the imaginary and
- * the negative real axis. */
-void trv_erk_stability(double *imag_limit, double *real_limit);
-const char *trv_integ_flag_name(const trv_integ *ig, int flag);
+/* integrators and the travel loop shared with the DPM: driver.h */
 
 #endif
