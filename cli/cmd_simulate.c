@@ -42,7 +42,8 @@ static const char *HELP =
     "                          (GMRES with that matrix as preconditioner); or erk (explicit\n"
     "                          Runge-Kutta at its stability limit, N <= 2 only, ~2x faster\n"
     "                          for the 5-DOF model; the default for N <= 2 with discrete\n"
-    "                          control, control.sample_rate > 0)\n"
+    "                          control, control.sample_rate > 0). --model dpm: bdf or erk\n"
+    "                          (default: erk with discrete control, else bdf)\n"
     "  --no-ripple             leave the installation's torque ripple out\n"
     "  --no-modal-damping      point dampers only (guides, sheave): leave out the modal\n"
     "                          ratio's excess, in both models (docs/model-damping.md)\n"
@@ -135,6 +136,7 @@ static int simulate_compare(const lv_installation *inst, const lv_travel_options
     g.ripple = opt->ripple;
     g.modal_damping = opt->modal_damping;
     g.t_end = opt->t_end;
+    g.integrator = opt->integrator; /* auto, bdf or erk: checked by the caller */
     if (st == LV_OK) st = lv_galerkin_simulate(inst, &g, &r[k], &err);
     else memset(&r[k], 0, sizeof r[k]);
     if (k == 2 && st == LV_ERR_NUMERIC) {
@@ -249,6 +251,13 @@ int cmd_simulate(int argc, char **argv) {
     cli_error("simulate", "--modes applies to --model dpm");
     return CLI_BAD_INPUT;
   }
+  if ((dpm || compare) && opt.integrator != LV_TRAVEL_INTEGRATOR_AUTO &&
+      opt.integrator != LV_TRAVEL_INTEGRATOR_BDF && opt.integrator != LV_TRAVEL_INTEGRATOR_ERK) {
+    cli_error("simulate",
+              "--integrator %s needs the LPM's structured preconditioner; with %s use bdf or erk",
+              lv_travel_integrator_name(opt.integrator), dpm ? "--model dpm" : "--compare");
+    return CLI_BAD_INPUT;
+  }
   if (optind + 1 < argc) {
     cli_error("simulate", "more than one installation file given ('%s', '%s')", argv[optind],
               argv[optind + 1]);
@@ -272,6 +281,7 @@ int cmd_simulate(int argc, char **argv) {
     gopt.modal_damping = opt.modal_damping;
     gopt.t_end = opt.t_end;
     gopt.max_order = opt.max_order;
+    gopt.integrator = opt.integrator;
     st = lv_galerkin_simulate(&inst, &gopt, &res, &err);
   } else {
     st = lv_travel_simulate(&inst, &opt, &res, &err);
