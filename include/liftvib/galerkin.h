@@ -38,7 +38,7 @@ typedef struct {
   bool ripple;          /* default true */
   double t_end;         /* s; <= 0: the whole profile */
   bool energy;          /* keep the energy residual column; default true */
-  int max_order;        /* BDF order 1..5; 0: automatic (2, A-stable) */
+  int max_order;        /* BDF order 1..5; 0: automatic (5) */
   bool modal_damping;   /* add the excess of the modal ratio over the point dampers'
                            modal share (docs/model-travel-dpm.md s. 6); default true */
   double table_tol;     /* relative interpolation error bound of the modal table;
