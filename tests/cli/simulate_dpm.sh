@@ -1,7 +1,8 @@
 #!/bin/bash
 # liftvib simulate --model dpm: summary JSON names the model, CSV columns as
 # for the LPM, bad --modes rejected with exit 2, --compare writes the figure
-# with DPM n = 5 on the lab rig.
+# with DPM n = 5 on the lab rig; --integrator erk|bdf accepted for the DPM (the
+# solver object names it), the structured kinds (LPM only) exit 2 naming the option.
 set -euo pipefail
 BIN=$1; SRC=$2; OUT=$3
 mkdir -p "$OUT"
@@ -19,6 +20,17 @@ set +e
 "$BIN" simulate --modes 3 > /dev/null 2>&1; rc=$?
 set -e
 [ "$rc" -eq 2 ]
+"$BIN" simulate --model dpm --modes 2 --duration 1 --integrator erk --json "$OUT/erk.json" > /dev/null
+grep -q '"integrator": "erk"' "$OUT/erk.json"
+"$BIN" simulate --model dpm --modes 2 --duration 1 --json "$OUT/auto.json" > /dev/null
+grep -q '"integrator": "bdf"' "$OUT/auto.json" # continuous control: BDF
+for kind in bdf-structured bdf-gmres; do
+  set +e
+  "$BIN" simulate --model dpm --duration 1 --integrator $kind > /dev/null 2> "$OUT/err.txt"; rc=$?
+  set -e
+  [ "$rc" -eq 2 ]
+  grep -q 'integrator' "$OUT/err.txt"
+done
 "$BIN" simulate "$SRC/examples/lab-1to1.yaml" --compare "$OUT/cmp" --duration 2 > "$OUT/cmp.txt" 2>&1
 [ -s "$OUT/cmp-compare.png" ]
 grep -q 'DPM n=2' "$OUT/cmp.txt"
