@@ -17,6 +17,7 @@ typedef struct {
   lv_drive_state st;
   size_t nd, ndrive, ny;
   double spc;
+  trv_drive_link drive; /* par, prof, st, nd, spc and the radius for the driver */
   double qdd[LV_GALERKIN_MAX_MODES];
 } sim_ctx;
 
@@ -37,14 +38,8 @@ lv_galerkin_options lv_galerkin_options_default(void) {
 
 static void drive_eval(sim_ctx *c, double t, const double *y, lv_drive_state *dst,
                        lv_drive_output *out, lv_drive_car_motion *mo) {
-  const double *q = y, *qd = y + c->nd;
-  lv_drive_state_from_array(&c->par, y + 2 * c->nd, &c->st);
-  lv_drive_profile_car(&c->prof, t, mo);
-  lv_drive_input in = {0};
-  in.t = t;
-  in.theta_m = q[0] / c->mech.radius;
-  in.omega_m = qd[0] / c->mech.radius;
-  in.omega_ref = mo->speed * c->spc;
+  lv_drive_input in;
+  trv_drive_inputs(&c->drive, t, y, &in, mo);
   lv_drive_derivatives(&c->par, &c->st, &in, dst, out);
 }
 
@@ -247,6 +242,7 @@ lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_op
   }
   c.spc = lv_drive_shaft_per_car(&c.par);
   c.nd = c.mech.nd;
+  c.drive = (trv_drive_link){&c.par, &c.prof, &c.st, c.nd, c.spc, c.mech.radius};
   c.ndrive = lv_drive_ode_size(&c.par);
   c.ny = 2 * c.nd + c.ndrive + 2;
   res->profile = c.prof;
@@ -294,7 +290,7 @@ lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_op
                        .y0 = y0,
                        .atol = atol,
                        .grid = grid,
-                       .drive = {&c.par, &c.prof, &c.st, c.nd, c.spc, c.mech.radius},
+                       .drive = c.drive,
                        .record = record};
   st = trv_run_integrate(&run, res, err);
 done:

@@ -46,17 +46,23 @@ lv_status trv_output_grid(const char *name, double t_total, double rate, trv_gri
   return LV_OK;
 }
 
+void trv_drive_inputs(const trv_drive_link *d, double t, const double *y, lv_drive_input *in,
+                      lv_drive_car_motion *mo) {
+  lv_drive_state_from_array(d->par, y + 2 * d->nd, d->st);
+  lv_drive_profile_car(d->prof, t, mo);
+  *in = (lv_drive_input){0};
+  in->t = t;
+  in->theta_m = y[0] / d->radius;
+  in->omega_m = y[d->nd] / d->radius;
+  in->omega_ref = mo->speed * d->spc;
+}
+
 /* Discrete controller sample at (t, y): new holds from the measured
  * rotation and the reference, written back into y's drive states. */
 static void controller_sample(const trv_drive_link *d, double t, double *y) {
-  lv_drive_state_from_array(d->par, y + 2 * d->nd, d->st);
   lv_drive_car_motion mo;
-  lv_drive_profile_car(d->prof, t, &mo);
-  lv_drive_input in = {0};
-  in.t = t;
-  in.theta_m = y[0] / d->radius;
-  in.omega_m = y[d->nd] / d->radius;
-  in.omega_ref = mo.speed * d->spc;
+  lv_drive_input in;
+  trv_drive_inputs(d, t, y, &in, &mo);
   lv_drive_sample(d->par, d->st, &in);
   lv_drive_state_to_array(d->par, d->st, y + 2 * d->nd);
 }

@@ -112,6 +112,13 @@ typedef struct {
   double spc, radius;           /* shaft speed per car speed; sheave radius, m */
 } trv_drive_link;
 
+/* The drive's inputs at (t, y), the same for the right-hand sides and the
+ * controller samples: y's drive states into d->st, the car's reference
+ * motion into mo, the measured shaft angle and speed and the speed
+ * reference into in. */
+void trv_drive_inputs(const trv_drive_link *d, double t, const double *y, lv_drive_input *in,
+                      lv_drive_car_motion *mo);
+
 /* Output sample k of res at t from the state y; yd is the dense output's
  * time derivative or NULL (at t = 0, or without dense_derivative). The
  * energies go to et (lv_travel_energy_record). */

@@ -34,14 +34,8 @@ lv_travel_options lv_travel_options_default(void) {
 /* Drive inputs and outputs at (t, y); fills c->st's ODE fields. */
 static void drive_eval(sim_ctx *c, double t, const double *y, lv_drive_state *dst,
                        lv_drive_output *out, lv_drive_car_motion *mo) {
-  const double *q = y, *qd = y + c->nd;
-  lv_drive_state_from_array(&c->par, y + 2 * c->nd, &c->st);
-  lv_drive_profile_car(&c->prof, t, mo);
-  lv_drive_input in = {0};
-  in.t = t;
-  in.theta_m = q[0] / c->mech.radius;
-  in.omega_m = qd[0] / c->mech.radius;
-  in.omega_ref = mo->speed * c->spc;
+  lv_drive_input in;
+  trv_drive_inputs(&c->drive, t, y, &in, mo);
   lv_drive_derivatives(&c->par_core, &c->st, &in, dst, out);
   out->torque_ripple = trv_ripple_eval(&c->ripple, in.theta_m, c->st.i_q, t);
   out->torque += out->torque_ripple;
@@ -321,6 +315,7 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
   trv_ripple_init(&c.ripple, &c.par);
   c.spc = lv_drive_shaft_per_car(&c.par);
   c.nd = c.mech.ndof;
+  c.drive = (trv_drive_link){&c.par, &c.prof, &c.st, c.nd, c.spc, c.mech.radius};
   c.ndrive = lv_drive_ode_size(&c.par);
   c.ny = 2 * c.nd + c.ndrive + 2;
   res->profile = c.prof;
@@ -366,7 +361,7 @@ lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_option
                 .prec_setup = trv_prec_setup, .prec_solve = trv_prec_solve},
       .kind = (int)method, .max_order = max_order,
       .h_max = h_max, .rtol = opt.rtol, .y0 = y0, .atol = atol, .grid = grid,
-      .drive = {&c.par, &c.prof, &c.st, c.nd, c.spc, c.mech.radius},
+      .drive = c.drive,
       .dense_derivative = !opt.accel_from_rhs, .record = record};
   st = trv_run_integrate(&run, res, err);
 done:

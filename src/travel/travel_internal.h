@@ -143,6 +143,7 @@ typedef struct {
   lv_drive_state st; /* held outputs (discrete control) live here */
   size_t nd, ndrive, ny;
   double spc; /* shaft speed per car speed */
+  trv_drive_link drive; /* par, prof, st, nd, spc and the radius for the driver */
   double *qdd;
   trv_prec *prec; /* preconditioner of the GMRES method (precond.c), else unused */
 } trv_sim;
