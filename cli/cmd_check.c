@@ -5,12 +5,14 @@
  * the motor constants and the ripple terms with their frequencies at the
  * travel speed. Warnings go to stderr (and into the JSON). */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cli.h"
 #include "commands.h"
 #include "liftvib/json.h"
+#include "liftvib/travel.h"
 
 static const char *CMD = "check";
 
@@ -28,9 +30,10 @@ static void usage(FILE *out) {
 }
 
 /* Rope speed at the sheave for a car speed: twice the car speed for 2:1. */
-/* damping.modal_modes as both travel models use it (0: the default) */
+/* damping.modal_modes as both travel models read it (the rule's own count,
+ * 0 meaning the default) */
 static int modal_modes(const lv_installation *in) {
-  return in->damping.modal_modes > 0 ? in->damping.modal_modes : LV_DAMPING_MODAL_MODES_DEFAULT;
+  return (int)lv_travel_modal_count(in, SIZE_MAX);
 }
 
 static double rope_speed(const lv_installation *in, double car_speed) {
