@@ -21,6 +21,16 @@ static double max_abs(const lv_travel_result *r, const double *x, const double *
   return m;
 }
 
+/* The variants the rest and cruise checks run: n = 2, 3 modes with both
+ * integrators of the shared driver, without ripple. */
+static lv_galerkin_options no_ripple_variant(int n, int erk) {
+  lv_galerkin_options o = lv_galerkin_options_default();
+  o.ripple = false;
+  o.modes = n;
+  o.integrator = erk ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
+  return o;
+}
+
 /* Exact static equilibrium in the Ritz space, drive in steady state: nothing
  * moves (bound 1e-6 m/s^2 as for the LPM; expected rounding). The holding
  * torque is the rigid out-of-balance (eq 5.47) to the strain order m g / EA. */
@@ -29,12 +39,8 @@ static void test_rest(void **state) {
   lv_installation in;
   lv_installation_default(&in);
   for (int variant = 0; variant < 4; variant++) {
-    /* n = 2, 3 with both integrators of the shared driver */
     const int n = 2 + variant / 2, erk = variant % 2;
-    lv_galerkin_options o = lv_galerkin_options_default();
-    o.ripple = false;
-    o.modes = n;
-    o.integrator = erk ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
+    lv_galerkin_options o = no_ripple_variant(n, erk);
     o.t_end = 0.45; /* inside the first dwell */
     lv_travel_result r;
     run(&in, &o, &r);
@@ -60,12 +66,8 @@ static void test_cruise(void **state) {
   lv_installation in;
   lv_installation_default(&in);
   for (int variant = 0; variant < 4; variant++) {
-    /* n = 2, 3 with both integrators of the shared driver */
     const int n = 2 + variant / 2, erk = variant % 2;
-    lv_galerkin_options o = lv_galerkin_options_default();
-    o.ripple = false;
-    o.modes = n;
-    o.integrator = erk ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
+    lv_galerkin_options o = no_ripple_variant(n, erk);
     lv_travel_result r;
     run(&in, &o, &r);
     const lv_travel_summary *s = &r.summary;
