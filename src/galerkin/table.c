@@ -20,6 +20,7 @@
 
 #include "liftvib/modal.h"
 #include "liftvib/network.h"
+#include "liftvib/travel.h"
 #include "galerkin_internal.h"
 
 #define GQ 64          /* Gauss points per side */
@@ -370,16 +371,15 @@ static void integrals(const builder *b, const gk_layout *L, double rho, const sh
     }
     (void)kap;
   }
-  /* modal damping: the excess of 2 zeta omega over the point dampers' modal share */
-  const double zeta = in->damping.modal_ratio;
+  /* modal damping: the excess of 2 zeta omega over the point dampers' modal
+   * share, by the rule both travel models use (tabulated for diagnostics
+   * and the error measure; mech.c applies the rule to the interpolated
+   * frequency and body values itself) */
   double *CM = v + gk_cm(L), *W = v + gk_w(L);
   for (size_t j = 0; j < m; j++) {
     const shape *s = &cen[j];
     const double vc = s->delta - s->psi1[0], vw = -s->delta - s->psi1[1];
-    const double cpt = in->damping.car_guides * vc * vc +
-                       in->damping.counterweight_guides * vw * vw +
-                       in->damping.sheave * s->delta * s->delta;
-    CM[j] = fmax(0.0, 2.0 * zeta * s->omega - cpt);
+    CM[j] = lv_travel_modal_excess(in, s->omega, s->delta, vc, vw);
     W[j] = s->omega;
   }
 }
