@@ -400,14 +400,7 @@ static void test_fe_converges_at_second_order(void **state) {
 static void test_fe_richardson_agrees_with_dpm(void **state) {
   (void)state;
   lv_network net = lab_net(3.7);
-  lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 8, false);
-  lv_modes f1 = test_solve_modes(&net, LV_MODAL_FE, 200, 8, false);
-  lv_modes f2 = test_solve_modes(&net, LV_MODAL_FE, 400, 8, false);
-  for (size_t i = 1; i < 8; i++) {
-    double rich = (4.0 * f2.frequency_hz[i] - f1.frequency_hz[i]) / 3.0;
-    assert_close(rich, d.frequency_hz[i], 2e-9, 0.0);
-  }
-  lv_modes_free(&d), lv_modes_free(&f1), lv_modes_free(&f2);
+  test_richardson_agrees_with_dpm(&net, 8, 2e-9);
 }
 
 /* LPM: the half segments next to the bodies carry no rope mass, an O(h)

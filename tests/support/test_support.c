@@ -42,6 +42,17 @@ lv_modes test_solve_modes(const lv_network *net, lv_modal_model model, int eleme
   return m;
 }
 
+void test_richardson_agrees_with_dpm(const lv_network *net, size_t count, double rel_tol) {
+  lv_modes d = test_solve_modes(net, LV_MODAL_DPM, 0, count, false);
+  lv_modes f1 = test_solve_modes(net, LV_MODAL_FE, 200, count, false);
+  lv_modes f2 = test_solve_modes(net, LV_MODAL_FE, 400, count, false);
+  for (size_t i = 1; i < count; i++) {
+    double rich = (4.0 * f2.frequency_hz[i] - f1.frequency_hz[i]) / 3.0;
+    assert_close(rich, d.frequency_hz[i], rel_tol, 0.0);
+  }
+  lv_modes_free(&d), lv_modes_free(&f1), lv_modes_free(&f2);
+}
+
 double test_brent(double (*f)(double, void *), void *p, double lo, double hi) {
   gsl_function F = {f, p};
   gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);

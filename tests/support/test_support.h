@@ -27,6 +27,12 @@ int test_close(double a, double b, double rel_tol, double abs_floor);
 lv_modes test_solve_modes(const lv_network *net, lv_modal_model model, int elements, size_t count,
                           bool shapes);
 
+/* Richardson extrapolation of FE solutions with 200 and 400 elements per
+ * span removes the h^2 term; the O(h^4) rest is below 1e-9 for the lab
+ * rigs, so the elastic DPM frequencies (modes 1..count-1) must agree with it
+ * to rel_tol: an independent check of the DPM's accuracy. */
+void test_richardson_agrees_with_dpm(const lv_network *net, size_t count, double rel_tol);
+
 /* Root of f in [lo, hi] (a sign change is asserted) by GSL's Brent, to 1e-15. */
 double test_brent(double (*f)(double, void *), void *p, double lo, double hi);
 
