@@ -32,8 +32,13 @@ typedef enum { LV_COORD_TRANSLATION, LV_COORD_ROTATION } lv_coord_kind;
 
 typedef struct {
   char name[48];      /* e.g. "car", "sheave" */
-  lv_coord_kind kind; /* translation (m, up positive) or rotation (rad) */
+  lv_coord_kind kind; /* translation (m, up positive: every translation is vertical) or
+                         rotation (rad) */
   double mass;        /* kg for translation, kg m^2 for rotation */
+  double damper;      /* viscous damper on the coordinate's velocity: kg/s for a
+                         translation (guides), N m s/rad for a rotation (a rim damper c
+                         of a pulley of radius r is c r^2); used by the travel model,
+                         not by the undamped stationary solvers; 0 by default */
 } lv_network_coord;
 
 typedef struct {
@@ -49,6 +54,13 @@ typedef struct {
   double linear_density;  /* mu, kg/m */
   double path_start;   /* material coordinate s of end 0 along the rope path, m */
   lv_span_end end[2];
+  /* Geometry for gravity (travel model; the stationary solvers do not need it):
+   * the direction cosine of the span's axis x with the vertical (+1: x runs up,
+   * -1: down, 0: horizontal) and the height of end 0 at the build position, m,
+   * relative to the traction sheave's contacts (height 0). Set by
+   * lv_network_place_span; 0 and 0 by default. */
+  double up;
+  double height0;
 } lv_network_span;
 
 typedef struct {
@@ -73,6 +85,10 @@ void lv_network_init(lv_network *net);
 int lv_network_add_coord(lv_network *net, const char *name, lv_coord_kind kind, double mass);
 int lv_network_add_span(lv_network *net, const char *name, double length, double ea, double mu,
                         double path_start, lv_span_end end0, lv_span_end end1);
+/* Geometry of span k for gravity (see lv_network_span) and the damper of
+ * coordinate c (see lv_network_coord). */
+void lv_network_place_span(lv_network *net, int k, double up, double height0);
+void lv_network_damp_coord(lv_network *net, int c, double damper);
 lv_span_end lv_span_end_fixed(void);
 lv_span_end lv_span_end_one(int coord, double coef);
 lv_span_end lv_span_end_two(int coord0, double coef0, int coord1, double coef1);

@@ -30,6 +30,15 @@ int lv_network_add_span(lv_network *net, const char *name, double length, double
   return (int)net->n_spans++;
 }
 
+void lv_network_place_span(lv_network *net, int k, double up, double height0) {
+  net->spans[k].up = up;
+  net->spans[k].height0 = height0;
+}
+
+void lv_network_damp_coord(lv_network *net, int c, double damper) {
+  net->coords[c].damper = damper;
+}
+
 lv_span_end lv_span_end_fixed(void) {
   lv_span_end e = {0, {-1, -1}, {0.0, 0.0}};
   return e;

@@ -30,9 +30,16 @@ lv_status lv_network_build_1to1(const lv_installation *inst, const lv_position *
                                 inst->counterweight.mass);
   int sh = lv_network_add_coord(net, "sheave", LV_COORD_ROTATION, inst->sheave.inertia);
   int car = lv_network_add_coord(net, "car", LV_COORD_TRANSLATION, inst->car.mass);
-  lv_network_add_span(net, "counterweight side", lw, ea, mu, 0.0, lv_span_end_one(cw, 1.0),
-                      lv_span_end_one(sh, -r));
-  lv_network_add_span(net, "car side", lc, ea, mu, lw, lv_span_end_one(sh, -r),
-                      lv_span_end_one(car, -1.0));
+  int sw = lv_network_add_span(net, "counterweight side", lw, ea, mu, 0.0,
+                               lv_span_end_one(cw, 1.0), lv_span_end_one(sh, -r));
+  int sc = lv_network_add_span(net, "car side", lc, ea, mu, lw, lv_span_end_one(sh, -r),
+                               lv_span_end_one(car, -1.0));
+  /* heights relative to the sheave contacts: the counterweight side runs up
+   * from the counterweight, the car side down from the sheave */
+  lv_network_place_span(net, sw, 1.0, -lw);
+  lv_network_place_span(net, sc, -1.0, 0.0);
+  lv_network_damp_coord(net, cw, inst->damping.counterweight_guides);
+  lv_network_damp_coord(net, sh, inst->damping.sheave * r * r);
+  lv_network_damp_coord(net, car, inst->damping.car_guides);
   return lv_network_check(net, err);
 }

@@ -56,16 +56,24 @@ lv_status lv_network_build_2to1(const lv_installation *inst, const lv_position *
   int wp = lv_network_add_coord(net, "counterweight pulley", LV_COORD_ROTATION,
                                 inst->counterweight.pulley.inertia);
   double s = 0.0;
-  lv_network_add_span(net, "car anchor side", l1, ea, mu, s, lv_span_end_fixed(),
-                      lv_span_end_two(car, -1.0, cp, r1));
+  int s1 = lv_network_add_span(net, "car anchor side", l1, ea, mu, s, lv_span_end_fixed(),
+                               lv_span_end_two(car, -1.0, cp, r1));
   s += l1;
-  lv_network_add_span(net, "car sheave side", l1 + h, ea, mu, s, lv_span_end_two(car, 1.0, cp, r1),
-                      lv_span_end_one(sh, r));
+  int s2 = lv_network_add_span(net, "car sheave side", l1 + h, ea, mu, s,
+                               lv_span_end_two(car, 1.0, cp, r1), lv_span_end_one(sh, r));
   s += l1 + h;
-  lv_network_add_span(net, "counterweight sheave side", l2 + h, ea, mu, s, lv_span_end_one(sh, r),
-                      lv_span_end_two(cw, -1.0, wp, r2));
+  int s3 = lv_network_add_span(net, "counterweight sheave side", l2 + h, ea, mu, s,
+                               lv_span_end_one(sh, r), lv_span_end_two(cw, -1.0, wp, r2));
   s += l2 + h;
-  lv_network_add_span(net, "counterweight anchor side", l2, ea, mu, s,
-                      lv_span_end_two(cw, 1.0, wp, r2), lv_span_end_fixed());
+  int s4 = lv_network_add_span(net, "counterweight anchor side", l2, ea, mu, s,
+                               lv_span_end_two(cw, 1.0, wp, r2), lv_span_end_fixed());
+  /* heights relative to the sheave contacts (anchors h below them) */
+  lv_network_place_span(net, s1, -1.0, -h);
+  lv_network_place_span(net, s2, 1.0, -h - l1);
+  lv_network_place_span(net, s3, -1.0, 0.0);
+  lv_network_place_span(net, s4, 1.0, -h - l2);
+  lv_network_damp_coord(net, car, inst->damping.car_guides);
+  lv_network_damp_coord(net, sh, inst->damping.sheave * r * r);
+  lv_network_damp_coord(net, cw, inst->damping.counterweight_guides);
   return lv_network_check(net, err);
 }
