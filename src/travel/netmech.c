@@ -1,0 +1,491 @@
+/* Non-stationary rope-network mechanics: the span terms of Lagrange's
+ * equations and the bordered solve (netmech.h; derivation:
+ * docs/model-travel-network.md, sections 2-5).
+ *
+ * Per span, with local dofs p = [X0, X1, F0, F1 | W_1..W_{n-1}], the velocity
+ * of the rope along the span's axis is
+ *     v(xi) = X0' + F0' + sum_j W_j' phi_j + g c,
+ *     g = E' / l (strain, constant per element), c = (1 - xi) F0' + xi F1',
+ * i.e. v = sum_b Phi_b p_b' with Phi_b = A_b + g C_b. T = (mu l / 2) int v^2,
+ * and Lagrange's equations give M p'' + h = -dV/dp with M = mu l int Phi Phi and
+ *     h_b = mu l' int v Phi_b + mu l g' int (c Phi_b + v C_b)
+ *           - (mu / 2) dl/dp_b int v^2 - mu l G_b int v c,     G_b = dg/dp_b.
+ * Every integrand is a product of at most three functions linear on the
+ * element: the integrals below are exact. */
+#include "netmech.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SPAN_ARRAYS (7 + 2 * NM_NB)
+
+static double map_value(const nm_map *mp, const double *q) {
+  double s = 0.0;
+  for (int t = 0; t < mp->n; t++) s += mp->coef[t] * q[mp->coord[t]];
+  return s;
+}
+
+/* The rim radius of rotation coordinate c: |coef| of its attachments, which
+ * must agree (one rigid pulley). 0 when unattached or inconsistent. */
+static double rotation_radius(const lv_network *net, int c) {
+  double r = 0.0;
+  for (size_t k = 0; k < net->n_spans; k++)
+    for (int e = 0; e < 2; e++)
+      for (int t = 0; t < net->spans[k].end[e].n_terms; t++) {
+        if (net->spans[k].end[e].coord[t] != c) continue;
+        double a = fabs(net->spans[k].end[e].coef[t]);
+        if (r == 0.0) r = a;
+        else if (fabs(a - r) > 1e-12 * r) return 0.0;
+      }
+  return r;
+}
+
+/* Splits an end's attachment into its translation (contact) and rotation
+ * (material flow) parts on the scaled coordinates. */
+static void split_end(const nm_mech *m, const lv_span_end *end, nm_map *x, nm_map *f) {
+  memset(x, 0, sizeof *x);
+  memset(f, 0, sizeof *f);
+  for (int t = 0; t < end->n_terms; t++) {
+    const int c = end->coord[t];
+    nm_map *dst = m->translation[c] ? x : f;
+    const double coef = m->translation[c] ? end->coef[t] : end->coef[t] / m->radius[c];
+    dst->coord[dst->n] = c;
+    dst->coef[dst->n] = coef;
+    dst->n++;
+  }
+}
+
+static lv_status init_coords(nm_mech *m, const lv_network *net, lv_error *err) {
+  for (size_t c = 0; c < net->n_coords; c++) {
+    const lv_network_coord *nc = &net->coords[c];
+    snprintf(m->names[c], sizeof m->names[c], "%s", nc->name);
+    m->translation[c] = nc->kind == LV_COORD_TRANSLATION;
+    if (m->translation[c]) {
+      m->mass[c] = nc->mass;
+      m->damper[c] = nc->damper;
+      continue;
+    }
+    const double r = rotation_radius(net, (int)c);
+    if (!(r > 0.0))
+      return lv_error_set(err, LV_ERR_INPUT,
+                          "travel: rotation '%s' must carry rope at one radius", nc->name);
+    m->radius[c] = r;
+    m->mass[c] = nc->mass / (r * r);
+    m->damper[c] = nc->damper / (r * r);
+  }
+  m->sheave = lv_network_find_coord(net, "sheave");
+  m->car = lv_network_find_coord(net, "car");
+  m->cw = lv_network_find_coord(net, "counterweight");
+  if (m->sheave < 0 || m->car < 0 || m->cw < 0 || m->translation[m->sheave])
+    return lv_error_set(err, LV_ERR_INPUT,
+                        "travel: the network needs a 'sheave' rotation, a 'car' and a "
+                        "'counterweight'");
+  return LV_OK;
+}
+
+lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity, lv_error *err) {
+  memset(m, 0, sizeof *m);
+  lv_status st = lv_network_check(net, err);
+  if (st != LV_OK) return st;
+  if (masses < 0)
+    return lv_error_at(err, LV_ERR_INPUT, "", 0, "lpm-masses", "%d must be >= 0", masses);
+  m->nc = net->n_coords;
+  m->ns = net->n_spans;
+  m->g = gravity;
+  st = init_coords(m, net, err);
+  if (st != LV_OK) return st;
+  const size_t ne = (size_t)masses + 1;
+  m->mem = calloc(m->ns * SPAN_ARRAYS * (ne + 1), sizeof(double));
+  if (!m->mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
+  size_t off = m->nc;
+  for (size_t k = 0; k < m->ns; k++) {
+    const lv_network_span *ns = &net->spans[k];
+    nm_span *s = &m->span[k];
+    split_end(m, &ns->end[0], &s->map[NM_X0], &s->map[NM_F0]);
+    split_end(m, &ns->end[1], &s->map[NM_X1], &s->map[NM_F1]);
+    for (int b = 0; b < NM_NB; b++)
+      if (s->map[b].n > 0) s->act[s->nb++] = b;
+    s->l0 = ns->length;
+    s->mu = ns->linear_density;
+    s->ea = ns->axial_stiffness;
+    s->up = ns->up;
+    s->z0 = ns->height0;
+    s->ne = ne;
+    s->h = 1.0 / (double)ne;
+    s->off = off;
+    off += ne - 1;
+    double *p = m->mem + k * SPAN_ARRAYS * (ne + 1);
+    double **arr[7] = {&s->W, &s->Wd, &s->td, &s->to, &s->fi, &s->cp, &s->x};
+    for (int a = 0; a < 7; a++) *arr[a] = p + (size_t)a * (ne + 1);
+    for (int b = 0; b < NM_NB; b++) {
+      s->mb[b] = p + (size_t)(7 + b) * (ne + 1);
+      s->y[b] = p + (size_t)(7 + NM_NB + b) * (ne + 1);
+    }
+  }
+  m->ndof = off;
+  return LV_OK;
+}
+
+void nm_free(nm_mech *m) {
+  if (!m) return;
+  free(m->mem);
+  m->mem = NULL;
+}
+
+double nm_span_length(const nm_mech *m, size_t k, const double *q) {
+  const nm_span *s = &m->span[k];
+  return s->l0 + map_value(&s->map[NM_F0], q) - map_value(&s->map[NM_F1], q);
+}
+
+/* The span's kinematic state at (q, qd): nodal values W, Wd (0..ne), and the
+ * border rates. Returns the length l. */
+typedef struct {
+  double x0, x1, f0, f1;     /* X0, X1, F0, F1 */
+  double x0d, x1d, f0d, f1d; /* their rates */
+  double l, ld;
+} span_kin;
+
+static void span_state(nm_span *s, const double *q, const double *qd, span_kin *k) {
+  k->x0 = map_value(&s->map[NM_X0], q);
+  k->x1 = map_value(&s->map[NM_X1], q);
+  k->f0 = map_value(&s->map[NM_F0], q);
+  k->f1 = map_value(&s->map[NM_F1], q);
+  k->x0d = qd ? map_value(&s->map[NM_X0], qd) : 0.0;
+  k->x1d = qd ? map_value(&s->map[NM_X1], qd) : 0.0;
+  k->f0d = qd ? map_value(&s->map[NM_F0], qd) : 0.0;
+  k->f1d = qd ? map_value(&s->map[NM_F1], qd) : 0.0;
+  k->l = s->l0 + k->f0 - k->f1;
+  k->ld = k->f0d - k->f1d;
+  const size_t ne = s->ne;
+  s->W[0] = 0.0;
+  s->Wd[0] = 0.0;
+  for (size_t j = 1; j < ne; j++) {
+    s->W[j] = q[s->off + j - 1];
+    s->Wd[j] = qd ? qd[s->off + j - 1] : 0.0;
+  }
+  s->W[ne] = k->x1 - k->x0 - k->f0 + k->f1;
+  s->Wd[ne] = k->x1d - k->x0d - k->f0d + k->f1d;
+}
+
+/* Values at the element's nodes (a, b) of the border shapes Phi_B and of
+ * C_B, and dDeltaW/dp_B, dg/dp_B (times h l) for the element ending at node b. */
+static void border_shapes(int B, int last, double g, double xa, double xb, double *pa,
+                          double *pb, double *qa, double *qb, double *dw) {
+  const double en = last ? 1.0 : 0.0; /* phi_n at node b of the last element */
+  *qa = *qb = 0.0;
+  switch (B) {
+  case NM_X0: *pa = 1.0; *pb = 1.0 - en; *dw = -en; break;
+  case NM_X1: *pa = 0.0; *pb = en; *dw = en; break;
+  case NM_F0:
+    *pa = 1.0 + g * (1.0 - xa);
+    *pb = 1.0 - en + g * (1.0 - xb);
+    *qa = 1.0 - xa;
+    *qb = 1.0 - xb;
+    *dw = -en;
+    break;
+  default: /* NM_F1 */
+    *pa = g * xa;
+    *pb = en + g * xb;
+    *qa = xa;
+    *qb = xb;
+    *dw = en;
+    break;
+  }
+}
+
+/* int over the element (length h) of f g for f, g linear with end values. */
+static double int2(double h, double fa, double fb, double ga, double gb) {
+  return h / 6.0 * (2.0 * fa * ga + fa * gb + fb * ga + 2.0 * fb * gb);
+}
+
+/* The span's mass blocks (td, to interior tridiagonal; mb border columns;
+ * mbb), and, when `forces`, its generalised forces -dV/dp - h (fi interior,
+ * fb border) at the state left by span_state. en accumulates energies. */
+static void span_terms(nm_span *s, const span_kin *k, double g, bool forces, nm_energy *en) {
+  const size_t ne = s->ne;
+  const double h = s->h, l = k->l, ld = k->ld, mu = s->mu, ea = s->ea;
+  const double mul = mu * l, base = k->x0d + k->f0d;
+  memset(s->td, 0, (ne + 1) * sizeof *s->td);
+  memset(s->to, 0, (ne + 1) * sizeof *s->to);
+  memset(s->fi, 0, (ne + 1) * sizeof *s->fi);
+  for (int i = 0; i < s->nb; i++) {
+    const int B = s->act[i];
+    memset(s->mb[B], 0, (ne + 1) * sizeof *s->mb[B]);
+    s->fb[B] = 0.0;
+    for (int j = 0; j < s->nb; j++) s->mbb[B][s->act[j]] = 0.0;
+  }
+  double aw = 0.0, ekin = 0.0, estrain = 0.0;
+  for (size_t e = 0; e < ne; e++) {
+    const size_t a = e, b = e + 1;
+    const int last = b == ne;
+    const double xa = h * (double)a, xb = last ? 1.0 : h * (double)b;
+    const double gs = (s->W[b] - s->W[a]) / (h * l);
+    const double gd = (s->Wd[b] - s->Wd[a]) / (h * l) - gs * ld / l;
+    const double ca = (1.0 - xa) * k->f0d + xa * k->f1d, cb = (1.0 - xb) * k->f0d + xb * k->f1d;
+    const double va = base + s->Wd[a] + gs * ca, vb = base + s->Wd[b] + gs * cb;
+    const double i3 = h / 3.0 * (va * va + va * vb + vb * vb);
+    const double i4 = int2(h, va, vb, ca, cb);
+    const double tension = ea * gs;
+    ekin += 0.5 * mul * i3;
+    estrain += 0.5 * ea * gs * gs * h * l;
+    aw += (last ? 0.5 * h : h) * s->W[b];
+    /* interior-interior mass: mu l h/6 [2 1; 1 2] */
+    if (a >= 1) s->td[a] += mul * h / 3.0;
+    if (!last) s->td[b] += mul * h / 3.0;
+    if (a >= 1 && !last) s->to[a] += mul * h / 6.0;
+    if (forces) {
+      const double g_hl = 1.0 / (h * l);
+      /* interior nodes: Phi = phi, C = 0, G = -+1/(h l), dDeltaW = -+1; the
+       * term -mu l G int v c is +- mu l i4 / (h l) */
+      if (a >= 1) {
+        const double i1 = h / 6.0 * (2.0 * va + vb), i2 = h / 6.0 * (2.0 * ca + cb);
+        s->fi[a] -= mu * ld * i1 + mul * gd * i2 + mul * g_hl * i4 - tension;
+      }
+      if (!last) {
+        const double i1 = h / 6.0 * (va + 2.0 * vb), i2 = h / 6.0 * (ca + 2.0 * cb);
+        s->fi[b] -= mu * ld * i1 + mul * gd * i2 - mul * g_hl * i4 + tension;
+      }
+    }
+    for (int i = 0; i < s->nb; i++) {
+      const int B = s->act[i];
+      double pa, pb, qa, qb, dw;
+      border_shapes(B, last, gs, xa, xb, &pa, &pb, &qa, &qb, &dw);
+      if (a >= 1) s->mb[B][a] += mul * h / 6.0 * (2.0 * pa + pb);
+      if (!last) s->mb[B][b] += mul * h / 6.0 * (pa + 2.0 * pb);
+      for (int j = 0; j < s->nb; j++) {
+        const int C = s->act[j];
+        double ra, rb, sa, sb, dw2;
+        border_shapes(C, last, gs, xa, xb, &ra, &rb, &sa, &sb, &dw2);
+        s->mbb[B][C] += mul * int2(h, pa, pb, ra, rb);
+      }
+      if (!forces) continue;
+      const double dl = B == NM_F0 ? 1.0 : (B == NM_F1 ? -1.0 : 0.0);
+      const double G = dw / (h * l) - dl * gs / l;
+      const double i1 = int2(h, va, vb, pa, pb);
+      const double i2 = int2(h, ca, cb, pa, pb) + int2(h, va, vb, qa, qb);
+      const double hb = mu * ld * i1 + mul * gd * i2 - 0.5 * mu * dl * i3 - mul * G * i4;
+      /* strain: N dDeltaW/dp, and through l: -(EA/2) g^2 h dl/dp */
+      const double dvs = tension * dw - 0.5 * ea * gs * gs * h * dl;
+      s->fb[B] -= hb + dvs;
+    }
+  }
+  /* gravity: V_g = mu g l [z0 + up (X0 + l/2 + sum_j A_j W_j)] */
+  const double mg = mu * g, an = 0.5 * h;
+  const double zbar = s->z0 + s->up * (k->x0 + l + aw);
+  if (forces) {
+    for (size_t j = 1; j < ne; j++) s->fi[j] -= mg * s->up * l * h;
+    for (int i = 0; i < s->nb; i++) {
+      const int B = s->act[i];
+      double dv = 0.0;
+      switch (B) {
+      case NM_X0: dv = mg * s->up * l * (1.0 - an); break;
+      case NM_X1: dv = mg * s->up * l * an; break;
+      case NM_F0: dv = mg * zbar - mg * s->up * l * an; break;
+      default: dv = -mg * zbar + mg * s->up * l * an; break;
+      }
+      s->fb[B] -= dv;
+    }
+  }
+  if (en) {
+    en->kinetic += ekin;
+    en->strain += estrain;
+    en->gravity += mg * l * (s->z0 + s->up * (k->x0 + 0.5 * l + aw));
+  }
+}
+
+/* Thomas on the interior block (nodes 1..ne-1) for the right-hand side r
+ * (overwritten with the solution); cp is scratch. */
+void nm_span_solve(nm_span *s, double *r) {
+  const size_t n = s->ne - 1;
+  if (n == 0) return;
+  double *cp = s->cp + 1, *x = r + 1;
+  const double *d = s->td + 1, *o = s->to + 1;
+  double piv = d[0];
+  cp[0] = n > 1 ? o[0] / piv : 0.0;
+  x[0] /= piv;
+  for (size_t j = 1; j < n; j++) {
+    piv = d[j] - o[j - 1] * cp[j - 1];
+    cp[j] = j + 1 < n ? o[j] / piv : 0.0;
+    x[j] = (x[j] - o[j - 1] * x[j - 1]) / piv;
+  }
+  for (size_t j = n - 1; j-- > 0;) x[j] -= cp[j] * x[j + 1];
+}
+
+static double dot_interior(const nm_span *s, const double *a, const double *b) {
+  double d = 0.0;
+  for (size_t j = 1; j < s->ne; j++) d += a[j] * b[j];
+  return d;
+}
+
+/* Cholesky solve of the n x n symmetric positive definite a (row-major,
+ * overwritten) for b. Returns -1 when not positive definite. */
+int nm_chol_solve(double *a, size_t n, double *b) {
+  for (size_t j = 0; j < n; j++) {
+    double d = a[j * n + j];
+    for (size_t k = 0; k < j; k++) d -= a[j * n + k] * a[j * n + k];
+    if (!(d > 0.0)) return -1;
+    d = sqrt(d);
+    a[j * n + j] = d;
+    for (size_t i = j + 1; i < n; i++) {
+      double v = a[i * n + j];
+      for (size_t k = 0; k < j; k++) v -= a[i * n + k] * a[j * n + k];
+      a[i * n + j] = v / d;
+    }
+  }
+  for (size_t i = 0; i < n; i++) {
+    double v = b[i];
+    for (size_t k = 0; k < i; k++) v -= a[i * n + k] * b[k];
+    b[i] = v / a[i * n + i];
+  }
+  for (size_t i = n; i-- > 0;) {
+    double v = b[i];
+    for (size_t k = i + 1; k < n; k++) v -= a[k * n + i] * b[k];
+    b[i] = v / a[i * n + i];
+  }
+  return 0;
+}
+
+/* Adds span s's condensed border block and right-hand side (after
+ * span_terms) to the coordinates' system S, r: x = T^-1 fi, y_B = T^-1 mb_B,
+ * S += A' (mbb - mb' y) A, r += A' (fb - mb' x). */
+static void span_condense(nm_span *s, size_t nc, double *S, double *r) {
+  const size_t nn = s->ne + 1;
+  memcpy(s->x, s->fi, nn * sizeof *s->x);
+  nm_span_solve(s, s->x);
+  for (int i = 0; i < s->nb; i++) {
+    const int B = s->act[i];
+    memcpy(s->y[B], s->mb[B], nn * sizeof *s->y[B]);
+    nm_span_solve(s, s->y[B]);
+  }
+  for (int i = 0; i < s->nb; i++) {
+    const int B = s->act[i];
+    const nm_map *mB = &s->map[B];
+    const double rb = s->fb[B] - dot_interior(s, s->mb[B], s->x);
+    for (int t = 0; t < mB->n; t++) r[mB->coord[t]] += mB->coef[t] * rb;
+    for (int j = 0; j < s->nb; j++) {
+      const int C = s->act[j];
+      const nm_map *mC = &s->map[C];
+      const double sbc = s->mbb[B][C] - dot_interior(s, s->mb[B], s->y[C]);
+      for (int t = 0; t < mB->n; t++)
+        for (int u = 0; u < mC->n; u++)
+          S[(size_t)mB->coord[t] * nc + (size_t)mC->coord[u]] += mB->coef[t] * mC->coef[u] * sbc;
+    }
+  }
+}
+
+/* Interior accelerations of span s from the coordinates' accelerations:
+ * a = x - sum_B y_B pdd_B. */
+static void span_recover(const nm_span *s, const double *qdd_c, double *qdd) {
+  double pdd[NM_NB] = {0};
+  for (int i = 0; i < s->nb; i++) pdd[s->act[i]] = map_value(&s->map[s->act[i]], qdd_c);
+  for (size_t j = 1; j < s->ne; j++) {
+    double a = s->x[j];
+    for (int i = 0; i < s->nb; i++) a -= s->y[s->act[i]][j] * pdd[s->act[i]];
+    qdd[s->off + j - 1] = a;
+  }
+}
+
+/* The coordinates' own terms: masses, dampers, gravity, applied forces. */
+static void coord_terms(const nm_mech *m, const double *q, const double *qd, const double *qf,
+                        double *S, double *r, nm_energy *en) {
+  const size_t nc = m->nc;
+  memset(S, 0, nc * nc * sizeof *S);
+  for (size_t c = 0; c < nc; c++) {
+    const double v = qd ? qd[c] : 0.0, wg = m->translation[c] ? m->mass[c] * m->g : 0.0;
+    S[c * nc + c] = m->mass[c];
+    r[c] = (qf ? qf[c] : 0.0) - m->damper[c] * v - wg;
+    if (en) {
+      en->kinetic += 0.5 * m->mass[c] * v * v;
+      en->dissipation += m->damper[c] * v * v;
+      en->gravity += wg * q[c];
+    }
+  }
+}
+
+int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, double *qdd,
+             nm_energy *en) {
+  const size_t nc = m->nc;
+  double S[NM_MAXC * NM_MAXC], r[NM_MAXC];
+  if (en) memset(en, 0, sizeof *en);
+  coord_terms(m, q, qd, qf, S, r, en);
+  for (size_t k = 0; k < m->ns; k++) {
+    nm_span *s = &m->span[k];
+    span_kin kin;
+    span_state(s, q, qd, &kin);
+    if (!(kin.l > 0.0)) return -1;
+    span_terms(s, &kin, m->g, true, en);
+    span_condense(s, nc, S, r);
+  }
+  if (nm_chol_solve(S, nc, r) != 0) return -1;
+  memcpy(qdd, r, nc * sizeof *qdd);
+  for (size_t k = 0; k < m->ns; k++) span_recover(&m->span[k], r, qdd);
+  return 0;
+}
+
+void nm_energy_at(nm_mech *m, const double *q, const double *qd, nm_energy *en) {
+  double S[NM_MAXC * NM_MAXC], r[NM_MAXC];
+  memset(en, 0, sizeof *en);
+  coord_terms(m, q, qd, NULL, S, r, en);
+  for (size_t k = 0; k < m->ns; k++) {
+    nm_span *s = &m->span[k];
+    span_kin kin;
+    span_state(s, q, qd, &kin);
+    span_terms(s, &kin, m->g, false, en);
+  }
+}
+
+void nm_force_at_rest(nm_mech *m, const double *q, const double *qf, double *f) {
+  const size_t nc = m->nc;
+  double S[NM_MAXC * NM_MAXC];
+  coord_terms(m, q, NULL, qf, S, f, NULL);
+  for (size_t k = 0; k < m->ns; k++) {
+    nm_span *s = &m->span[k];
+    span_kin kin;
+    span_state(s, q, NULL, &kin);
+    span_terms(s, &kin, m->g, true, NULL);
+    for (int i = 0; i < s->nb; i++) {
+      const nm_map *mB = &s->map[s->act[i]];
+      for (int t = 0; t < mB->n; t++) f[mB->coord[t]] += mB->coef[t] * s->fb[s->act[i]];
+    }
+    for (size_t j = 1; j < s->ne; j++) f[s->off + j - 1] = s->fi[j];
+  }
+  (void)nc;
+}
+
+void nm_mass_matrix(nm_mech *m, const double *q, double *mass) {
+  const size_t nc = m->nc, nd = m->ndof;
+  double S[NM_MAXC * NM_MAXC], r[NM_MAXC];
+  memset(mass, 0, nd * nd * sizeof *mass);
+  coord_terms(m, q, NULL, NULL, S, r, NULL);
+  for (size_t i = 0; i < nc; i++) mass[i * nd + i] = S[i * nc + i];
+  for (size_t k = 0; k < m->ns; k++) {
+    nm_span *s = &m->span[k];
+    span_kin kin;
+    span_state(s, q, NULL, &kin);
+    span_terms(s, &kin, m->g, false, NULL);
+    for (size_t j = 1; j < s->ne; j++) {
+      const size_t i = s->off + j - 1;
+      mass[i * nd + i] = s->td[j];
+      if (j + 1 < s->ne) mass[i * nd + i + 1] = mass[(i + 1) * nd + i] = s->to[j];
+    }
+    for (int a = 0; a < s->nb; a++) {
+      const int B = s->act[a];
+      const nm_map *mB = &s->map[B];
+      for (int t = 0; t < mB->n; t++) {
+        const size_t c = (size_t)mB->coord[t];
+        for (size_t j = 1; j < s->ne; j++) {
+          const size_t i = s->off + j - 1;
+          mass[c * nd + i] += mB->coef[t] * s->mb[B][j];
+          mass[i * nd + c] += mB->coef[t] * s->mb[B][j];
+        }
+        for (int b = 0; b < s->nb; b++) {
+          const nm_map *mC = &s->map[s->act[b]];
+          for (int u = 0; u < mC->n; u++)
+            mass[c * nd + (size_t)mC->coord[u]] += mB->coef[t] * mC->coef[u] * s->mbb[B][s->act[b]];
+        }
+      }
+    }
+  }
+}

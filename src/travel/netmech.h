@@ -1,0 +1,123 @@
+/* Non-stationary LPM/FE mechanics on a rope network (docs/model-travel-network.md).
+ *
+ * Any reeving that a builder of src/model/network*.c describes (1:1, 2:1, a
+ * diverting pulley, compensation ropes, ...) moves in this one model: span
+ * lengths, their rope masses and stiffnesses and the material flowing over
+ * every pulley follow the ACTUAL motion, and the equations come from the
+ * Lagrangian of the moving rope, so that the energy identity
+ * d(T + V)/dt = Q.q_dot - D holds exactly.
+ *
+ * Generalised coordinates q = [c (nc network coordinates) | interior nodes of
+ * span 0 | span 1 | ...]. A translation coordinate is the body's upward
+ * displacement (m); a rotation coordinate is the rim displacement r theta (m)
+ * of its pulley or sheave, with mass I / r^2. Zero is the build position with
+ * every span unstretched; the static state at rest is found by nm_static.
+ *
+ * Span k: unstretched length l = l0 + F0 - F1 (F0, F1: the rim displacements
+ * feeding rope into the span at end 0 and carrying it out at end 1, from the
+ * rotation terms of its ends), contact displacements X0, X1 along its axis
+ * (translation terms), elongation E(xi) = sum_j W_j phi_j(xi), xi = sigma / l,
+ * on n linear elements, W_0 = 0, W_1..W_{n-1} free, W_n = X1 - X0 - F0 + F1.
+ * The mass matrix is a dense border (the coordinates) over one tridiagonal
+ * block per span: accelerations in O(total nodes). */
+#ifndef LIFTVIB_TRAVEL_NETMECH_H
+#define LIFTVIB_TRAVEL_NETMECH_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "liftvib/model.h"
+#include "liftvib/network.h"
+#include "liftvib/status.h"
+
+#define NM_MAXC LV_NETWORK_MAX_COORDS
+
+/* Local border dofs of a span: the contact displacements and the flows. */
+enum { NM_X0, NM_X1, NM_F0, NM_F1, NM_NB };
+
+typedef struct {
+  int n;          /* terms */
+  int coord[2];   /* network coordinate */
+  double coef[2]; /* per unit of the scaled coordinate (+-1 for a rotation's rim) */
+} nm_map;
+
+typedef struct {
+  nm_map map[NM_NB];   /* X0, X1, F0, F1 as combinations of the coordinates */
+  int nb;              /* active border dofs (a map with terms) */
+  int act[NM_NB];      /* their indices */
+  double l0, mu, ea;   /* m, kg/m, N */
+  double up, z0;       /* direction cosine with the vertical, height of end 0, m */
+  size_t ne;           /* elements (N + 1) */
+  size_t off;          /* index of its first interior node in q */
+  double h;            /* 1 / ne */
+  /* scratch, ne + 1 each (node 0..ne), and the border columns */
+  double *W, *Wd, *td, *to, *fi, *cp, *x;
+  double *mb[NM_NB];   /* M(interior, border dof) */
+  double *y[NM_NB];    /* T^-1 mb */
+  double fb[NM_NB];    /* border forces (local) */
+  double mbb[NM_NB][NM_NB];
+} nm_span;
+
+typedef struct {
+  size_t nc, ns, ndof;
+  nm_span span[LV_NETWORK_MAX_SPANS];
+  double mass[NM_MAXC];   /* kg (rotations: I / r^2) */
+  double damper[NM_MAXC]; /* kg/s on the scaled coordinate */
+  double radius[NM_MAXC]; /* m for rotations, 0 for translations */
+  bool translation[NM_MAXC];
+  double g;               /* m/s^2 */
+  int sheave, car, cw;    /* coordinate indices */
+  char names[NM_MAXC][48];
+  double *mem;
+} nm_mech;
+
+/* Energies and dissipation at one state. */
+typedef struct {
+  double kinetic, gravity, strain; /* J */
+  double dissipation;              /* W */
+} nm_energy;
+
+/* Builds the model of net (a builder's network at the start position, whose
+ * span lengths are the unstretched lengths at q = 0) with `masses` interior
+ * nodes per span. */
+lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity, lv_error *err);
+void nm_free(nm_mech *m);
+
+/* Accelerations qdd at (q, qd) under the generalised forces qf on the
+ * coordinates (nc values, e.g. tau / r on the sheave; may be NULL) and the
+ * point dampers. en may be NULL. Returns 0, or -1 when a span length is no
+ * longer positive or the border system is singular. */
+int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, double *qdd,
+             nm_energy *en);
+
+/* Energies and dissipation at (q, qd) alone, without solving (output samples). */
+void nm_energy_at(nm_mech *m, const double *q, const double *qd, nm_energy *en);
+
+/* Unstretched length of span k at q. */
+double nm_span_length(const nm_mech *m, size_t k, const double *q);
+
+/* Generalised force -dV/dq at q (ndof values, point loads qf on the
+ * coordinates added; velocities zero) and the mass matrix at q (dense, ndof^2,
+ * row-major): the linearisation and the tests. */
+void nm_force_at_rest(nm_mech *m, const double *q, const double *qf, double *f);
+void nm_mass_matrix(nm_mech *m, const double *q, double *mass);
+
+/* Rigid (inextensible) motion per unit sheave rim displacement: the
+ * coordinates' rates (nc values) that keep every span's elongation, from the
+ * network's kinematics; fails when they are not unique. */
+lv_status nm_rigid_mode(const nm_mech *m, double *rate, lv_error *err);
+
+/* Static equilibrium with the sheave held at q_sheave = 0: q (ndof) and the
+ * generalised force on the sheave coordinate that holds it (N; times the
+ * sheave radius: the holding torque). Free pulleys find their balance by
+ * Newton's method on their rotations. */
+lv_status nm_static(nm_mech *m, double *q, double *holding_force, lv_error *err);
+
+/* Helpers shared by the files of the model: Thomas on span s's interior
+ * block (td, to; nodes 1..ne-1) for r in place, and the Cholesky solve of a
+ * small symmetric positive definite n x n system (a overwritten; -1 when not
+ * positive definite). */
+void nm_span_solve(nm_span *s, double *r);
+int nm_chol_solve(double *a, size_t n, double *b);
+
+#endif

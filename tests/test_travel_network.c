@@ -1,0 +1,206 @@
+/* The non-stationary network mechanics (src/travel/netmech.c): against the
+ * 1:1 moving-rope model it generalises (the same Lagrangian in other
+ * coordinates), the energy identity at random states for every reeving, and
+ * the static equilibrium. */
+#include <math.h>
+#include <stdlib.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "test_support.h"
+
+#include "liftvib/network.h"
+#include "travel/netmech.h"
+#include "travel/travel_internal.h"
+
+static double urand(unsigned *seed) {
+  *seed = *seed * 1103515245u + 12345u;
+  return ((*seed >> 8) & 0xffff) / 65535.0 * 2.0 - 1.0;
+}
+
+static void load_example(const char *name, lv_installation *inst) {
+  char path[512];
+  snprintf(path, sizeof path, "%s/examples/%s", LIFTVIB_SOURCE_DIR, name);
+  lv_error err = {0};
+  assert_int_equal(lv_installation_load(path, inst, &err), LV_OK);
+}
+
+static void build(const lv_installation *inst, double car_rope, int masses, nm_mech *m) {
+  lv_position pos;
+  lv_network net;
+  lv_error err = {0};
+  assert_int_equal(lv_position_from_car_rope(inst, car_rope, &pos, &err), LV_OK);
+  assert_int_equal(lv_network_build(inst, &pos, &net, &err), LV_OK);
+  assert_int_equal(nm_init(m, &net, masses, inst->gravity, &err), LV_OK);
+}
+
+/* The old state [rho, w_c (n), w_w (n)] (elongations from the sheave) in the
+ * network's coordinates [y_cw, rho, y_car | car side W_1..W_N | cw side
+ * W_1..W_N], the cw side's W measured from the counterweight:
+ * y_car = rho - w_c,n, y_cw = -rho - w_w,n, W_j(cw) = w_w,n - w_w,n-j. The map
+ * is linear, so it maps rates and accelerations alike. */
+static void map_old_to_new(const nm_mech *m, size_t n, const double *o, double *q) {
+  const double rho = o[0], *wc = o + 1, *ww = o + 1 + n;
+  q[m->cw] = -rho - ww[n - 1];
+  q[m->sheave] = rho;
+  q[m->car] = rho - wc[n - 1];
+  const nm_span *sw = &m->span[0], *sc = &m->span[1];
+  for (size_t j = 1; j < n; j++) {
+    q[sc->off + j - 1] = wc[j - 1];
+    q[sw->off + j - 1] = ww[n - 1] - ww[n - j - 1];
+  }
+}
+
+static void test_matches_1to1_model(void **state) {
+  (void)state;
+  const char *files[2] = {"lab-1to1.yaml", "passenger-1to1.yaml"};
+  for (int f = 0; f < 2; f++) {
+    lv_installation inst;
+    load_example(files[f], &inst);
+    for (int masses = 0; masses <= 5; masses += 5) {
+      const double lc0 = inst.travel.from_car_rope;
+      nm_mech m;
+      trv_mech old;
+      lv_error err = {0};
+      build(&inst, lc0, masses, &m);
+      assert_int_equal(trv_mech_init(&old, &inst, masses, lc0, &err), LV_OK);
+      assert_int_equal(m.span[0].off == m.nc && m.span[1].off == m.nc + (size_t)masses, 1);
+      const size_t n = (size_t)masses + 1, nd = m.ndof;
+      assert_int_equal(nd, old.ndof);
+      double *o = calloc(6 * nd, sizeof *o), *od = o + nd, *oa = o + 2 * nd;
+      double *q = o + 3 * nd, *qd = o + 4 * nd, *qa = o + 5 * nd;
+      double ref[64], qf[NM_MAXC] = {0};
+      unsigned seed = 7u + (unsigned)f;
+      for (int trial = 0; trial < 20; trial++) {
+        /* a travelled position, strains ~1e-3, speeds ~ m/s */
+        o[0] = 0.3 * fmin(lc0, inst.rope.length - lc0) * urand(&seed);
+        od[0] = 2.0 * urand(&seed);
+        for (size_t j = 0; j < 2 * n; j++) {
+          o[1 + j] = 1e-3 * (0.5 + 0.5 * urand(&seed)) * (double)(j % n + 1);
+          od[1 + j] = 0.05 * urand(&seed);
+        }
+        const double tau = 300.0 * urand(&seed);
+        trv_energy eo;
+        assert_int_equal(trv_mech_accel(&old, o, od, tau, oa, &eo), 0);
+        map_old_to_new(&m, n, o, q);
+        map_old_to_new(&m, n, od, qd);
+        map_old_to_new(&m, n, oa, ref);
+        qf[m.sheave] = tau / inst.sheave.radius;
+        nm_energy en;
+        assert_int_equal(nm_accel(&m, q, qd, qf, qa, &en), 0);
+        double amax = 0.0, dmax = 0.0;
+        for (size_t i = 0; i < nd; i++) {
+          amax = fmax(amax, fabs(ref[i]));
+          dmax = fmax(dmax, fabs(qa[i] - ref[i]));
+        }
+        /* the same equations: agreement to rounding of the O(1e3) terms */
+        assert_true(dmax <= 1e-10 * amax);
+        assert_true(fabs(en.kinetic - eo.kinetic) <= 1e-12 * fabs(eo.kinetic));
+        assert_true(fabs(en.strain - eo.strain) <= 1e-12 * fabs(eo.strain) + 1e-15);
+        assert_true(fabs(en.dissipation - eo.dissipation) <= 1e-12 * fabs(eo.dissipation));
+      }
+      free(o);
+      trv_mech_free(&old);
+      nm_free(&m);
+    }
+  }
+}
+
+/* Static state of the 1:1 model: the same as the old model's (tridiagonal
+ * solve per side) and the holding torque of eq 5.47 + strain order. */
+static void test_static_matches_1to1(void **state) {
+  (void)state;
+  lv_installation inst;
+  load_example("passenger-1to1.yaml", &inst);
+  for (int masses = 0; masses <= 8; masses += 4) {
+    nm_mech m;
+    trv_mech old;
+    lv_error err = {0};
+    const double lc0 = inst.travel.from_car_rope;
+    build(&inst, lc0, masses, &m);
+    assert_int_equal(trv_mech_init(&old, &inst, masses, lc0, &err), LV_OK);
+    const size_t n = (size_t)masses + 1, nd = m.ndof;
+    double *o = calloc(3 * nd, sizeof *o), *q = o + nd, *ref = o + 2 * nd;
+    double tq_old, force;
+    trv_mech_static(&old, 0.0, o, &tq_old);
+    assert_int_equal(nm_static(&m, q, &force, &err), LV_OK);
+    map_old_to_new(&m, n, o, ref);
+    for (size_t i = 0; i < nd; i++) assert_true(fabs(q[i] - ref[i]) <= 1e-12 + 1e-9 * fabs(ref[i]));
+    assert_true(fabs(force * inst.sheave.radius - tq_old) <= 1e-9 * fabs(tq_old));
+    free(o);
+    trv_mech_free(&old);
+    nm_free(&m);
+  }
+}
+
+/* d(T + V)/dt = Q.qd - D at random states, by central differences of T + V
+ * along the motion (q + s qd + s^2/2 qdd, qd + s qdd): an independent check
+ * of every velocity-dependent term of nm_accel. */
+static void check_energy_identity(nm_mech *m, unsigned seed, double strain, double speed) {
+  const size_t nd = m->ndof, nc = m->nc;
+  double *q = calloc(6 * nd, sizeof *q), *qd = q + nd, *qa = q + 2 * nd, *q2 = q + 3 * nd,
+         *qd2 = q + 4 * nd, *qs = q + 5 * nd;
+  double qf[NM_MAXC] = {0};
+  lv_error err = {0};
+  double hold;
+  assert_int_equal(nm_static(m, q, &hold, &err), LV_OK);
+  for (int trial = 0; trial < 10; trial++) {
+    for (size_t i = 0; i < nd; i++) {
+      q2[i] = q[i] + strain * urand(&seed);
+      qd[i] = speed * (i < nc ? 1.0 : 0.02) * urand(&seed);
+    }
+    for (size_t c = 0; c < nc; c++) qf[c] = 100.0 * urand(&seed);
+    nm_energy en;
+    assert_int_equal(nm_accel(m, q2, qd, qf, qa, &en), 0);
+    double power = -en.dissipation;
+    for (size_t c = 0; c < nc; c++) power += qf[c] * qd[c];
+    /* central differences at ds and ds / 2, Richardson-combined: the rope
+     * modes' large accelerations make the O(ds^2) error visible otherwise */
+    double d[2], emag = 0.0;
+    for (int r = 0; r < 2; r++) {
+      const double ds = r ? 1e-6 : 2e-6;
+      double e[2];
+      for (int side = 0; side < 2; side++) {
+        const double s = side ? ds : -ds;
+        for (size_t i = 0; i < nd; i++) {
+          qs[i] = q2[i] + s * qd[i] + 0.5 * s * s * qa[i];
+          qd2[i] = qd[i] + s * qa[i];
+        }
+        nm_energy ee;
+        nm_energy_at(m, qs, qd2, &ee);
+        e[side] = ee.kinetic + ee.gravity + ee.strain;
+        emag = fmax(emag, fabs(ee.kinetic) + fabs(ee.gravity) + fabs(ee.strain));
+      }
+      d[r] = (e[1] - e[0]) / (2.0 * ds);
+    }
+    const double dedt = (4.0 * d[1] - d[0]) / 3.0;
+    /* rounding of the energies over the step, and the powers themselves */
+    const double scale = fabs(power) + en.dissipation + 1e-16 * emag / 1e-6;
+    assert_true(fabs(dedt - power) <= 1e-6 * scale);
+  }
+  free(q);
+}
+
+static void test_energy_identity(void **state) {
+  (void)state;
+  const char *files[3] = {"lab-1to1.yaml", "lab-2to1.yaml", "mrl-2to1.yaml"};
+  for (int f = 0; f < 3; f++) {
+    lv_installation inst;
+    load_example(files[f], &inst);
+    for (int masses = 0; masses <= 3; masses += 3) {
+      nm_mech m;
+      build(&inst, inst.travel.from_car_rope, masses, &m);
+      check_energy_identity(&m, 11u + (unsigned)f, 1e-3, 1.5);
+      nm_free(&m);
+    }
+  }
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_matches_1to1_model),
+      cmocka_unit_test(test_static_matches_1to1),
+      cmocka_unit_test(test_energy_identity),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
