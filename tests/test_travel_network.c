@@ -196,11 +196,97 @@ static void test_energy_identity(void **state) {
   }
 }
 
+/* Frequencies of the linearisation at rest with the sheave torque held. */
+static void linear_freqs(nm_mech *m, double *f) {
+  double *q = calloc(m->ndof, sizeof *q), qf[NM_MAXC] = {0}, hold;
+  lv_error err = {0};
+  assert_int_equal(nm_static(m, q, &hold, &err), LV_OK);
+  qf[m->sheave] = hold;
+  assert_int_equal(nm_linear_frequencies(m, q, qf, f, &err), LV_OK);
+  free(q);
+}
+
+/* Without gravity the state at rest is unstretched and the linearisation is
+ * the consistent-mass FE model of the same network with N + 1 elements per
+ * span (lv_modal_solve, LV_MODAL_FE): the same frequencies. */
+static void test_linear_is_fe(void **state) {
+  (void)state;
+  const char *files[3] = {"lab-1to1.yaml", "lab-2to1.yaml", "mrl-2to1.yaml"};
+  for (int f = 0; f < 3; f++) {
+    lv_installation inst;
+    load_example(files[f], &inst);
+    inst.gravity = 0.0;
+    for (int masses = 0; masses <= 6; masses += 3) {
+      nm_mech m;
+      lv_position pos;
+      lv_network net;
+      lv_error err = {0};
+      assert_int_equal(lv_position_from_car_rope(&inst, inst.travel.from_car_rope, &pos, &err),
+                       LV_OK);
+      assert_int_equal(lv_network_build(&inst, &pos, &net, &err), LV_OK);
+      assert_int_equal(nm_init(&m, &net, masses, 0.0, &err), LV_OK);
+      double *fr = calloc(m.ndof, sizeof *fr);
+      linear_freqs(&m, fr);
+      const size_t count = m.ndof < 12 ? m.ndof : 12;
+      lv_modes fe = test_solve_modes(&net, LV_MODAL_FE, masses + 1, count, false);
+      assert_true(fabs(fr[0]) < 1e-3); /* the free rigid-body mode */
+      for (size_t k = 1; k < count; k++) assert_close(fr[k], fe.frequency_hz[k], 1e-6, 0.0);
+      lv_modes_free(&fe);
+      free(fr);
+      nm_free(&m);
+    }
+  }
+}
+
+/* The elastic frequencies converge to the exact DPM of the network at O(h^2)
+ * (error ratio ~4 per doubling of the elements) without gravity (the DPM's
+ * setting); gravity (static stretch, the rope's out-of-balance) moves them
+ * by the strain order only. */
+static void test_linear_converges_to_dpm(void **state) {
+  (void)state;
+  const char *files[2] = {"lab-1to1.yaml", "lab-2to1.yaml"};
+  for (int f = 0; f < 2; f++) {
+    lv_installation inst;
+    load_example(files[f], &inst);
+    lv_position pos;
+    lv_network net;
+    lv_error err = {0};
+    assert_int_equal(lv_position_from_car_rope(&inst, inst.travel.from_car_rope, &pos, &err),
+                     LV_OK);
+    assert_int_equal(lv_network_build(&inst, &pos, &net, &err), LV_OK);
+    lv_modes dpm = test_solve_modes(&net, LV_MODAL_DPM, 0, 4, false);
+    double e_prev[4] = {0};
+    for (int ne = 4; ne <= 16; ne *= 2) {
+      nm_mech m, mg;
+      assert_int_equal(nm_init(&m, &net, ne - 1, 0.0, &err), LV_OK);
+      assert_int_equal(nm_init(&mg, &net, ne - 1, inst.gravity, &err), LV_OK);
+      double *fr = calloc(2 * m.ndof, sizeof *fr), *frg = fr + m.ndof;
+      linear_freqs(&m, fr);
+      linear_freqs(&mg, frg);
+      for (size_t k = 2; k < 4; k++) assert_close(frg[k], fr[k], 1e-3, 0.0);
+      nm_free(&mg);
+      for (size_t k = 2; k < 4; k++) {
+        const double e = fabs(fr[k] - dpm.frequency_hz[k]) / dpm.frequency_hz[k];
+        if (ne > 4) {
+          const double ratio = e_prev[k] / e;
+          assert_true(ratio > 3.5 && ratio < 4.5);
+        }
+        e_prev[k] = e;
+      }
+      free(fr);
+      nm_free(&m);
+    }
+    lv_modes_free(&dpm);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_matches_1to1_model),
       cmocka_unit_test(test_static_matches_1to1),
       cmocka_unit_test(test_energy_identity),
+      cmocka_unit_test(test_linear_is_fe),
+      cmocka_unit_test(test_linear_converges_to_dpm),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

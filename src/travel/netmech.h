@@ -113,6 +113,13 @@ lv_status nm_rigid_mode(const nm_mech *m, double *rate, lv_error *err);
  * Newton's method on their rotations. */
 lv_status nm_static(nm_mech *m, double *q, double *holding_force, lv_error *err);
 
+/* Small-vibration frequencies (Hz, ascending, ndof values) about the state
+ * q0 at rest under the loads qf (the holding force on the sheave: a torque
+ * held, no controller). A negative value -f is an unstable mode of rate
+ * 2 pi f (the rigid-body mode under the rope's own out-of-balance). Dense. */
+lv_status nm_linear_frequencies(nm_mech *m, const double *q0, const double *qf, double *freq_hz,
+                                lv_error *err);
+
 /* Helpers shared by the files of the model: Thomas on span s's interior
  * block (td, to; nodes 1..ne-1) for r in place, and the Cholesky solve of a
  * small symmetric positive definite n x n system (a overwritten; -1 when not
