@@ -280,6 +280,52 @@ static void test_linear_converges_to_dpm(void **state) {
   }
 }
 
+/* The modal damping's power at random velocities equals the 1:1 model's
+ * (its own table, elongation coordinates) at single positions: the same
+ * modes, the same rule c_k = max(0, 2 zeta omega_k - c_kk^point), in other
+ * coordinates (subspace iteration converged to a residual of 1e-8). */
+static void test_modal_damping_matches_1to1(void **state) {
+  (void)state;
+  const char *files[2] = {"lab-1to1.yaml", "passenger-1to1.yaml"};
+  for (int f = 0; f < 2; f++) {
+    lv_installation inst;
+    load_example(files[f], &inst);
+    for (int masses = 1; masses <= 9; masses += 8) {
+      nm_mech m;
+      trv_mech old;
+      lv_error err = {0};
+      const double lc0 = inst.travel.from_car_rope;
+      build(&inst, lc0, masses, &m);
+      assert_int_equal(trv_mech_init(&old, &inst, masses, lc0, &err), LV_OK);
+      const size_t n = (size_t)masses + 1, nd = m.ndof;
+      double *od = calloc(3 * nd + m.nz, sizeof *od), *qd = od + nd, *zd = od + 2 * nd;
+      unsigned seed = 3u;
+      for (int p = 0; p < 3; p++) {
+        const double rho = 0.2 * fmin(lc0, inst.rope.length - lc0) * (double)(p - 1);
+        trv_modal *mo = NULL;
+        nm_modal *mn = NULL;
+        assert_int_equal(trv_modal_build(&old, &inst, rho, rho, 1e-4, &mo, &err), LV_OK);
+        assert_int_equal(nm_modal_build(&m, &inst, rho, rho, 1e-4, &mn, &err), LV_OK);
+        assert_non_null(mo);
+        assert_non_null(mn);
+        for (int trial = 0; trial < 5; trial++) {
+          for (size_t i = 0; i < nd; i++) od[i] = urand(&seed);
+          map_old_to_new(&m, n, od, qd);
+          nm_deformation_rates(&m, qd, zd);
+          const double po = trv_modal_force(mo, rho, od + 1, NULL);
+          const double pn = nm_modal_force(mn, rho, zd, NULL);
+          assert_close(pn, po, 1e-6, 0.0);
+        }
+        trv_modal_free(mo);
+        nm_modal_free(mn);
+      }
+      free(od);
+      trv_mech_free(&old);
+      nm_free(&m);
+    }
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_matches_1to1_model),
@@ -287,6 +333,7 @@ int main(void) {
       cmocka_unit_test(test_energy_identity),
       cmocka_unit_test(test_linear_is_fe),
       cmocka_unit_test(test_linear_converges_to_dpm),
+      cmocka_unit_test(test_modal_damping_matches_1to1),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -21,6 +21,8 @@
 
 #define SPAN_ARRAYS (7 + 2 * NM_NB)
 
+static void wn_force(const nm_span *s, double fw, double *f);
+
 static double map_value(const nm_map *mp, const double *q) {
   double s = 0.0;
   for (int t = 0; t < mp->n; t++) s += mp->coef[t] * q[mp->coord[t]];
@@ -97,7 +99,8 @@ lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity,
   st = init_coords(m, net, err);
   if (st != LV_OK) return st;
   const size_t ne = (size_t)masses + 1;
-  m->mem = calloc(m->ns * SPAN_ARRAYS * (ne + 1), sizeof(double));
+  m->nz = m->ns * ne;
+  m->mem = calloc(m->ns * SPAN_ARRAYS * (ne + 1) + 2 * m->nz, sizeof(double));
   if (!m->mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
   size_t off = m->nc;
   for (size_t k = 0; k < m->ns; k++) {
@@ -125,11 +128,15 @@ lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity,
     }
   }
   m->ndof = off;
+  m->zd = m->mem + m->ns * SPAN_ARRAYS * (ne + 1);
+  m->fz = m->zd + m->nz;
   return LV_OK;
 }
 
 void nm_free(nm_mech *m) {
   if (!m) return;
+  nm_modal_free(m->modal);
+  m->modal = NULL;
   free(m->mem);
   m->mem = NULL;
 }
@@ -410,12 +417,25 @@ int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, do
   double S[NM_MAXC * NM_MAXC], r[NM_MAXC];
   if (en) memset(en, 0, sizeof *en);
   coord_terms(m, q, qd, qf, S, r, en);
+  m->modal_power = 0.0;
+  if (m->modal) { /* on the deformation only; its W_n part acts on the coordinates */
+    nm_deformation_rates(m, qd, m->zd);
+    memset(m->fz, 0, m->nz * sizeof *m->fz);
+    m->modal_power = nm_modal_force(m->modal, q[m->sheave], m->zd, m->fz);
+    for (size_t k = 0; k < m->ns; k++) {
+      const nm_span *s = &m->span[k];
+      wn_force(s, m->fz[k * s->ne + s->ne - 1], r);
+    }
+    if (en) en->dissipation += m->modal_power;
+  }
   for (size_t k = 0; k < m->ns; k++) {
     nm_span *s = &m->span[k];
     span_kin kin;
     span_state(s, q, qd, &kin);
     if (!(kin.l > 0.0)) return -1;
     span_terms(s, &kin, m->g, true, en);
+    if (m->modal)
+      for (size_t j = 1; j < s->ne; j++) s->fi[j] += m->fz[k * s->ne + j - 1];
     span_condense(s, nc, S, r);
   }
   if (nm_chol_solve(S, nc, r) != 0) return -1;
@@ -433,6 +453,68 @@ void nm_energy_at(nm_mech *m, const double *q, const double *qd, nm_energy *en) 
     span_kin kin;
     span_state(s, q, qd, &kin);
     span_terms(s, &kin, m->g, false, en);
+  }
+  if (m->modal) {
+    nm_deformation_rates(m, qd, m->zd);
+    en->dissipation += nm_modal_force(m->modal, q[m->sheave], m->zd, NULL);
+  }
+}
+
+/* A force on span s's elongation W_n = X1 - X0 - F0 + F1 onto the coordinates. */
+static void wn_force(const nm_span *s, double fw, double *f) {
+  const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0};
+  for (int B = 0; B < NM_NB; B++)
+    for (int t = 0; t < s->map[B].n; t++) f[s->map[B].coord[t]] += sign[B] * s->map[B].coef[t] * fw;
+}
+
+void nm_deformation_rates(const nm_mech *m, const double *qd, double *zd) {
+  for (size_t k = 0; k < m->ns; k++) {
+    const nm_span *s = &m->span[k];
+    double *z = zd + k * s->ne;
+    for (size_t j = 1; j < s->ne; j++) z[j - 1] = qd[s->off + j - 1];
+    z[s->ne - 1] = map_value(&s->map[NM_X1], qd) - map_value(&s->map[NM_X0], qd) -
+                   map_value(&s->map[NM_F0], qd) + map_value(&s->map[NM_F1], qd);
+  }
+}
+
+void nm_deformation_force(const nm_mech *m, const double *fz, double *f) {
+  for (size_t k = 0; k < m->ns; k++) {
+    const nm_span *s = &m->span[k];
+    for (size_t j = 1; j < s->ne; j++) f[s->off + j - 1] += fz[k * s->ne + j - 1];
+    wn_force(s, fz[k * s->ne + s->ne - 1], f);
+  }
+}
+
+void nm_mass_at(nm_mech *m, const double *q) {
+  for (size_t k = 0; k < m->ns; k++) {
+    nm_span *s = &m->span[k];
+    span_kin kin;
+    span_state(s, q, NULL, &kin);
+    span_terms(s, &kin, m->g, false, NULL);
+  }
+}
+
+void nm_mass_apply(const nm_mech *m, const double *x, double *y) {
+  for (size_t c = 0; c < m->nc; c++) y[c] = m->mass[c] * x[c];
+  for (size_t k = 0; k < m->ns; k++) {
+    const nm_span *s = &m->span[k];
+    const size_t o = s->off - 1; /* interior node j at q[o + j] */
+    double p[NM_NB] = {0};
+    for (int i = 0; i < s->nb; i++) p[s->act[i]] = map_value(&s->map[s->act[i]], x);
+    for (size_t j = 1; j < s->ne; j++) {
+      double v = s->td[j] * x[o + j];
+      if (j > 1) v += s->to[j - 1] * x[o + j - 1];
+      if (j + 1 < s->ne) v += s->to[j] * x[o + j + 1];
+      for (int i = 0; i < s->nb; i++) v += s->mb[s->act[i]][j] * p[s->act[i]];
+      y[o + j] = v;
+    }
+    for (int i = 0; i < s->nb; i++) {
+      const int B = s->act[i];
+      double v = 0.0;
+      for (int j = 0; j < s->nb; j++) v += s->mbb[B][s->act[j]] * p[s->act[j]];
+      for (size_t j = 1; j < s->ne; j++) v += s->mb[B][j] * x[o + j];
+      for (int t = 0; t < s->map[B].n; t++) y[s->map[B].coord[t]] += s->map[B].coef[t] * v;
+    }
   }
 }
 

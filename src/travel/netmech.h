@@ -29,6 +29,7 @@
 #include "liftvib/model.h"
 #include "liftvib/network.h"
 #include "liftvib/status.h"
+#include "liftvib/travel.h"
 
 #define NM_MAXC LV_NETWORK_MAX_COORDS
 
@@ -69,7 +70,14 @@ typedef struct {
   int sheave, car, cw;    /* coordinate indices */
   char names[NM_MAXC][48];
   double *mem;
+  /* modal damping (netmech_modal.c), NULL: point dampers only */
+  struct nm_modal *modal;
+  size_t nz;            /* deformation coordinates: per span W_1..W_n */
+  double *zd, *fz;      /* nz scratch: their rates and the modal force */
+  double modal_power;   /* W, of the last nm_accel */
 } nm_mech;
+
+typedef struct nm_modal nm_modal;
 
 /* Energies and dissipation at one state. */
 typedef struct {
@@ -119,6 +127,28 @@ lv_status nm_static(nm_mech *m, double *q, double *holding_force, lv_error *err)
  * 2 pi f (the rigid-body mode under the rope's own out-of-balance). Dense. */
 lv_status nm_linear_frequencies(nm_mech *m, const double *q0, const double *qf, double *freq_hz,
                                 lv_error *err);
+
+/* The mass matrix's blocks at q kept in the spans' scratch (nm_mass_at), and
+ * y = M x with them (both nd values): the modal solver's operators. */
+void nm_mass_at(nm_mech *m, const double *q);
+void nm_mass_apply(const nm_mech *m, const double *x, double *y);
+
+/* Deformation rates z_dot (nz: per span W_1..W_n) of the velocities qd, and
+ * the transpose: a force fz on them added to the generalised forces f (nd). */
+void nm_deformation_rates(const nm_mech *m, const double *qd, double *zd);
+void nm_deformation_force(const nm_mech *m, const double *fz, double *f);
+
+/* Modal damping (netmech_modal.c): the table over the sheave position
+ * rho in [rho_min, rho_max] (one position when rho_max <= rho_min) with
+ * midpoint error <= tol; *out stays NULL when no mode gets any. nm_init'ed
+ * m is used as scratch (call before a simulation). */
+lv_status nm_modal_build(nm_mech *m, const lv_installation *inst, double rho_min,
+                         double rho_max, double tol, nm_modal **out, lv_error *err);
+void nm_modal_free(nm_modal *md);
+/* Adds the modal force at rho for the deformation rates zd to fz (may be
+ * NULL) and returns its power (W, >= 0). */
+double nm_modal_force(const nm_modal *md, double rho, const double *zd, double *fz);
+void nm_modal_get_info(const nm_modal *md, lv_travel_modal_info *info);
 
 /* Helpers shared by the files of the model: Thomas on span s's interior
  * block (td, to; nodes 1..ne-1) for r in place, and the Cholesky solve of a

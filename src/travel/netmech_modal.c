@@ -1,0 +1,494 @@
+/* Modal damping of the network mechanics (docs/model-damping.md, the network
+ * form in docs/model-travel-network.md section 8): the lowest modal_modes
+ * elastic modes of the model's own stationary problem at the current rope
+ * lengths get c_k = max(0, 2 zeta omega_k - c_kk^point), the DPM's rule.
+ *
+ * Strain coordinates. Every velocity splits uniquely into the rigid motion
+ * R rho_dot and a deformation: z = [per span W_1..W_n] (interior nodes and the
+ * span's elongation W_n = u1 - u0), q = R rho + G z (G: the coordinates that
+ * give the spans' elongations with the sheave held, and the interior nodes
+ * themselves). The stiffness is per span the FE rod fixed at end 0 and free at
+ * W_n, K = (EA / l h) tridiag(-1, 2, -1) with last diagonal 1, whose inverse
+ * is a prefix sum; the rigid coordinate is eliminated from the mass by its
+ * Schur complement, S = G'MG - (G'MR)(R'MG) / R'MR. The elastic modes solve
+ * K w = omega^2 S w; z_k = S w_k is (M phi_k) seen from the deformation rates
+ * (it is M-orthogonal to R), and the force -sum_k c_k z_k (z_k . z_dot) acts on
+ * the deformation only: it does no work on the rigid motion.
+ *
+ * As in the 1:1 model it replaces (modal_damping.c): subspace iteration with
+ * K^-1 and S, warm-started from the previous position, O(nodes) per position;
+ * an adaptive table over rho of y_k = sqrt(c_k) z_k whose operator C = sum
+ * y y' is interpolated linearly between nodes, intervals bisected until the
+ * force error at the midpoint is below the tolerance (near-crossings
+ * excepted and counted). */
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "liftvib/travel.h"
+#include "netmech.h"
+
+#define EXTRA_VECTORS 6
+#define MAX_ITER 2000
+#define RES_TOL 1e-8
+#define MAX_NODES 65536
+#define START_INTERVALS 16
+#define MAX_DEPTH 16
+
+struct nm_modal {
+  size_t nz, nm, nodes;
+  double *rho, *y; /* [node][k][nz] */
+  double tol, max_error, cross_error;
+  size_t n_cross, iterations;
+};
+
+/* The stationary problem at one position. */
+typedef struct {
+  nm_mech *m;
+  const lv_installation *inst;
+  size_t nz, nm, q, nd;
+  double R[NM_MAXC];            /* rigid mode (coordinates) */
+  double ginv[NM_MAXC * LV_NETWORK_MAX_SPANS]; /* coordinates per unit span elongation */
+  double lh_ea[LV_NETWORK_MAX_SPANS];
+  double *qs, *tq, *tm;         /* nd: the rigid state at rho, scratch */
+  double *mr;                   /* nz: G' M R */
+  double mrr;                   /* R' M R */
+  double *X, *Y, *Z, *SY, *kr, *sr, *theta;
+  bool warm;
+  size_t iters;
+} eig_ctx;
+
+static double dotn(const double *x, const double *y, size_t n) {
+  double s = 0.0;
+  for (size_t i = 0; i < n; i++) s += x[i] * y[i];
+  return s;
+}
+
+/* q = G z (nd values). */
+static void apply_G(const eig_ctx *c, const double *z, double *q) {
+  const nm_mech *m = c->m;
+  memset(q, 0, c->nd * sizeof *q);
+  for (size_t k = 0; k < m->ns; k++) {
+    const nm_span *s = &m->span[k];
+    const double *zk = z + k * s->ne, wn = zk[s->ne - 1];
+    for (size_t i = 0; i < m->nc; i++) q[i] += c->ginv[i * m->ns + k] * wn;
+    for (size_t j = 1; j < s->ne; j++) q[s->off + j - 1] = zk[j - 1];
+  }
+}
+
+/* z = G' f (the transpose: forces on q seen by the deformation). */
+static void apply_Gt(const eig_ctx *c, const double *f, double *z) {
+  const nm_mech *m = c->m;
+  for (size_t k = 0; k < m->ns; k++) {
+    const nm_span *s = &m->span[k];
+    double *zk = z + k * s->ne, wn = 0.0;
+    for (size_t i = 0; i < m->nc; i++) wn += c->ginv[i * m->ns + k] * f[i];
+    for (size_t j = 1; j < s->ne; j++) zk[j - 1] = f[s->off + j - 1];
+    zk[s->ne - 1] = wn;
+  }
+}
+
+static void apply_S(eig_ctx *c, const double *x, double *y) {
+  apply_G(c, x, c->tq);
+  nm_mass_apply(c->m, c->tq, c->tm);
+  apply_Gt(c, c->tm, y);
+  const double f = dotn(c->mr, x, c->nz) / c->mrr;
+  for (size_t i = 0; i < c->nz; i++) y[i] -= c->mr[i] * f;
+}
+
+/* y = K^-1 x per span: (K0^-1)_ij = min(i, j) times l h / EA. */
+static void solve_K(const eig_ctx *c, const double *x, double *y) {
+  for (size_t k = 0; k < c->m->ns; k++) {
+    const size_t n = c->m->span[k].ne;
+    const double *xs = x + k * n;
+    double *ys = y + k * n, suf = 0.0, pre = 0.0;
+    for (size_t j = 0; j < n; j++) suf += xs[j];
+    for (size_t j = 0; j < n; j++) {
+      pre += (double)(j + 1) * xs[j];
+      suf -= xs[j];
+      ys[j] = c->lh_ea[k] * (pre + (double)(j + 1) * suf);
+    }
+  }
+}
+
+static void apply_K(const eig_ctx *c, const double *x, double *y) {
+  for (size_t k = 0; k < c->m->ns; k++) {
+    const size_t n = c->m->span[k].ne;
+    const double *xs = x + k * n, kk = 1.0 / c->lh_ea[k];
+    double *ys = y + k * n;
+    for (size_t j = 0; j < n; j++) {
+      double v = (j + 1 == n ? 1.0 : 2.0) * xs[j];
+      if (j) v -= xs[j - 1];
+      if (j + 1 < n) v -= xs[j + 1];
+      ys[j] = kk * v;
+    }
+  }
+}
+
+/* The operators at rho: the rigid state's mass blocks, R'MR, G'MR, the
+ * spans' l h / EA. */
+static void set_position(eig_ctx *c, double rho) {
+  nm_mech *m = c->m;
+  memset(c->qs, 0, c->nd * sizeof *c->qs);
+  for (size_t i = 0; i < m->nc; i++) c->qs[i] = c->R[i] * rho;
+  nm_mass_at(m, c->qs);
+  memset(c->tq, 0, c->nd * sizeof *c->tq);
+  memcpy(c->tq, c->R, m->nc * sizeof *c->tq);
+  nm_mass_apply(m, c->tq, c->tm);
+  c->mrr = dotn(c->tq, c->tm, c->nd);
+  apply_Gt(c, c->tm, c->mr);
+  for (size_t k = 0; k < m->ns; k++)
+    c->lh_ea[k] = nm_span_length(m, k, c->qs) * m->span[k].h / m->span[k].ea;
+}
+
+static lv_status eig_solve(eig_ctx *c, double rho, lv_error *err) {
+  const size_t nz = c->nz, q = c->q, kmax = c->nm + (c->nm < q ? 1 : 0);
+  if (!c->warm) { /* deterministic pseudo-random start */
+    unsigned long long r = 0x9E3779B97F4A7C15ull;
+    for (size_t i = 0; i < q * nz; i++) {
+      r = r * 6364136223846793005ull + 1442695040888963407ull;
+      c->X[i] = (double)(r >> 11) / 9007199254740992.0 - 0.5;
+    }
+  }
+  for (size_t it = 0; it < MAX_ITER; it++) {
+    c->iters++;
+    for (size_t k = 0; k < q; k++) {
+      apply_S(c, c->X + k * nz, c->Z + k * nz);
+      solve_K(c, c->Z + k * nz, c->Y + k * nz);
+    }
+    for (size_t k = 0; k < q; k++) apply_S(c, c->Y + k * nz, c->SY + k * nz);
+    for (size_t a = 0; a < q; a++) /* Rayleigh-Ritz: K Y = Z */
+      for (size_t b = a; b < q; b++) {
+        c->kr[a * q + b] = c->kr[b * q + a] =
+            0.5 * (dotn(c->Y + a * nz, c->Z + b * nz, nz) + dotn(c->Y + b * nz, c->Z + a * nz, nz));
+        c->sr[a * q + b] = c->sr[b * q + a] = 0.5 * (dotn(c->Y + a * nz, c->SY + b * nz, nz) +
+                                                     dotn(c->Y + b * nz, c->SY + a * nz, nz));
+      }
+    lapack_int info = LAPACKE_dsygv(LAPACK_ROW_MAJOR, 1, 'V', 'U', (lapack_int)q, c->kr,
+                                    (lapack_int)q, c->sr, (lapack_int)q, c->theta);
+    if (info != 0)
+      return lv_error_set(err, LV_ERR_NUMERIC,
+                          "travel: modal damping: Ritz problem failed at rho = %g m (LAPACK %d)",
+                          rho, (int)info);
+    for (size_t k = 0; k < q; k++) {
+      double *x = c->X + k * nz;
+      memset(x, 0, nz * sizeof *x);
+      for (size_t a = 0; a < q; a++) {
+        const double v = c->kr[a * q + k], *y = c->Y + a * nz;
+        for (size_t i = 0; i < nz; i++) x[i] += v * y[i];
+      }
+    }
+    /* converged when the residuals of the damped modes and the first
+     * undamped one are small (Ritz values converge faster than vectors) */
+    double res = 0.0;
+    for (size_t k = 0; k < kmax; k++) {
+      double *kx = c->Z, *sx = c->SY;
+      apply_K(c, c->X + k * nz, kx);
+      apply_S(c, c->X + k * nz, sx);
+      double r = 0.0, sn = 0.0;
+      for (size_t i = 0; i < nz; i++) {
+        const double d = kx[i] - c->theta[k] * sx[i];
+        r += d * d;
+        sn += sx[i] * sx[i];
+      }
+      res = fmax(res, sqrt(r) / (c->theta[k] * sqrt(sn)));
+    }
+    if (res <= RES_TOL) break;
+    if (it + 1 == MAX_ITER)
+      return lv_error_set(err, LV_ERR_NUMERIC,
+                          "travel: modal damping: modes not converged at rho = %g m "
+                          "(residual %.2e after %d iterations)",
+                          rho, res, MAX_ITER);
+  }
+  c->warm = true;
+  return LV_OK;
+}
+
+/* The point dampers' share c_kk of mode w (S-normalised): sum_c damper_c
+ * phi_c^2 with the full mode phi = G w + R delta, delta = -(G'MR).w / R'MR. */
+static double point_share(eig_ctx *c, const double *w) {
+  const nm_mech *m = c->m;
+  const double delta = -dotn(c->mr, w, c->nz) / c->mrr;
+  apply_G(c, w, c->tq);
+  double s = 0.0;
+  for (size_t i = 0; i < m->nc; i++) {
+    const double phi = c->tq[i] + c->R[i] * delta;
+    s += m->damper[i] * phi * phi;
+  }
+  return s;
+}
+
+static lv_status modal_point(eig_ctx *c, double rho, double *y, double *omega, lv_error *err) {
+  set_position(c, rho);
+  lv_status st = eig_solve(c, rho, err);
+  if (st != LV_OK) return st;
+  const size_t nz = c->nz, kw = c->nm + (c->nm < c->q ? 1 : 0);
+  for (size_t k = 0; k < kw; k++) omega[k] = sqrt(fmax(c->theta[k], 0.0));
+  for (size_t k = 0; k < c->nm; k++) {
+    const double *x = c->X + k * nz;
+    const double ck =
+        fmax(0.0, 2.0 * c->inst->damping.modal_ratio * omega[k] - point_share(c, x));
+    double *z = y + k * nz;
+    apply_S(c, x, z);
+    const double sc = sqrt(ck);
+    for (size_t i = 0; i < nz; i++) z[i] *= sc;
+  }
+  return LV_OK;
+}
+
+/* Force error of the interpolated operator at a midpoint per unit modal
+ * velocity of the midpoint's modes 1..nm+1, relative to 2 zeta omega_k |z_k|. */
+static double midpoint_error(eig_ctx *c, const double *ya, const double *yb, const double *ym,
+                             const double *om, double *f) {
+  const size_t nz = c->nz, nm = c->nm, kmax = nm + (nm < c->q ? 1 : 0);
+  double e = 0.0;
+  for (size_t k = 0; k < kmax; k++) {
+    const double *x = c->X + k * nz;
+    memset(f, 0, nz * sizeof *f);
+    for (size_t j = 0; j < nm; j++) {
+      const double pa = 0.5 * dotn(ya + j * nz, x, nz), pb = 0.5 * dotn(yb + j * nz, x, nz);
+      const double pm = dotn(ym + j * nz, x, nz);
+      for (size_t i = 0; i < nz; i++)
+        f[i] += pa * ya[j * nz + i] + pb * yb[j * nz + i] - pm * ym[j * nz + i];
+    }
+    apply_S(c, x, c->Z);
+    const double ref = 2.0 * c->inst->damping.modal_ratio * om[k] * sqrt(dotn(c->Z, c->Z, nz));
+    if (ref > 0.0) e = fmax(e, sqrt(dotn(f, f, nz)) / ref);
+  }
+  return e;
+}
+
+static bool near_crossing(size_t kmax, const double *oa, const double *ob, const double *om) {
+  double sweep = 0.0, gap = INFINITY;
+  for (size_t k = 0; k < kmax; k++) sweep = fmax(sweep, fabs(ob[k] - oa[k]) / om[k]);
+  for (size_t k = 0; k + 1 < kmax; k++) gap = fmin(gap, (om[k + 1] - om[k]) / om[k]);
+  return gap < 2.0 * sweep;
+}
+
+void nm_modal_free(nm_modal *md) {
+  if (!md) return;
+  free(md->rho);
+  free(md->y);
+  free(md);
+}
+
+typedef struct {
+  eig_ctx *c;
+  nm_modal *md;
+  size_t cap, per, kw, kmax;
+  double *w, *stack, *f, h_min;
+  lv_error *err;
+} grid;
+
+static lv_status grid_push(grid *g, double rho, const double *y, const double *w) {
+  nm_modal *md = g->md;
+  if (md->nodes == g->cap) {
+    const size_t cap = g->cap ? 2 * g->cap : 64;
+    if (cap > MAX_NODES * 2)
+      return lv_error_set(g->err, LV_ERR_NUMERIC,
+                          "travel: modal damping table needs more than %d nodes", MAX_NODES);
+    double *r = realloc(md->rho, cap * sizeof *r);
+    if (r) md->rho = r;
+    double *yy = r ? realloc(md->y, cap * g->per * sizeof *yy) : NULL;
+    if (yy) md->y = yy;
+    double *ww = yy ? realloc(g->w, cap * g->kw * sizeof *ww) : NULL;
+    if (ww) g->w = ww;
+    if (!ww) return lv_error_set(g->err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
+    g->cap = cap;
+  }
+  md->rho[md->nodes] = rho;
+  memcpy(md->y + md->nodes * g->per, y, g->per * sizeof *y);
+  memcpy(g->w + md->nodes * g->kw, w, g->kw * sizeof *w);
+  md->nodes++;
+  return LV_OK;
+}
+
+static lv_status refine(grid *g, double rb, const double *yb, const double *wb, int depth) {
+  nm_modal *md = g->md;
+  const size_t per = g->per, kw = g->kw, ia = md->nodes - 1;
+  const double ra = md->rho[ia], rm = 0.5 * (ra + rb);
+  double *ym = g->stack + (size_t)depth * (per + kw), *wm = ym + per;
+  lv_status st = modal_point(g->c, rm, ym, wm, g->err);
+  if (st != LV_OK) return st;
+  const double e = midpoint_error(g->c, md->y + ia * per, yb, ym, wm, g->f);
+  if (e <= md->tol) {
+    md->max_error = fmax(md->max_error, e);
+    return grid_push(g, rb, yb, wb);
+  }
+  if (rb - ra <= g->h_min || depth >= MAX_DEPTH) {
+    if (g->kmax > 1 && near_crossing(g->kmax, g->w + ia * kw, wb, wm)) {
+      md->n_cross++;
+      md->cross_error = fmax(md->cross_error, e);
+      return grid_push(g, rb, yb, wb);
+    }
+    return lv_error_set(g->err, LV_ERR_NUMERIC,
+                        "travel: modal damping table: error %.2e above %.1e at rho = %g m "
+                        "(interval %.2e m)",
+                        e, md->tol, rm, rb - ra);
+  }
+  if ((st = refine(g, rm, ym, wm, depth + 1)) != LV_OK) return st;
+  return refine(g, rb, yb, wb, depth + 1);
+}
+
+/* The coordinates per unit span elongation with the sheave held (G's
+ * coordinate rows): the kinematic matrix of nm_rigid_mode inverted. */
+static lv_status elongation_map(const nm_mech *m, double *ginv, lv_error *err) {
+  const size_t ns = m->ns;
+  double a[NM_MAXC * NM_MAXC] = {0}, b[LV_NETWORK_MAX_SPANS * LV_NETWORK_MAX_SPANS] = {0};
+  lapack_int piv[NM_MAXC];
+  for (size_t k = 0; k < ns; k++) {
+    const nm_span *s = &m->span[k];
+    const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0};
+    for (int B = 0; B < NM_NB; B++)
+      for (int t = 0; t < s->map[B].n; t++) {
+        const int c = s->map[B].coord[t];
+        if (c != m->sheave) a[k * ns + (size_t)(c < m->sheave ? c : c - 1)] += sign[B] * s->map[B].coef[t];
+      }
+    b[k * ns + k] = 1.0;
+  }
+  if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)ns, (lapack_int)ns, a, (lapack_int)ns, piv, b,
+                    (lapack_int)ns) != 0)
+    return lv_error_set(err, LV_ERR_INPUT, "travel: singular network kinematics");
+  memset(ginv, 0, m->nc * ns * sizeof *ginv);
+  for (size_t c = 0, i = 0; c < m->nc; c++) {
+    if ((int)c == m->sheave) continue;
+    memcpy(ginv + c * ns, b + i * ns, ns * sizeof *ginv);
+    i++;
+  }
+  return LV_OK;
+}
+
+lv_status nm_modal_build(nm_mech *m, const lv_installation *inst, double rho_min,
+                         double rho_max, double tol, nm_modal **out, lv_error *err) {
+  *out = NULL;
+  size_t nz = 0;
+  for (size_t k = 0; k < m->ns; k++) nz += m->span[k].ne;
+  const size_t nm = lv_travel_modal_count(inst, nz);
+  if (nm == 0 || !(inst->damping.modal_ratio > 0.0)) return LV_OK;
+  eig_ctx c;
+  memset(&c, 0, sizeof c);
+  c.m = m;
+  c.inst = inst;
+  c.nz = nz;
+  c.nd = m->ndof;
+  c.nm = nm;
+  c.q = nm + EXTRA_VECTORS < nz ? nm + EXTRA_VECTORS : nz;
+  lv_status st = nm_rigid_mode(m, c.R, err);
+  if (st == LV_OK) st = elongation_map(m, c.ginv, err);
+  if (st != LV_OK) return st;
+  const size_t q = c.q, kw = nm + 1, per = nm * nz;
+  grid g;
+  memset(&g, 0, sizeof g);
+  g.c = &c;
+  g.per = per;
+  g.kw = kw;
+  g.kmax = nm + (nm < q ? 1 : 0);
+  g.err = err;
+  double *mem = calloc(3 * c.nd + nz + 4 * q * nz + 2 * q * q + q + nz +
+                           (MAX_DEPTH + 2) * (per + kw),
+                       sizeof *mem);
+  nm_modal *md = calloc(1, sizeof *md);
+  if (!mem || !md) {
+    free(mem);
+    free(md);
+    return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
+  }
+  double *p = mem;
+  c.qs = p; p += c.nd;
+  c.tq = p; p += c.nd;
+  c.tm = p; p += c.nd;
+  c.mr = p; p += nz;
+  c.X = p; p += q * nz;
+  c.Y = p; p += q * nz;
+  c.Z = p; p += q * nz;
+  c.SY = p; p += q * nz;
+  c.kr = p; p += q * q;
+  c.sr = p; p += q * q;
+  c.theta = p; p += q;
+  g.f = p; p += nz;
+  g.stack = p;
+  double *yb = p + (MAX_DEPTH + 1) * (per + kw), *wb = yb + per;
+  md->nz = nz;
+  md->nm = nm;
+  md->tol = tol;
+  g.md = md;
+  const bool single = !(rho_max > rho_min);
+  const double h0 = single ? 0.0 : (rho_max - rho_min) / START_INTERVALS;
+  g.h_min = h0 / (double)(1u << MAX_DEPTH) * 1.5;
+  if ((st = modal_point(&c, rho_min, yb, wb, err)) != LV_OK ||
+      (st = grid_push(&g, rho_min, yb, wb)) != LV_OK)
+    goto done;
+  for (int i = 1; !single && i <= START_INTERVALS; i++) {
+    const double rb = i == START_INTERVALS ? rho_max : rho_min + h0 * i;
+    if ((st = modal_point(&c, rb, yb, wb, err)) != LV_OK ||
+        (st = refine(&g, rb, yb, wb, 0)) != LV_OK)
+      goto done;
+  }
+  md->iterations = c.iters;
+done:
+  free(g.w);
+  free(mem);
+  if (st != LV_OK) {
+    nm_modal_free(md);
+    return st;
+  }
+  *out = md;
+  return LV_OK;
+}
+
+static size_t locate(const nm_modal *md, double rho, double *t) {
+  const size_t nn = md->nodes;
+  if (nn < 2 || rho <= md->rho[0]) {
+    *t = 0.0;
+    return 0;
+  }
+  if (rho >= md->rho[nn - 1]) {
+    *t = 1.0;
+    return nn - 2;
+  }
+  size_t lo = 0, hi = nn - 1;
+  while (hi - lo > 1) {
+    const size_t mid = (lo + hi) / 2;
+    if (md->rho[mid] <= rho) lo = mid;
+    else hi = mid;
+  }
+  *t = (rho - md->rho[lo]) / (md->rho[hi] - md->rho[lo]);
+  return lo;
+}
+
+double nm_modal_force(const nm_modal *md, double rho, const double *zd, double *fz) {
+  const size_t nz = md->nz, nm = md->nm, per = nm * nz;
+  double t, power = 0.0;
+  const size_t i = locate(md, rho, &t);
+  for (int side = 0; side < 2; side++) {
+    const double wgt = side ? t : 1.0 - t;
+    if (wgt == 0.0) continue;
+    const double *y = md->y + (i + (size_t)side) * per;
+    for (size_t k = 0; k < nm; k++) {
+      const double *yk = y + k * nz, a = dotn(yk, zd, nz);
+      power += wgt * a * a;
+      if (fz) {
+        const double s = wgt * a;
+        for (size_t j = 0; j < nz; j++) fz[j] -= s * yk[j];
+      }
+    }
+  }
+  return power;
+}
+
+void nm_modal_get_info(const nm_modal *md, lv_travel_modal_info *info) {
+  memset(info, 0, sizeof *info);
+  if (!md) return;
+  info->nodes = md->nodes;
+  info->modes = md->nm;
+  info->rho_min = md->rho[0];
+  info->rho_max = md->rho[md->nodes - 1];
+  info->max_interp_error = md->max_error;
+  info->crossing_intervals = md->n_cross;
+  info->crossing_error = md->cross_error;
+  info->iterations = md->iterations;
+  info->min_interval = md->nodes < 2 ? 0.0 : (double)INFINITY;
+  for (size_t i = 0; i + 1 < md->nodes; i++)
+    info->min_interval = fmin(info->min_interval, md->rho[i + 1] - md->rho[i]);
+}
