@@ -2,6 +2,7 @@
  * 1:1 moving-rope model it generalises (the same Lagrangian in other
  * coordinates), the energy identity at random states for every reeving, and
  * the static equilibrium. */
+#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <stdio.h>
@@ -326,6 +327,76 @@ static void test_modal_damping_matches_1to1(void **state) {
   }
 }
 
+/* The structured Newton solve against the dense matrix
+ * M + gamma C + gamma^2 K built from the model's mass matrix and its
+ * stiffness by differences (without gravity, at a travelled unstretched state:
+ * there the Hessian of V is the strain stiffness the solve uses). */
+static void test_newton_solve_dense(void **state) {
+  (void)state;
+  const char *files[2] = {"lab-1to1.yaml", "mrl-2to1.yaml"};
+  for (int f = 0; f < 2; f++) {
+    lv_installation inst;
+    load_example(files[f], &inst);
+    for (int masses = 0; masses <= 4; masses += 4) {
+      nm_mech m;
+      lv_position pos;
+      lv_network net;
+      lv_error err = {0};
+      assert_int_equal(lv_position_from_car_rope(&inst, inst.travel.from_car_rope, &pos, &err),
+                       LV_OK);
+      assert_int_equal(lv_network_build(&inst, &pos, &net, &err), LV_OK);
+      assert_int_equal(nm_init(&m, &net, masses, 0.0, &err), LV_OK);
+      const size_t nd = m.ndof;
+      double *buf = calloc(8 * nd + 3 * nd * nd, sizeof *buf);
+      double *q = buf, *fp = q + nd, *fm = fp + nd, *rq = fm + nd, *rv = rq + nd, *b = rv + nd,
+             *z = b + nd, *R = z + nd, *K = R + nd, *M = K + nd * nd, *S = M + nd * nd;
+      assert_int_equal(nm_rigid_mode(&m, R, &err), LV_OK);
+      for (size_t c = 0; c < m.nc; c++) q[c] = 0.3 * R[c];
+      for (size_t j = 0; j < nd; j++) {
+        const double h = 1e-6, qj = q[j];
+        q[j] = qj + h;
+        nm_force_at_rest(&m, q, NULL, fp);
+        q[j] = qj - h;
+        nm_force_at_rest(&m, q, NULL, fm);
+        q[j] = qj;
+        for (size_t i = 0; i < nd; i++) K[i * nd + j] = -(fp[i] - fm[i]) / (2.0 * h);
+      }
+      nm_mass_matrix(&m, q, M);
+      const double gamma = 3e-4;
+      unsigned seed = 9u;
+      for (size_t i = 0; i < nd; i++) {
+        rq[i] = 1e-3 * urand(&seed);
+        rv[i] = urand(&seed);
+      }
+      for (size_t i = 0; i < nd; i++) {
+        b[i] = 0.0;
+        for (size_t j = 0; j < nd; j++) {
+          S[i * nd + j] = M[i * nd + j] + gamma * gamma * K[i * nd + j];
+          b[i] += M[i * nd + j] * rv[j] - gamma * K[i * nd + j] * rq[j];
+        }
+        if (i < m.nc) S[i * nd + i] += gamma * m.damper[i];
+      }
+      lapack_int piv[256];
+      assert_int_equal(LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)nd, 1, S, (lapack_int)nd, piv,
+                                     b, 1), 0);
+      nm_newton *nw = nm_newton_create(&m);
+      assert_non_null(nw);
+      nm_newton_setup(nw, &m, q);
+      assert_int_equal(nm_newton_solve(nw, gamma, rq, rv, 0.0, 0.0, z), 0);
+      double zmax = 0.0, dmax = 0.0;
+      for (size_t i = 0; i < nd; i++) {
+        zmax = fmax(zmax, fabs(b[i]));
+        dmax = fmax(dmax, fabs(z[i] - b[i]));
+      }
+      /* the difference stiffness carries ~1e-8 relative error */
+      assert_true(dmax <= 1e-6 * zmax);
+      nm_newton_free(nw);
+      free(buf);
+      nm_free(&m);
+    }
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_matches_1to1_model),
@@ -334,6 +405,7 @@ int main(void) {
       cmocka_unit_test(test_linear_is_fe),
       cmocka_unit_test(test_linear_converges_to_dpm),
       cmocka_unit_test(test_modal_damping_matches_1to1),
+      cmocka_unit_test(test_newton_solve_dense),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -150,6 +150,20 @@ void nm_modal_free(nm_modal *md);
 double nm_modal_force(const nm_modal *md, double rho, const double *zd, double *fz);
 void nm_modal_get_info(const nm_modal *md, lv_travel_modal_info *info);
 
+/* The structured Newton matrix for BDF (netmech_newton.c): set up at the
+ * state q (copies the mass blocks), then solves
+ * (M + gamma C + gamma^2 K) z_v = M r_v - gamma K r_q with sheave_diag added
+ * to the sheave's diagonal and sheave_rhs to its right-hand side (the drive's
+ * coupling); z_v has ndof values. nm_newton_sheave_row is M's sheave row at
+ * set-up. Returns 0, or -1 when singular. */
+typedef struct nm_newton nm_newton;
+nm_newton *nm_newton_create(const nm_mech *m);
+void nm_newton_free(nm_newton *nw);
+void nm_newton_setup(nm_newton *nw, nm_mech *m, const double *q);
+const double *nm_newton_sheave_row(const nm_newton *nw);
+int nm_newton_solve(nm_newton *nw, double gamma, const double *rq, const double *rv,
+                    double sheave_diag, double sheave_rhs, double *zv);
+
 /* Helpers shared by the files of the model: Thomas on span s's interior
  * block (td, to; nodes 1..ne-1) for r in place, and the Cholesky solve of a
  * small symmetric positive definite n x n system (a overwritten; -1 when not
