@@ -22,21 +22,15 @@
 #include "dynstiff.h"
 #include "modal_internal.h"
 
-typedef struct {
-  const lv_network *net;
-  double kscale;
-} char_ctx;
-
 static double char_fn(double omega, void *p) {
-  const char_ctx *c = p;
   double f = 0.0;
-  lv_network_count_and_char(c->net, omega, c->kscale, NULL, &f);
+  lv_dynstiff_count_and_char(p, omega, NULL, &f);
   return f;
 }
 
-static size_t count_at(const lv_network *net, double kscale, double omega) {
+static size_t count_at(const lv_dynstiff *ds, double omega) {
   size_t c = 0;
-  lv_network_count_and_char(net, omega, kscale, &c, NULL);
+  lv_dynstiff_count_and_char(ds, omega, &c, NULL);
   return c;
 }
 
@@ -65,11 +59,10 @@ static int push_root(root_list *r, double omega, int mult) {
 }
 
 /* Refines the single natural frequency in (lo, hi). */
-static double refine(const lv_network *net, double kscale, double lo, double hi, size_t c_lo,
+static double refine(const lv_dynstiff *ds, double lo, double hi, size_t c_lo,
                      gsl_root_fsolver *solver) {
-  char_ctx ctx = {net, kscale};
-  gsl_function F = {char_fn, &ctx};
-  double flo = char_fn(lo, &ctx), fhi = char_fn(hi, &ctx);
+  gsl_function F = {char_fn, (void *)ds};
+  double flo = char_fn(lo, F.params), fhi = char_fn(hi, F.params);
   if (flo == 0.0) return lo;
   if (fhi == 0.0) return hi;
   if (flo * fhi < 0.0 && gsl_root_fsolver_set(solver, &F, lo, hi) == GSL_SUCCESS) {
@@ -84,7 +77,7 @@ static double refine(const lv_network *net, double kscale, double lo, double hi,
   while (hi - lo > 4e-16 * hi) {
     double mid = 0.5 * (lo + hi);
     if (mid <= lo || mid >= hi) break;
-    if (count_at(net, kscale, mid) > c_lo) hi = mid;
+    if (count_at(ds, mid) > c_lo) hi = mid;
     else lo = mid;
   }
   return 0.5 * (lo + hi);
@@ -92,17 +85,17 @@ static double refine(const lv_network *net, double kscale, double lo, double hi,
 
 /* Finds every natural frequency in (lo, hi) given the counts at both ends,
  * in ascending order. */
-static int isolate(const lv_network *net, double kscale, double lo, size_t c_lo, double hi,
-                   size_t c_hi, root_list *roots, gsl_root_fsolver *solver) {
+static int isolate(const lv_dynstiff *ds, double lo, size_t c_lo, double hi, size_t c_hi,
+                   root_list *roots, gsl_root_fsolver *solver) {
   if (c_hi <= c_lo) return 0;
   if (roots->wanted && c_lo >= roots->wanted) return 0;
-  if (c_hi - c_lo == 1) return push_root(roots, refine(net, kscale, lo, hi, c_lo, solver), 1);
+  if (c_hi - c_lo == 1) return push_root(roots, refine(ds, lo, hi, c_lo, solver), 1);
   double mid = 0.5 * (lo + hi);
   if (hi - lo <= 1e-13 * hi || mid <= lo || mid >= hi)
     return push_root(roots, mid, (int)(c_hi - c_lo)); /* a multiple frequency */
-  size_t c_mid = count_at(net, kscale, mid);
-  if (isolate(net, kscale, lo, c_lo, mid, c_mid, roots, solver)) return -1;
-  return isolate(net, kscale, mid, c_mid, hi, c_hi, roots, solver);
+  size_t c_mid = count_at(ds, mid);
+  if (isolate(ds, lo, c_lo, mid, c_mid, roots, solver)) return -1;
+  return isolate(ds, mid, c_mid, hi, c_hi, roots, solver);
 }
 
 lv_status lv_dpm_count_below(const lv_network *net, double omega, size_t *count, lv_error *err) {
@@ -110,19 +103,20 @@ lv_status lv_dpm_count_below(const lv_network *net, double omega, size_t *count,
   if (st != LV_OK) return st;
   if (!(omega >= 0.0) || !isfinite(omega))
     return lv_error_set(err, LV_ERR_INPUT, "trial frequency must be finite and >= 0");
-  double kscale = lv_network_stiffness_scale(net);
   if (omega == 0.0) {
     *count = 0;
     return LV_OK;
   }
-  if (lv_network_count_and_char(net, omega, kscale, count, NULL) != 0)
-    return lv_error_set(err, LV_ERR_NUMERIC, "LDL^T factorisation failed");
+  lv_dynstiff ds;
+  if (lv_dynstiff_init(&ds, net) != 0 || lv_dynstiff_count_and_char(&ds, omega, count, NULL) != 0)
+    return lv_error_set(err, LV_ERR_NUMERIC, "LAPACK SVD or LDL^T factorisation failed");
   return LV_OK;
 }
 
 double lv_dpm_characteristic(const lv_network *net, double omega) {
-  char_ctx ctx = {net, lv_network_stiffness_scale(net)};
-  return char_fn(omega, &ctx);
+  lv_dynstiff ds;
+  if (lv_dynstiff_init(&ds, net) != 0) return NAN;
+  return char_fn(omega, &ds);
 }
 
 /* ---- mode shapes ------------------------------------------------------- */
@@ -290,9 +284,23 @@ static double max_rope_displacement(const lv_network *net, double omega, const d
 
 lv_status lv_dpm_solve(const lv_network *net, const lv_modal_options *opt, lv_modes *out,
                        lv_error *err) {
-  const double kscale = lv_network_stiffness_scale(net);
-  const double w_tiny = lv_network_omega_tiny(net);
-  const size_t n_rigid = count_at(net, kscale, w_tiny);
+  lv_dynstiff ds;
+  if (lv_dynstiff_init(&ds, net) != 0)
+    return lv_error_set(err, LV_ERR_NUMERIC, "SVD of the network's strain matrix failed");
+  /* The rigid-body modes by the kinematics (dynstiff.h), the same number
+   * whether shapes are wanted or not; the search for the elastic ones starts
+   * where J is exactly that number: lv_network_omega_tiny is meant to be six
+   * orders of magnitude below the first elastic frequency, and is lowered
+   * should an elastic frequency ever lie below it. */
+  const size_t n_rigid = ds.n_rigid;
+  double w_lo = lv_network_omega_tiny(net);
+  size_t c_lo = count_at(&ds, w_lo);
+  for (int it = 0; c_lo > n_rigid && it < 20; it++) c_lo = count_at(&ds, w_lo *= 1e-3);
+  if (c_lo != n_rigid)
+    return lv_error_set(err, LV_ERR_NUMERIC,
+                        "%zu natural frequencies below %g Hz, but the network has %zu rigid-body "
+                        "modes",
+                        c_lo, w_lo / (2.0 * M_PI), n_rigid);
   root_list roots = {0};
   roots.wanted = opt->count;
   double w_hi;
@@ -300,23 +308,23 @@ lv_status lv_dpm_solve(const lv_network *net, const lv_modal_options *opt, lv_mo
   if (opt->count > 0) {
     /* Grow the upper bound until it holds the wanted number of frequencies. */
     w_hi = 2.0 * M_PI * 10.0;
-    c_hi = count_at(net, kscale, w_hi);
+    c_hi = count_at(&ds, w_hi);
     for (int it = 0; c_hi < opt->count && it < 200; it++) {
       w_hi *= 2.0;
-      c_hi = count_at(net, kscale, w_hi);
+      c_hi = count_at(&ds, w_hi);
     }
     if (c_hi < opt->count)
       return lv_error_set(err, LV_ERR_NUMERIC, "could not bracket %zu natural frequencies",
                           opt->count);
   } else {
     w_hi = 2.0 * M_PI * opt->fmax_hz;
-    c_hi = count_at(net, kscale, w_hi);
+    c_hi = count_at(&ds, w_hi);
   }
   gsl_error_handler_t *old = gsl_set_error_handler_off();
   gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   int bad = !solver;
   for (size_t i = 0; !bad && i < n_rigid; i++) bad = push_root(&roots, 0.0, 1);
-  if (!bad) bad = isolate(net, kscale, w_tiny, n_rigid, w_hi, c_hi, &roots, solver);
+  if (!bad) bad = isolate(&ds, w_lo, n_rigid, w_hi, c_hi, &roots, solver);
   gsl_root_fsolver_free(solver);
   gsl_set_error_handler(old);
   if (bad) {

@@ -115,12 +115,122 @@ double lv_network_omega_tiny(const lv_network *net) {
   return 1e-6 * sqrt(kmin / mtot) / (double)(net->n_spans + net->n_coords);
 }
 
-int lv_network_count_and_char(const lv_network *net, double omega, double kscale, size_t *count,
-                              double *charfun) {
-  const lapack_int n = (lapack_int)net->n_coords;
-  double K[LV_NETWORK_MAX_COORDS * LV_NETWORK_MAX_COORDS];
+/* Dynamic part D(omega) - D(0) of a span's stiffness, accurate to relative
+ * rounding as omega -> 0 (series below a = 1e-4, as in the full D; above it the
+ * difference loses ~1e-16 EA/l absolutely, against a rigid-body term of at
+ * least omega^2 mu l = a^2 EA/l >= 1e-8 EA/l). */
+static void span_dynamic_increment(const lv_network_span *s, double omega, double *dd,
+                                   double *doff, double *sin_gl, double *gl) {
+  const double k = s->axial_stiffness / s->length;
+  double d, o;
+  lv_span_dynamic_stiffness(s, omega, &d, &o, sin_gl, gl);
+  const double a = *gl;
+  if (a < 1e-4) {
+    const double a2 = a * a;
+    *dd = -k * (a2 / 3.0 + a2 * a2 / 45.0);
+    *doff = -k * (a2 / 6.0 + 7.0 * a2 * a2 / 360.0);
+  } else {
+    *dd = d - k;
+    *doff = o + k;
+  }
+}
+
+int lv_dynstiff_init(lv_dynstiff *ds, const lv_network *net) {
+  const size_t n = net->n_coords, ns = net->n_spans;
+  memset(ds, 0, sizeof *ds);
+  ds->net = net;
+  ds->kscale = lv_network_stiffness_scale(net);
+  double C[LV_NETWORK_MAX_SPANS * LV_NETWORK_MAX_COORDS] = {0};
+  for (size_t s = 0; s < ns; s++)
+    for (int e = 0; e < 2; e++)
+      for (int t = 0; t < net->spans[s].end[e].n_terms; t++)
+        C[s + (size_t)net->spans[s].end[e].coord[t] * ns] +=
+            (e == 1 ? 1.0 : -1.0) * net->spans[s].end[e].coef[t];
+  double sv[LV_NETWORK_MAX_COORDS], VT[LV_NETWORK_MAX_COORDS * LV_NETWORK_MAX_COORDS];
+  double work[8 * (LV_NETWORK_MAX_COORDS + LV_NETWORK_MAX_SPANS)], dummy = 0.0;
+  lapack_int M = (lapack_int)ns, N = (lapack_int)n, ldu = 1, info = 0;
+  lapack_int lwork = (lapack_int)(sizeof work / sizeof *work);
+  char jobu = 'N', jobvt = 'A';
+  LAPACK_dgesvd(&jobu, &jobvt, &M, &N, C, &M, sv, &dummy, &ldu, VT, &N, work, &lwork, &info);
+  if (info != 0) return -1;
+  /* Rank of C: its entries are +-1 and radii (>= a millimetre for any real
+   * pulley), so a non-zero singular value is >= ~1e-3 of the largest and a
+   * structural zero ~1e-16 of it; 1e-10 lies far from both. */
+  size_t rank = 0, nsv = ns < n ? ns : n;
+  for (size_t i = 0; i < nsv; i++)
+    if (sv[i] > 1e-10 * sv[0]) rank++;
+  const size_t r = n - rank;
+  ds->n_rigid = r;
+  double *R = ds->R; /* null space: the last r right singular vectors */
+  for (size_t a = 0; a < r; a++)
+    for (size_t k = 0; k < n; k++) R[k + a * n] = VT[(rank + a) + k * n];
+  /* Column echelon form with complete pivoting: R_a = 1 at pivot a, 0 at the
+   * other pivots (column operations keep the span). */
+  for (size_t a = 0; a < r; a++) {
+    size_t pi = 0, pb = a;
+    double best = -1.0;
+    for (size_t b = a; b < r; b++)
+      for (size_t k = 0; k < n; k++)
+        if (!ds->is_pivot[k] && fabs(R[k + b * n]) > best) best = fabs(R[k + b * n]), pi = k, pb = b;
+    for (size_t k = 0; k < n; k++) {
+      double t = R[k + a * n];
+      R[k + a * n] = R[k + pb * n];
+      R[k + pb * n] = t;
+    }
+    double piv = R[pi + a * n];
+    for (size_t k = 0; k < n; k++) R[k + a * n] /= piv;
+    R[pi + a * n] = 1.0;
+    for (size_t b = 0; b < r; b++) {
+      if (b == a) continue;
+      double f = R[pi + b * n];
+      for (size_t k = 0; k < n; k++) R[k + b * n] -= f * R[k + a * n];
+      R[pi + b * n] = 0.0;
+    }
+    ds->pivot[a] = (int)pi;
+    ds->is_pivot[pi] = 1;
+  }
+  return 0;
+}
+
+int lv_dynstiff_count_and_char(const lv_dynstiff *ds, double omega, size_t *count,
+                               double *charfun) {
+  const lv_network *net = ds->net;
+  const size_t nc = net->n_coords, ns = net->n_spans, r = ds->n_rigid;
+  const lapack_int n = (lapack_int)nc;
+  const double ks = 1.0 / ds->kscale;
+  /* K(omega) as assembled, and its dynamic part G = K(omega) - K(0). */
+  double Kc[LV_NETWORK_MAX_COORDS * LV_NETWORK_MAX_COORDS];
+  double G[LV_NETWORK_MAX_COORDS * LV_NETWORK_MAX_COORDS] = {0};
   double pole = 1.0;
-  lv_network_dynamic_stiffness(net, omega, kscale, K, &pole);
+  lv_network_dynamic_stiffness(net, omega, ds->kscale, Kc, &pole);
+  for (size_t k = 0; k < ns; k++) {
+    double dd, doff, sg, a;
+    span_dynamic_increment(&net->spans[k], omega, &dd, &doff, &sg, &a);
+    add_span(&net->spans[k], dd, doff, ks, G, nc);
+  }
+  for (size_t i = 0; i < nc; i++) G[i + i * nc] -= omega * omega * net->coords[i].mass * ks;
+  /* Q^T K Q, rows/columns: the non-pivot coordinates in order, then R_0..R_{r-1}. */
+  size_t map[LV_NETWORK_MAX_COORDS], m = 0;
+  for (size_t k = 0; k < nc; k++)
+    if (!ds->is_pivot[k]) map[m++] = k;
+  double GR[LV_NETWORK_MAX_COORDS * LV_NETWORK_MAX_COORDS];
+  for (size_t a = 0; a < r; a++)
+    for (size_t i = 0; i < nc; i++) {
+      double v = 0.0;
+      for (size_t k = 0; k < nc; k++) v += G[i + k * nc] * ds->R[k + a * nc];
+      GR[i + a * nc] = v;
+    }
+  double K[LV_NETWORK_MAX_COORDS * LV_NETWORK_MAX_COORDS];
+  for (size_t j = 0; j < m; j++)
+    for (size_t i = 0; i < m; i++) K[i + j * nc] = Kc[map[i] + map[j] * nc];
+  for (size_t a = 0; a < r; a++) {
+    for (size_t i = 0; i < m; i++) K[i + (m + a) * nc] = K[(m + a) + i * nc] = GR[map[i] + a * nc];
+    for (size_t b = 0; b < r; b++) {
+      double v = 0.0;
+      for (size_t k = 0; k < nc; k++) v += ds->R[k + b * nc] * GR[k + a * nc];
+      K[(m + b) + (m + a) * nc] = v;
+    }
+  }
   size_t j0 = 0;
   for (size_t k = 0; k < net->n_spans; k++) {
     const lv_network_span *s = &net->spans[k];
