@@ -106,11 +106,104 @@ static void test_resonance_map_lab(void **state) {
   assert_int_equal(lv_resonance_map_compute(&in, 400, 0.0, 0.1, &map, &e), LV_ERR_INPUT);
 }
 
+/* The map's natural frequencies against `modes` (DPM with shapes, every mode
+ * up to the map's band) at every one of the 400 sampled positions of each
+ * example with a travel block. Before the rigid-body mode was counted from the
+ * kinematics, 2 of the 400 positions of mrl-2to1 (car rope 32.499 and 32.413 m)
+ * returned that mode at 2.3e-7 Hz as the first elastic one, shifting every
+ * mode index by one there and creating crossings with 0.03-5 Hz "natural"
+ * frequencies near 32.5 m. Independent checks at each position: mode 1 strains
+ * no span (kinematics of the shape, not the count), and FE with 20 elements
+ * per span bounds the first (up to) three elastic frequencies from above (Rayleigh-Ritz)
+ * within its h^2 error (at most ~1e-3 for these ropes and modes), so within
+ * 1 %: an index shift is a 100 % error. */
+static void check_map_against_modes(const char *file) {
+  lv_installation in;
+  lv_error e;
+  assert_int_equal(lv_installation_load(test_source_path(file), &in, &e), LV_OK);
+  lv_resonance_map map;
+  assert_int_equal(lv_resonance_map_compute(&in, 400, 0.0, 0.1, &map, &e), LV_OK);
+  const lv_travel_frequencies *F = &map.freq;
+  assert_int_equal(F->n_times, 400);
+  assert_true(F->n_modes >= 2);
+  for (size_t i = 0; i < F->n_times; i++) {
+    lv_position p;
+    lv_network net;
+    assert_int_equal(lv_position_from_car_rope(&in, F->car_rope[i], &p, &e), LV_OK);
+    assert_int_equal(lv_network_build(&in, &p, &net, &e), LV_OK);
+    lv_modal_options o = lv_modal_options_default();
+    o.count = 0;
+    o.fmax_hz = map.fmax_hz;
+    o.shapes = true;
+    lv_modes m;
+    assert_int_equal(lv_modal_solve(&net, &o, &m, &e), LV_OK);
+    assert_int_equal(m.n_rigid, 1); /* the free sheave rotation carrying car and counterweight */
+    assert_true(m.frequency_hz[0] == 0.0);
+    assert_true(m.n_modes - 1 <= F->n_modes);
+    for (size_t j = 0; j < F->n_modes; j++) {
+      double fn = F->natural_hz[i * F->n_modes + j];
+      if (1 + j < m.n_modes) assert_close(fn, m.frequency_hz[1 + j], 1e-12, 0.0);
+      else assert_true(isnan(fn));
+    }
+    double umax = 0.0, strain = 0.0;
+    for (size_t s = 0; s < net.n_spans; s++) {
+      double u[2] = {0.0, 0.0};
+      for (int end = 0; end < 2; end++)
+        for (int t = 0; t < net.spans[s].end[end].n_terms; t++)
+          u[end] += net.spans[s].end[end].coef[t] * m.coord_shape[net.spans[s].end[end].coord[t]];
+      umax = fmax(umax, fmax(fabs(u[0]), fabs(u[1])));
+      strain = fmax(strain, fabs(u[1] - u[0]));
+    }
+    assert_true(umax > 0.0 && strain <= 1e-9 * umax);
+    size_t nfe = m.n_modes < 4 ? m.n_modes : 4;
+    lv_modes fe = test_solve_modes(&net, LV_MODAL_FE, 20, nfe, false);
+    for (size_t j = 1; j < nfe; j++) {
+      assert_true(fe.frequency_hz[j] >= m.frequency_hz[j] * (1.0 - 1e-12));
+      assert_true(fe.frequency_hz[j] <= m.frequency_hz[j] * 1.01);
+    }
+    lv_modes_free(&fe);
+    lv_modes_free(&m);
+  }
+  /* Every listed frequency is a natural frequency of its mode at its position:
+   * exactly at a sample for a near approach, to the interpolation error
+   * between samples for a crossing. */
+  for (size_t r = 0; r < map.n_resonances; r++) {
+    const lv_resonance *res = &map.resonances[r];
+    lv_position p;
+    lv_network net;
+    assert_int_equal(lv_position_from_car_rope(&in, res->car_rope, &p, &e), LV_OK);
+    assert_int_equal(lv_network_build(&in, &p, &net, &e), LV_OK);
+    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, res->mode, false);
+    assert_close(res->natural_hz, m.frequency_hz[res->mode - 1], res->crossing ? 2e-3 : 1e-12, 0.0);
+    lv_modes_free(&m);
+  }
+  lv_resonance_map_free(&map);
+}
+
+static void test_map_matches_modes_mrl_2to1(void **state) {
+  (void)state;
+  check_map_against_modes("examples/mrl-2to1.yaml");
+}
+
+static void test_map_matches_modes_passenger_1to1(void **state) {
+  (void)state;
+  check_map_against_modes("examples/passenger-1to1.yaml");
+}
+
+static void test_map_matches_modes_lab_rigs(void **state) {
+  (void)state;
+  check_map_against_modes("examples/lab-1to1.yaml");
+  check_map_against_modes("examples/lab-2to1.yaml");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_frequencies_along_travel),
       cmocka_unit_test(test_modes_leaving_the_band_are_nan),
       cmocka_unit_test(test_resonance_map_lab),
+      cmocka_unit_test(test_map_matches_modes_mrl_2to1),
+      cmocka_unit_test(test_map_matches_modes_passenger_1to1),
+      cmocka_unit_test(test_map_matches_modes_lab_rigs),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
