@@ -12,7 +12,7 @@
 
 #define REPS 3
 
-/* The simulation's table range (src/galerkin/simulate.c: the travel plus a
+/* The simulation's table range (src/galerkin/dpm_model.c: the travel plus a
  * margin, both sides at least 0.5 % of the rope). */
 static void table_range(const lv_installation *in, double *lo, double *hi) {
   const double lt = in->rope.length;
@@ -25,7 +25,7 @@ static void table_range(const lv_installation *in, double *lo, double *hi) {
 }
 
 static void one(const lv_installation *in, const char *name, int modes) {
-  lv_galerkin_options o = lv_galerkin_options_default();
+  lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
   o.modes = modes;
   lv_error e = {0};
   const char *csv = "bench_galerkin_tmp.csv";
@@ -36,7 +36,7 @@ static void one(const lv_installation *in, const char *name, int modes) {
   for (int rep = 0; rep < REPS; rep++) {
     lv_travel_result r;
     double w0 = bench_now();
-    lv_status st = lv_galerkin_simulate(in, &o, &r, &e);
+    lv_status st = lv_travel_simulate(in, &o, &r, &e);
     double w1 = bench_now();
     if (st == LV_OK) st = lv_travel_write_csv(&r, csv, LV_CSV_DEFAULT_DIGITS, &e);
     double w2 = bench_now();

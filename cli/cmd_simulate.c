@@ -55,10 +55,10 @@ static const char *HELP =
 
 static void print_text(const lv_travel_result *r) {
   const lv_travel_summary *s = &r->summary;
-  if (r->masses < 0) /* DPM Galerkin (lv_galerkin_simulate sets masses = -modes) */
+  if (r->model == LV_TRAVEL_MODEL_DPM)
     printf("travel simulation, 1:1, DPM with %d modes (rigid-body mode included), %zu samples "
            "at %g Hz\n",
-           -r->masses, r->n, r->rate);
+           r->modes, r->n, r->rate);
   else
     printf("travel simulation, 1:1, LPM with %d rope node(s) per side, %zu samples at %g Hz\n",
            r->masses, r->n, r->rate);
@@ -125,28 +125,25 @@ static int simulate_compare(const lv_installation *inst, const lv_travel_options
   lv_travel_result r[3];
   lv_error err = {0};
   bool five = true;
-  lv_travel_options lo = *opt;
-  lo.masses = 1;
-  lv_status st = lv_travel_simulate(inst, &lo, &r[0], &err);
+  /* the same options, the model and its resolution changed; the integrator
+   * is auto, bdf or erk (checked by the caller) */
+  lv_travel_options o = *opt;
+  o.model = LV_TRAVEL_MODEL_LPM;
+  o.masses = 1;
+  lv_status st = lv_travel_simulate(inst, &o, &r[0], &err);
+  o.model = LV_TRAVEL_MODEL_DPM;
   for (int k = 1; k < 3; k++) {
-    lv_galerkin_options g = lv_galerkin_options_default();
-    g.modes = k == 1 ? 2 : 5;
-    g.rate = opt->rate;
-    g.rtol = opt->rtol;
-    g.ripple = opt->ripple;
-    g.modal_damping = opt->modal_damping;
-    g.t_end = opt->t_end;
-    g.integrator = opt->integrator; /* auto, bdf or erk: checked by the caller */
-    if (st == LV_OK) st = lv_galerkin_simulate(inst, &g, &r[k], &err);
+    o.modes = k == 1 ? 2 : 5;
+    if (st == LV_OK) st = lv_travel_simulate(inst, &o, &r[k], &err);
     else memset(&r[k], 0, sizeof r[k]);
     if (k == 2 && st == LV_ERR_NUMERIC) {
       /* n = 5 can fail where a tracked mode meets a close approach the table
        * cannot resolve (docs/model-travel-dpm.md, "Limits"): fall back to 3 */
       cli_warn("simulate", "DPM n = 5: %s; comparing with n = 3 instead", err.message);
       lv_travel_result_free(&r[k]);
-      g.modes = 3;
+      o.modes = 3;
       err = (lv_error){0};
-      st = lv_galerkin_simulate(inst, &g, &r[k], &err);
+      st = lv_travel_simulate(inst, &o, &r[k], &err);
       five = false;
     }
   }
@@ -183,17 +180,15 @@ int cmd_simulate(int argc, char **argv) {
   lv_travel_options opt = lv_travel_options_default();
   const char *csv = NULL, *json = NULL, *plot = NULL;
   long digits = LV_CSV_DEFAULT_DIGITS, lval;
-  bool modes_given = false, dpm = false;
+  bool modes_given = false;
   const char *compare = NULL;
-  lv_galerkin_options gopt = lv_galerkin_options_default();
   int c;
   optind = 1;
   opterr = 0;
   while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
     switch (c) {
     case 'm':
-      dpm = strcmp(optarg, "dpm") == 0;
-      if (!dpm && strcmp(optarg, "lpm") != 0) {
+      if (!lv_travel_model_parse(optarg, &opt.model)) {
         cli_error("simulate", "--model: expected lpm or dpm, got '%s'", optarg);
         return CLI_BAD_INPUT;
       }
@@ -202,7 +197,7 @@ int cmd_simulate(int argc, char **argv) {
       modes_given = true;
       if (!cli_parse_int("simulate", "--modes", optarg, 2, LV_GALERKIN_MAX_MODES, &lval))
         return CLI_BAD_INPUT;
-      gopt.modes = (int)lval;
+      opt.modes = (int)lval;
       break;
     case 'C': compare = optarg; break;
     case 'n':
@@ -247,6 +242,7 @@ int cmd_simulate(int argc, char **argv) {
       return CLI_BAD_INPUT;
     }
   }
+  const bool dpm = opt.model == LV_TRAVEL_MODEL_DPM;
   if (modes_given && !dpm) {
     cli_error("simulate", "--modes applies to --model dpm");
     return CLI_BAD_INPUT;
@@ -273,19 +269,7 @@ int cmd_simulate(int argc, char **argv) {
   lv_travel_result res;
   lv_error err = {0};
   if (compare) return simulate_compare(&inst, &opt, compare);
-  lv_status st;
-  if (dpm) {
-    gopt.rate = opt.rate;
-    gopt.rtol = opt.rtol;
-    gopt.ripple = opt.ripple;
-    gopt.modal_damping = opt.modal_damping;
-    gopt.t_end = opt.t_end;
-    gopt.max_order = opt.max_order;
-    gopt.integrator = opt.integrator;
-    st = lv_galerkin_simulate(&inst, &gopt, &res, &err);
-  } else {
-    st = lv_travel_simulate(&inst, &opt, &res, &err);
-  }
+  lv_status st = lv_travel_simulate(&inst, &opt, &res, &err);
   if (st != LV_OK) {
     lv_travel_result_free(&res);
     return cli_report("simulate", st, &err);

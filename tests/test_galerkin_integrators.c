@@ -10,9 +10,9 @@
 #include "liftvib/liftvib.h"
 #include "test_support.h"
 
-static void run(const lv_installation *inst, const lv_galerkin_options *o, lv_travel_result *r) {
+static void run(const lv_installation *inst, const lv_travel_options *o, lv_travel_result *r) {
   lv_error e = {0};
-  if (lv_galerkin_simulate(inst, o, r, &e) != LV_OK) fail_msg("simulate: %s", e.message);
+  if (lv_travel_simulate(inst, o, r, &e) != LV_OK) fail_msg("simulate: %s", e.message);
 }
 
 static double max_abs(const double *x, size_t n) {
@@ -34,7 +34,7 @@ static double max_diff(const double *x, const double *y, size_t n) {
  * test_auto_discrete_control) and stay below 1e-4 of the amplitude (the
  * LPM's ERK-vs-BDF bound). */
 static void check_discrete(const char *label, const lv_installation *in, double t_end) {
-  lv_galerkin_options o = lv_galerkin_options_default();
+  lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
   o.modes = 2;
   o.t_end = t_end;
   lv_travel_result ref, bdf, aut;
@@ -73,7 +73,7 @@ static void test_auto_discrete_lab(void **state) {
   check_discrete("lab, 8 kHz control", &in, 3.0);
   /* continuous control keeps BDF (its tolerance-convergence contract) */
   in.control.sample_rate = 0.0;
-  lv_galerkin_options o = lv_galerkin_options_default();
+  lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
   o.t_end = 0.2;
   lv_travel_result r;
   run(&in, &o, &r);
@@ -102,12 +102,12 @@ static void test_structured_rejected(void **state) {
   const lv_travel_integrator bad[] = {LV_TRAVEL_INTEGRATOR_BDF_GMRES,
                                       LV_TRAVEL_INTEGRATOR_BDF_STRUCT, (lv_travel_integrator)42};
   for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
-    lv_galerkin_options o = lv_galerkin_options_default();
+    lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
     o.integrator = bad[k];
     o.t_end = 0.1;
     lv_travel_result r;
     lv_error e = {0};
-    assert_int_equal(lv_galerkin_simulate(&in, &o, &r, &e), LV_ERR_INPUT);
+    assert_int_equal(lv_travel_simulate(&in, &o, &r, &e), LV_ERR_INPUT);
     assert_string_equal(e.key, "integrator");
     lv_travel_result_free(&r);
   }

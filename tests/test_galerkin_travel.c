@@ -8,9 +8,9 @@
 #include "liftvib/liftvib.h"
 #include "test_support.h"
 
-static void run(const lv_installation *inst, const lv_galerkin_options *o, lv_travel_result *r) {
+static void run(const lv_installation *inst, const lv_travel_options *o, lv_travel_result *r) {
   lv_error e = {0};
-  if (lv_galerkin_simulate(inst, o, r, &e) != LV_OK) fail_msg("simulate: %s", e.message);
+  if (lv_travel_simulate(inst, o, r, &e) != LV_OK) fail_msg("simulate: %s", e.message);
 }
 
 static double max_abs(const lv_travel_result *r, const double *x, const double *sub, double t0,
@@ -23,8 +23,8 @@ static double max_abs(const lv_travel_result *r, const double *x, const double *
 
 /* The variants the rest and cruise checks run: n = 2, 3 modes with both
  * integrators of the shared driver, without ripple. */
-static lv_galerkin_options no_ripple_variant(int n, int erk) {
-  lv_galerkin_options o = lv_galerkin_options_default();
+static lv_travel_options no_ripple_variant(int n, int erk) {
+  lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
   o.ripple = false;
   o.modes = n;
   o.integrator = erk ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
@@ -40,7 +40,7 @@ static void test_rest(void **state) {
   lv_installation_default(&in);
   for (int variant = 0; variant < 4; variant++) {
     const int n = 2 + variant / 2, erk = variant % 2;
-    lv_galerkin_options o = no_ripple_variant(n, erk);
+    lv_travel_options o = no_ripple_variant(n, erk);
     o.t_end = 0.45; /* inside the first dwell */
     lv_travel_result r;
     run(&in, &o, &r);
@@ -67,7 +67,7 @@ static void test_cruise(void **state) {
   lv_installation_default(&in);
   for (int variant = 0; variant < 4; variant++) {
     const int n = 2 + variant / 2, erk = variant % 2;
-    lv_galerkin_options o = no_ripple_variant(n, erk);
+    lv_travel_options o = no_ripple_variant(n, erk);
     lv_travel_result r;
     run(&in, &o, &r);
     const lv_travel_summary *s = &r.summary;
@@ -125,7 +125,7 @@ static void test_against_lpm(void **state) {
     lv_travel_result rl, rd;
     lv_error e = {0};
     if (lv_travel_simulate(&in, &lo, &rl, &e) != LV_OK) fail_msg("lpm: %s", e.message);
-    lv_galerkin_options o = lv_galerkin_options_default();
+    lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
     o.modes = 3;
     o.t_end = 3.0;
     o.modal_damping = modal;
@@ -171,7 +171,7 @@ static void test_veering_window(void **state) {
   lv_travel_result rl, rd;
   lv_error e = {0};
   if (lv_travel_simulate(&in, &lo, &rl, &e) != LV_OK) fail_msg("lpm: %s", e.message);
-  lv_galerkin_options o = lv_galerkin_options_default();
+  lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
   o.modes = 3;
   o.t_end = 11.5;
   assert_true(o.modal_damping && lo.modal_damping);
@@ -303,7 +303,7 @@ static void test_lab_five(void **state) {
   lv_installation_default(&in);
   lv_travel_result r[2];
   for (int k = 0; k < 2; k++) {
-    lv_galerkin_options o = lv_galerkin_options_default();
+    lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
     o.modes = k ? 5 : 3;
     run(&in, &o, &r[k]);
     printf("lab n = %d: energy %.3g\n", o.modes, r[k].summary.energy_residual_rel);
@@ -337,7 +337,7 @@ static void test_two_vs_five(void **state) {
     fail_msg("load: %s", e.message);
   lv_travel_result r[2];
   for (int k = 0; k < 2; k++) {
-    lv_galerkin_options o = lv_galerkin_options_default();
+    lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
     o.modes = k ? 5 : 2;
     o.t_end = 4.0;
     run(&in, &o, &r[k]);

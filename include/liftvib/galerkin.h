@@ -13,8 +13,9 @@
  * error is measured at every interval midpoint. Modes are tracked by the
  * mass-weighted overlap between neighbouring positions (veering).
  *
- * Results come in the lv_travel_result of travel.h (CSV, plots, summary
- * shared with the LPM). */
+ * The travel runs through lv_travel_simulate (travel.h) with the options'
+ * model LV_TRAVEL_MODEL_DPM, modes and table_tol; results, CSV, plots and
+ * summary as for the LPM. */
 #ifndef LIFTVIB_GALERKIN_H
 #define LIFTVIB_GALERKIN_H
 
@@ -30,24 +31,6 @@ extern "C" {
 #endif
 
 #define LV_GALERKIN_MAX_MODES 12 /* modes including the rigid-body mode */
-
-typedef struct {
-  int modes;            /* n >= 1, rigid-body mode included; default 2 */
-  double rate;          /* Hz, output sampling; default 2048 */
-  double rtol;          /* default 1e-8 */
-  bool ripple;          /* default true */
-  double t_end;         /* s; <= 0: the whole profile */
-  bool energy;          /* keep the energy residual column; default true */
-  int max_order;        /* BDF order 1..5; 0: automatic (5) */
-  bool modal_damping;   /* add the excess of the modal ratio over the point dampers'
-                           modal share (docs/model-travel-dpm.md s. 6); default true */
-  double table_tol;     /* relative interpolation error bound of the modal table;
-                           default 1e-6 */
-  lv_travel_integrator integrator; /* AUTO (default: ERK with a discrete controller,
-                           else BDF), BDF or ERK; the structured kinds are LPM-only */
-} lv_galerkin_options;
-
-lv_galerkin_options lv_galerkin_options_default(void);
 
 /* The tabulated modal quantities over a range of rho (opaque). */
 typedef struct lv_galerkin_table lv_galerkin_table;
@@ -72,11 +55,6 @@ void lv_galerkin_table_get_info(const lv_galerkin_table *table, lv_galerkin_tabl
  * (m values), and their values computed directly (NULL to skip). */
 lv_status lv_galerkin_table_frequencies(const lv_galerkin_table *table, double rho,
                                         double *interp_hz, double *direct_hz, lv_error *err);
-
-/* Runs the travel (as lv_travel_simulate, with the DPM Galerkin model).
- * res->masses is set to -modes; free with lv_travel_result_free. */
-lv_status lv_galerkin_simulate(const lv_installation *inst, const lv_galerkin_options *opt,
-                               lv_travel_result *res, lv_error *err);
 
 /* Static equilibrium at rho = 0: holding torque (N m) and modal amplitudes
  * (modes - 1 values, may be NULL). */

@@ -41,6 +41,14 @@ extern "C" {
  * damping operator (docs/model-damping.md). */
 #define LV_TRAVEL_MODAL_TOL 1e-4
 
+/* The mechanical models of the travel (docs/model-travel.md, section 9:
+ * one runner for all of them). */
+typedef enum {
+  LV_TRAVEL_MODEL_LPM = 0, /* moving-rope LPM/FE (this header's derivation); default */
+  LV_TRAVEL_MODEL_DPM      /* distributed-parameter rope by Galerkin on the tracked
+                              stationary modes (galerkin.h, docs/model-travel-dpm.md) */
+} lv_travel_model;
+
 /* Time integrators (docs/model-travel.md, "Time integration"). */
 typedef enum {
   LV_TRAVEL_INTEGRATOR_AUTO = 0, /* = BDF */
@@ -56,26 +64,39 @@ typedef enum {
 #define LV_TRAVEL_ERK_MAX_MASSES 2
 
 typedef struct {
-  int masses;    /* N >= 0: interior rope nodes per side (N + 1 elements); default 1 */
+  lv_travel_model model; /* default LPM */
+  int masses;    /* LPM: N >= 0 interior rope nodes per side (N + 1 elements); default 1 */
+  int modes;     /* DPM: modes n >= 2, the rigid-body mode included (<= LV_GALERKIN_MAX_MODES);
+                    default 2 */
+  double table_tol; /* DPM: relative interpolation error bound of the modal table; 1e-6 */
   double rate;   /* Hz, output sampling rate (dense output); default 2048 */
   double rtol;   /* relative tolerance; default LV_TRAVEL_DEFAULT_RTOL */
   bool ripple;   /* include the installation's torque ripple; default true */
   double t_end;  /* s; <= 0: the whole profile (dwell, travel, dwell) */
   bool energy;   /* keep the energy columns (always computed for the summary); default true */
-  int max_order; /* highest BDF order 1..5; 0 = automatic: 5 for N <= 2, else 2 (A-stable) */
-  lv_travel_integrator integrator; /* default AUTO */
+  int max_order; /* highest BDF order 1..5; 0 = automatic: 5, but 2 (A-stable) for the LPM
+                    with N > 2 */
+  /* default AUTO: bdf-structured for the LPM with N > 2; else erk with a
+   * discrete controller (control.sample_rate > 0), bdf with continuous ones.
+   * The DPM has bdf and erk only. */
+  lv_travel_integrator integrator;
   /* outputs: accelerations from a right-hand-side evaluation at each output
    * state (the original way) instead of the dense output's time derivative;
    * default false */
   bool accel_from_rhs;
   /* the lowest damping.modal_modes elastic modes of the model's stationary
    * problem at the current lengths get the excess of damping.modal_ratio
-   * over the point dampers' modal share, as in the DPM (docs/model-damping.md);
+   * over the point dampers' modal share, in both models (docs/model-damping.md);
    * false: point dampers only (the behaviour before). Default true. */
   bool modal_damping;
 } lv_travel_options;
 
+/* The defaults (the LPM with N = 1), and the same for another model. */
 lv_travel_options lv_travel_options_default(void);
+lv_travel_options lv_travel_options_for(lv_travel_model model);
+/* Name of a model ("lpm", "dpm") and the inverse (false for an unknown name). */
+const char *lv_travel_model_name(lv_travel_model m);
+bool lv_travel_model_parse(const char *name, lv_travel_model *m);
 
 typedef struct {
   /* travel */
@@ -105,11 +126,17 @@ typedef struct {
   double modal_interp_error; /* relative, outside the near-crossing intervals */
 } lv_travel_summary;
 
+/* Model-specific columns after the extras below, at most this many. */
+#define LV_TRAVEL_MAX_EXTRA 16
+#define LV_TRAVEL_EXTRA_NAME 32 /* bytes of a name, the terminating zero included */
+
 /* Time series, struct of arrays, one entry per output sample. */
 typedef struct {
   size_t n;        /* samples */
   double rate;     /* Hz */
-  int masses;      /* N */
+  lv_travel_model model; /* the model that ran */
+  int masses;      /* the options' N (the LPM's) */
+  int modes;       /* the options' n (the DPM's) */
   /* interface columns (docs/interfaces.md "Simulation time series") */
   double *t, *car_rope, *counterweight_rope, *v_ref, *v_car, *a_car, *a_cw, *a_sheave;
   double *torque, *torque_ripple, *i_d, *i_q, *i_a, *i_b, *i_c, *omega_m;
@@ -117,6 +144,10 @@ typedef struct {
   double *a_ref;   /* reference car acceleration, m/s^2 */
   double *v_cw;    /* counterweight speed, m/s, up positive */
   double *energy_residual; /* J, work - dE - dissipated (NULL when !energy) */
+  /* the model's own columns (e.g. pulley speeds), n_extra of them */
+  size_t n_extra;
+  double *extra[LV_TRAVEL_MAX_EXTRA];
+  char extra_name[LV_TRAVEL_MAX_EXTRA][LV_TRAVEL_EXTRA_NAME];
   lv_drive_profile profile;
   lv_travel_summary summary;
   lv_travel_integrator integrator; /* the method actually used (never AUTO) */
@@ -129,16 +160,17 @@ const char *lv_travel_integrator_name(lv_travel_integrator m);
 bool lv_travel_integrator_parse(const char *name, lv_travel_integrator *m);
 
 /* Runs the travel of the installation's travel block (1:1 roping; motor and
- * travel blocks required). Starts in exact static equilibrium at from_car_rope
- * with the drive in steady state. res is overwritten; free it with
- * lv_travel_result_free even on failure. */
+ * travel blocks required) with the model opt->model (NULL: the defaults).
+ * Starts in exact static equilibrium at from_car_rope with the drive in
+ * steady state. res is overwritten; free it with lv_travel_result_free even
+ * on failure. */
 lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_options *opt,
                              lv_travel_result *res, lv_error *err);
 void lv_travel_result_free(lv_travel_result *res);
 
-/* Column names and arrays in CSV order (interface columns first, then extras);
- * returns the count (<= LV_TRAVEL_MAX_COLUMNS). */
-#define LV_TRAVEL_MAX_COLUMNS 24
+/* Column names and arrays in CSV order (interface columns first, then extras,
+ * then the model's own); returns the count (<= LV_TRAVEL_MAX_COLUMNS). */
+#define LV_TRAVEL_MAX_COLUMNS (19 + LV_TRAVEL_MAX_EXTRA)
 size_t lv_travel_columns(const lv_travel_result *res, const char *names[],
                          const double *cols[]);
 /* Writes the CSV atomically ("-" = stdout) with `digits` significant digits. */
@@ -207,24 +239,6 @@ lv_status lv_travel_modal_damping_info(const lv_installation *inst, int masses,
 lv_status lv_travel_linear_damping(const lv_installation *inst, int masses, double car_rope,
                                    bool modal_damping, double *freq_hz, double *zeta,
                                    size_t *count, lv_error *err);
-
-/* ---- bookkeeping shared by the travel models ------------------------ */
-
-/* Energy balance along a run: work - dissipated - (E - E(0)) per sample. */
-typedef struct {
-  double e0;                  /* total mechanical energy of the first sample */
-  double kin0, grav0, strain0;
-  double res_max, work_max, kin_max;
-} lv_travel_energy_track;
-
-/* Records sample k's energies (J) into r (energy_residual column, summary
- * energy fields) and the running maxima of et (zero-initialised before k = 0). */
-void lv_travel_energy_record(lv_travel_result *r, size_t k, double kinetic, double gravity,
-                             double strain, double work, double dissipated,
-                             lv_travel_energy_track *et);
-/* Fills the travel, cruise-acceleration and energy fields of r->summary from
- * the samples, the profile and et (solver statistics are the caller's). */
-void lv_travel_summarise(lv_travel_result *r, const lv_travel_energy_track *et);
 
 #ifdef __cplusplus
 }

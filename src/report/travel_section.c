@@ -127,11 +127,11 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
 static lv_status dpm_travel(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
   for (int modes = 3; modes >= 2 && !tr->dpm_done; modes--) {
-    lv_galerkin_options o = lv_galerkin_options_default();
+    lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
     o.modes = modes;
     lv_error e;
     lv_error_clear(&e);
-    if (lv_galerkin_simulate(r->inst, &o, &tr->dpm, &e) == LV_OK) {
+    if (lv_travel_simulate(r->inst, &o, &tr->dpm, &e) == LV_OK) {
       tr->dpm_done = 1;
       tr->dpm_modes = modes;
     } else {

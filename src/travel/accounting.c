@@ -1,12 +1,11 @@
-/* Energy bookkeeping and the summary of a travel result, shared by the travel
- * models (the LPM here, the Galerkin DPM in src/galerkin). */
+/* Energy bookkeeping and the summary of a travel result: the runner's, for
+ * every model (runner.h). */
 #include <math.h>
 
-#include "liftvib/travel.h"
+#include "runner.h"
 
-void lv_travel_energy_record(lv_travel_result *r, size_t k, double kinetic, double gravity,
-                             double strain, double work, double dissipated,
-                             lv_travel_energy_track *et) {
+void trv_energy_record(lv_travel_result *r, size_t k, double kinetic, double gravity,
+                       double strain, double work, double dissipated, trv_energy_track *et) {
   const double e = kinetic + gravity + strain;
   if (k == 0) {
     et->e0 = e;
@@ -27,7 +26,7 @@ void lv_travel_energy_record(lv_travel_result *r, size_t k, double kinetic, doub
   s->d_strain = strain - et->strain0;
 }
 
-void lv_travel_summarise(lv_travel_result *r, const lv_travel_energy_track *et) {
+void trv_summarise(lv_travel_result *r, const trv_energy_track *et) {
   lv_travel_summary *s = &r->summary;
   const lv_drive_profile *p = &r->profile;
   s->t_start = p->t_seg[0];

@@ -1,5 +1,4 @@
-/* The travel loop shared by the LPM/FE and the DPM Galerkin travel models
- * (driver.h): runs an integrator of integrator.c from rest to the end of the
+/* The travel loop of the runner (driver.h): runs an integrator of integrator.c from rest to the end of the
  * travel, stopping at the profile's segment boundaries and at the discrete
  * controller's samples, and samples the outputs on a uniform grid by dense
  * output, so the output rate never shrinks the step (docs/model-travel.md,
@@ -52,8 +51,8 @@ void trv_drive_inputs(const trv_drive_link *d, double t, const double *y, lv_dri
   lv_drive_profile_car(d->prof, t, mo);
   *in = (lv_drive_input){0};
   in->t = t;
-  in->theta_m = y[0] / d->radius;
-  in->omega_m = y[d->nd] / d->radius;
+  in->theta_m = y[d->sheave] / d->radius;
+  in->omega_m = y[d->nd + d->sheave] / d->radius;
   in->omega_ref = mo->speed * d->spc;
 }
 
@@ -68,7 +67,7 @@ static void controller_sample(const trv_drive_link *d, double t, double *y) {
 }
 
 lv_status trv_run_integrate(const trv_run *r, lv_travel_result *res, lv_error *err) {
-  const char *name = r->model.name;
+  const char *name = r->ode.name;
   const trv_drive_link *d = &r->drive;
   const double ts = d->par->sample_period, t_end = r->grid.t_end;
   const size_t n_out = r->grid.n;
@@ -79,17 +78,17 @@ lv_status trv_run_integrate(const trv_run *r, lv_travel_result *res, lv_error *e
     lv_drive_state_to_array(d->par, d->st, r->y0 + 2 * d->nd);
   }
   trv_integ ig;
-  lv_status st = trv_integ_create(&ig, r->kind, r->max_order, r->h_max, &r->model, r->y0, 0.0,
+  lv_status st = trv_integ_create(&ig, r->kind, r->max_order, r->h_max, &r->ode, r->y0, 0.0,
                                   r->rtol, r->atol, err);
   if (st != LV_OK) {
     trv_integ_free(&ig);
     return st;
   }
-  lv_travel_energy_track et;
+  trv_energy_track et;
   memset(&et, 0, sizeof et);
   size_t k_out = 0, k_samp = ts > 0.0 ? 1 : 0, k_seg = 0;
   double t = 0.0;
-  r->record(r->model.user, 0.0, r->y0, NULL, res, k_out++, &et);
+  r->record(r->ode.user, 0.0, r->y0, NULL, res, k_out++, &et);
   /* The integration stops at the profile's segment boundaries, where the
    * jerk of the reference jumps, and at the discrete controller's sample
    * instants, where the held outputs jump. Stopping at the start of motion
@@ -127,7 +126,7 @@ lv_status trv_run_integrate(const trv_run *r, lv_travel_result *res, lv_error *e
           st = lv_error_set(err, LV_ERR_NUMERIC, "%s: dense output failed at t = %g", name, tk);
           goto done;
         }
-        r->record(r->model.user, tk, N_VGetArrayPointer(ig.yout),
+        r->record(r->ode.user, tk, N_VGetArrayPointer(ig.yout),
                   r->dense_derivative ? N_VGetArrayPointer(ig.ydout) : NULL, res, k_out++, &et);
       }
     }
@@ -149,9 +148,9 @@ lv_status trv_run_integrate(const trv_run *r, lv_travel_result *res, lv_error *e
     st = lv_error_set(err, LV_ERR_NUMERIC, "%s: %zu of %zu samples written", name, k_out, n_out);
     goto done;
   }
-  lv_travel_summarise(res, &et);
+  trv_summarise(res, &et);
   trv_integ_stats(&ig, &res->summary);
-  res->summary.n_states = r->model.ny;
+  res->summary.n_states = r->ode.ny;
   res->restarts = (size_t)ig.n_restarts;
 done:
   trv_integ_free(&ig);

@@ -1,10 +1,9 @@
-/* The time-integration driver shared by the travel models (the LPM/FE
- * moving-rope model of src/travel and the DPM Galerkin model of
- * src/galerkin): the integrators behind one interface (integrator.c) and
+/* The runner's time integration (internal to src/travel: a model sees
+ * runner.h only): the integrators behind one interface (integrator.c) and
  * the loop that runs them over a travel (driver.c): stops at the velocity
  * profile's segment boundaries and at the discrete controller's sample
  * instants, restarts, uniform output sampling by dense output, solver
- * statistics. A model supplies its right-hand side and callbacks
+ * statistics. runner.c gives them its right-hand side and record callback
  * (docs/model-travel.md, section 9). */
 #ifndef LIFTVIB_TRAVEL_DRIVER_H
 #define LIFTVIB_TRAVEL_DRIVER_H
@@ -21,15 +20,13 @@
 #include "liftvib/drive.h"
 #include "liftvib/status.h"
 #include "liftvib/travel.h"
+#include "runner.h"
 
-/* The ODE right-hand side (CVRhsFn / ARKRhsFn signature). */
-typedef int (*trv_rhs_fn)(double t, N_Vector y, N_Vector ydot, void *user);
-
-/* A model as the integrators see it. The preconditioner callbacks are
+/* An ODE as the integrators see it. The preconditioner callbacks are
  * optional (NULL): without them the kinds bdf-gmres and bdf-structured are
  * rejected. */
 typedef struct {
-  const char *name; /* message prefix: "travel", "galerkin" */
+  const char *name; /* message prefix: the model's name */
   size_t ny;        /* states */
   trv_rhs_fn rhs;
   void *user;       /* of rhs and the preconditioner callbacks */
@@ -37,7 +34,7 @@ typedef struct {
   void (*prec_free)(void *user);
   CVLsPrecSetupFn prec_setup;
   CVLsPrecSolveFn prec_solve;
-} trv_model;
+} trv_ode;
 
 /* ---- integrators (integrator.c) -------------------------------------- */
 
@@ -45,8 +42,8 @@ typedef struct {
 typedef struct {
   int kind;             /* LV_TRAVEL_INTEGRATOR_* */
   int max_order;        /* BDF only */
-  trv_model model;
-  bool prec_made;       /* model.prec_create succeeded: free it */
+  trv_ode ode;
+  bool prec_made;       /* ode.prec_create succeeded: free it */
   SUNContext sctx;
   void *mem;
   N_Vector y, yout, ydout, atol;
@@ -64,7 +61,7 @@ typedef struct {
  * caps the step (besides LV_TRAVEL_MAX_STEP; the explicit method's
  * stability limit). */
 lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
-                           const trv_model *model, const double *y0, double t0, double rtol,
+                           const trv_ode *ode, const double *y0, double t0, double rtol,
                            const double *atol, lv_error *err);
 /* One internal step towards t_stop (never beyond). *t gets the time
  * reached, *at_stop whether it is t_stop; the state is in ig->y. Returns 0 or
@@ -101,14 +98,14 @@ typedef struct {
 lv_status trv_output_grid(const char *name, double t_total, double rate, trv_grid *g,
                           lv_error *err);
 
-/* What the loop needs of a model's drive, for the discrete controller
- * samples. Both models share the state layout y = [q (nd), q_dot (nd),
- * drive ODE states, W, D_int] with q[0] = rho, the sheave rim displacement. */
+/* The drive link: what the loop needs of the drive, for the discrete
+ * controller samples, and how the drive reads the state y = [q (nd),
+ * q_dot (nd), drive ODE states, W, D_int]: shaft angle q[sheave] / radius. */
 typedef struct {
   const lv_drive_params *par;
   const lv_drive_profile *prof; /* its segment boundaries are stops too */
   lv_drive_state *st;           /* the held outputs the right-hand side reads */
-  size_t nd;
+  size_t nd, sheave;            /* coordinates; index of the sheave rim displacement */
   double spc, radius;           /* shaft speed per car speed; sheave radius, m */
 } trv_drive_link;
 
@@ -121,12 +118,12 @@ void trv_drive_inputs(const trv_drive_link *d, double t, const double *y, lv_dri
 
 /* Output sample k of res at t from the state y; yd is the dense output's
  * time derivative or NULL (at t = 0, or without dense_derivative). The
- * energies go to et (lv_travel_energy_record). */
+ * energies go to et (trv_energy_record). */
 typedef void (*trv_record_fn)(void *user, double t, const double *y, const double *yd,
-                              lv_travel_result *res, size_t k, lv_travel_energy_track *et);
+                              lv_travel_result *res, size_t k, trv_energy_track *et);
 
 typedef struct {
-  trv_model model;
+  trv_ode ode;
   int kind;                 /* resolved LV_TRAVEL_INTEGRATOR_* */
   int max_order;            /* BDF */
   double h_max;             /* s, step cap (ERK stability) */
@@ -137,12 +134,12 @@ typedef struct {
   trv_grid grid;
   trv_drive_link drive;
   bool dense_derivative;    /* hand record the dense output's time derivative */
-  trv_record_fn record;     /* user: model.user */
+  trv_record_fn record;     /* user: ode.user */
 } trv_run;
 
 /* Integrates from (0, y0) to the end of the grid, recording every sample
  * into res (columns allocated), adds the solver statistics, the restarts
- * and the state count to its summary and closes it (lv_travel_summarise). */
+ * and the state count to its summary and closes it (trv_summarise). */
 lv_status trv_run_integrate(const trv_run *r, lv_travel_result *res, lv_error *err);
 
 #endif

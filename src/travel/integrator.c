@@ -1,5 +1,5 @@
 /* Time integrators of the travel simulations behind one small interface
- * (driver.h), for any model given by its right-hand side (trv_model): CVODE
+ * (driver.h), for any ODE given by its right-hand side (trv_ode): CVODE
  * BDF with the dense direct Newton solver (the original method), with GMRES
  * or modified Newton on a model's structured preconditioner (the LPM's,
  * precond.c), and ARKODE's explicit Runge-Kutta (ERKStep) for small
@@ -84,11 +84,11 @@ const char *trv_integ_flag_name(const trv_integ *ig, int flag) {
 
 /* The Hermite data at the start of a step sequence: y and f(t, y) there. */
 static int hermite_start(trv_integ *ig, double t) {
-  const size_t ny = ig->model.ny;
+  const size_t ny = ig->ode.ny;
   memcpy(ig->hy1, N_VGetArrayPointer(ig->y), ny * sizeof *ig->hy1);
   ig->ht1 = t;
   N_Vector f = ig->ydout; /* scratch */
-  if (ig->model.rhs(t, ig->y, f, ig->model.user) != 0) return -1;
+  if (ig->ode.rhs(t, ig->y, f, ig->ode.user) != 0) return -1;
   memcpy(ig->hf1, N_VGetArrayPointer(f), ny * sizeof *ig->hf1);
   return 0;
 }
@@ -103,7 +103,7 @@ static int hermite_push(trv_integ *ig, double t) {
   ig->hf1 = q;
   ig->ht0 = ig->ht1;
   ig->ht1 = t;
-  const size_t ny = ig->model.ny;
+  const size_t ny = ig->ode.ny;
   memcpy(ig->hy1, N_VGetArrayPointer(ig->y), ny * sizeof *ig->hy1);
   if (ERKStepGetDky(ig->mem, t, 1, ig->ydout) != ARK_SUCCESS) return -1;
   memcpy(ig->hf1, N_VGetArrayPointer(ig->ydout), ny * sizeof *ig->hf1);
@@ -112,7 +112,7 @@ static int hermite_push(trv_integ *ig, double t) {
 
 /* Cubic Hermite value and derivative at t in [t0, t1]. */
 static void hermite_eval(const trv_integ *ig, double t, double *y, double *yd) {
-  const size_t ny = ig->model.ny;
+  const size_t ny = ig->ode.ny;
   const double h = ig->ht1 - ig->ht0;
   if (!(h > 0.0)) {
     memcpy(y, ig->hy1, ny * sizeof *y);
@@ -201,16 +201,16 @@ static bool uses_prec(int kind) {
 static bool is_cvode(int kind) { return kind == LV_TRAVEL_INTEGRATOR_BDF || uses_prec(kind); }
 
 lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
-                           const trv_model *model, const double *y0, double t0, double rtol,
+                           const trv_ode *ode, const double *y0, double t0, double rtol,
                            const double *atol, lv_error *err) {
   memset(ig, 0, sizeof *ig);
   ig->kind = kind;
-  ig->model = *model;
+  ig->ode = *ode;
   ig->max_order = max_order;
-  const char *name = model->name;
-  const size_t nys = model->ny;
+  const char *name = ode->name;
+  const size_t nys = ode->ny;
   const sunindextype ny = (sunindextype)nys;
-  if (uses_prec(kind) && !(model->prec_create && model->prec_setup && model->prec_solve))
+  if (uses_prec(kind) && !(ode->prec_create && ode->prec_setup && ode->prec_solve))
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator",
                        "%s needs a structured preconditioner, which the %s model does not have; "
                        "use bdf or erk",
@@ -235,7 +235,7 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
     ig->mem = CVodeCreate(CV_BDF, ig->sctx);
     if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "%s: CVODE allocation", name);
     if (uses_prec(kind)) {
-      if (model->prec_create(model->user) != 0)
+      if (ode->prec_create(ode->user) != 0)
         return lv_error_set(err, LV_ERR_NOMEM, "%s: preconditioner", name);
       ig->prec_made = true;
     }
@@ -247,20 +247,20 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
       ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
       ig->LS = ig->A ? SUNLinSol_Dense(ig->y, ig->A, ig->sctx) : NULL;
     }
-    ok = ig->LS && CVodeInit(ig->mem, model->rhs, t0, ig->y) == CV_SUCCESS &&
+    ok = ig->LS && CVodeInit(ig->mem, ode->rhs, t0, ig->y) == CV_SUCCESS &&
          CVodeSVtolerances(ig->mem, rtol, ig->atol) == CV_SUCCESS &&
-         CVodeSetUserData(ig->mem, model->user) == CV_SUCCESS &&
+         CVodeSetUserData(ig->mem, ode->user) == CV_SUCCESS &&
          CVodeSetLinearSolver(ig->mem, ig->LS, ig->A) == CV_SUCCESS &&
          CVodeSetMaxNumSteps(ig->mem, 100000000L) == CV_SUCCESS &&
          CVodeSetMaxStep(ig->mem, LV_TRAVEL_MAX_STEP) == CV_SUCCESS &&
          CVodeSetMaxOrd(ig->mem, max_order) == CV_SUCCESS &&
          (!uses_prec(kind) ||
-          CVodeSetPreconditioner(ig->mem, model->prec_setup, model->prec_solve) == CV_SUCCESS);
+          CVodeSetPreconditioner(ig->mem, ode->prec_setup, ode->prec_solve) == CV_SUCCESS);
   } else {
-    ig->mem = ERKStepCreate(model->rhs, t0, ig->y, ig->sctx);
+    ig->mem = ERKStepCreate(ode->rhs, t0, ig->y, ig->sctx);
     if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "%s: ARKODE allocation", name);
     ok = ERKStepSVtolerances(ig->mem, rtol, ig->atol) == ARK_SUCCESS &&
-         ERKStepSetUserData(ig->mem, model->user) == ARK_SUCCESS &&
+         ERKStepSetUserData(ig->mem, ode->user) == ARK_SUCCESS &&
          ERKStepSetTableNum(ig->mem, ERK_TABLE) == ARK_SUCCESS &&
          ERKStepSetInterpolantType(ig->mem, ARK_INTERP_HERMITE) == ARK_SUCCESS &&
          ERKStepSetInterpolantDegree(ig->mem, ERK_INTERP_DEGREE) == ARK_SUCCESS &&
@@ -324,7 +324,7 @@ int trv_integ_restart(trv_integ *ig, double t) {
     return CVodeReInit(ig->mem, t, ig->y) == CV_SUCCESS ? 0 : -1;
   }
   if (ig->h_last > 0.0) ERKStepSetInitStep(ig->mem, ig->h_last);
-  if (ERKStepReInit(ig->mem, ig->model.rhs, t, ig->y) != ARK_SUCCESS) return -1;
+  if (ERKStepReInit(ig->mem, ig->ode.rhs, t, ig->y) != ARK_SUCCESS) return -1;
   return hermite_start(ig, t);
 }
 
@@ -370,7 +370,7 @@ void trv_integ_free(trv_integ *ig) {
   }
   if (ig->LS) SUNLinSolFree(ig->LS);
   if (ig->A) SUNMatDestroy(ig->A);
-  if (ig->prec_made && ig->model.prec_free) ig->model.prec_free(ig->model.user);
+  if (ig->prec_made && ig->ode.prec_free) ig->ode.prec_free(ig->ode.user);
   N_Vector *v[4] = {&ig->y, &ig->yout, &ig->ydout, &ig->atol};
   for (int k = 0; k < 4; k++)
     if (*v[k]) N_VDestroy(*v[k]);

@@ -4,7 +4,7 @@
 
 #include "liftvib/csv.h"
 #include "liftvib/travel.h"
-#include "travel_internal.h"
+#include "driver.h"
 
 size_t lv_travel_columns(const lv_travel_result *r, const char *names[], const double *cols[]) {
   const struct {
@@ -36,6 +36,11 @@ size_t lv_travel_columns(const lv_travel_result *r, const char *names[], const d
     cols[n] = c[k].col;
     n++;
   }
+  for (size_t k = 0; k < r->n_extra && k < LV_TRAVEL_MAX_EXTRA && n < LV_TRAVEL_MAX_COLUMNS; k++) {
+    names[n] = r->extra_name[k];
+    cols[n] = r->extra[k];
+    n++;
+  }
   return n;
 }
 
@@ -51,10 +56,9 @@ lv_status lv_travel_write_csv(const lv_travel_result *res, const char *path, int
 void lv_travel_summary_json(lv_json *j, const lv_travel_result *res) {
   const lv_travel_summary *s = &res->summary;
   lv_json_kv_string(j, "roping", "1:1");
-  /* DPM Galerkin results (src/galerkin) carry masses = -modes */
-  lv_json_kv_string(j, "model", res->masses < 0 ? "dpm" : "lpm");
-  lv_json_kv_int(j, res->masses < 0 ? "dpm_modes" : "lpm_masses",
-                 res->masses < 0 ? -res->masses : res->masses);
+  const bool dpm = res->model == LV_TRAVEL_MODEL_DPM;
+  lv_json_kv_string(j, "model", lv_travel_model_name(res->model));
+  lv_json_kv_int(j, dpm ? "dpm_modes" : "lpm_masses", dpm ? res->modes : res->masses);
   lv_json_kv_number(j, "rate_hz", res->rate);
   lv_json_kv_int(j, "samples", (long long)res->n);
   lv_json_kv_number(j, "duration", res->n ? res->t[res->n - 1] : 0.0);

@@ -91,9 +91,10 @@ lv_status lv_travel_plot(const lv_travel_result *r, const char *prefix, lv_error
   double *yx = tx + (r->n > MAX_PLOT_POINTS ? MAX_PLOT_POINTS : r->n);
   lv_status st = LV_OK;
   char title[128];
-  /* masses < 0 marks a Galerkin DPM result with -masses modes (galerkin.h) */
-  if (r->masses >= 0) snprintf(title, sizeof title, "Travel simulation, LPM N = %d", r->masses);
-  else snprintf(title, sizeof title, "Travel simulation, DPM n = %d modes", -r->masses);
+  if (r->model == LV_TRAVEL_MODEL_DPM)
+    snprintf(title, sizeof title, "Travel simulation, DPM n = %d modes", r->modes);
+  else
+    snprintf(title, sizeof title, "Travel simulation, LPM N = %d", r->masses);
 
   /* speed and rope lengths */
   lv_figure *fig = lv_figure_create(2, 1, 1200, 900, err);

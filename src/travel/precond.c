@@ -30,6 +30,8 @@
 #define MAXD 8 /* drive states */
 
 struct trv_prec {
+  trv_mech *mech;
+  trv_system sys; /* the runner's right-hand side */
   size_t n, nd, ndrive, ny;
   /* at set-up: mass matrix bands (side-major, 2 n each), stiffness EA/(l h) per side */
   double mrr, *b, *td, *to, kst[2], damper[2], kappa[2], c_sheave;
@@ -43,13 +45,15 @@ struct trv_prec {
   double *mem;
 };
 
-trv_prec *trv_prec_create(const trv_sim *sim) {
+trv_prec *trv_prec_create(trv_mech *mech, const trv_system *sys) {
   trv_prec *p = calloc(1, sizeof *p);
   if (!p) return NULL;
-  p->n = sim->mech.n;
-  p->nd = sim->nd;
-  p->ndrive = sim->ndrive;
-  p->ny = sim->ny;
+  p->mech = mech;
+  p->sys = *sys;
+  p->n = mech->n;
+  p->nd = sys->nd;
+  p->ndrive = sys->ndrive;
+  p->ny = sys->ny;
   if (p->ndrive > MAXD) {
     free(p);
     return NULL;
@@ -121,19 +125,19 @@ static void drive_solve(const trv_prec *p, double *z) {
 }
 
 int trv_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jok, sunbooleantype *jcur,
-                   double gamma, void *user) {
+                   double gamma, void *prec) {
   (void)jok;
   (void)gamma; /* the solve factors with its own gamma (O(N)) */
-  trv_sim *sim = user;
-  trv_prec *p = sim->prec;
+  trv_prec *p = prec;
+  trv_mech *mech = p->mech;
   const double *y = N_VGetArrayPointer(yv);
   const size_t n = p->n;
-  trv_mech_mass_bands(&sim->mech, y, &p->mrr, p->b, p->td, p->to);
-  p->c_sheave = sim->mech.c_sheave;
+  trv_mech_mass_bands(mech, y, &p->mrr, p->b, p->td, p->to);
+  p->c_sheave = mech->c_sheave;
   for (int k = 0; k < 2; k++) {
-    const trv_side *s = &sim->mech.side[k];
+    const trv_side *s = &mech->side[k];
     const double l = s->l0 - s->kappa * y[0];
-    p->kst[k] = sim->mech.ea / (l * s->h);
+    p->kst[k] = mech->ea / (l * s->h);
     p->damper[k] = s->damper;
     p->kappa[k] = s->kappa;
   }
@@ -154,7 +158,7 @@ int trv_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jok, sunbo
     const double yj = y[i0 + j];
     const double inc = sqrt(2.2e-16) * fmax(fabs(yj), 1e-3);
     p->y1[i0 + j] = yj + inc;
-    ret = trv_sim_rhs(t, y1v, f1v, sim);
+    ret = p->sys.rhs(t, y1v, f1v, p->sys.user);
     p->y1[i0 + j] = yj;
     for (size_t i = 0; i < d; i++) p->jdd[i * d + j] = (p->f1[i0 + i] - f0[i0 + i]) / inc;
     /* the force: the rho row of M times the change of the accelerations */
@@ -170,7 +174,7 @@ int trv_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jok, sunbo
     const double yj = y[j];
     const double inc = sqrt(2.2e-16) * fmax(fabs(yj), c ? 1e-3 : 1e-2);
     p->y1[j] = yj + inc;
-    ret = trv_sim_rhs(t, y1v, f1v, sim);
+    ret = p->sys.rhs(t, y1v, f1v, p->sys.user);
     p->y1[j] = yj;
     for (size_t i = 0; i < d; i++) jcol[c][i] = (p->f1[i0 + i] - f0[i0 + i]) / inc;
   }
@@ -183,14 +187,13 @@ int trv_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jok, sunbo
 }
 
 int trv_prec_solve(double t, N_Vector yv, N_Vector fy, N_Vector rv, N_Vector zv, double gamma,
-                   double delta, int lr, void *user) {
+                   double delta, int lr, void *prec) {
   (void)t;
   (void)yv;
   (void)fy;
   (void)delta;
   (void)lr;
-  trv_sim *sim = user;
-  trv_prec *p = sim->prec;
+  trv_prec *p = prec;
   const size_t n = p->n, nd = p->nd, m = 2 * n;
   const double *r = N_VGetArrayPointer(rv);
   double *z = N_VGetArrayPointer(zv);

@@ -11,7 +11,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "travel_internal.h"
+#include "runner.h"
 
 #define FAST_MAX_ORDER 64
 #define POW2 7 /* binary powers kept: orders and pole pairs below 2^7 */

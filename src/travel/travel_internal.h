@@ -1,8 +1,8 @@
-/* Internal interface of the travel module: the non-stationary rope
- * mechanics (mechanics.c) used by the simulation (simulate.c, running the
- * shared travel loop of driver.h), the
- * linearisation (linear.c) and the static equilibrium. Derivation and
- * notation: docs/model-travel.md. */
+/* Internal interface of the LPM/FE travel model: the non-stationary rope
+ * mechanics (mechanics.c), run as a model of the travel runner
+ * (lpm_model.c, runner.h), the linearisation (linear.c), the static
+ * equilibrium and the structured preconditioner (precond.c). Derivation
+ * and notation: docs/model-travel.md. */
 #ifndef LIFTVIB_TRAVEL_INTERNAL_H
 #define LIFTVIB_TRAVEL_INTERNAL_H
 
@@ -18,7 +18,7 @@
 #include "liftvib/model.h"
 #include "liftvib/status.h"
 #include "liftvib/travel.h"
-#include "driver.h"
+#include "runner.h"
 
 /* One rope side: the unstretched length is l = l0 - kappa * rho; the
  * elongation field has nodal values w_1..w_n (n = N + 1, node n is the end
@@ -115,51 +115,16 @@ void trv_modal_travel_range(const lv_installation *inst, double *rho_min, double
 lv_status trv_mech_modal_init(trv_mech *m, const lv_installation *inst, double rho_min,
                               double rho_max, lv_error *err);
 
-/* ---- the simulation (simulate.c) -------------------------------------- */
-
-/* Torque ripple evaluator (ripple_fast.c): lv_drive_ripple with one sin/cos
- * pair per reference angle when all orders are integers. */
-typedef struct {
-  const lv_drive_params *par;
-  bool fast;
-  int kmax_m, kmax_e;
-  double cph[LV_RIPPLE_MAX], sph[LV_RIPPLE_MAX];
-} trv_ripple;
-void trv_ripple_init(trv_ripple *rp, const lv_drive_params *par);
-double trv_ripple_eval(const trv_ripple *rp, double theta_m, double i_q, double t);
-/* lv_drive_dq_to_abc with one sin/cos pair */
-void trv_dq_to_abc(double theta_s, double d, double q, double *a, double *b, double *c);
-
+/* ---- preconditioner of BDF + GMRES and bdf-structured (precond.c) ----- */
+/* For the mechanics m inside the runner's system sys (its right-hand side
+ * gives the drive block by differences). NULL: out of memory. */
 typedef struct trv_prec trv_prec;
-
-/* Everything the right-hand side needs. State vector:
- * y = [q (nd), q_dot (nd), drive ODE states (ndrive), W, D_int]. */
-typedef struct {
-  trv_mech mech;
-  lv_drive_params par;
-  lv_drive_params par_core; /* par without the ripple, which trv_ripple adds */
-  trv_ripple ripple;
-  lv_drive_profile prof;
-  lv_drive_state st; /* held outputs (discrete control) live here */
-  size_t nd, ndrive, ny;
-  double spc; /* shaft speed per car speed */
-  trv_drive_link drive; /* par, prof, st, nd, spc and the radius for the driver */
-  double *qdd;
-  trv_prec *prec; /* preconditioner of the GMRES method (precond.c), else unused */
-} trv_sim;
-
-/* The ODE right-hand side (CVRhsFn / ARKRhsFn signature; user = trv_sim). */
-int trv_sim_rhs(double t, N_Vector y, N_Vector ydot, void *user);
-
-/* ---- preconditioner of BDF + GMRES (precond.c) ------------------------ */
-trv_prec *trv_prec_create(const trv_sim *sim);
+trv_prec *trv_prec_create(trv_mech *m, const trv_system *sys);
 void trv_prec_free(trv_prec *p);
-/* CVLsPrecSetupFn and CVLsPrecSolveFn (user = trv_sim) */
+/* The model ops' prec_setup and prec_solve (runner.h; prec = trv_prec) */
 int trv_prec_setup(double t, N_Vector y, N_Vector fy, sunbooleantype jok, sunbooleantype *jcur,
-                   double gamma, void *user);
+                   double gamma, void *prec);
 int trv_prec_solve(double t, N_Vector y, N_Vector fy, N_Vector r, N_Vector z, double gamma,
-                   double delta, int lr, void *user);
-
-/* integrators and the travel loop shared with the DPM: driver.h */
+                   double delta, int lr, void *prec);
 
 #endif
