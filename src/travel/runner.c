@@ -323,15 +323,21 @@ static lv_status drive_setup(runner *c, const lv_installation *inst, bool ripple
   return LV_OK;
 }
 
-lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_options *opt_in,
+lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_options *opt,
                              lv_travel_result *res, lv_error *err) {
+  const lv_travel_model m = opt ? opt->model : LV_TRAVEL_MODEL_LPM;
+  return trv_runner_run(trv_model_ops_of(m), inst, opt, res, err);
+}
+
+lv_status trv_runner_run(const trv_model_ops *ops, const lv_installation *inst,
+                         const lv_travel_options *opt_in, lv_travel_result *res, lv_error *err) {
   if (!res) return lv_error_set(err, LV_ERR_INPUT, "travel: no result");
   memset(res, 0, sizeof *res);
   if (!inst) return lv_error_set(err, LV_ERR_INPUT, "travel: no installation");
   const lv_travel_options opt = opt_in ? *opt_in : lv_travel_options_default();
   runner c;
   memset(&c, 0, sizeof c);
-  c.ops = trv_model_ops_of(opt.model);
+  c.ops = ops;
   lv_status st = check_options(&opt, c.ops, err);
   if (st != LV_OK) return st;
   if (!inst->has_travel)

@@ -121,6 +121,12 @@ typedef struct {
                     double delta, int lr, void *prec);
 } trv_model_ops;
 
+/* Runs the travel with the model of ops (lv_travel_simulate is this with
+ * trv_model_ops_of(opt->model); opt->model itself is not read here, only
+ * copied into the result). */
+lv_status trv_runner_run(const trv_model_ops *ops, const lv_installation *inst,
+                         const lv_travel_options *opt, lv_travel_result *res, lv_error *err);
+
 /* The models (src/travel/models.c maps lv_travel_model to them). */
 extern const trv_model_ops trv_lpm_ops; /* src/travel/lpm_model.c */
 extern const trv_model_ops gk_dpm_ops;  /* src/galerkin/dpm_model.c */
