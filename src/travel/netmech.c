@@ -176,106 +176,90 @@ static void span_state(nm_span *s, const double *q, const double *qd, span_kin *
   s->Wd[ne] = k->x1d - k->x0d - k->f0d + k->f1d;
 }
 
-/* Values at the element's nodes (a, b) of the border shapes Phi_B and of
- * C_B, and dDeltaW/dp_B, dg/dp_B (times h l) for the element ending at node b. */
-static void border_shapes(int B, int last, double g, double xa, double xb, double *pa,
-                          double *pb, double *qa, double *qb, double *dw) {
-  const double en = last ? 1.0 : 0.0; /* phi_n at node b of the last element */
-  *qa = *qb = 0.0;
-  switch (B) {
-  case NM_X0: *pa = 1.0; *pb = 1.0 - en; *dw = -en; break;
-  case NM_X1: *pa = 0.0; *pb = en; *dw = en; break;
-  case NM_F0:
-    *pa = 1.0 + g * (1.0 - xa);
-    *pb = 1.0 - en + g * (1.0 - xb);
-    *qa = 1.0 - xa;
-    *qb = 1.0 - xb;
-    *dw = -en;
-    break;
-  default: /* NM_F1 */
-    *pa = g * xa;
-    *pb = en + g * xb;
-    *qa = xa;
-    *qb = xb;
-    *dw = en;
-    break;
-  }
-}
-
-/* int over the element (length h) of f g for f, g linear with end values. */
-static double int2(double h, double fa, double fb, double ga, double gb) {
-  return h / 6.0 * (2.0 * fa * ga + fa * gb + fb * ga + 2.0 * fb * gb);
-}
+/* Two-point Gauss rule on an element: exact for the cubic integrands of
+ * the kinetic terms (products of at most three linear functions). */
+static const double GAUSS_T[2] = {0.21132486540518711775, 0.78867513459481288225};
 
 /* The span's mass blocks (td, to interior tridiagonal; mb border columns;
  * mbb), and, when `forces`, its generalised forces -dV/dp - h (fi interior,
  * fb border) at the state left by span_state. en accumulates energies. */
 static void span_terms(nm_span *s, const span_kin *k, double g, bool forces, nm_energy *en) {
   const size_t ne = s->ne;
+  const int nb = s->nb;
   const double h = s->h, l = k->l, ld = k->ld, mu = s->mu, ea = s->ea;
-  const double mul = mu * l, base = k->x0d + k->f0d;
-  memset(s->td, 0, (ne + 1) * sizeof *s->td);
-  memset(s->to, 0, (ne + 1) * sizeof *s->to);
+  const double mul = mu * l, base = k->x0d + k->f0d, w = 0.5 * h;
+  const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0}; /* dW_n / dp_B */
   memset(s->fi, 0, (ne + 1) * sizeof *s->fi);
-  for (int i = 0; i < s->nb; i++) {
-    const int B = s->act[i];
-    memset(s->mb[B], 0, (ne + 1) * sizeof *s->mb[B]);
-    s->fb[B] = 0.0;
-    for (int j = 0; j < s->nb; j++) s->mbb[B][s->act[j]] = 0.0;
-  }
+  double mbb[NM_NB][NM_NB] = {{0}}, fb[NM_NB] = {0};
   double aw = 0.0, ekin = 0.0, estrain = 0.0;
   for (size_t e = 0; e < ne; e++) {
     const size_t a = e, b = e + 1;
     const int last = b == ne;
-    const double xa = h * (double)a, xb = last ? 1.0 : h * (double)b;
+    const double xa = h * (double)a;
     const double gs = (s->W[b] - s->W[a]) / (h * l);
     const double gd = (s->Wd[b] - s->Wd[a]) / (h * l) - gs * ld / l;
-    const double ca = (1.0 - xa) * k->f0d + xa * k->f1d, cb = (1.0 - xb) * k->f0d + xb * k->f1d;
-    const double va = base + s->Wd[a] + gs * ca, vb = base + s->Wd[b] + gs * cb;
-    const double i3 = h / 3.0 * (va * va + va * vb + vb * vb);
-    const double i4 = int2(h, va, vb, ca, cb);
+    const double en_b = last ? 1.0 : 0.0; /* phi_n at the element's node b */
+    /* the interior-interior mass: mu l h/6 [2 1; 1 2] */
+    if (a >= 1) s->td[a] += mul * h / 3.0;
+    if (!last) s->td[b] = mul * h / 3.0;
+    if (a >= 1) s->to[a] = last ? 0.0 : mul * h / 6.0;
+    double mba[NM_NB] = {0}, mbbv[NM_NB] = {0};          /* mb at nodes a and b */
+    double i1[NM_NB] = {0}, i2[NM_NB] = {0};              /* border h-term integrals */
+    double i1a = 0.0, i1b = 0.0, i2a = 0.0, i2b = 0.0, i3 = 0.0, i4 = 0.0;
+    for (int gp = 0; gp < 2; gp++) {
+      const double t = GAUSS_T[gp], pa = 1.0 - t, pb = t, xi = xa + h * t;
+      const double c = (1.0 - xi) * k->f0d + xi * k->f1d;
+      const double v = base + s->Wd[a] * pa + s->Wd[b] * pb + gs * c;
+      const double phin = en_b * pb;
+      /* Phi_B and C_B at the point */
+      const double phi[NM_NB] = {1.0 - phin, phin, 1.0 - phin + gs * (1.0 - xi), phin + gs * xi};
+      const double cc[NM_NB] = {0.0, 0.0, 1.0 - xi, xi};
+      i3 += w * v * v;
+      i4 += w * v * c;
+      i1a += w * v * pa;
+      i1b += w * v * pb;
+      i2a += w * c * pa;
+      i2b += w * c * pb;
+      for (int ii = 0; ii < nb; ii++) {
+        const int B = s->act[ii];
+        mba[B] += w * phi[B] * pa;
+        mbbv[B] += w * phi[B] * pb;
+        i1[B] += w * v * phi[B];
+        i2[B] += w * (c * phi[B] + v * cc[B]);
+        for (int jj = ii; jj < nb; jj++) mbb[B][s->act[jj]] += w * phi[B] * phi[s->act[jj]];
+      }
+    }
     const double tension = ea * gs;
     ekin += 0.5 * mul * i3;
     estrain += 0.5 * ea * gs * gs * h * l;
     aw += (last ? 0.5 * h : h) * s->W[b];
-    /* interior-interior mass: mu l h/6 [2 1; 1 2] */
-    if (a >= 1) s->td[a] += mul * h / 3.0;
-    if (!last) s->td[b] += mul * h / 3.0;
-    if (a >= 1 && !last) s->to[a] += mul * h / 6.0;
-    if (forces) {
-      const double g_hl = 1.0 / (h * l);
-      /* interior nodes: Phi = phi, C = 0, G = -+1/(h l), dDeltaW = -+1; the
-       * term -mu l G int v c is +- mu l i4 / (h l) */
-      if (a >= 1) {
-        const double i1 = h / 6.0 * (2.0 * va + vb), i2 = h / 6.0 * (2.0 * ca + cb);
-        s->fi[a] -= mu * ld * i1 + mul * gd * i2 + mul * g_hl * i4 - tension;
-      }
-      if (!last) {
-        const double i1 = h / 6.0 * (va + 2.0 * vb), i2 = h / 6.0 * (ca + 2.0 * cb);
-        s->fi[b] -= mu * ld * i1 + mul * gd * i2 - mul * g_hl * i4 + tension;
-      }
+    for (int ii = 0; ii < nb; ii++) {
+      const int B = s->act[ii];
+      if (a >= 1) s->mb[B][a] += mul * mba[B];
+      if (!last) s->mb[B][b] = mul * mbbv[B];
     }
-    for (int i = 0; i < s->nb; i++) {
-      const int B = s->act[i];
-      double pa, pb, qa, qb, dw;
-      border_shapes(B, last, gs, xa, xb, &pa, &pb, &qa, &qb, &dw);
-      if (a >= 1) s->mb[B][a] += mul * h / 6.0 * (2.0 * pa + pb);
-      if (!last) s->mb[B][b] += mul * h / 6.0 * (pa + 2.0 * pb);
-      for (int j = 0; j < s->nb; j++) {
-        const int C = s->act[j];
-        double ra, rb, sa, sb, dw2;
-        border_shapes(C, last, gs, xa, xb, &ra, &rb, &sa, &sb, &dw2);
-        s->mbb[B][C] += mul * int2(h, pa, pb, ra, rb);
-      }
-      if (!forces) continue;
+    if (!forces) continue;
+    /* interior nodes: Phi = phi, C = 0, G = -+1/(h l), dDeltaW = -+1; the
+     * term -mu l G int v c is +- mu l i4 / (h l) */
+    const double g_hl = 1.0 / (h * l);
+    if (a >= 1) s->fi[a] -= mu * ld * i1a + mul * gd * i2a + mul * g_hl * i4 - tension;
+    if (!last) s->fi[b] -= mu * ld * i1b + mul * gd * i2b - mul * g_hl * i4 + tension;
+    for (int ii = 0; ii < nb; ii++) {
+      const int B = s->act[ii];
+      const double dw = last ? sign[B] : 0.0;
       const double dl = B == NM_F0 ? 1.0 : (B == NM_F1 ? -1.0 : 0.0);
       const double G = dw / (h * l) - dl * gs / l;
-      const double i1 = int2(h, va, vb, pa, pb);
-      const double i2 = int2(h, ca, cb, pa, pb) + int2(h, va, vb, qa, qb);
-      const double hb = mu * ld * i1 + mul * gd * i2 - 0.5 * mu * dl * i3 - mul * G * i4;
+      const double hb = mu * ld * i1[B] + mul * gd * i2[B] - 0.5 * mu * dl * i3 - mul * G * i4;
       /* strain: N dDeltaW/dp, and through l: -(EA/2) g^2 h dl/dp */
-      const double dvs = tension * dw - 0.5 * ea * gs * gs * h * dl;
-      s->fb[B] -= hb + dvs;
+      fb[B] -= hb + tension * dw - 0.5 * ea * gs * gs * h * dl;
+    }
+  }
+  for (int ii = 0; ii < nb; ii++) {
+    const int B = s->act[ii];
+    s->fb[B] = fb[B];
+    for (int jj = ii; jj < nb; jj++) {
+      const int C = s->act[jj];
+      s->mbb[B][C] = s->mbb[C][B] = mul * mbb[B][C];
     }
   }
   /* gravity: V_g = mu g l [z0 + up (X0 + l/2 + sum_j A_j W_j)] */
@@ -283,7 +267,7 @@ static void span_terms(nm_span *s, const span_kin *k, double g, bool forces, nm_
   const double zbar = s->z0 + s->up * (k->x0 + l + aw);
   if (forces) {
     for (size_t j = 1; j < ne; j++) s->fi[j] -= mg * s->up * l * h;
-    for (int i = 0; i < s->nb; i++) {
+    for (int i = 0; i < nb; i++) {
       const int B = s->act[i];
       double dv = 0.0;
       switch (B) {
@@ -358,13 +342,30 @@ int nm_chol_solve(double *a, size_t n, double *b) {
  * span_terms) to the coordinates' system S, r: x = T^-1 fi, y_B = T^-1 mb_B,
  * S += A' (mbb - mb' y) A, r += A' (fb - mb' x). */
 static void span_condense(nm_span *s, size_t nc, double *S, double *r) {
-  const size_t nn = s->ne + 1;
+  const size_t nn = s->ne + 1, n = s->ne - 1;
+  const int nb = s->nb;
+  /* one Thomas factorisation for the right-hand side and the border columns */
+  double *rhs[1 + NM_NB];
+  rhs[0] = s->x;
   memcpy(s->x, s->fi, nn * sizeof *s->x);
-  nm_span_solve(s, s->x);
-  for (int i = 0; i < s->nb; i++) {
-    const int B = s->act[i];
-    memcpy(s->y[B], s->mb[B], nn * sizeof *s->y[B]);
-    nm_span_solve(s, s->y[B]);
+  for (int i = 0; i < nb; i++) {
+    rhs[1 + i] = s->y[s->act[i]];
+    memcpy(rhs[1 + i], s->mb[s->act[i]], nn * sizeof *s->x);
+  }
+  if (n > 0) {
+    double *cp = s->cp + 1;
+    const double *d = s->td + 1, *o = s->to + 1;
+    double piv = d[0];
+    cp[0] = n > 1 ? o[0] / piv : 0.0;
+    for (int v = 0; v <= nb; v++) rhs[v][1] /= piv;
+    for (size_t j = 1; j < n; j++) {
+      piv = d[j] - o[j - 1] * cp[j - 1];
+      cp[j] = j + 1 < n ? o[j] / piv : 0.0;
+      const double ip = 1.0 / piv;
+      for (int v = 0; v <= nb; v++) rhs[v][j + 1] = (rhs[v][j + 1] - o[j - 1] * rhs[v][j]) * ip;
+    }
+    for (size_t j = n - 1; j-- > 0;)
+      for (int v = 0; v <= nb; v++) rhs[v][j + 1] -= cp[j] * rhs[v][j + 2];
   }
   for (int i = 0; i < s->nb; i++) {
     const int B = s->act[i];
@@ -444,6 +445,26 @@ int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, do
   return 0;
 }
 
+/* The span's energies alone, one pass over the elements: T = (mu l / 2)
+ * int v^2 with v linear on an element (exact: h/3 (va^2 + va vb + vb^2)). */
+static void span_energy(const nm_span *s, const span_kin *k, double g, nm_energy *en) {
+  const size_t ne = s->ne;
+  const double h = s->h, l = k->l, base = k->x0d + k->f0d;
+  double i3 = 0.0, s2 = 0.0, aw = 0.0;
+  for (size_t e = 0; e < ne; e++) {
+    const double dw = s->W[e + 1] - s->W[e], gs = dw / (h * l);
+    const double xa = h * (double)e, xb = e + 1 == ne ? 1.0 : h * (double)(e + 1);
+    const double va = base + s->Wd[e] + gs * ((1.0 - xa) * k->f0d + xa * k->f1d);
+    const double vb = base + s->Wd[e + 1] + gs * ((1.0 - xb) * k->f0d + xb * k->f1d);
+    i3 += va * va + va * vb + vb * vb;
+    s2 += dw * dw;
+    aw += (e + 1 == ne ? 0.5 * h : h) * s->W[e + 1];
+  }
+  en->kinetic += 0.5 * s->mu * l * h / 3.0 * i3;
+  en->strain += 0.5 * s->ea * s2 / (h * l);
+  en->gravity += s->mu * g * l * (s->z0 + s->up * (k->x0 + 0.5 * l + aw));
+}
+
 void nm_energy_at(nm_mech *m, const double *q, const double *qd, nm_energy *en) {
   double S[NM_MAXC * NM_MAXC], r[NM_MAXC];
   memset(en, 0, sizeof *en);
@@ -452,7 +473,7 @@ void nm_energy_at(nm_mech *m, const double *q, const double *qd, nm_energy *en) 
     nm_span *s = &m->span[k];
     span_kin kin;
     span_state(s, q, qd, &kin);
-    span_terms(s, &kin, m->g, false, en);
+    span_energy(s, &kin, m->g, en);
   }
   if (m->modal) {
     nm_deformation_rates(m, qd, m->zd);

@@ -157,7 +157,19 @@ static lv_status eig_solve(eig_ctx *c, double rho, lv_error *err) {
       apply_S(c, c->X + k * nz, c->Z + k * nz);
       solve_K(c, c->Z + k * nz, c->Y + k * nz);
     }
-    for (size_t k = 0; k < q; k++) apply_S(c, c->Y + k * nz, c->SY + k * nz);
+    for (size_t k = 0; k < q; k++) {
+      /* unit S-norm columns (and Z with them, K Y = Z): the stiff modes' 1 / theta
+       * would otherwise make the Ritz mass matrix singular in rounding */
+      double *y = c->Y + k * nz, *z = c->Z + k * nz, *sy = c->SY + k * nz;
+      apply_S(c, y, sy);
+      const double nrm = sqrt(dotn(y, sy, nz));
+      if (nrm > 0.0)
+        for (size_t i = 0; i < nz; i++) {
+          y[i] /= nrm;
+          z[i] /= nrm;
+          sy[i] /= nrm;
+        }
+    }
     for (size_t a = 0; a < q; a++) /* Rayleigh-Ritz: K Y = Z */
       for (size_t b = a; b < q; b++) {
         c->kr[a * q + b] = c->kr[b * q + a] =

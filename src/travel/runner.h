@@ -132,6 +132,9 @@ extern const trv_model_ops trv_lpm_ops; /* src/travel/lpm_model.c */
 extern const trv_model_ops gk_dpm_ops;  /* src/galerkin/dpm_model.c */
 /* The table of model m, NULL for an unknown value. */
 const trv_model_ops *trv_model_ops_of(lv_travel_model m);
+/* The table that runs model m for inst (the LPM of a plain 1:1 lift on the
+ * 1:1 moving-rope model, see models.c). */
+const trv_model_ops *trv_model_ops_for(const lv_installation *inst, lv_travel_model m);
 
 /* ---- pieces of the runner a model may use too ------------------------ */
 
