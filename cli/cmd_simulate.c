@@ -19,7 +19,8 @@ static const char *HELP =
     "Simulates the travel of the installation FILE (default: the thesis's 1:1 laboratory\n"
     "rig) given by its travel block: drive (PMSM, speed and current PI, torque ripple) and\n"
     "the non-stationary rope model whose side lengths follow the sheave rotation.\n"
-    "Equations: docs/model-travel.md. 1:1 roping only for now.\n"
+    "Equations: docs/model-travel.md, docs/model-travel-network.md (every reeving: 1:1,\n"
+    "2:1, diverting pulley, compensation ropes; the DPM is 1:1 only).\n"
     "\n"
     "  --model lpm|dpm         discrete moving-rope model (default) or the distributed model\n"
     "                          by Galerkin on the tracked stationary modes (docs/model-travel-dpm.md)\n"
@@ -119,24 +120,31 @@ static int write_json(const lv_travel_result *r, const lv_ride_result *ride,
   return st == LV_OK ? CLI_OK : cli_report("simulate", st, &err);
 }
 
-/* --compare: LPM N = 1, DPM n = 2 and n = 5 of the same travel, overlaid. */
+/* --compare: LPM N = 1, DPM n = 2 and n = 5 of the same travel, overlaid;
+ * for reevings the DPM travel does not cover (2:1, diverting pulley,
+ * compensation), LPM N = 1, 4 and 16: the discrete model's convergence. */
 static int simulate_compare(const lv_installation *inst, const lv_travel_options *opt,
                             const char *prefix) {
   lv_travel_result r[3];
   lv_error err = {0};
   bool five = true;
+  const bool dpm = lv_galerkin_supports(inst);
+  static const int lpm_n[3] = {1, 4, 16};
+  char labels_buf[3][32];
   /* the same options, the model and its resolution changed; the integrator
    * is auto, bdf or erk (checked by the caller) */
   lv_travel_options o = *opt;
   o.model = LV_TRAVEL_MODEL_LPM;
   o.masses = 1;
   lv_status st = lv_travel_simulate(inst, &o, &r[0], &err);
-  o.model = LV_TRAVEL_MODEL_DPM;
+  if (dpm) o.model = LV_TRAVEL_MODEL_DPM;
+  else o.integrator = LV_TRAVEL_INTEGRATOR_AUTO; /* erk is for N <= 2 */
   for (int k = 1; k < 3; k++) {
     o.modes = k == 1 ? 2 : 5;
+    o.masses = lpm_n[k];
     if (st == LV_OK) st = lv_travel_simulate(inst, &o, &r[k], &err);
     else memset(&r[k], 0, sizeof r[k]);
-    if (k == 2 && st == LV_ERR_NUMERIC) {
+    if (dpm && k == 2 && st == LV_ERR_NUMERIC) {
       /* n = 5 can fail where a tracked mode meets a close approach the table
        * cannot resolve (docs/model-travel-dpm.md, "Limits"): fall back to 3 */
       cli_warn("simulate", "DPM n = 5: %s; comparing with n = 3 instead", err.message);
@@ -147,17 +155,21 @@ static int simulate_compare(const lv_installation *inst, const lv_travel_options
       five = false;
     }
   }
+  for (int k = 0; k < 3; k++) {
+    if (!dpm || k == 0) snprintf(labels_buf[k], sizeof labels_buf[k], "LPM N = %d", lpm_n[k]);
+    else snprintf(labels_buf[k], sizeof labels_buf[k], "DPM n = %d", k == 1 ? 2 : five ? 5 : 3);
+  }
   if (st == LV_OK) {
     const lv_travel_result *rp[3] = {&r[0], &r[1], &r[2]};
-    const char *labels[3] = {"LPM N = 1", "DPM n = 2", five ? "DPM n = 5" : "DPM n = 3"};
+    const char *labels[3] = {labels_buf[0], labels_buf[1], labels_buf[2]};
     st = lv_galerkin_compare_plot(rp, labels, 3, prefix, &err);
   }
   if (st == LV_OK)
     for (int k = 0; k < 3; k++)
       printf("%-10s car acceleration rms %.5f max %.5f m/s^2, counterweight rms %.5f max %.5f "
              "(constant speed)\n",
-             k == 0 ? "LPM N=1" : k == 1 ? "DPM n=2" : five ? "DPM n=5" : "DPM n=3", r[k].summary.a_car_rms,
-             r[k].summary.a_car_max, r[k].summary.a_cw_rms, r[k].summary.a_cw_max);
+             labels_buf[k], r[k].summary.a_car_rms, r[k].summary.a_car_max, r[k].summary.a_cw_rms,
+             r[k].summary.a_cw_max);
   for (int k = 0; k < 3; k++) lv_travel_result_free(&r[k]);
   return st == LV_OK ? CLI_OK : cli_report("simulate", st, &err);
 }

@@ -33,6 +33,10 @@ extern "C" {
 #define LV_GALERKIN_MAX_MODES 12 /* modes including the rigid-body mode */
 
 /* The tabulated modal quantities over a range of rho (opaque). */
+/* Whether the DPM travel covers the installation's reeving: 1:1 roping
+ * with the hoist rope alone (no diverting pulley, no compensation). */
+bool lv_galerkin_supports(const lv_installation *inst);
+
 typedef struct lv_galerkin_table lv_galerkin_table;
 
 typedef struct {

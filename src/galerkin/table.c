@@ -716,9 +716,10 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
                                   double rho_min, double rho_max, double tol,
                                   lv_galerkin_table **table, lv_error *err) {
   *table = NULL;
-  if (inst->roping != LV_ROPING_1TO1)
+  if (!lv_galerkin_supports(inst))
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "roping",
-                       "the DPM travel simulation supports 1:1 roping only");
+                       "the DPM travel simulation supports plain 1:1 roping only (the LPM "
+                       "covers every reeving: --model lpm)");
   if (modes < 2 || modes > LV_GALERKIN_MAX_MODES)
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "modes",
                        "%d must be in 2..%d (rigid-body mode included)", modes,
@@ -918,3 +919,5 @@ lv_status lv_galerkin_table_frequencies(const lv_galerkin_table *t, double rho,
   free(v);
   return st;
 }
+
+bool lv_galerkin_supports(const lv_installation *inst) { return inst->roping == LV_ROPING_1TO1; }

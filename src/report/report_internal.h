@@ -24,6 +24,8 @@ typedef struct {
   lv_travel_result res;
   int dpm_done;             /* the DPM (Galerkin) travel ran */
   int dpm_modes;            /* its number of modes */
+  int fine_lpm;             /* instead of the DPM (reevings it does not cover): the N of a
+                               finer LPM in tr->dpm, 0 when the DPM ran */
   char dpm_note[LV_ERROR_MSG_MAX + 64]; /* why fewer modes or none */
   lv_travel_result dpm;
   int have_ride;

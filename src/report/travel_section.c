@@ -119,6 +119,31 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
   return st;
 }
 
+/* Reevings the DPM travel does not cover (2:1, diverting pulley,
+ * compensation): the same travel with a finer LPM (N = 8 per span) overlaid
+ * on the report's N = 1, the discrete model's convergence, in the figure slot
+ * of the DPM comparison. */
+static lv_status lpm_fine_travel(report *r, lv_error *err) {
+  report_travel *tr = &r->travel;
+  lv_travel_options o = lv_travel_options_default();
+  o.masses = 8;
+  lv_error e;
+  lv_error_clear(&e);
+  if (lv_travel_simulate(r->inst, &o, &tr->dpm, &e) != LV_OK) {
+    lv_travel_result_free(&tr->dpm);
+    snprintf(tr->dpm_note, sizeof tr->dpm_note, "LPM with N = 8: %s", e.message);
+    return LV_OK;
+  }
+  tr->dpm_done = 1;
+  tr->fine_lpm = o.masses;
+  const lv_travel_result *res[2] = {&tr->res, &tr->dpm};
+  char l0[64], l1[64];
+  snprintf(l0, sizeof l0, "LPM N = %d", tr->res.masses);
+  snprintf(l1, sizeof l1, "LPM N = %d", o.masses);
+  const char *labels[2] = {l0, l1};
+  return lv_galerkin_compare_plot(res, labels, 2, lv_report_path(r, "travel"), err);
+}
+
 /* The same travel with the distributed-parameter (Galerkin) rope model on three
  * tracked modes (the rigid-body mode and both body modes), or two if three cannot
  * be set up, overlaid on the LPM (thesis Figs 5.10-5.11). Five modes would need
@@ -126,6 +151,7 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
  * report's time budget. A DPM that cannot run is stated, not an error. */
 static lv_status dpm_travel(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
+  if (!lv_galerkin_supports(r->inst)) return lpm_fine_travel(r, err);
   for (int modes = 3; modes >= 2 && !tr->dpm_done; modes--) {
     lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
     o.modes = modes;
@@ -151,11 +177,6 @@ static lv_status dpm_travel(report *r, lv_error *err) {
 lv_status lv_report_travel(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
   const lv_installation *in = r->inst;
-  if (in->roping != LV_ROPING_1TO1) {
-    snprintf(tr->skipped, sizeof tr->skipped,
-             "the travel simulation supports 1:1 roping only in this build");
-    return LV_OK;
-  }
   if (!in->has_motor || !in->has_travel) {
     snprintf(tr->skipped, sizeof tr->skipped, "the installation has no motor or travel block");
     return LV_OK;
@@ -221,8 +242,8 @@ void lv_report_travel_html(FILE *fp, const report *r) {
     return;
   }
   const lv_travel_summary *s = &tr->res.summary;
-  fprintf(fp, "<p>Lumped-parameter rope model with %d node(s) per side (the thesis's 5-DOF model "
-              "for 1), the PMSM with its cascaded PI control and the configured torque ripple in the "
+  fprintf(fp, "<p>Lumped-parameter rope model with %d node(s) per span (the thesis's 5-DOF model "
+              "for 1 with 1:1 roping), the PMSM with its cascaded PI control and the configured torque ripple in the "
               "loop, sampled at %g Hz. Energy balance residual %.2g (relative).</p>\n",
           tr->res.masses, tr->res.rate, s->energy_residual_rel);
   fputs("<table>\n", fp);
@@ -235,7 +256,16 @@ void lv_report_travel_html(FILE *fp, const report *r) {
   lv_html_figure(fp, "travel-speed.png", "Reference and simulated speed with the rope lengths (thesis Fig 5.8)");
   lv_html_figure(fp, "travel-accel.png", "Car and counterweight accelerations (thesis Figs 5.10-5.11)");
   lv_html_figure(fp, "travel-torque.png", "Machine torque");
-  if (tr->dpm_done) {
+  if (tr->dpm_done && tr->fine_lpm) {
+    const lv_travel_summary *d = &tr->dpm.summary;
+    fprintf(fp, "<p>The distributed-parameter travel model covers plain 1:1 roping only; the "
+                "same travel with %d nodes per span instead (the discrete model's convergence): "
+                "car acceleration at constant speed %.4g m/s² rms (N = %d: %.4g), counterweight "
+                "%.4g m/s² rms (%.4g).</p>\n",
+            tr->fine_lpm, d->a_car_rms, tr->res.masses, s->a_car_rms, d->a_cw_rms, s->a_cw_rms);
+    lv_html_figure(fp, "travel-compare.png", "Car and counterweight accelerations of the LPM at "
+                                             "two resolutions");
+  } else if (tr->dpm_done) {
     const lv_travel_summary *d = &tr->dpm.summary;
     fprintf(fp, "<p>The same travel with the distributed-parameter rope model (Galerkin on %d "
                 "tracked stationary modes, rigid-body mode included): car acceleration at constant "
