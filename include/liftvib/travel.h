@@ -15,6 +15,11 @@
  * integrates motor work and dissipation alongside and reports the residual.
  * N = 1 has the 5 degrees of freedom of the thesis's 5-DOF LPM.
  *
+ * The simulation itself (drive, time integration, outputs, summary) is one
+ * runner for every mechanical model: lv_travel_simulate runs the model the
+ * options name, this LPM or the DPM of galerkin.h (docs/model-travel.md,
+ * section 9).
+ *
  * Signs: coordinates and accelerations up positive, torque and omega_m > 0
  * when they lift the car (docs/interfaces.md). */
 #ifndef LIFTVIB_TRAVEL_H
