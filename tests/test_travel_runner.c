@@ -6,8 +6,8 @@
  * against the drive layer's own drive + rigid-load integration
  * (lv_drive_rigid_run, an independent CVODE loop), the energy balance of
  * the runner's accounting, the model's extra columns in the result and the
- * CSV, and the refusals (structured kinds without a preconditioner, too many
- * extra columns). */
+ * CSV, and the refusals (structured kinds without a preconditioner, erk
+ * without a highest frequency, too many extra columns). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -214,7 +214,8 @@ static void test_toy_extra_columns(void **state) {
 }
 
 /* The runner refuses what the model cannot do: a structured kind without a
- * preconditioner, more extra columns than the result holds. */
+ * preconditioner, erk without a highest frequency, more extra columns than
+ * the result holds. */
 static void test_toy_refusals(void **state) {
   (void)state;
   lv_installation in;
@@ -225,6 +226,13 @@ static void test_toy_refusals(void **state) {
   lv_error e = {0};
   o.integrator = LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
   assert_int_equal(trv_runner_run(&toy_ops, &in, &o, &r, &e), LV_ERR_INPUT);
+  assert_string_equal(e.key, "integrator");
+  lv_travel_result_free(&r);
+  trv_model_ops no_freq = toy_ops;
+  no_freq.max_frequency = NULL;
+  o.integrator = LV_TRAVEL_INTEGRATOR_ERK;
+  e = (lv_error){0};
+  assert_int_equal(trv_runner_run(&no_freq, &in, &o, &r, &e), LV_ERR_INPUT);
   assert_string_equal(e.key, "integrator");
   lv_travel_result_free(&r);
   o.integrator = LV_TRAVEL_INTEGRATOR_AUTO;

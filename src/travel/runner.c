@@ -249,7 +249,8 @@ static lv_travel_integrator resolve_integrator(const lv_installation *inst,
   if (o->integrator != LV_TRAVEL_INTEGRATOR_AUTO) return o->integrator;
   if (info->large)
     return ops->prec_setup ? LV_TRAVEL_INTEGRATOR_BDF_STRUCT : LV_TRAVEL_INTEGRATOR_BDF;
-  return inst->control.sample_rate > 0.0 ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
+  return inst->control.sample_rate > 0.0 && ops->max_frequency ? LV_TRAVEL_INTEGRATOR_ERK
+                                                               : LV_TRAVEL_INTEGRATOR_BDF;
 }
 
 /* The model's preconditioner behind the integrator's callbacks (user: the
@@ -290,6 +291,10 @@ static lv_status check_options(const lv_travel_options *o, const trv_model_ops *
   if ((int)o->integrator < 0 || (int)o->integrator > (int)LV_TRAVEL_INTEGRATOR_BDF_STRUCT)
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator", "unknown integrator %d",
                        (int)o->integrator);
+  if (o->integrator == LV_TRAVEL_INTEGRATOR_ERK && !ops->max_frequency)
+    return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator",
+                       "'erk' is not available for the %s model (it gives no highest "
+                       "frequency for the step cap)", ops->name);
   if (needs_prec(o->integrator) && !ops->prec_setup)
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator",
                        "'%s' is not available for the %s model (auto, bdf or erk: the "

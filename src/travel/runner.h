@@ -19,13 +19,15 @@
  *              residual, the model's extra columns), the summary
  *
  * How a new model plugs in:
- *  1. add its value to lv_travel_model (include/liftvib/travel.h) and its
- *     name to lv_travel_model_name;
+ *  1. add its value to lv_travel_model (include/liftvib/travel.h);
  *  2. write a const trv_model_ops table (below) in the model's module,
  *     declare it here next to trv_lpm_ops and add it to the table of
- *     src/travel/models.c;
+ *     src/travel/models.c (the table's name is then the model's name for
+ *     lv_travel_model_name, lv_travel_model_parse and --model);
  *  3. nothing in the runner changes: it reads what it needs from the
  *     trv_model_info that `create` fills and calls the operations.
+ * trv_runner_run runs a table directly, registered or not (a toy model in
+ * tests/test_travel_runner.c).
  * The model sees the installation and the options (its own fields such as
  * masses, modes, table_tol; options it does not use it ignores), never the
  * drive: it gets the torque and returns accelerations and power. */
@@ -79,6 +81,8 @@ typedef struct {
   size_t nd, ndrive, ny;     /* y = [q (nd), q_dot (nd), drive (ndrive), W, D_int] */
 } trv_system;
 
+/* The model's table of operations. All but scales, max_frequency and the
+ * prec_* are required. */
 typedef struct {
   const char *name; /* "lpm", "dpm": messages, lv_travel_model_name */
   /* Builds the model of inst with opt into *model and describes it in info.
@@ -96,8 +100,10 @@ typedef struct {
    * hot path: called at every right-hand side. */
   int (*accel)(void *model, const double *q, const double *qd, double tau, double *qdd,
                double *power);
-  /* The sample at (q, qd) under tau: qdd is the dense output's
-   * accelerations or NULL (then the model computes them, if it uses them). */
+  /* One output sample at (q, qd) under tau: the mechanical columns, the
+   * kinetic, gravity and strain energies (one op: an assembly gives both)
+   * and the extra columns. qdd is the dense output's accelerations or NULL
+   * (then the model computes them, if it uses them). */
   void (*sample)(void *model, const double *q, const double *qd, const double *qdd, double tau,
                  trv_sample *s);
   /* Absolute-tolerance scales per coordinate from the equilibrium q0:
@@ -107,7 +113,7 @@ typedef struct {
   void (*scales)(void *model, const double *q0, double *xq, double *xv);
   /* Highest undamped circular frequency (rad/s) over the travel, for the
    * explicit method's step cap (only asked for erk; may refuse it with an
-   * input error, key "integrator"). */
+   * input error, key "integrator"; NULL: erk is refused). */
   lv_status (*max_frequency)(void *model, double *w_max, lv_error *err);
   /* Optional (NULL: bdf-gmres and bdf-structured are refused): the
    * structured preconditioner / Newton matrix. create returns NULL when out
