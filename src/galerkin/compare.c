@@ -41,7 +41,11 @@ lv_status lv_galerkin_compare_plot(const lv_travel_result *const *res, const cha
   lv_figure *fig = lv_figure_create(2, 1, 1200, 900, err);
   if (!fig) return LV_ERR_NOMEM;
   /* both models carry the same damping (docs/model-damping.md) */
-  lv_figure_set_title(fig, "Car and counterweight acceleration: LPM and DPM (Galerkin), same damping");
+  bool dpm = false;
+  for (size_t k = 0; k < n; k++) dpm = dpm || res[k]->model == LV_TRAVEL_MODEL_DPM;
+  lv_figure_set_title(fig, dpm ? "Car and counterweight acceleration: LPM and DPM (Galerkin), "
+                                 "same damping"
+                               : "Car and counterweight acceleration: LPM at several resolutions");
   double *tx = malloc(MAX_POINTS * sizeof *tx), *yx = malloc(MAX_POINTS * sizeof *yx);
   lv_status st = (tx && yx) ? LV_OK : lv_error_set(err, LV_ERR_NOMEM, "plot: out of memory");
   for (int pi = 0; st == LV_OK && pi < 2; pi++) {
