@@ -75,11 +75,36 @@ typedef struct {
     double height_above_anchors; /* m, 2:1 only */
   } sheave;
 
+  /* Diverting (deflector) pulley between the traction sheave and the
+   * counterweight, 1:1 only (docs/model-reevings.md). */
+  bool has_diverting_pulley;
+  struct {
+    double radius;  /* m */
+    double inertia; /* kg m^2 */
+    double span;    /* m, rope span from the traction sheave to the diverting pulley */
+  } diverting_pulley;
+
+  /* Compensation ropes hanging from the car and the counterweight round a
+   * tension pulley in the pit, 1:1 or 2:1 (docs/model-reevings.md). */
+  bool has_compensation;
+  struct {
+    double linear_density;  /* kg/m, all parallel compensation ropes together */
+    double axial_stiffness; /* EA, N, all parallel compensation ropes together */
+    double length;          /* m, between the car and counterweight terminations */
+    struct {
+      double mass;    /* kg, pulley and its guided frame */
+      double radius;  /* m */
+      double inertia; /* kg m^2 */
+    } pulley;
+  } compensation;
+
   struct {
     double modal_ratio;          /* DPM modal damping ratio, - */
     double car_guides;           /* kg/s */
     double counterweight_guides; /* kg/s */
     double sheave;               /* kg/s at the sheave rim */
+    double diverting_pulley;     /* kg/s at the diverting pulley's rim */
+    double compensation_pulley;  /* kg/s on the tension pulley's vertical motion */
     int modal_modes;             /* lowest elastic modes that carry modal_ratio (both travel
                                     models, docs/model-damping.md); 0 = the default */
   } damping;
@@ -141,22 +166,39 @@ lv_status lv_installation_load_string(const char *yaml, size_t len, const char *
                                       lv_installation *inst, lv_error *err);
 
 /* Rope lengths at a position. For 1:1: car_rope = l_c, counterweight_rope =
- * l_w = rope.length - l_c. For 2:1: car_rope = l1, counterweight_rope = l2
- * with l1 + l2 given by lv_installation_hoist_sum. */
+ * l_w = rope.length - l_c (with a diverting pulley: l_w = rope.length -
+ * diverting_pulley.span - l_c, the vertical counterweight span). For 2:1:
+ * car_rope = l1, counterweight_rope = l2 with l1 + l2 given by
+ * lv_installation_hoist_sum. */
 typedef struct {
   double car_rope;
   double counterweight_rope;
 } lv_position;
 
-/* Sum of the two position-defining rope lengths. 1:1: rope.length. 2:1:
+/* Sum of the two position-defining rope lengths. 1:1: rope.length (minus
+ * diverting_pulley.span with a diverting pulley). 2:1:
  * (rope.length - 2 * sheave.height_above_anchors) / 2, from the rope path
  * anchor -l1- car pulley -(l1+h)- sheave -(l2+h)- cw pulley -l2- anchor with
  * wrap arcs neglected (docs/installation-file.md). */
 double lv_installation_hoist_sum(const lv_installation *inst);
 
+/* The open interval (*lo, *hi) of valid car_rope (and, symmetrically,
+ * counterweight_rope) values: (0, hoist sum), narrowed with compensation ropes
+ * to where both compensation spans are > 0, |car_rope - counterweight_rope| <
+ * compensation.length, i.e. ((S - Lc) / 2, (S + Lc) / 2) with S the hoist sum. */
+void lv_installation_position_range(const lv_installation *inst, double *lo, double *hi);
+
+/* Lengths of the two compensation spans at a position (car to tension pulley,
+ * tension pulley to counterweight), m: (Lc + counterweight_rope - car_rope) / 2
+ * and (Lc + car_rope - counterweight_rope) / 2. Meaningful only with
+ * has_compensation. */
+void lv_installation_compensation_spans(const lv_installation *inst, const lv_position *pos,
+                                        double *car_side, double *counterweight_side);
+
 /* Builds a position from the car-side or the counterweight-side length,
- * rejecting lengths outside the open interval (0, hoist sum) with LV_ERR_INPUT;
- * err->key is "car_rope" or "counterweight_rope". */
+ * rejecting lengths outside the open interval lv_installation_position_range
+ * ((0, hoist sum) without compensation) with LV_ERR_INPUT; err->key is
+ * "car_rope" or "counterweight_rope". */
 lv_status lv_position_from_car_rope(const lv_installation *inst, double car_rope,
                                     lv_position *pos, lv_error *err);
 lv_status lv_position_from_counterweight_rope(const lv_installation *inst, double cw_rope,

@@ -3,7 +3,8 @@
  * Parses the YAML with libyaml's document API (every node keeps its line),
  * then walks the schema block by block: keys checked (unknown, duplicate),
  * required keys present, every value typed, finite and physical, and the
- * cross-field rules (2:1 geometry, travel inside the rope, control loop
+ * cross-field rules (2:1 geometry, diverting pulley span, travel inside the
+ * rope and the compensation, control loop
  * ordering, torque constant vs flux). The first problem found is reported as
  * one message "FILE:LINE: dotted.key: text" with LV_ERR_INPUT. */
 #include <errno.h>
@@ -156,9 +157,85 @@ static lv_status load_sheave(lv_yr *r, const yaml_node_t *root, lv_installation 
   return LV_OK;
 }
 
+/* diverting_pulley: {radius, inertia, span}, 1:1 only. */
+static lv_status load_diverting_pulley(lv_yr *r, const yaml_node_t *root, lv_installation *in) {
+  static const char *const keys[] = {"radius", "inertia", "span", NULL};
+  yaml_node_t *m;
+  int key_line = 0;
+  TRY(get_block(r, root, "", "diverting_pulley", false, "", &m, &key_line));
+  if (!m) return LV_OK;
+  if (in->roping != LV_ROPING_1TO1)
+    return lv_error_at(r->err, LV_ERR_INPUT, r->file, key_line, "diverting_pulley",
+                       "applies to 1:1 roping only (roping is \"2:1\"); remove it");
+  in->has_diverting_pulley = true;
+  TRY(lv_yr_check_keys(r, m, "diverting_pulley", keys));
+  TRY(lv_yr_field_number(r, m, "diverting_pulley", "radius", true, LV_YR_POSITIVE, "m",
+                         &in->diverting_pulley.radius, NULL, NULL));
+  TRY(lv_yr_field_number(r, m, "diverting_pulley", "inertia", true, LV_YR_POSITIVE, "kg m^2",
+                         &in->diverting_pulley.inertia, NULL, NULL));
+  int line = 0;
+  TRY(lv_yr_field_number(r, m, "diverting_pulley", "span", true, LV_YR_POSITIVE, "m",
+                         &in->diverting_pulley.span, NULL, &line));
+  /* The hoist lengths car_rope + counterweight_rope = rope.length - span must
+   * leave some rope. */
+  if (!(in->diverting_pulley.span < in->rope.length))
+    return lv_error_at(r->err, LV_ERR_INPUT, r->file, line, "diverting_pulley.span",
+                       "must be < rope.length = %g m: with a diverting pulley the hoist lengths "
+                       "are car_rope + counterweight_rope = rope.length - span, got %g m",
+                       in->rope.length, in->diverting_pulley.span);
+  return LV_OK;
+}
+
+/* compensation: {linear_density, axial_stiffness, length, pulley: {mass,
+ * radius, inertia}}, 1:1 or 2:1. Whether the length suits the positions is
+ * checked where positions are made (travel here, lv_position_from_*). */
+static lv_status load_compensation(lv_yr *r, const yaml_node_t *root, lv_installation *in) {
+  static const char *const keys[] = {"linear_density", "axial_stiffness", "length", "pulley",
+                                     NULL};
+  static const char *const pulley_keys[] = {"mass", "radius", "inertia", NULL};
+  yaml_node_t *m, *p;
+  TRY(get_block(r, root, "", "compensation", false, "", &m, NULL));
+  if (!m) return LV_OK;
+  in->has_compensation = true;
+  TRY(lv_yr_check_keys(r, m, "compensation", keys));
+  TRY(lv_yr_field_number(r, m, "compensation", "linear_density", true, LV_YR_POSITIVE, "kg/m",
+                         &in->compensation.linear_density, NULL, NULL));
+  TRY(lv_yr_field_number(r, m, "compensation", "axial_stiffness", true, LV_YR_POSITIVE, "N",
+                         &in->compensation.axial_stiffness, NULL, NULL));
+  TRY(lv_yr_field_number(r, m, "compensation", "length", true, LV_YR_POSITIVE, "m",
+                         &in->compensation.length, NULL, NULL));
+  TRY(get_block(r, m, "compensation", "pulley", true, "mass, radius and inertia", &p, NULL));
+  TRY(lv_yr_check_keys(r, p, "compensation.pulley", pulley_keys));
+  TRY(lv_yr_field_number(r, p, "compensation.pulley", "mass", true, LV_YR_POSITIVE, "kg",
+                         &in->compensation.pulley.mass, NULL, NULL));
+  TRY(lv_yr_field_number(r, p, "compensation.pulley", "radius", true, LV_YR_POSITIVE, "m",
+                         &in->compensation.pulley.radius, NULL, NULL));
+  TRY(lv_yr_field_number(r, p, "compensation.pulley", "inertia", true, LV_YR_POSITIVE, "kg m^2",
+                         &in->compensation.pulley.inertia, NULL, NULL));
+  return LV_OK;
+}
+
+/* A damper on an optional part: an error when the part is absent. */
+static lv_status part_damper(lv_yr *r, const yaml_node_t *m, const char *key, bool has_part,
+                             const char *part, double *out) {
+  int line = 0;
+  bool present = false;
+  TRY(lv_yr_field_number(r, m, "damping", key, false, LV_YR_NONNEG, "kg/s", out, &present,
+                         &line));
+  if (present && !has_part) {
+    char path[64];
+    lv_yr_path(path, sizeof path, "damping", key);
+    return lv_error_at(r->err, LV_ERR_INPUT, r->file, line, path,
+                       "applies only with a %s block (there is none); remove it", part);
+  }
+  return LV_OK;
+}
+
 static lv_status load_damping(lv_yr *r, const yaml_node_t *root, lv_installation *in) {
-  static const char *const keys[] = {"modal_ratio", "car_guides", "counterweight_guides",
-                                     "sheave", "modal_modes", NULL};
+  static const char *const keys[] = {"modal_ratio",      "car_guides",
+                                     "counterweight_guides", "sheave",
+                                     "diverting_pulley", "compensation_pulley",
+                                     "modal_modes",      NULL};
   yaml_node_t *m;
   in->damping.modal_modes = LV_DAMPING_MODAL_MODES_DEFAULT;
   TRY(get_block(r, root, "", "damping", false, "", &m, NULL));
@@ -172,6 +249,10 @@ static lv_status load_damping(lv_yr *r, const yaml_node_t *root, lv_installation
                          &in->damping.counterweight_guides, NULL, NULL));
   TRY(lv_yr_field_number(r, m, "damping", "sheave", false, LV_YR_NONNEG, "kg/s",
                          &in->damping.sheave, NULL, NULL));
+  TRY(part_damper(r, m, "diverting_pulley", in->has_diverting_pulley, "diverting_pulley",
+                  &in->damping.diverting_pulley));
+  TRY(part_damper(r, m, "compensation_pulley", in->has_compensation, "compensation",
+                  &in->damping.compensation_pulley));
   long nm = LV_DAMPING_MODAL_MODES_DEFAULT;
   TRY(lv_yr_field_integer(r, m, "damping", "modal_modes", false, 1, LV_DAMPING_MODAL_MODES_MAX,
                           &nm, NULL, NULL));
@@ -400,10 +481,22 @@ static lv_status travel_position(lv_yr *r, const yaml_node_t *m, const char *key
     return lv_error_at(r->err, LV_ERR_INPUT, r->file, *line, path,
                        "must lie inside the rope, in the open interval (0, %g) m (%s), got %g m",
                        sum,
-                       in->roping == LV_ROPING_1TO1
-                           ? "1:1: car_rope + counterweight_rope = rope.length"
-                           : "2:1: l1 + l2 = (rope.length - 2 * sheave.height_above_anchors) / 2",
+                       in->roping == LV_ROPING_2TO1
+                           ? "2:1: l1 + l2 = (rope.length - 2 * sheave.height_above_anchors) / 2"
+                       : in->has_diverting_pulley
+                           ? "1:1: car_rope + counterweight_rope = rope.length - "
+                             "diverting_pulley.span"
+                           : "1:1: car_rope + counterweight_rope = rope.length",
                        *out);
+  double lo, hi;
+  lv_installation_position_range(in, &lo, &hi);
+  if (!(*out > lo && *out < hi))
+    return lv_error_at(r->err, LV_ERR_INPUT, r->file, *line, path,
+                       "must lie in the open interval (%g, %g) m, where both compensation spans "
+                       "(compensation.length +- (counterweight_rope - car_rope)) / 2 are > 0 "
+                       "with compensation.length = %g m; got %g m (lengthen "
+                       "compensation.length or shorten the travel)",
+                       lo, hi, in->compensation.length, *out);
   return LV_OK;
 }
 
@@ -435,10 +528,11 @@ static lv_status load_travel(lv_yr *r, const yaml_node_t *root, lv_installation 
 }
 
 static lv_status load_root(lv_yr *r, const yaml_node_t *root, lv_installation *in) {
-  static const char *const keys[] = {"name",    "roping",        "gravity", "rope",
-                                     "car",     "counterweight", "sheave",  "damping",
-                                     "motor",   "control",       "ripple",  "travel",
-                                     NULL};
+  static const char *const keys[] = {"name",    "roping",        "gravity",
+                                     "rope",    "car",           "counterweight",
+                                     "sheave",  "diverting_pulley", "compensation",
+                                     "damping", "motor",         "control",
+                                     "ripple",  "travel",        NULL};
   if (!root)
     return lv_error_at(r->err, LV_ERR_INPUT, r->file, 0, "",
                        "the file is empty: expected a map with roping, rope, car, "
@@ -459,6 +553,8 @@ static lv_status load_root(lv_yr *r, const yaml_node_t *root, lv_installation *i
   TRY(load_suspended(r, root, "car", in->roping, &in->car));
   TRY(load_suspended(r, root, "counterweight", in->roping, &in->counterweight));
   TRY(load_sheave(r, root, in));
+  TRY(load_diverting_pulley(r, root, in));
+  TRY(load_compensation(r, root, in));
   TRY(load_damping(r, root, in));
   TRY(load_motor(r, root, in));
   TRY(load_control(r, root, in));

@@ -9,13 +9,17 @@
  *   at s = l_w: u = -r theta    (lifting the car pulls rope from the cw side)
  *   at s = l_t: u = -y_c        (s points down on the car side)
  * The sheave is a rotation coordinate of inertia I; its equivalent rim mass is
- * I / r^2, the thesis's m_sh. */
+ * I / r^2, the thesis's m_sh.
+ *
+ * With diverting_pulley the hoist rope runs over it (network_diverter.c), and
+ * with compensation the compensation ropes are added (network_compensation.c;
+ * docs/model-reevings.md). */
 #include <math.h>
 
-#include "liftvib/network.h"
+#include "model/network_internal.h"
 
-lv_status lv_network_build_1to1(const lv_installation *inst, const lv_position *pos,
-                                lv_network *net, lv_error *err) {
+static lv_status hoist_plain(const lv_installation *inst, const lv_position *pos,
+                             lv_network *net, int *car_out, int *cw_out, lv_error *err) {
   const double lt = inst->rope.length;
   const double lc = pos->car_rope, lw = pos->counterweight_rope;
   if (!(lc > 0.0) || !(lw > 0.0) || fabs(lc + lw - lt) > 1e-9 * lt)
@@ -41,5 +45,19 @@ lv_status lv_network_build_1to1(const lv_installation *inst, const lv_position *
   lv_network_damp_coord(net, cw, inst->damping.counterweight_guides);
   lv_network_damp_coord(net, sh, inst->damping.sheave * r * r);
   lv_network_damp_coord(net, car, inst->damping.car_guides);
-  return lv_network_check(net, err);
+  *car_out = car;
+  *cw_out = cw;
+  return LV_OK;
+}
+
+lv_status lv_network_build_1to1(const lv_installation *inst, const lv_position *pos,
+                                lv_network *net, lv_error *err) {
+  int car = -1, cw = -1;
+  lv_status st = inst->has_diverting_pulley
+                     ? network_hoist_diverter(inst, pos, net, &car, &cw, err)
+                     : hoist_plain(inst, pos, net, &car, &cw, err);
+  if (st == LV_OK && inst->has_compensation)
+    st = network_add_compensation(inst, pos, net, car, cw, -pos->car_rope,
+                                  -pos->counterweight_rope, err);
+  return st == LV_OK ? lv_network_check(net, err) : st;
 }

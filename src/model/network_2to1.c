@@ -22,16 +22,23 @@
  * (In the thesis's vertical frame: y = mean of the two tangent-point
  * displacements, r phi = half their difference, eqs 7.1, 7.4.) At the fixed
  * sheave both spans move with the rim: u = +r theta at the end of span 2 and
- * at the start of span 3. Anchors: u = 0. */
+ * at the start of span 3. Anchors: u = 0.
+ *
+ * With compensation the compensation ropes hang from the car and the
+ * counterweight (network_compensation.c, docs/model-reevings.md), their
+ * bodies taken at the pulley centres, heights -h - l1 and -h - l2. */
 #include <math.h>
 
-#include "liftvib/network.h"
+#include "model/network_internal.h"
 
 lv_status lv_network_build_2to1(const lv_installation *inst, const lv_position *pos,
                                 lv_network *net, lv_error *err) {
   if (!inst->car.has_pulley || !inst->counterweight.has_pulley)
     return lv_error_set(err, LV_ERR_INPUT,
                         "2:1 roping needs car.pulley and counterweight.pulley (radius, inertia)");
+  if (inst->has_diverting_pulley)
+    return lv_error_at(err, LV_ERR_INPUT, NULL, 0, "diverting_pulley",
+                       "applies to 1:1 roping only (roping is \"2:1\")");
   const double h = inst->sheave.height_above_anchors;
   const double sum = lv_installation_hoist_sum(inst);
   const double l1 = pos->car_rope, l2 = pos->counterweight_rope;
@@ -75,5 +82,9 @@ lv_status lv_network_build_2to1(const lv_installation *inst, const lv_position *
   lv_network_damp_coord(net, car, inst->damping.car_guides);
   lv_network_damp_coord(net, sh, inst->damping.sheave * r * r);
   lv_network_damp_coord(net, cw, inst->damping.counterweight_guides);
+  if (inst->has_compensation) {
+    lv_status st = network_add_compensation(inst, pos, net, car, cw, -h - l1, -h - l2, err);
+    if (st != LV_OK) return st;
+  }
   return lv_network_check(net, err);
 }
