@@ -68,13 +68,38 @@ static void print_text(const lv_installation *in, const char *source) {
            w->inertia / (w->radius * w->radius));
     printf("hoist sum:      l1 + l2 = %g m = (rope length %g - 2 * height_above_anchors %g) / 2\n",
            sum, in->rope.length, in->sheave.height_above_anchors);
+  } else if (in->has_diverting_pulley) {
+    const double rd = in->diverting_pulley.radius;
+    printf("diverting pulley: r %g m, I %g kg m^2, I/r^2 %.4g kg, span to the sheave %g m\n", rd,
+           in->diverting_pulley.inertia, in->diverting_pulley.inertia / (rd * rd),
+           in->diverting_pulley.span);
+    printf("hoist sum:      car_rope + counterweight_rope = %g m = rope length %g - "
+           "diverting_pulley.span %g\n",
+           sum, in->rope.length, in->diverting_pulley.span);
   } else {
     printf("hoist sum:      car_rope + counterweight_rope = %g m (the rope length)\n", sum);
   }
+  if (in->has_compensation) {
+    double lo, hi;
+    lv_installation_position_range(in, &lo, &hi);
+    const double rt = in->compensation.pulley.radius;
+    printf("compensation:   length %g m, %g kg/m, EA %g N; total mass %.4g kg\n",
+           in->compensation.length, in->compensation.linear_density,
+           in->compensation.axial_stiffness,
+           in->compensation.linear_density * in->compensation.length);
+    printf("tension pulley: %g kg, r %g m, I %g kg m^2, I/r^2 %.4g kg\n",
+           in->compensation.pulley.mass, rt, in->compensation.pulley.inertia,
+           in->compensation.pulley.inertia / (rt * rt));
+    printf("positions:      car_rope in (%g, %g) m (both compensation spans > 0)\n", lo, hi);
+  }
   printf("damping:        modal ratio %g on the lowest %d elastic modes, car guides %g kg/s, "
-         "counterweight guides %g kg/s, sheave %g kg/s\n",
+         "counterweight guides %g kg/s, sheave %g kg/s",
          in->damping.modal_ratio, modal_modes(in), in->damping.car_guides,
          in->damping.counterweight_guides, in->damping.sheave);
+  if (in->has_diverting_pulley) printf(", diverting pulley %g kg/s", in->damping.diverting_pulley);
+  if (in->has_compensation)
+    printf(", tension pulley %g kg/s", in->damping.compensation_pulley);
+  printf("\n");
   if (in->has_motor) {
     printf("motor:          %d pole pairs, %d slots, R %g ohm, Ld %g H, Lq %g H\n",
            in->motor.pole_pairs, in->motor.slots, in->motor.resistance, in->motor.inductance_d,
@@ -177,7 +202,48 @@ static int print_json(const lv_installation *in, const char *source) {
       lv_json_end_object(&j);
     }
   }
+  lv_json_key(&j, "diverting_pulley");
+  if (in->has_diverting_pulley) {
+    const double rd = in->diverting_pulley.radius;
+    lv_json_begin_object(&j);
+    lv_json_kv_number(&j, "radius", rd);
+    lv_json_kv_number(&j, "inertia", in->diverting_pulley.inertia);
+    lv_json_kv_number(&j, "equivalent_mass", in->diverting_pulley.inertia / (rd * rd));
+    lv_json_kv_number(&j, "span", in->diverting_pulley.span);
+    lv_json_end_object(&j);
+  } else {
+    lv_json_null(&j);
+  }
+  lv_json_key(&j, "compensation");
+  if (in->has_compensation) {
+    const double rt = in->compensation.pulley.radius;
+    lv_json_begin_object(&j);
+    lv_json_kv_number(&j, "linear_density", in->compensation.linear_density);
+    lv_json_kv_number(&j, "axial_stiffness", in->compensation.axial_stiffness);
+    lv_json_kv_number(&j, "length", in->compensation.length);
+    lv_json_kv_number(&j, "total_mass",
+                      in->compensation.linear_density * in->compensation.length);
+    lv_json_key(&j, "pulley");
+    lv_json_begin_object(&j);
+    lv_json_kv_number(&j, "mass", in->compensation.pulley.mass);
+    lv_json_kv_number(&j, "radius", rt);
+    lv_json_kv_number(&j, "inertia", in->compensation.pulley.inertia);
+    lv_json_kv_number(&j, "equivalent_mass", in->compensation.pulley.inertia / (rt * rt));
+    lv_json_end_object(&j);
+    lv_json_end_object(&j);
+  } else {
+    lv_json_null(&j);
+  }
   lv_json_kv_number(&j, "hoist_sum", lv_installation_hoist_sum(in));
+  {
+    double lo, hi;
+    lv_installation_position_range(in, &lo, &hi);
+    lv_json_key(&j, "car_rope_range");
+    lv_json_begin_array(&j);
+    lv_json_number(&j, lo);
+    lv_json_number(&j, hi);
+    lv_json_end_array(&j);
+  }
   lv_json_key(&j, "damping");
   lv_json_begin_object(&j);
   lv_json_kv_number(&j, "modal_ratio", in->damping.modal_ratio);
@@ -185,6 +251,10 @@ static int print_json(const lv_installation *in, const char *source) {
   lv_json_kv_number(&j, "car_guides", in->damping.car_guides);
   lv_json_kv_number(&j, "counterweight_guides", in->damping.counterweight_guides);
   lv_json_kv_number(&j, "sheave", in->damping.sheave);
+  if (in->has_diverting_pulley)
+    lv_json_kv_number(&j, "diverting_pulley", in->damping.diverting_pulley);
+  if (in->has_compensation)
+    lv_json_kv_number(&j, "compensation_pulley", in->damping.compensation_pulley);
   lv_json_end_object(&j);
   lv_json_key(&j, "motor");
   if (in->has_motor) {

@@ -16,7 +16,8 @@ static const char *HELP =
     "for one or several models, written as CSV and plotted.\n"
     "\n"
     "  --from L0, --to L1      rope lengths (of the rope chosen by --by); default: the\n"
-    "                          installation's travel, or 2 % .. 98 % of the hoist length\n"
+    "                          installation's travel, or 2 % .. 98 % of the valid range\n"
+    "                          (the hoist length, narrowed by compensation ropes)\n"
     "  --by car-rope|counterweight-rope   which rope length the positions give (default\n"
     "                          car-rope: 1:1 car to sheave, 2:1 l1)\n"
     "  --points N              number of positions (default 200)\n"
@@ -63,8 +64,13 @@ static void default_range(const lv_installation *inst, lv_sweep_axis by, double 
     *from = by == LV_SWEEP_BY_CAR_ROPE ? a : sum - a;
     *to = by == LV_SWEEP_BY_CAR_ROPE ? b : sum - b;
   } else {
-    *from = 0.02 * sum;
-    *to = 0.98 * sum;
+    /* 2 % .. 98 % of the valid positions: (0, hoist sum), narrowed by the
+     * compensation ropes (lv_installation_position_range; symmetric about
+     * half the hoist sum, so the same for either rope) */
+    double lo, hi;
+    lv_installation_position_range(inst, &lo, &hi);
+    *from = lo + 0.02 * (hi - lo);
+    *to = lo + 0.98 * (hi - lo);
   }
 }
 

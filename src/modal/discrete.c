@@ -12,9 +12,12 @@
  *
  * Degrees of freedom are numbered along the rope path (coordinates as they are
  * first met, then each span's interior nodes), so that K and M are banded with
- * a small bandwidth for path-like networks such as 1:1 and 2:1 roping. Span
- * ends are not degrees of freedom of their own: their displacement is the
- * kinematic combination of coordinates (lv_span_end). */
+ * a small bandwidth for path-like networks such as 1:1 and 2:1 roping. A
+ * network with a loop (compensation ropes close the hoist rope into a ring)
+ * would have a band as wide as the matrix that way; it is renumbered breadth
+ * first (Cuthill-McKee, see reorder_dofs). Span ends are not degrees of
+ * freedom of their own: their displacement is the kinematic combination of
+ * coordinates (lv_span_end). */
 #include <lapack.h>
 #include <math.h>
 #include <stdlib.h>
@@ -31,10 +34,17 @@ typedef struct {
 
 typedef struct {
   size_t n;           /* number of degrees of freedom */
-  int coord_dof[LV_NETWORK_MAX_COORDS];
-  size_t first_interior[LV_NETWORK_MAX_SPANS]; /* dof of the first interior node */
+  int coord_dof[LV_NETWORK_MAX_COORDS];        /* matrix index of each coordinate */
+  size_t first_interior[LV_NETWORK_MAX_SPANS]; /* path number of the first interior node */
   size_t n_interior[LV_NETWORK_MAX_SPANS];
+  int *perm; /* path number -> matrix index; NULL: the identity */
 } dof_map;
+
+/* Matrix index of interior node j (0-based) of span s. */
+static int interior_dof(const dof_map *map, size_t s, size_t j) {
+  size_t d = map->first_interior[s] + j;
+  return map->perm ? map->perm[d] : (int)d;
+}
 
 static size_t interior_nodes(lv_modal_model model, int elements) {
   return model == LV_MODAL_LPM ? (size_t)elements : (size_t)(elements - 1);
@@ -56,6 +66,7 @@ static void number_dofs(const lv_network *net, lv_modal_model model, int element
   for (size_t k = 0; k < net->n_coords; k++)
     if (map->coord_dof[k] < 0) map->coord_dof[k] = (int)next++;
   map->n = next;
+  map->perm = NULL;
 }
 
 /* Expression of node j (0..n_interior+1) of span s in terms of dofs. */
@@ -71,7 +82,7 @@ static node_expr span_node(const lv_network *net, const dof_map *map, size_t s, 
     }
   } else {
     e.n_terms = 1;
-    e.dof[0] = (int)(map->first_interior[s] + j - 1);
+    e.dof[0] = interior_dof(map, s, j - 1);
     e.coef[0] = 1.0;
   }
   return e;
@@ -128,6 +139,92 @@ static size_t bandwidth(const lv_network *net, const dof_map *map) {
   return kd;
 }
 
+/* The dofs coupled by element j of span s (its two node expressions). */
+static int element_dofs(const lv_network *net, const dof_map *map, size_t s, size_t j, int d[4]) {
+  node_expr a = span_node(net, map, s, j), c = span_node(net, map, s, j + 1);
+  int nd = 0;
+  for (int t = 0; t < a.n_terms; t++) d[nd++] = a.dof[t];
+  for (int t = 0; t < c.n_terms; t++) d[nd++] = c.dof[t];
+  return nd;
+}
+
+/* Breadth-first numbering from `start` into order[] (component by
+ * component); returns the last node numbered. adj is CSR (ofs, nb). */
+static size_t bfs(size_t n, const size_t *ofs, const int *nb, size_t start, int *order,
+                  char *seen) {
+  memset(seen, 0, n);
+  size_t head = 0, tail = 0, last = start;
+  for (size_t k = 0; k <= n; k++) {
+    size_t root = k == 0 ? start : k - 1; /* start first, then any node left */
+    if (seen[root]) continue;
+    seen[root] = 1;
+    order[tail++] = (int)root;
+    while (head < tail) {
+      size_t v = (size_t)order[head++];
+      last = v;
+      for (size_t e = ofs[v]; e < ofs[v + 1]; e++)
+        if (!seen[nb[e]]) {
+          seen[nb[e]] = 1;
+          order[tail++] = nb[e];
+        }
+    }
+  }
+  return last;
+}
+
+/* Cuthill-McKee renumbering for networks whose path numbering has a wide band
+ * (a loop): breadth first from a pseudo-peripheral node (the last node of a
+ * first sweep), which puts the nodes of the parallel branches of a loop side
+ * by side. The neighbours are not sorted by degree (every interior node has
+ * two). Kept only when it narrows the band, so path-like networks keep their
+ * path numbering exactly. A plain graph traversal on our own dof map: no
+ * library routine takes this network form. Returns -1 when out of memory. */
+static int reorder_dofs(const lv_network *net, dof_map *map, size_t kd_path) {
+  const size_t n = map->n;
+  if (kd_path <= 4 || n < 16) return 0;
+  size_t *ofs = calloc(n + 1, sizeof *ofs), n_edges = 0;
+  int *order = malloc(n * sizeof *order), *perm = malloc(n * sizeof *perm);
+  char *seen = malloc(n);
+  int *nb = NULL;
+  int rc = -1;
+  if (!ofs || !order || !perm || !seen) goto out;
+  for (int pass = 0; pass < 2; pass++) {
+    size_t *fill = pass ? calloc(n, sizeof *fill) : NULL;
+    if (pass && !fill) goto out;
+    for (size_t s = 0; s < net->n_spans; s++)
+      for (size_t j = 0; j <= map->n_interior[s]; j++) {
+        int d[4], nd = element_dofs(net, map, s, j, d);
+        for (int x = 0; x < nd; x++)
+          for (int y = 0; y < nd; y++) {
+            if (d[x] == d[y]) continue;
+            if (!pass) ofs[d[x] + 1]++;
+            else nb[ofs[d[x]] + fill[d[x]]++] = d[y];
+          }
+      }
+    if (!pass) {
+      for (size_t v = 0; v < n; v++) ofs[v + 1] += ofs[v];
+      n_edges = ofs[n];
+      nb = malloc((n_edges ? n_edges : 1) * sizeof *nb);
+      if (!nb) goto out;
+    }
+    free(fill);
+  }
+  size_t start = bfs(n, ofs, nb, 0, order, seen);
+  bfs(n, ofs, nb, start, order, seen);
+  for (size_t k = 0; k < n; k++) perm[order[k]] = (int)k;
+  dof_map trial = *map;
+  trial.perm = perm;
+  for (size_t k = 0; k < net->n_coords; k++) trial.coord_dof[k] = perm[map->coord_dof[k]];
+  if (bandwidth(net, &trial) < kd_path) {
+    *map = trial;
+    perm = NULL; /* owned by the map now */
+  }
+  rc = 0;
+out:
+  free(ofs), free(order), free(perm), free(seen), free(nb);
+  return rc;
+}
+
 static lv_status assemble(const lv_network *net, const lv_modal_options *opt, const dof_map *map,
                           band_pair *b, lv_error *err) {
   b->n = map->n;
@@ -154,7 +251,7 @@ static lv_status assemble(const lv_network *net, const lv_modal_options *opt, co
     if (opt->model == LV_MODAL_LPM && opt->elements > 0) {
       double m = sp->linear_density * sp->length / (double)opt->elements;
       for (size_t j = 0; j < map->n_interior[s]; j++) {
-        int d = (int)(map->first_interior[s] + j);
+        int d = interior_dof(map, s, j);
         band_add(b, b->M, d, d, m);
       }
     }
@@ -204,10 +301,12 @@ lv_status lv_discrete_solve(const lv_network *net, const lv_modal_options *opt, 
                             lv_error *err) {
   dof_map map;
   number_dofs(net, opt->model, opt->elements, &map);
+  if (reorder_dofs(net, &map, bandwidth(net, &map)) != 0)
+    return lv_error_set(err, LV_ERR_NOMEM, "out of memory numbering %zu DOFs", map.n);
   band_pair b = {0};
   lv_status st = assemble(net, opt, &map, &b, err);
   if (st != LV_OK) {
-    free(b.K), free(b.M);
+    free(b.K), free(b.M), free(map.perm);
     return st;
   }
   const lapack_int n = (lapack_int)b.n, kd = (lapack_int)b.kd, ld = (lapack_int)b.ld;
@@ -290,5 +389,6 @@ lv_status lv_discrete_solve(const lv_network *net, const lv_modal_options *opt, 
   }
 done:
   free(b.K), free(b.M), free(W), free(Z), free(Q), free(work), free(iwork), free(ifail);
+  free(map.perm);
   return st;
 }

@@ -368,9 +368,10 @@ lv_status lv_report_write(const lv_installation *inst, const char *out_dir,
   r.inst = inst;
   r.opt = opt_in ? opt_in : &defaults;
   r.dir = out_dir;
-  double sum = lv_installation_hoist_sum(inst);
-  r.from = inst->has_travel ? inst->travel.from_car_rope : 0.05 * sum;
-  r.to = inst->has_travel ? inst->travel.to_car_rope : 0.95 * sum;
+  double lo, hi; /* valid car_rope values, narrowed by compensation ropes */
+  lv_installation_position_range(inst, &lo, &hi);
+  r.from = inst->has_travel ? inst->travel.from_car_rope : lo + 0.05 * (hi - lo);
+  r.to = inst->has_travel ? inst->travel.to_car_rope : lo + 0.95 * (hi - lo);
   lv_status st = make_dir(out_dir, err);
   if (st == LV_OK) progress(&r, 1, "natural frequencies over the travel (DPM and LPM)");
   if (st == LV_OK) st = step_sweep(&r, err);
