@@ -349,9 +349,8 @@ lv_status lv_discrete_solve(const lv_network *net, const lv_modal_options *opt, 
     if (st != LV_OK) goto done;
     /* The rigid-body modes are those of the network (kinematics), not of the
      * discretisation: count them exactly and report them as 0 Hz. */
-    size_t n_rigid = 0;
-    lv_network_count_and_char(net, lv_network_omega_tiny(net), lv_network_stiffness_scale(net),
-                              &n_rigid, NULL);
+    size_t n_rigid = lv_network_rigid_count(net);
+    if (n_rigid == (size_t)-1) n_rigid = 0; /* dgesvd failed on <= 16 x 16: never seen */
     out->n_rigid = n_rigid < n_modes ? n_rigid : n_modes;
     const size_t nc = net->n_coords;
     size_t order[n_modes ? n_modes : 1];

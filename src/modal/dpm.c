@@ -291,8 +291,13 @@ static double max_rope_displacement(const lv_network *net, double omega, const d
 lv_status lv_dpm_solve(const lv_network *net, const lv_modal_options *opt, lv_modes *out,
                        lv_error *err) {
   const double kscale = lv_network_stiffness_scale(net);
+  /* Below w_tiny lie the rigid-body modes only; their number comes from the
+   * kinematics, not from the count at w_tiny, whose rigid eigenvalue
+   * -w_tiny^2 M / kscale can drown in rounding when the span stiffnesses
+   * spread widely (a short diverter span, a short compensation span). */
   const double w_tiny = lv_network_omega_tiny(net);
-  const size_t n_rigid = count_at(net, kscale, w_tiny);
+  const size_t n_rigid = lv_network_rigid_count(net);
+  if (n_rigid == (size_t)-1) return lv_error_set(err, LV_ERR_NUMERIC, "LAPACK dgesvd failed");
   root_list roots = {0};
   roots.wanted = opt->count;
   double w_hi;

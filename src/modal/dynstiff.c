@@ -115,6 +115,40 @@ double lv_network_omega_tiny(const lv_network *net) {
   return 1e-6 * sqrt(kmin / mtot) / (double)(net->n_spans + net->n_coords);
 }
 
+size_t lv_network_rigid_count(const lv_network *net) {
+  /* A rigid-body mode strains no span: T q = 0 with T the span elongations
+   * u(end 1) - u(end 0) in the coordinates. Counting it from T (columns scaled
+   * to unit length: radii and unit translations compare) needs neither the
+   * masses nor the stiffnesses, whose spread (a 1 um span next to 100 m ones)
+   * would put the rigid eigenvalue of K(omega_tiny) under rounding. */
+  const size_t ns = net->n_spans, nc = net->n_coords;
+  if (nc == 0) return 0;
+  double T[LV_NETWORK_MAX_SPANS * LV_NETWORK_MAX_COORDS];
+  memset(T, 0, sizeof T);
+  for (size_t k = 0; k < ns; k++)
+    for (int e = 0; e < 2; e++)
+      for (int t = 0; t < net->spans[k].end[e].n_terms; t++)
+        T[k + (size_t)net->spans[k].end[e].coord[t] * ns] +=
+            (e ? 1.0 : -1.0) * net->spans[k].end[e].coef[t];
+  for (size_t c = 0; c < nc; c++) {
+    double norm = 0.0;
+    for (size_t k = 0; k < ns; k++) norm += T[k + c * ns] * T[k + c * ns];
+    if (norm > 0.0)
+      for (size_t k = 0; k < ns; k++) T[k + c * ns] /= sqrt(norm);
+  }
+  if (ns == 0) return nc;
+  lapack_int m = (lapack_int)ns, n = (lapack_int)nc, ld = m, one = 1, info = 0;
+  lapack_int lwork = 8 * (LV_NETWORK_MAX_SPANS + LV_NETWORK_MAX_COORDS);
+  double S[LV_NETWORK_MAX_COORDS], work[8 * (LV_NETWORK_MAX_SPANS + LV_NETWORK_MAX_COORDS)], dummy;
+  char job = 'N';
+  LAPACK_dgesvd(&job, &job, &m, &n, T, &ld, S, &dummy, &one, &dummy, &one, work, &lwork, &info);
+  size_t rank = 0, nsv = ns < nc ? ns : nc;
+  if (info != 0) return (size_t)-1;
+  for (size_t i = 0; i < nsv; i++)
+    if (S[i] > 1e-10 * S[0]) rank++;
+  return nc - rank;
+}
+
 int lv_network_count_and_char(const lv_network *net, double omega, double kscale, size_t *count,
                               double *charfun) {
   const lapack_int n = (lapack_int)net->n_coords;

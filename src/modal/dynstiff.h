@@ -27,6 +27,11 @@ void lv_network_static_stiffness(const lv_network *net, double kscale, double *K
  * the count equals the number of rigid-body modes. */
 double lv_network_omega_tiny(const lv_network *net);
 
+/* Number of rigid-body (0 Hz) modes: the dimension of the null space of the
+ * span elongations (no strain anywhere), from an SVD; (size_t)-1 if LAPACK
+ * failed. Independent of masses and stiffnesses. */
+size_t lv_network_rigid_count(const lv_network *net);
+
 /* Number of natural frequencies below omega and the characteristic function
  * value from one factorisation; returns 0 on success, -1 if LAPACK failed. */
 int lv_network_count_and_char(const lv_network *net, double omega, double kscale, size_t *count,
