@@ -83,8 +83,10 @@ static void expect_error(const char *yaml, int line, const char *key, const char
 
 static void test_examples_load(void **state) {
   (void)state;
-  const char *files[] = {"examples/lab-1to1.yaml", "examples/lab-2to1.yaml",
-                         "examples/passenger-1to1.yaml", "examples/mrl-2to1.yaml"};
+  const char *files[] = {"examples/lab-1to1.yaml",          "examples/lab-2to1.yaml",
+                         "examples/passenger-1to1.yaml",    "examples/mrl-2to1.yaml",
+                         "examples/highrise-1to1-comp.yaml", "examples/mr-1to1-diverter.yaml",
+                         "examples/lab-1to1-as-built.yaml"};
   for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
     lv_installation in;
     lv_error e;
@@ -592,6 +594,153 @@ static void test_travel_rules(void **state) {
 
 /* ---- roping-specific keys ----------------------------------------------------------------- */
 
+/* ---- diverting pulley and compensation ------------------------------------------------- */
+
+/* A diverter block after MIN (lines 13-16). */
+static const char DIV[] = "diverting_pulley:\n"   /* 13 */
+                          "  radius: 0.065\n"      /* 14 */
+                          "  inertia: 0.0066\n"    /* 15 */
+                          "  span: 0.4\n";         /* 16 */
+
+/* A compensation block after MIN (lines 13-20). */
+static const char COMP[] = "compensation:\n"           /* 13 */
+                           "  linear_density: 0.095\n" /* 14 */
+                           "  axial_stiffness: 1.0e6\n" /* 15 */
+                           "  length: 8.0\n"            /* 16 */
+                           "  pulley:\n"                /* 17 */
+                           "    mass: 20\n"             /* 18 */
+                           "    radius: 0.065\n"        /* 19 */
+                           "    inertia: 0.02\n";       /* 20 */
+
+static const char *min_with(const char *block, const char *extra) {
+  static char buf[4096];
+  snprintf(buf, sizeof buf, "%s%s%s", MIN, block, extra ? extra : "");
+  return buf;
+}
+
+static void test_diverting_pulley(void **state) {
+  (void)state;
+  lv_installation in;
+  load_ok(min_with(DIV, NULL), &in);
+  assert_true(in.has_diverting_pulley && !in.has_compensation);
+  assert_true(in.diverting_pulley.radius == 0.065 && in.diverting_pulley.inertia == 0.0066);
+  assert_true(in.diverting_pulley.span == 0.4);
+  /* the span is of neither hoist length: 8.6 - 0.4 */
+  assert_close(lv_installation_hoist_sum(&in), 8.2, 1e-15, 0);
+  lv_position p;
+  lv_error e;
+  assert_int_equal(lv_position_from_car_rope(&in, 3.0, &p, &e), LV_OK);
+  assert_close(p.counterweight_rope, 5.2, 1e-14, 0);
+  assert_int_equal(lv_position_from_car_rope(&in, 8.3, &p, &e), LV_ERR_INPUT);
+  assert_non_null(strstr(e.message, "(0, 8.2) m (1:1: car_rope + counterweight_rope = "
+                                    "rope.length - diverting_pulley.span)"));
+  load_ok(min_with(DIV, "damping: {diverting_pulley: 5}\n"), &in);
+  assert_true(in.damping.diverting_pulley == 5.0);
+  assert_true(in.damping.compensation_pulley == 0.0);
+  /* refused with 2:1, and every key checked */
+  static char buf[4096];
+  snprintf(buf, sizeof buf, "%s%s", MIN21, DIV);
+  expect_error(buf, 13, "diverting_pulley", "applies to 1:1 roping only");
+  expect_error(edit(min_with(DIV, NULL), "  span: 0.4\n", ""), 13, "diverting_pulley.span",
+               "missing required key");
+  expect_error(edit(min_with(DIV, NULL), "  radius: 0.065\n  inertia: 0.0066",
+                    "  inertia: 0.0066"), 13,
+               "diverting_pulley.radius", "missing required key");
+  expect_error(edit(min_with(DIV, NULL), "span: 0.4", "spam: 0.4"), 16, "diverting_pulley.spam",
+               "did you mean 'span'?");
+  expect_error(edit(min_with(DIV, NULL), "radius: 0.065\n  inertia: 0.0066",
+                    "radius: 0\n  inertia: 0.0066"), 14,
+               "diverting_pulley.radius", "must be > 0 m, got 0");
+  expect_error(edit(min_with(DIV, NULL), "inertia: 0.0066", "inertia: -1"), 15,
+               "diverting_pulley.inertia", "must be > 0 kg m^2");
+  expect_error(edit(min_with(DIV, NULL), "span: 0.4", "span: .nan"), 16, "diverting_pulley.span",
+               "finite");
+  expect_error(edit(min_with(DIV, NULL), "span: 0.4", "span: [0.4]"), 16,
+               "diverting_pulley.span", "got a list");
+  expect_error(edit(min_with(DIV, NULL), "span: 0.4", "span: 8.6"), 16, "diverting_pulley.span",
+               "must be < rope.length = 8.6 m");
+  expect_error(append(MIN, "diverting_pulley: 0.4\n"), 13, "diverting_pulley",
+               "expected a map of keys, got a number");
+  expect_error(append(MIN, "damping: {diverting_pulley: 5}\n"), 13, "damping.diverting_pulley",
+               "applies only with a diverting_pulley block");
+  expect_error(min_with(DIV, "damping: {diverting_pulley: -5}\n"), 17, "damping.diverting_pulley",
+               ">= 0");
+}
+
+static void test_compensation(void **state) {
+  (void)state;
+  lv_installation in;
+  load_ok(min_with(COMP, NULL), &in);
+  assert_true(in.has_compensation && !in.has_diverting_pulley);
+  assert_true(in.compensation.linear_density == 0.095 && in.compensation.axial_stiffness == 1e6);
+  assert_true(in.compensation.length == 8.0 && in.compensation.pulley.mass == 20);
+  assert_true(in.compensation.pulley.radius == 0.065 && in.compensation.pulley.inertia == 0.02);
+  assert_true(in.damping.compensation_pulley == 0.0);
+  assert_close(lv_installation_hoist_sum(&in), 8.6, 1e-15, 0); /* unchanged */
+  double lo, hi;
+  lv_installation_position_range(&in, &lo, &hi);
+  assert_close(lo, 0.3, 1e-14, 0);
+  assert_close(hi, 8.3, 1e-14, 0);
+  /* spans (Lc +- (l_w - l_c)) / 2 */
+  lv_position p = {2.0, 6.6};
+  double a, b;
+  lv_installation_compensation_spans(&in, &p, &a, &b);
+  assert_close(a, 6.3, 1e-15, 0);
+  assert_close(b, 1.7, 1e-15, 0);
+  load_ok(min_with(COMP, "damping: {compensation_pulley: 1000}\n"), &in);
+  assert_true(in.damping.compensation_pulley == 1000.0);
+  /* with 2:1 and with the diverter */
+  static char buf[4096];
+  snprintf(buf, sizeof buf, "%s%s", MIN21, COMP);
+  load_ok(buf, &in);
+  assert_true(in.has_compensation && in.roping == LV_ROPING_2TO1);
+  snprintf(buf, sizeof buf, "%s%s%s", MIN, DIV, COMP);
+  load_ok(buf, &in);
+  assert_true(in.has_compensation && in.has_diverting_pulley);
+  /* each key */
+  expect_error(edit(min_with(COMP, NULL), "  pulley:\n    mass: 20\n    radius: 0.065\n    "
+                                         "inertia: 0.02\n", ""),
+               13, "compensation.pulley", "missing required key");
+  expect_error(edit(min_with(COMP, NULL), "  length: 8.0\n", ""), 13, "compensation.length",
+               "missing required key");
+  expect_error(edit(min_with(COMP, NULL), "    mass: 20\n", ""), 17, "compensation.pulley.mass",
+               "missing required key");
+  expect_error(edit(min_with(COMP, NULL), "    mass: 20", "    mass: 0"), 18,
+               "compensation.pulley.mass", "must be > 0 kg, got 0");
+  expect_error(edit(min_with(COMP, NULL), "    radius: 0.065", "    radious: 0.065"), 19,
+               "compensation.pulley.radious", "did you mean 'radius'?");
+  expect_error(edit(min_with(COMP, NULL), "    inertia: 0.02", "    inertia: -0.02"), 20,
+               "compensation.pulley.inertia", "must be > 0 kg m^2");
+  expect_error(edit(min_with(COMP, NULL), "  length: 8.0", "  length: long"), 16,
+               "compensation.length", "the string 'long'");
+  expect_error(edit(min_with(COMP, NULL), "1.0e6\n  length: 8.0", ".inf\n  length: 8.0"), 15, "compensation.axial_stiffness", "finite");
+  expect_error(edit(min_with(COMP, NULL), "0.095\n  axial_stiffness: 1.0e6\n  length: 8.0",
+                    "-1\n  axial_stiffness: 1.0e6\n  length: 8.0"), 14,
+               "compensation.linear_density", "must be > 0 kg/m");
+  expect_error(edit(min_with(COMP, NULL), "  length: 8.0", "  length: 8.0\n  mass: 3"), 17,
+               "compensation.mass", "unknown key");
+  expect_error(edit(min_with(COMP, NULL), "  pulley:\n    mass: 20\n    radius: 0.065\n    "
+                                         "inertia: 0.02\n", "  pulley: [20]\n"),
+               17, "compensation.pulley", "got a list");
+  /* the travel must keep both compensation spans > 0: car_rope in (0.3, 8.3) m */
+  expect_error(min_with(COMP, "travel: {from_car_rope: 8.4, to_car_rope: 2, speed: 0.4, "
+                              "acceleration: 0.5, jerk: 1}\n"),
+               21, "travel.from_car_rope", "open interval (0.3, 8.3) m");
+  expect_error(min_with(COMP, "travel:\n  from_car_rope: 6\n  to_car_rope: 0.2\n  speed: 0.4\n"
+                              "  acceleration: 0.5\n  jerk: 1\n"),
+               23, "travel.to_car_rope", "compensation.length = 8 m");
+  load_ok(min_with(COMP, "travel: {from_car_rope: 8.2, to_car_rope: 0.4, speed: 0.4, "
+                         "acceleration: 0.5, jerk: 1}\n"),
+          &in);
+  /* the damper key */
+  expect_error(append(MIN, "damping: {compensation_pulley: 5}\n"), 13,
+               "damping.compensation_pulley", "applies only with a compensation block");
+  expect_error(min_with(COMP, "damping: {compensation_pulley: -1}\n"), 21,
+               "damping.compensation_pulley", ">= 0");
+  expect_error(min_with(COMP, "damping: {compensation_pulley: .nan}\n"), 21,
+               "damping.compensation_pulley", "finite");
+}
+
 static void test_roping_specific_keys(void **state) {
   (void)state;
   expect_error(edit(MIN, "  mass: 70.5\n", "  mass: 70.5\n  pulley: {radius: 0.08, inertia: 0.0029}\n"),
@@ -690,6 +839,8 @@ int main(void) {
       cmocka_unit_test(test_ripple_errors),
       cmocka_unit_test(test_ripple_too_many),
       cmocka_unit_test(test_travel_rules),
+      cmocka_unit_test(test_diverting_pulley),
+      cmocka_unit_test(test_compensation),
       cmocka_unit_test(test_roping_specific_keys),
       cmocka_unit_test(test_document_errors),
       cmocka_unit_test(test_file_errors),
