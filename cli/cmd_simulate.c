@@ -270,6 +270,14 @@ int cmd_simulate(int argc, char **argv) {
   lv_installation inst;
   int rc = cli_load_installation("simulate", optind < argc ? argv[optind] : NULL, &inst);
   if (rc != CLI_OK) return rc;
+  /* The travel models of this build know the plain 1:1 rope only; they would
+   * silently drop these parts (the stationary commands model them). */
+  if (inst.has_diverting_pulley || inst.has_compensation) {
+    cli_error("simulate", "the travel simulation does not model %s yet (modes, sweep, "
+              "resonance and check do)",
+              inst.has_diverting_pulley ? "the diverting pulley" : "compensation ropes");
+    return CLI_BAD_INPUT;
+  }
   lv_travel_result res;
   lv_error err = {0};
   if (compare) return simulate_compare(&inst, &opt, compare);

@@ -143,17 +143,25 @@ lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
   double *s2 = malloc(npts * sizeof *s2), *u2 = malloc(npts * sizeof *u2);
   lv_status st = (s && u && s2 && u2) ? LV_OK : lv_error_set(err, LV_ERR_NOMEM, "out of memory");
   /* The x label names the bodies at the dotted span boundaries, in path order
-   * (1:1: the sheave; 2:1: car pulley, sheave, counterweight pulley). */
+   * (1:1: the sheave; 2:1: car pulley, sheave, counterweight pulley; the
+   * compensation rope continues the path after the hoist rope, so its
+   * boundaries are the car (2:1: the second anchor's end) and the tension
+   * pulley, docs/model-reevings.md). */
   char xlabel[256];
   size_t len = (size_t)snprintf(xlabel, sizeof xlabel, "rope path s (m)");
   bool named = false;
   for (size_t sp = 1; sp < net->n_spans && len < sizeof xlabel; sp++) {
     const char *body = boundary_body(net, sp);
     if (!body) continue;
-    /* "counterweight" spelled "cw" to fit the label under a half-width panel */
+    /* "counterweight" spelled "cw" to fit the label under a half-width panel,
+     * and a pulley named by its body ("tension pulley rotation": the
+     * compensation's tension pulley, docs/model-reevings.md) */
     bool cw = strncmp(body, "counterweight", 13) == 0;
-    len += (size_t)snprintf(xlabel + len, sizeof xlabel - len, "%s%s%s",
-                            named ? ", " : "; dotted: ", cw ? "cw" : "", cw ? body + 13 : body);
+    const char *name = cw ? body + 13 : body;
+    size_t n = strlen(name);
+    if (n > 9 && strcmp(name + n - 9, " rotation") == 0) n -= 9;
+    len += (size_t)snprintf(xlabel + len, sizeof xlabel - len, "%s%s%.*s",
+                            named ? ", " : "; dotted: ", cw ? "cw" : "", (int)n, name);
     named = true;
   }
   for (size_t i = 0; st == LV_OK && i < count; i++) {

@@ -156,6 +156,13 @@ lv_status lv_report_travel(report *r, lv_error *err) {
              "the travel simulation supports 1:1 roping only in this build");
     return LV_OK;
   }
+  if (in->has_diverting_pulley || in->has_compensation) {
+    /* the travel models of this build would drop these parts silently */
+    snprintf(tr->skipped, sizeof tr->skipped,
+             "the travel simulation does not model the diverting pulley or compensation "
+             "ropes in this build");
+    return LV_OK;
+  }
   if (!in->has_motor || !in->has_travel) {
     snprintf(tr->skipped, sizeof tr->skipped, "the installation has no motor or travel block");
     return LV_OK;
