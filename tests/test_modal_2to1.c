@@ -351,17 +351,7 @@ static void test_count_matches_roots(void **state) {
   const double l1s[] = {0.5, 3.1, 5.5, 9.0};
   for (size_t k = 0; k < 4; k++) {
     lv_network net = lab_net(l1s[k]);
-    lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 20, false);
-    lv_error e;
-    for (size_t i = 1; i < m.n_modes; i++) {
-      double w = 2.0 * M_PI * m.frequency_hz[i];
-      size_t below = 0, above = 0;
-      assert_int_equal(lv_dpm_count_below(&net, w * (1 - 1e-9), &below, &e), LV_OK);
-      assert_int_equal(lv_dpm_count_below(&net, w * (1 + 1e-9), &above, &e), LV_OK);
-      assert_int_equal(below, i);
-      assert_int_equal(above, i + 1);
-    }
-    lv_modes_free(&m);
+    test_counts_step_at_roots(&net, 20);
   }
 }
 
@@ -375,23 +365,7 @@ static void test_fe_converges_at_second_order(void **state) {
   const double l1s[] = {2.3, 7.1};
   for (size_t k = 0; k < 2; k++) {
     lv_network net = lab_net(l1s[k]);
-    lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 9, false);
-    double err_prev[9] = {0};
-    for (int n = 20; n <= 320; n *= 2) {
-      lv_modes f = test_solve_modes(&net, LV_MODAL_FE, n, 9, false);
-      for (size_t i = 1; i < 9; i++) {
-        double e = (f.frequency_hz[i] - d.frequency_hz[i]) / d.frequency_hz[i];
-        assert_true(e > -1e-13); /* upper bound */
-        if (n > 20 && err_prev[i] > 1e-11) {
-          double order = log2(err_prev[i] / e);
-          if (order < 1.95 || order > 2.05)
-            fail_msg("l1 %g mode %zu N=%d: order %.3f", l1s[k], i + 1, n, order);
-        }
-        err_prev[i] = e;
-      }
-      lv_modes_free(&f);
-    }
-    lv_modes_free(&d);
+    test_fe_second_order(&net, 9, 20, 320, 0.05);
   }
 }
 

@@ -316,29 +316,13 @@ static void test_dpm_against_richardson(void **state) {
 /* FE bounds the DPM from above and converges at O(h^2) (observed order in
  * [1.95, 2.05] from N = 20 to 160) on the loop networks, numbered breadth
  * first (src/modal/discrete.c), and on the diverter. */
-static void test_fe_second_order(void **state) {
+static void test_fe_converges(void **state) {
   (void)state;
   const int ks[] = {2, 3, 5};
   for (size_t v = 0; v < 3; v++) {
     lv_installation in = variant(ks[v], NULL);
     lv_network net = build_at(&in, at_fraction(&in, 0.37), NULL);
-    lv_modes d = test_solve_modes(&net, LV_MODAL_DPM, 0, 7, false);
-    double prev[7] = {0};
-    for (int n = 20; n <= 160; n *= 2) {
-      lv_modes f = test_solve_modes(&net, LV_MODAL_FE, n, 7, false);
-      for (size_t i = 1; i < 7; i++) {
-        double e = (f.frequency_hz[i] - d.frequency_hz[i]) / d.frequency_hz[i];
-        assert_true(e > -1e-13);
-        if (n > 20 && prev[i] > 1e-11) {
-          double order = log2(prev[i] / e);
-          if (order < 1.95 || order > 2.05)
-            fail_msg("variant %d mode %zu N=%d: order %.3f", ks[v], i + 1, n, order);
-        }
-        prev[i] = e;
-      }
-      lv_modes_free(&f);
-    }
-    lv_modes_free(&d);
+    test_fe_second_order(&net, 7, 20, 160, 0.05);
   }
 }
 
@@ -351,17 +335,7 @@ static void test_counts(void **state) {
     const double fr[] = {0.1, 0.5, 0.9};
     for (int f = 0; f < 3; f++) {
       lv_network net = build_at(&in, at_fraction(&in, fr[f]), NULL);
-      lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 16, false);
-      lv_error e;
-      for (size_t i = 1; i < m.n_modes; i++) {
-        double w = 2.0 * M_PI * m.frequency_hz[i];
-        size_t below = 0, above = 0;
-        assert_int_equal(lv_dpm_count_below(&net, w * (1 - 1e-9), &below, &e), LV_OK);
-        assert_int_equal(lv_dpm_count_below(&net, w * (1 + 1e-9), &above, &e), LV_OK);
-        assert_int_equal(below, i);
-        assert_int_equal(above, i + 1);
-      }
-      lv_modes_free(&m);
+      test_counts_step_at_roots(&net, 16);
     }
   }
 }
@@ -581,7 +555,7 @@ int main(void) {
       cmocka_unit_test(test_names_and_order),
       cmocka_unit_test(test_rigid_body_mode),
       cmocka_unit_test(test_dpm_against_richardson),
-      cmocka_unit_test(test_fe_second_order),
+      cmocka_unit_test(test_fe_converges),
       cmocka_unit_test(test_counts),
       cmocka_unit_test(test_massless_diverter),
       cmocka_unit_test(test_fixed_massless_tension_pulley),

@@ -7,12 +7,15 @@
  * axis x (0 at end 0, `length` at end 1), is a linear combination of at most
  * two coordinates (translation: +-1; rotation: +-radius; fixed anchor: none).
  *
- * 1:1 and 2:1 roping are two builders of such a network; the exact (dynamic
- * stiffness) solver and the FE/LPM assembly work on any network, so that a
- * new reeving is a new builder, not a new solver. Spans are listed in the
- * order of the rope path and each span's x runs along the path, so that the
- * axial displacements of consecutive spans form the rope's displacement along
- * its material coordinate s (span k starts at s = path_start). */
+ * 1:1 and 2:1 roping are two builders of such a network, and a diverting
+ * pulley (1:1) and compensation ropes (1:1, 2:1) are parts the builders add
+ * (docs/model-reevings.md); the exact (dynamic stiffness) solver and the
+ * FE/LPM assembly work on any network, so that a new reeving is a new
+ * builder, not a new solver. Spans are listed in the order of the rope path
+ * and each span's x runs along the path, so that the axial displacements of
+ * consecutive spans form the rope's displacement along its material
+ * coordinate s (span k starts at s = path_start). A second rope (the
+ * compensation) continues s after the hoist rope's last span. */
 #ifndef LIFTVIB_NETWORK_H
 #define LIFTVIB_NETWORK_H
 
@@ -70,11 +73,13 @@ typedef struct {
   lv_network_span spans[LV_NETWORK_MAX_SPANS];
 } lv_network;
 
-/* Builds the network of an installation at a position (1:1 or 2:1 roping). */
+/* Builds the network of an installation at a position (1:1 or 2:1 roping,
+ * with its diverting pulley and compensation ropes when it has them). */
 lv_status lv_network_build(const lv_installation *inst, const lv_position *pos, lv_network *net,
                            lv_error *err);
 
-/* Builders for each reeving (lv_network_build dispatches on inst->roping). */
+/* Builders for each reeving (lv_network_build dispatches on inst->roping);
+ * each adds the installation's diverting pulley (1:1 only) and compensation. */
 lv_status lv_network_build_1to1(const lv_installation *inst, const lv_position *pos,
                                 lv_network *net, lv_error *err);
 lv_status lv_network_build_2to1(const lv_installation *inst, const lv_position *pos,

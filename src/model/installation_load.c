@@ -4,9 +4,9 @@
  * then walks the schema block by block: keys checked (unknown, duplicate),
  * required keys present, every value typed, finite and physical, and the
  * cross-field rules (2:1 geometry, diverting pulley span, travel inside the
- * rope and the compensation, control loop
- * ordering, torque constant vs flux). The first problem found is reported as
- * one message "FILE:LINE: dotted.key: text" with LV_ERR_INPUT. */
+ * rope and inside the compensation's range, control loop ordering, torque
+ * constant vs flux). The first problem found is reported as one message
+ * "FILE:LINE: dotted.key: text" with LV_ERR_INPUT. */
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>

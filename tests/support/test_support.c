@@ -53,6 +53,41 @@ void test_richardson_agrees_with_dpm(const lv_network *net, size_t count, double
   lv_modes_free(&d), lv_modes_free(&f1), lv_modes_free(&f2);
 }
 
+void test_fe_second_order(const lv_network *net, size_t count, int n_lo, int n_hi,
+                          double order_tol) {
+  assert_true(count <= 32);
+  lv_modes d = test_solve_modes(net, LV_MODAL_DPM, 0, count, false);
+  double prev[32] = {0};
+  for (int n = n_lo; n <= n_hi; n *= 2) {
+    lv_modes f = test_solve_modes(net, LV_MODAL_FE, n, count, false);
+    for (size_t i = 1; i < count; i++) {
+      double e = (f.frequency_hz[i] - d.frequency_hz[i]) / d.frequency_hz[i];
+      assert_true(e > -1e-13); /* upper bound */
+      if (n > n_lo && prev[i] > 1e-11) {
+        double order = log2(prev[i] / e);
+        if (fabs(order - 2.0) > order_tol) fail_msg("mode %zu N=%d: order %.3f", i + 1, n, order);
+      }
+      prev[i] = e;
+    }
+    lv_modes_free(&f);
+  }
+  lv_modes_free(&d);
+}
+
+void test_counts_step_at_roots(const lv_network *net, size_t count) {
+  lv_modes m = test_solve_modes(net, LV_MODAL_DPM, 0, count, false);
+  lv_error e;
+  for (size_t i = 1; i < m.n_modes; i++) {
+    double w = 2.0 * M_PI * m.frequency_hz[i];
+    size_t below = 0, above = 0;
+    assert_int_equal(lv_dpm_count_below(net, w * (1 - 1e-9), &below, &e), LV_OK);
+    assert_int_equal(lv_dpm_count_below(net, w * (1 + 1e-9), &above, &e), LV_OK);
+    assert_int_equal(below, i);
+    assert_int_equal(above, i + 1);
+  }
+  lv_modes_free(&m);
+}
+
 double test_brent(double (*f)(double, void *), void *p, double lo, double hi) {
   gsl_function F = {f, p};
   gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);

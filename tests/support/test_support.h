@@ -33,6 +33,18 @@ lv_modes test_solve_modes(const lv_network *net, lv_modal_model model, int eleme
  * to rel_tol: an independent check of the DPM's accuracy. */
 void test_richardson_agrees_with_dpm(const lv_network *net, size_t count, double rel_tol);
 
+/* FE bounds the DPM's elastic frequencies (modes 1..count-1, count <= 32) from
+ * above and converges at O(h^2): with n_lo, 2 n_lo, ..., n_hi elements per span
+ * the observed order must lie in [2 - order_tol, 2 + order_tol] wherever the
+ * coarser error is above 1e-11. */
+void test_fe_second_order(const lv_network *net, size_t count, int n_lo, int n_hi,
+                          double order_tol);
+
+/* Wittrick-Williams consistency of the lowest `count` DPM frequencies: just
+ * below the i-th (relative 1e-9) the count is i, just above it i + 1, so none
+ * is missed or counted twice. */
+void test_counts_step_at_roots(const lv_network *net, size_t count);
+
 /* Root of f in [lo, hi] (a sign change is asserted) by GSL's Brent, to 1e-15. */
 double test_brent(double (*f)(double, void *), void *p, double lo, double hi);
 
