@@ -158,8 +158,15 @@ static void check_energy_identity(nm_mech *m, unsigned seed, double strain, doub
     /* central differences at ds and ds / 2, Richardson-combined: the rope
      * modes' large accelerations make the O(ds^2) error visible otherwise */
     double d[2], emag = 0.0;
+    /* steps well below the period of the fastest element mode */
+    double wmax = 0.0;
+    for (size_t k = 0; k < m->ns; k++) {
+      const nm_span *sp = &m->span[k];
+      wmax = fmax(wmax, 2.0 * sqrt(sp->ea / sp->mu) / (sp->h * sp->l0));
+    }
+    const double ds0 = 2e-3 / wmax;
     for (int r = 0; r < 2; r++) {
-      const double ds = r ? 1e-6 : 2e-6;
+      const double ds = r ? 0.5 * ds0 : ds0;
       double e[2];
       for (int side = 0; side < 2; side++) {
         const double s = side ? ds : -ds;
@@ -175,8 +182,9 @@ static void check_energy_identity(nm_mech *m, unsigned seed, double strain, doub
       d[r] = (e[1] - e[0]) / (2.0 * ds);
     }
     const double dedt = (4.0 * d[1] - d[0]) / 3.0;
-    /* rounding of the energies over the step, and the powers themselves */
-    const double scale = fabs(power) + en.dissipation + 1e-16 * emag / 1e-6;
+    /* the powers themselves, and the rounding of the energies over the step
+     * (a few eps |E| / ds) */
+    const double scale = fabs(power) + en.dissipation + 1e-16 * emag / ds0 * 1e6;
     assert_true(fabs(dedt - power) <= 1e-6 * scale);
   }
   free(q);
@@ -184,8 +192,9 @@ static void check_energy_identity(nm_mech *m, unsigned seed, double strain, doub
 
 static void test_energy_identity(void **state) {
   (void)state;
-  const char *files[3] = {"lab-1to1.yaml", "lab-2to1.yaml", "mrl-2to1.yaml"};
-  for (int f = 0; f < 3; f++) {
+  const char *files[5] = {"lab-1to1.yaml", "lab-2to1.yaml", "mrl-2to1.yaml",
+                          "mr-1to1-diverter.yaml", "highrise-1to1-comp.yaml"};
+  for (int f = 0; f < 5; f++) {
     lv_installation inst;
     load_example(files[f], &inst);
     for (int masses = 0; masses <= 3; masses += 3) {
@@ -212,8 +221,10 @@ static void linear_freqs(nm_mech *m, double *f) {
  * span (lv_modal_solve, LV_MODAL_FE): the same frequencies. */
 static void test_linear_is_fe(void **state) {
   (void)state;
-  const char *files[3] = {"lab-1to1.yaml", "lab-2to1.yaml", "mrl-2to1.yaml"};
-  for (int f = 0; f < 3; f++) {
+  const char *files[6] = {"lab-1to1.yaml",         "lab-2to1.yaml",
+                          "mrl-2to1.yaml",         "mr-1to1-diverter.yaml",
+                          "lab-1to1-as-built.yaml", "highrise-1to1-comp.yaml"};
+  for (int f = 0; f < 6; f++) {
     lv_installation inst;
     load_example(files[f], &inst);
     inst.gravity = 0.0;

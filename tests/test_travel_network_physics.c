@@ -24,14 +24,18 @@ static void run(const lv_installation *inst, lv_travel_options *o, lv_travel_res
 }
 
 static const char *const TWO_TO_ONE[] = {"examples/lab-2to1.yaml", "examples/mrl-2to1.yaml"};
+/* the other reevings: a diverting pulley, compensation ropes */
+static const char *const OTHERS[] = {"examples/mr-1to1-diverter.yaml",
+                                     "examples/lab-1to1-as-built.yaml",
+                                     "examples/highrise-1to1-comp.yaml"};
 
 /* At rest (before the start, no ripple) nothing moves: the static
  * equilibrium with its free pulleys and the drive holding it are exact. */
 static void test_rest(void **state) {
   (void)state;
-  for (int f = 0; f < 2; f++) {
+  for (int f = 0; f < 5; f++) {
     lv_installation inst;
-    load(TWO_TO_ONE[f], &inst);
+    load(f < 2 ? TWO_TO_ONE[f] : OTHERS[f - 2], &inst);
     for (int masses = 0; masses <= 4; masses += 4) {
       lv_travel_options o = lv_travel_options_default();
       o.masses = masses;
@@ -111,6 +115,24 @@ static void test_energy_and_torque(void **state) {
   }
 }
 
+/* Energy balance over a whole travel of the other reevings (the diverting
+ * pulley's rope and inertia, the compensation loop with its tension pulley
+ * hanging in it). */
+static void test_energy_others(void **state) {
+  (void)state;
+  for (int f = 0; f < 3; f++) {
+    lv_installation inst;
+    load(OTHERS[f], &inst);
+    lv_travel_options o = lv_travel_options_default();
+    lv_travel_result r;
+    run(&inst, &o, &r);
+    if (!(r.summary.energy_residual_rel < 1e-6))
+      fail_msg("%s: energy residual %g", OTHERS[f], r.summary.energy_residual_rel);
+    assert_true(r.summary.energy_scale > 0.0);
+    lv_travel_result_free(&r);
+  }
+}
+
 /* The car's vibration converges as the elements per span grow: the
  * differences of the cruise RMS between successive doublings shrink. */
 static void test_converges_in_elements(void **state) {
@@ -176,6 +198,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rest),
       cmocka_unit_test(test_energy_and_torque),
+      cmocka_unit_test(test_energy_others),
       cmocka_unit_test(test_converges_in_elements),
       cmocka_unit_test(test_mirror_2to1),
   };
