@@ -23,6 +23,7 @@ void bench_drive(void);
 void bench_io(void);
 void bench_signal(void);
 void bench_travel_lpm(void);
+void bench_travel_network(void);
 void bench_identify(void);
 void bench_galerkin(void);
 

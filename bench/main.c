@@ -31,6 +31,7 @@ static const struct {
     {"io", bench_io},
     {"signal", bench_signal},
     {"travel", bench_travel_lpm},
+    {"travel_network", bench_travel_network},
     {"identify", bench_identify},
     {"galerkin", bench_galerkin},
 };

@@ -1,0 +1,74 @@
+/* Travel on the rope-network model (every reeving): the 2:1 lab rig with 1
+ * and 20 elements per span at 2048 Hz output, the high-rise compensated lift
+ * with a converged mesh and its drive's discrete controllers at their sample
+ * rate, each against the 1:1 lab travel of the same N; and the network model
+ * on the plain 1:1 travel against the 1:1 form of the same equations (which
+ * plain 1:1 runs on, src/travel/models.c). Issue 13 targets (one core): 2:1
+ * N = 1 >= 50x real time, the high-rise travel >= 5x. Best of 3 for the short
+ * cases (the machine is shared). */
+#include <stdio.h>
+
+#include "bench.h"
+#include "liftvib/liftvib.h"
+#include "travel/network_model.h"
+#include "travel/runner.h"
+
+/* Wall time (best of `repeats`) of one run; 0 on failure. */
+static double one(const trv_model_ops *ops, const lv_installation *in, int masses, double rate,
+                  int repeats, const char *label, lv_travel_result *keep) {
+  lv_travel_options o = lv_travel_options_default();
+  o.masses = masses;
+  o.rate = rate;
+  lv_travel_result r = {0};
+  lv_error e = {0};
+  double best = 1e300;
+  for (int k = 0; k < repeats; k++) {
+    if (k) lv_travel_result_free(&r);
+    const double w0 = bench_now();
+    lv_status st = ops ? trv_runner_run(ops, in, &o, &r, &e) : lv_travel_simulate(in, &o, &r, &e);
+    const double w = bench_now() - w0;
+    if (st != LV_OK) {
+      printf("%s: failed: %s\n", label, e.message);
+      lv_travel_result_free(&r);
+      return 0.0;
+    }
+    if (w < best) best = w;
+  }
+  const double sim = r.t[r.n - 1];
+  printf("%-40s N = %-2d %6.2f s: %7.3f s wall, %6.1fx real time (%s: %ld steps, %ld RHS, %zu "
+         "restarts; energy residual %.2g)\n",
+         label, masses, sim, best, sim / best, lv_travel_integrator_name(r.integrator),
+         r.summary.steps, r.summary.rhs_evals, r.restarts, r.summary.energy_residual_rel);
+  if (keep) *keep = r;
+  else lv_travel_result_free(&r);
+  return sim / best;
+}
+
+static int load(const char *path, lv_installation *in) {
+  lv_error e = {0};
+  if (lv_installation_load(path, in, &e) == LV_OK) return 1;
+  printf("%s: %s (run from the source directory)\n", path, e.message);
+  return 0;
+}
+
+void bench_travel_network(void) {
+  lv_installation lab21, lab11, hr;
+  lv_installation_default(&lab11);
+  if (!load("examples/lab-2to1.yaml", &lab21) || !load("examples/highrise-1to1-comp.yaml", &hr))
+    return;
+  const int ns[2] = {1, 20};
+  for (int i = 0; i < 2; i++) {
+    const double x21 = one(NULL, &lab21, ns[i], 2048.0, ns[i] > 1 ? 1 : 3, "2:1 lab travel", NULL);
+    const double x11 = one(NULL, &lab11, ns[i], 2048.0, ns[i] > 1 ? 1 : 3, "1:1 lab travel", NULL);
+    if (x11 > 0) printf("  ratio 2:1 / 1:1 (real-time factors): %.2f\n", x21 / x11);
+  }
+  /* high-rise: the mesh converged in the car's cruise vibration (docs/benchmarks.md) */
+  one(NULL, &hr, 4, 2048.0, 1, "high-rise compensated, 8 kHz control", NULL);
+  /* the network model on plain 1:1 against the 1:1 form it generalises */
+  for (int i = 0; i < 2; i++) {
+    const int n = i ? 50 : 1;
+    const double xn = one(&trv_network_ops, &lab11, n, 2048.0, 3, "1:1 lab travel, network model", NULL);
+    const double x1 = one(&trv_lpm_ops, &lab11, n, 2048.0, 3, "1:1 lab travel, 1:1 form", NULL);
+    if (x1 > 0) printf("  network / 1:1 form (real-time factors): %.2f\n", xn / x1);
+  }
+}
