@@ -8,39 +8,61 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "exchange_cli.h"
 #include "liftvib/csv.h"
 #include "liftvib/identify.h"
+#include "liftvib/recording.h"
+#include "liftvib/uff.h"
 
 static const char *CMD = "import";
 
 static const char *HELP =
-    "usage: liftvib import [RECORDING.csv] (--map MAP.yaml | --map-column SPEC ...)\n"
-    "                      [--time-column NAME [--time-unit s|ms] | --fs HZ] --csv OUT\n"
-    "                      [--digits D]\n"
+    "usage: liftvib import [RECORDING] [--map MAP.yaml | --map-column SPEC ...]\n"
+    "                      [--time-column NAME [--time-unit U] | --fs HZ]\n"
+    "                      [--csv OUT] [--mat OUT.mat] [--uff OUT.uff] [--digits D] [--list]\n"
     "\n"
-    "Converts a recording (CSV with a header row) into a liftvib time series: column t in s\n"
-    "(from the time column, or sample / fs), the mapped signals under their canonical names in\n"
-    "SI units, and every other column unchanged. Canonical names: a_car, a_cw, a_sheave (m/s^2),\n"
-    "v_car (m/s), omega_m (rad/s), theta_m (rad), i_a, i_b, i_c (A), torque (N m).\n"
+    "Converts a recording into a liftvib time series: column t in s (from the time column,\n"
+    "or sample / fs), the mapped signals under their canonical names in SI units, and every\n"
+    "other column in SI where its unit is known. Canonical names: a_car, a_cw, a_sheave\n"
+    "(m/s^2), v_car (m/s), omega_m (rad/s), theta_m (rad), i_a, i_b, i_c (A), torque (N m).\n"
+    "\n"
+    "RECORDING: CSV with a header row (',' ';' or tab separated; decimal comma with ';' or\n"
+    "tab; units in the header as 'Accel Z (g)' or 'Time [ms]'); a Universal File (.uff,\n"
+    ".unv) whose datasets 58 that are time responses become columns named by their ID line\n"
+    "1, t their abscissa, values in SI by their ordinate units label; or a MAT file (.mat)\n"
+    "whose numeric vectors (variables or struct fields) become columns under their names.\n"
+    "A CSV recording needs a mapping; UFF and MAT do not.\n"
     "\n"
     "  --map MAP.yaml      YAML description: time_column and time_unit, or sampling_rate;\n"
     "                      optional file (the recording, relative to the YAML file); columns:\n"
     "                      {NAME: {column: COL, unit: UNIT, scale: F, offset: X}} or NAME: COL\n"
     "  --map-column SPEC   NAME=COLUMN[:UNIT][*SCALE], repeatable, e.g. a_car=Acc1:g or\n"
-    "                      omega_m=Encoder:rpm*-1 (after --map, adds to it)\n"
+    "                      omega_m=Encoder:rpm*-1 (after --map, adds to it); a UNIT given\n"
+    "                      here overrides the unit in the file\n"
     "  --time-column NAME  time column of the recording (default t)\n"
-    "  --time-unit s|ms    its unit (default s)\n"
+    "  --time-unit U       its unit: s, ms, us, min (default: from the file, else s)\n"
     "  --fs HZ             sampling rate instead of a time column\n"
     "  --csv OUT           the converted series ('-' for standard output)\n"
     "  --digits D          significant digits written (default 10)\n"
-    "\n"
-    "Units: m/s2, mm/s2, g, m/s, mm/s, rad/s, rpm, rps, Hz, rad, deg, rev, A, mA, kA, N m,\n"
-    "kN m, m, mm, s, ms, 1. A statistics line per mapped column is printed on standard error.\n"
-    "Exit codes: 0 success, 1 output failure, 2 bad input.\n";
+    "  --list              print the columns, datasets or variables found and stop\n";
+
+static void print_list(const char *file, const lv_recording *rec) {
+  printf("%s: %zu item(s)\n", file, rec->n_items);
+  for (size_t i = 0; i < rec->n_items; i++) {
+    const lv_recording_item *it = &rec->items[i];
+    printf("  %-28s %-24s unit %-12s %8zu values%s%s\n", it->source, it->name,
+           it->unit[0] ? it->unit : "-", it->n, it->note[0] ? "  not used: " : "", it->note);
+  }
+}
 
 int cmd_import(int argc, char **argv) {
   if (cli_wants_help(argc, argv)) {
     fputs(HELP, stdout);
+    cli_exchange_usage(stdout);
+    fputs("\nUnits: m/s2 (m/s^2, m/s\xc2\xb2), mm/s2, g, m/s, mm/s, rad/s, rpm, rps, Hz, rad, deg, rev,\n"
+          "A, mA, kA, N m, kN m, N, kN, m, mm, s, ms, us, min, V, 1. A statistics line per mapped\n"
+          "column is printed on standard error. Exit codes: 0 success, 1 output failure, 2 bad\n"
+          "input.\n", stdout);
     return CLI_OK;
   }
   lv_identify_map map;
@@ -58,7 +80,11 @@ int cmd_import(int argc, char **argv) {
                                            {"fs", required_argument, 0, 'f'},
                                            {"csv", required_argument, 0, 'o'},
                                            {"digits", required_argument, 0, 'd'},
+                                           {"list", no_argument, 0, 'l'},
+                                           CLI_EXCHANGE_LONGOPTS,
                                            {0, 0, 0, 0}};
+  cli_exchange xch = {0};
+  int list = 0;
   opterr = 0;
   optind = 1;
   int c;
@@ -88,18 +114,16 @@ int cmd_import(int argc, char **argv) {
     case 'f': ok = cli_parse_double(CMD, "--fs", optarg, 1e-6, 1e9, &fs); break;
     case 'o': csv = optarg; break;
     case 'd': ok = cli_parse_int(CMD, "--digits", optarg, 1, 17, &digits); break;
+    case 'l': list = 1; break;
     default:
+      if (cli_exchange_option(&xch, c, optarg)) break;
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib import --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;
     }
     if (!ok) return CLI_BAD_INPUT;
   }
-  if (!mapped) {
-    cli_error(CMD, "give the column mapping with --map MAP.yaml or --map-column NAME=COLUMN[:UNIT]");
-    return CLI_BAD_INPUT;
-  }
-  if (!csv) {
-    cli_error(CMD, "--csv OUT is required: where the converted series goes");
+  if (!csv && !cli_exchange_wanted(&xch) && !list) {
+    cli_error(CMD, "--csv OUT (or --mat, --uff) is required: where the converted series goes");
     return CLI_BAD_INPUT;
   }
   if (fs > 0.0 && time_column) {
@@ -114,22 +138,35 @@ int cmd_import(int argc, char **argv) {
     map.fs = 0.0;
   }
   if (time_unit) {
-    if (strcmp(time_unit, "s") == 0) map.time_scale = 1.0;
-    else if (strcmp(time_unit, "ms") == 0) map.time_scale = 1e-3;
-    else {
-      cli_error(CMD, "--time-unit: expected s or ms, got '%s'", time_unit);
+    if (lv_recording_time_unit(time_unit, &map.time_scale, &err) != LV_OK) {
+      cli_error(CMD, "--time-unit: %s", err.message);
       return CLI_BAD_INPUT;
     }
+    map.time_unit_given = 1;
   }
   const char *file = optind < argc ? argv[optind] : (map.file[0] ? map.file : NULL);
   if (!file || optind < argc - 1) {
-    cli_error(CMD, "expected one RECORDING.csv (or a file named in the YAML description)");
+    cli_error(CMD, "expected one RECORDING (or a file named in the YAML description)");
     return CLI_BAD_INPUT;
   }
-  lv_table *raw = NULL, *out = NULL;
-  lv_status st = lv_csv_read(file, NULL, &raw, &err);
-  if (st == LV_OK) st = lv_identify_map_apply(&map, raw, file, &out, &err);
-  lv_table_free(raw);
+  lv_recording rec;
+  lv_recording_options ro = {0};
+  ro.time_column = map.time_column[0] ? map.time_column : "t";
+  lv_table *out = NULL;
+  lv_status st = lv_recording_read(file, &ro, &rec, &err);
+  if (list && rec.n_items) { /* also when none of them can be a column */
+    print_list(file, &rec);
+    lv_recording_free(&rec);
+    return CLI_OK;
+  }
+  for (size_t i = 0; i < rec.n_warnings; i++) cli_warn(CMD, "%s", rec.warnings[i]);
+  if (st == LV_OK && !mapped && rec.format == LV_RECORDING_CSV) {
+    lv_recording_free(&rec);
+    cli_error(CMD, "give the column mapping with --map MAP.yaml or --map-column NAME=COLUMN[:UNIT]");
+    return CLI_BAD_INPUT;
+  }
+  if (st == LV_OK) st = lv_recording_map(&map, &rec, file, &out, &err);
+  lv_recording_free(&rec);
   if (st != LV_OK) {
     cli_report(CMD, st, &err);
     return CLI_BAD_INPUT;
@@ -146,8 +183,16 @@ int cmd_import(int argc, char **argv) {
     fprintf(stderr, "liftvib import: %-10s <- %-16s x %-10g min %-12g mean %-12g max %g\n",
             map.entry[k].name, map.entry[k].column, map.entry[k].scale, lo, mean, hi);
   }
-  st = lv_csv_write_digits(csv, (const char *const *)out->names, (const double *const *)out->cols,
-                           out->n_cols, out->n_rows, (int)digits, &err);
+  int rc = CLI_OK;
+  if (csv) {
+    st = lv_csv_write_digits(csv, (const char *const *)out->names, (const double *const *)out->cols,
+                             out->n_cols, out->n_rows, (int)digits, &err);
+    rc = cli_report(CMD, st, &err);
+  }
+  if (rc == CLI_OK && cli_exchange_wanted(&xch))
+    rc = cli_exchange_write(CMD, &xch, (const char *const *)out->names,
+                            (const double *const *)out->cols, NULL, out->n_cols, out->n_rows,
+                            LV_UFF_TIME, NULL);
   lv_table_free(out);
-  return cli_report(CMD, st, &err);
+  return rc;
 }

@@ -11,10 +11,13 @@
 #include <string.h>
 
 #include "commands.h"
+#include "exchange_cli.h"
+#include "liftvib/columns.h"
 #include "liftvib/csv.h"
 #include "liftvib/plot.h"
 #include "liftvib/plots.h"
 #include "liftvib/signal.h"
+#include "liftvib/uff.h"
 #include "signal_cli.h"
 
 static const char *CMD = "psd";
@@ -43,7 +46,9 @@ static void usage(FILE *out) {
           "  --csv OUT            CSV with columns f, psd, psd_db (default: stdout when no\n"
           "                       --plot is given); with several series f, then\n"
           "                       psd_<label>, psd_db_<label> for each\n"
-          "  --plot OUT.png       PSD in dB re 1 (unit)^2/Hz against frequency, all series\n\n"
+          "  --plot OUT.png       PSD in dB re 1 (unit)^2/Hz against frequency, all series\n");
+  cli_exchange_usage(out);
+  fprintf(out, "\n"
           "Several series: every --column (comma-separated) of every FILE. They must share\n"
           "the sampling rate; Welch's default segment follows the shortest. Labels are the\n"
           "column names, prefixed by the file name when several files are given.\n\n"
@@ -151,26 +156,38 @@ static size_t split_columns(char *buf, const char **names, size_t max) {
   return n;
 }
 
-static lv_status write_series_csv(const char *path, psd_series *sr, size_t ns, lv_error *err) {
-  if (ns == 1) {
-    const char *names[3] = {"f", "psd", "psd_db"};
-    const double *cols[3] = {sr[0].f, sr[0].psd, sr[0].db};
-    return lv_csv_write(path, names, cols, 3, sr[0].nf, err);
-  }
+/* The output columns: one series f, psd, psd_db; several f, psd_<label>, psd_db_<label>. */
+typedef struct {
   const char *names[1 + 2 * PSD_MAX_SERIES];
   const double *cols[1 + 2 * PSD_MAX_SERIES];
+  const char *units[1 + 2 * PSD_MAX_SERIES];
   char buf[2 * PSD_MAX_SERIES][224];
-  names[0] = "f";
-  cols[0] = sr[0].f;
+  char ubuf[PSD_MAX_SERIES][64];
+  size_t n;
+} psd_columns;
+
+static void series_columns(psd_series *sr, size_t ns, psd_columns *pc) {
+  pc->names[0] = "f";
+  pc->cols[0] = sr[0].f;
+  pc->units[0] = "Hz";
   for (size_t i = 0; i < ns; i++) {
-    snprintf(buf[2 * i], sizeof buf[0], "psd_%s", sr[i].label);
-    snprintf(buf[2 * i + 1], sizeof buf[0], "psd_db_%s", sr[i].label);
-    names[1 + 2 * i] = buf[2 * i];
-    names[2 + 2 * i] = buf[2 * i + 1];
-    cols[1 + 2 * i] = sr[i].psd;
-    cols[2 + 2 * i] = sr[i].db;
+    if (ns == 1) {
+      snprintf(pc->buf[0], sizeof pc->buf[0], "psd");
+      snprintf(pc->buf[1], sizeof pc->buf[1], "psd_db");
+    } else {
+      snprintf(pc->buf[2 * i], sizeof pc->buf[0], "psd_%s", sr[i].label);
+      snprintf(pc->buf[2 * i + 1], sizeof pc->buf[0], "psd_db_%s", sr[i].label);
+    }
+    const char *col = strrchr(sr[i].label, ':');
+    lv_io_psd_unit(lv_io_column_unit(col ? col + 1 : sr[i].label), pc->ubuf[i], sizeof pc->ubuf[i]);
+    pc->names[1 + 2 * i] = pc->buf[2 * i];
+    pc->names[2 + 2 * i] = pc->buf[2 * i + 1];
+    pc->cols[1 + 2 * i] = sr[i].psd;
+    pc->cols[2 + 2 * i] = sr[i].db;
+    pc->units[1 + 2 * i] = pc->ubuf[i];
+    pc->units[2 + 2 * i] = "dB";
   }
-  return lv_csv_write(path, names, cols, 1 + 2 * ns, sr[0].nf, err);
+  pc->n = 1 + 2 * ns;
 }
 
 static lv_status plot_series(const char *path, psd_series *sr, size_t ns, const char *method,
@@ -220,7 +237,9 @@ int cmd_psd(int argc, char **argv) {
                                            {"fmax", required_argument, 0, 'f'},
                                            {"csv", required_argument, 0, 'o'},
                                            {"plot", required_argument, 0, 'P'},
+                                           CLI_EXCHANGE_LONGOPTS,
                                            {0, 0, 0, 0}};
+  cli_exchange xch = {0};
   opterr = 0;
   optind = 1;
   int c;
@@ -239,7 +258,7 @@ int cmd_psd(int argc, char **argv) {
     case '?':
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib psd --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;
-    default: ok = signal_cli_option(CMD, c, optarg, &a);
+    default: ok = cli_exchange_option(&xch, c, optarg) || signal_cli_option(CMD, c, optarg, &a);
     }
     if (!ok) return CLI_BAD_INPUT;
   }
@@ -301,7 +320,7 @@ int cmd_psd(int argc, char **argv) {
     cli_error(CMD, "--fmax: %g Hz is above fs/2 = %g Hz", ps.fmax, 0.5 * sr[0].in.fs);
     rc = CLI_BAD_INPUT;
   }
-  if (!csv && !plot) csv = "-";
+  if (!csv && !plot && !cli_exchange_wanted(&xch)) csv = "-";
   FILE *info = csv && strcmp(csv, "-") == 0 ? stderr : stdout;
   lv_status st = LV_OK;
   if (rc == CLI_OK) {
@@ -329,7 +348,12 @@ int cmd_psd(int argc, char **argv) {
         for (size_t j = 0; sr[i].db && j < sr[i].nf; j++) sr[i].db[j] = lv_signal_db(sr[i].psd[j]);
       }
     }
-    if (st == LV_OK && csv) st = write_series_csv(csv, sr, ns, &err);
+    psd_columns pc;
+    if (st == LV_OK) series_columns(sr, ns, &pc);
+    if (st == LV_OK && csv) st = lv_csv_write(csv, pc.names, pc.cols, pc.n, sr[0].nf, &err);
+    if (st == LV_OK && cli_exchange_wanted(&xch))
+      rc = cli_exchange_write(CMD, &xch, pc.names, pc.cols, pc.units, pc.n, sr[0].nf, LV_UFF_PSD,
+                              NULL);
     if (st == LV_OK && plot) st = plot_series(plot, sr, ns, ps.burg ? "Burg" : "Welch", &err);
     if (st == LV_ERR_INPUT) rc = (cli_report(CMD, st, &err), CLI_BAD_INPUT);
     else if (st != LV_OK) rc = (cli_report(CMD, st, &err), CLI_FAIL);

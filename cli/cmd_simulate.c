@@ -3,15 +3,18 @@
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
 #include "commands.h"
+#include "exchange_cli.h"
 #include "liftvib/io.h"
 #include "liftvib/json.h"
 #include "liftvib/ride.h"
 #include "liftvib/travel.h"
 #include "liftvib/galerkin.h"
+#include "liftvib/uff.h"
 
 static const char *HELP =
     "usage: liftvib simulate [FILE] [options]\n"
@@ -33,6 +36,9 @@ static const char *HELP =
     "                          v_car, a_car, a_cw, a_sheave, torque, torque_ripple, i_d, i_q,\n"
     "                          i_a, i_b, i_c, omega_m, a_ref, v_cw, energy_residual); '-' stdout\n"
     "  --json OUT              summary object ('-' stdout)\n"
+    "  --mat OUT.mat           the CSV's columns as struct 'simulate' with units and the\n"
+    "                          summary (JSON text); MATLAB/Octave: load('OUT.mat')\n"
+    "  --uff OUT.uff           the CSV's columns as UFF datasets 58b (--uff-ascii: ASCII 58)\n"
     "  --plot PREFIX           PREFIX-speed.png, PREFIX-accel.png, PREFIX-torque.png\n"
     "  --rtol TOL              integrator relative tolerance, 1e-13..1e-2 (default 1e-8)\n"
     "  --bdf-order K           highest BDF order 1..5 (default: 5 for N <= 2, else 2)\n"
@@ -90,6 +96,44 @@ static lv_ride_result *evaluate_ride(const lv_travel_result *r, lv_ride_result *
   return ride;
 }
 
+/* The summary object (--json, and the summary field of --mat). */
+static void summary_object(lv_json *j, const lv_travel_result *r, const lv_ride_result *ride,
+                           const lv_error *ride_err) {
+  lv_json_begin_object(j);
+  lv_travel_summary_json(j, r);
+  lv_json_key(j, "ride");
+  if (ride) {
+    lv_json_begin_object(j);
+    lv_ride_result_json(j, ride);
+    lv_json_end_object(j);
+  } else {
+    lv_json_null(j);
+    lv_json_kv_string(j, "ride_error", ride_err->message);
+  }
+  lv_json_end_object(j);
+}
+
+/* --mat / --uff: the CSV's columns, and the summary as JSON text in the MAT struct. */
+static int write_exchange(const lv_travel_result *r, const lv_ride_result *ride,
+                          const lv_error *ride_err, const cli_exchange *x) {
+  const char *names[LV_TRAVEL_MAX_COLUMNS];
+  const double *cols[LV_TRAVEL_MAX_COLUMNS];
+  size_t nc = lv_travel_columns(r, names, cols);
+  char *text = NULL;
+  size_t len = 0;
+  FILE *mem = open_memstream(&text, &len);
+  lv_error err = {0};
+  lv_json j;
+  lv_json_init(&j, mem, 0);
+  if (mem) summary_object(&j, r, ride, ride_err);
+  lv_status st = mem ? lv_json_finish(&j, &err) : lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
+  if (mem && fclose(mem) != 0 && st == LV_OK) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
+  int rc = st == LV_OK ? cli_exchange_write("simulate", x, names, cols, NULL, nc, r->n, LV_UFF_TIME, text)
+                       : cli_report("simulate", st, &err);
+  free(text);
+  return rc;
+}
+
 static int write_json(const lv_travel_result *r, const lv_ride_result *ride,
                       const lv_error *ride_err, const char *path) {
   lv_error err = {0};
@@ -98,18 +142,7 @@ static int write_json(const lv_travel_result *r, const lv_ride_result *ride,
   if (st != LV_OK) return cli_report("simulate", st, &err);
   lv_json j;
   lv_json_init(&j, out.fp ? out.fp : stdout, 2);
-  lv_json_begin_object(&j);
-  lv_travel_summary_json(&j, r);
-  lv_json_key(&j, "ride");
-  if (ride) {
-    lv_json_begin_object(&j);
-    lv_ride_result_json(&j, ride);
-    lv_json_end_object(&j);
-  } else {
-    lv_json_null(&j);
-    lv_json_kv_string(&j, "ride_error", ride_err->message);
-  }
-  lv_json_end_object(&j);
+  summary_object(&j, r, ride, ride_err);
   st = lv_json_finish(&j, &err);
   if (st != LV_OK) {
     lv_outfile_abort(&out);
@@ -179,7 +212,8 @@ int cmd_simulate(int argc, char **argv) {
       {"integrator", required_argument, NULL, 'I'},
       {"duration", required_argument, NULL, 'd'}, {"digits", required_argument, NULL, 'D'},
       {"compare", required_argument, NULL, 'C'},
-      {"no-modal-damping", no_argument, NULL, 'P'}, {NULL, 0, NULL, 0}};
+      {"no-modal-damping", no_argument, NULL, 'P'}, CLI_EXCHANGE_LONGOPTS, {NULL, 0, NULL, 0}};
+  cli_exchange xch = {0};
   lv_travel_options opt = lv_travel_options_default();
   const char *csv = NULL, *json = NULL, *plot = NULL;
   long digits = LV_CSV_DEFAULT_DIGITS, lval;
@@ -242,6 +276,7 @@ int cmd_simulate(int argc, char **argv) {
       if (!cli_parse_int("simulate", "--digits", optarg, 1, 17, &digits)) return CLI_BAD_INPUT;
       break;
     default:
+      if (cli_exchange_option(&xch, c, optarg)) break;
       cli_error("simulate", "unknown or incomplete option '%s' (liftvib simulate --help)",
                 argv[optind - 1]);
       return CLI_BAD_INPUT;
@@ -307,6 +342,7 @@ int cmd_simulate(int argc, char **argv) {
     if (!ride) cli_warn("simulate", "no ride-quality values: %s", ride_err.message);
   }
   if (rc == CLI_OK && json) rc = write_json(&res, ride, &ride_err, json);
+  if (rc == CLI_OK && cli_exchange_wanted(&xch)) rc = write_exchange(&res, ride, &ride_err, &xch);
   if (rc == CLI_OK && plot) {
     st = lv_travel_plot(&res, plot, &err);
     if (st != LV_OK) rc = cli_report("simulate", st, &err);

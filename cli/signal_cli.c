@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "liftvib/csv.h"
+#include "liftvib/recording.h"
 #include "signal_cli.h"
 
 void signal_cli_args_init(signal_cli_args *a) {
@@ -17,6 +18,12 @@ bool signal_cli_option(const char *cmd, int c, const char *arg, signal_cli_args 
   case SIGCLI_COLUMN: a->column = arg; return true;
   case SIGCLI_TIME_COLUMN: a->time_column = arg; return true;
   case SIGCLI_FS: return cli_parse_double(cmd, "--fs", arg, 1e-9, 1e12, &a->fs);
+  case SIGCLI_TIME_UNIT: {
+    lv_error err;
+    if (lv_recording_time_unit(arg, &a->time_scale, &err) == LV_OK) return true;
+    cli_error(cmd, "--time-unit: %s", err.message);
+    return false;
+  }
   default: cli_error(cmd, "internal: unknown option code %d", c); return false;
   }
 }
@@ -38,16 +45,32 @@ bool signal_cli_file(const char *cmd, int argc, char **argv, int optind_, signal
   return true;
 }
 
-int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input *in) {
-  memset(in, 0, sizeof *in);
+int signal_cli_read_table(const char *cmd, const char *file, const char *time_column,
+                          double time_scale, lv_table **out) {
   lv_error err;
   lv_error_clear(&err);
-  lv_status st = lv_csv_read(a->file, NULL, &in->table, &err);
+  lv_recording rec;
+  lv_recording_options o = {0};
+  o.time_column = time_column;
+  o.time_scale = time_scale;
+  lv_status st = lv_recording_read(file, &o, &rec, &err);
+  for (size_t i = 0; i < rec.n_warnings; i++) cli_warn(cmd, "%s", rec.warnings[i]);
+  if (st == LV_OK) st = lv_recording_si(&rec, out, &err);
+  lv_recording_free(&rec);
   if (st != LV_OK) {
     cli_report(cmd, st, &err);
     return CLI_BAD_INPUT; /* an unreadable input is bad input */
   }
-  st = lv_table_require(in->table, a->column, a->file, &in->x, &err);
+  return CLI_OK;
+}
+
+int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input *in) {
+  memset(in, 0, sizeof *in);
+  lv_error err;
+  lv_error_clear(&err);
+  int rc = signal_cli_read_table(cmd, a->file, a->time_column, a->time_scale, &in->table);
+  if (rc != CLI_OK) return rc;
+  lv_status st = lv_table_require(in->table, a->column, a->file, &in->x, &err);
   if (st == LV_OK && a->fs <= 0.0)
     st = lv_table_require(in->table, a->time_column, a->file, &in->t, &err);
   if (st != LV_OK) {
@@ -100,8 +123,11 @@ void signal_cli_input_free(signal_cli_input *in) {
 
 void signal_cli_usage_common(FILE *out) {
   fprintf(out,
-          "input (a CSV file with a header row; docs/file-formats.md):\n"
+          "input (a CSV file with a header row, a UFF 58 file .uff/.unv or a MAT file .mat;\n"
+          "docs/file-formats.md):\n"
           "  --column NAME       the column to analyse (required)\n"
-          "  --time-column NAME  uniformly sampled time column in s (default t); fs = 1/step\n"
+          "  --time-column NAME  uniformly sampled time column (default t); fs = 1/step\n"
+          "  --time-unit U       its unit: s, ms, us, min (default: from the header, e.g.\n"
+          "                      'Time (ms)', or the UFF abscissa; else s)\n"
           "  --fs HZ             sampling rate instead of a time column\n");
 }

@@ -210,6 +210,7 @@ typedef struct {
   char column[128]; /* column of the recording */
   double scale;     /* SI value = scale * (raw - offset), from the unit and an extra factor */
   double offset;    /* raw units */
+  int unit_given;   /* nonzero: the mapping named a unit (it overrides the file's unit label) */
 } lv_identify_map_entry;
 
 typedef struct {
@@ -219,6 +220,7 @@ typedef struct {
   size_t n;
   lv_identify_map_entry entry[LV_IDENTIFY_MAP_MAX];
   char file[1024];       /* recording named in the YAML description ("" when none) */
+  int time_unit_given;   /* nonzero: time_scale was set (overrides the file's time unit) */
 } lv_identify_map;
 
 void lv_identify_map_init(lv_identify_map *m);
@@ -235,6 +237,13 @@ lv_status lv_identify_map_load(const char *path, lv_identify_map *m, lv_error *e
  * in SI, and every other column of `in` unchanged (unless its name collides). */
 lv_status lv_identify_map_apply(const lv_identify_map *m, const lv_table *in, const char *file,
                                 lv_table **out, lv_error *err);
+/* As lv_identify_map_apply with the file's units: headers[j] (may be NULL) is column j's name
+ * as in the file, also accepted as a mapped column; factor[j] (may be NULL: all 1) converts
+ * column j to SI and applies to the time column unless time_unit_given, to mapped columns
+ * unless their entry has unit_given, and to unmapped columns. */
+lv_status lv_identify_map_apply_units(const lv_identify_map *m, const lv_table *in,
+                                      const char *const *headers, const double *factor,
+                                      const char *file, lv_table **out, lv_error *err);
 
 #ifdef __cplusplus
 }

@@ -26,24 +26,37 @@ static const unit_def UNITS[] = {
     {"rev", 2.0 * M_PI}, {"a", 1.0},            {"ma", 1e-3},      {"ka", 1e3},
     {"n m", 1.0},        {"nm", 1.0},           {"n*m", 1.0},      {"kn m", 1e3},
     {"knm", 1e3},        {"m", 1.0},            {"mm", 1e-3},      {"m/s", 1.0},
-    {"mm/s", 1e-3},      {"s", 1.0},            {"ms", 1e-3},      {"v", 1.0},
+    {"mm/s", 1e-3},      {"s", 1.0},            {"ms", 1e-3},      {"v", 1.0},         {"j", 1.0},
+    {"us", 1e-6},        {"min", 60.0},         {"n", 1.0},        {"kn", 1e3},
 };
 
 lv_status lv_identify_unit_factor(const char *unit, double *factor, lv_error *err) {
   char low[32];
-  size_t n = strlen(unit);
+  size_t n = strlen(unit), k = 0;
   if (n == 0 || n >= sizeof low) goto bad;
-  for (size_t i = 0; i <= n; i++)
-    low[i] = (char)((unit[i] >= 'A' && unit[i] <= 'Z') ? unit[i] - 'A' + 'a' : unit[i]);
-  for (size_t k = 0; k < sizeof UNITS / sizeof UNITS[0]; k++)
-    if (strcmp(low, UNITS[k].name) == 0) {
-      *factor = UNITS[k].factor;
+  /* spellings of analysers' unit labels: case, "m/s²" (UTF-8), "m/s**2", "m/s^2" */
+  for (size_t i = 0; i < n; i++) {
+    unsigned char ch = (unsigned char)unit[i];
+    if (ch == 0xC2 && (unsigned char)unit[i + 1] == 0xB2) {
+      low[k++] = '2';
+      i++;
+    } else if (ch == '*' && unit[i + 1] == '*') {
+      low[k++] = '^';
+      i++;
+    } else {
+      low[k++] = (char)((ch >= 'A' && ch <= 'Z') ? ch - 'A' + 'a' : ch);
+    }
+  }
+  low[k] = '\0';
+  for (size_t u = 0; u < sizeof UNITS / sizeof UNITS[0]; u++)
+    if (strcmp(low, UNITS[u].name) == 0) {
+      *factor = UNITS[u].factor;
       return LV_OK;
     }
 bad:
   return lv_error_set(err, LV_ERR_INPUT,
                       "unknown unit '%s' (known: m/s2, mm/s2, g, rad/s, rpm, rps, Hz, rad, deg, "
-                      "rev, A, mA, kA, N m, kN m, m, mm, m/s, mm/s, s, ms, V, 1)", unit);
+                      "rev, A, mA, kA, N m, kN m, N, kN, m, mm, m/s, mm/s, s, ms, us, min, V, 1)", unit);
 }
 
 static lv_status add_entry(lv_identify_map *m, const char *name, const char *column,
@@ -74,6 +87,7 @@ static lv_status add_entry(lv_identify_map *m, const char *name, const char *col
   snprintf(e->column, sizeof e->column, "%s", column);
   e->scale = f * scale;
   e->offset = offset;
+  e->unit_given = unit && unit[0];
   return LV_OK;
 }
 
@@ -158,6 +172,7 @@ lv_status lv_identify_map_load(const char *path, lv_identify_map *m, lv_error *e
       snprintf(m->time_column, sizeof m->time_column, "%s", scalar(&d, v));
     } else if (strcmp(k, "time_unit") == 0 && scalar(&d, v)) {
       st = lv_identify_unit_factor(scalar(&d, v), &m->time_scale, err);
+      m->time_unit_given = 1;
       if (st != LV_OK) st = lv_error_at(err, st, path, line, k, "unknown time unit '%s'", scalar(&d, v));
     } else if (strcmp(k, "sampling_rate") == 0) {
       st = num(path, v, k, &m->fs, err);
@@ -210,21 +225,39 @@ lv_status lv_identify_map_load(const char *path, lv_identify_map *m, lv_error *e
   return st;
 }
 
+/* Column j of `in` called `name`, or whose header as in the file is `name`. */
+static int find_column(const lv_table *in, const char *const *headers, const char *name) {
+  int j = lv_table_column_index(in, name);
+  for (size_t k = 0; j < 0 && headers && k < in->n_cols; k++)
+    if (headers[k] && strcmp(headers[k], name) == 0) j = (int)k;
+  return j;
+}
+
 lv_status lv_identify_map_apply(const lv_identify_map *m, const lv_table *in, const char *file,
                                 lv_table **out, lv_error *err) {
+  return lv_identify_map_apply_units(m, in, NULL, NULL, file, out, err);
+}
+
+lv_status lv_identify_map_apply_units(const lv_identify_map *m, const lv_table *in,
+                                      const char *const *headers, const double *factor,
+                                      const char *file, lv_table **out, lv_error *err) {
   *out = NULL;
-  const double *tcol = NULL;
+  const double *tcol = NULL, *src[LV_IDENTIFY_MAP_MAX];
+  double tscale = m->time_scale, fac[LV_IDENTIFY_MAP_MAX];
   if (!(m->fs > 0.0)) {
-    lv_status st = lv_table_require(in, m->time_column[0] ? m->time_column : "t", file, &tcol, err);
-    if (st != LV_OK) return st;
+    const char *tn = m->time_column[0] ? m->time_column : "t";
+    int j = find_column(in, headers, tn);
+    if (j < 0) return lv_table_require(in, tn, file, &tcol, err);
+    tcol = in->cols[j];
+    if (!m->time_unit_given && factor) tscale = factor[j];
   }
-  const double *src[LV_IDENTIFY_MAP_MAX];
   for (size_t k = 0; k < m->n; k++) {
-    lv_status st = lv_table_require(in, m->entry[k].column, file, &src[k], err);
-    if (st != LV_OK) return st;
+    int j = find_column(in, headers, m->entry[k].column);
+    if (j < 0) return lv_table_require(in, m->entry[k].column, file, &src[k], err);
+    src[k] = in->cols[j];
+    fac[k] = m->entry[k].scale * (m->entry[k].unit_given || !factor ? 1.0 : factor[j]);
   }
-  size_t nc = 1 + m->n, nr = in->n_rows;
-  for (size_t j = 0; j < in->n_cols; j++) nc++;
+  size_t nc = 1 + m->n + in->n_cols, nr = in->n_rows;
   lv_table *t = calloc(1, sizeof *t);
   if (!t) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
   t->names = calloc(nc, sizeof *t->names);
@@ -246,20 +279,23 @@ lv_status lv_identify_map_apply(const lv_identify_map *m, const lv_table *in, co
   } while (0)
   NEWCOL("t");
   for (size_t i = 0; st == LV_OK && i < nr; i++)
-    t->cols[0][i] = tcol ? m->time_scale * tcol[i] : (double)i / m->fs;
+    t->cols[0][i] = tcol ? tscale * tcol[i] : (double)i / m->fs;
   for (size_t k = 0; st == LV_OK && k < m->n; k++) {
     NEWCOL(m->entry[k].name);
     for (size_t i = 0; st == LV_OK && i < nr; i++)
-      t->cols[c - 1][i] = m->entry[k].scale * (src[k][i] - m->entry[k].offset);
+      t->cols[c - 1][i] = fac[k] * (src[k][i] - m->entry[k].offset);
   }
-  /* unmapped columns pass through under their own names unless one is already taken */
+  /* unmapped columns pass through under their own names (in SI) unless one is already taken */
   for (size_t j = 0; st == LV_OK && j < in->n_cols; j++) {
     int taken = 0;
     for (size_t q = 0; q < c; q++)
       if (strcmp(t->names[q], in->names[j]) == 0) taken = 1;
     if (taken) continue;
     NEWCOL(in->names[j]);
-    if (st == LV_OK) memcpy(t->cols[c - 1], in->cols[j], nr * sizeof(double));
+    double f = factor ? factor[j] : 1.0;
+    if (st == LV_OK && f == 1.0) memcpy(t->cols[c - 1], in->cols[j], nr * sizeof(double));
+    else
+      for (size_t i = 0; st == LV_OK && i < nr; i++) t->cols[c - 1][i] = f * in->cols[j][i];
   }
 #undef NEWCOL
   if (st != LV_OK) {

@@ -1,0 +1,270 @@
+/* MAT files through matio (include/liftvib/mat.h): one struct of named column vectors out,
+ * every numeric vector (variable or struct field) in. */
+#include "liftvib/mat.h"
+
+#include <matio.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "liftvib/io.h"
+
+void lv_mat_field_name(const char *name, char *buf, size_t size) {
+  size_t k = 0, cap = size < 64 ? size : 64; /* MATLAB names: at most 63 characters */
+  if (cap == 0) return;
+  if (!((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= 'a' && name[0] <= 'z')) && k + 1 < cap)
+    buf[k++] = 'x';
+  for (const char *p = name; *p && k + 1 < cap; p++) {
+    char c = *p;
+    int ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    buf[k++] = ok ? c : '_';
+  }
+  buf[k] = '\0';
+}
+
+static int name_taken(char (*names)[64], size_t n, const char *s) {
+  for (size_t i = 0; i < n; i++)
+    if (strcmp(names[i], s) == 0) return 1;
+  return 0;
+}
+
+static matvar_t *char_var(const char *s) {
+  size_t dims[2] = {1, strlen(s)};
+  return Mat_VarCreate(NULL, MAT_C_CHAR, MAT_T_UTF8, 2, dims, (void *)s, MAT_F_DONT_COPY_DATA);
+}
+
+/* The struct of columns (and units, summary); fields borrow the caller's data. */
+static lv_status build_struct(const lv_mat_struct *s, char (*fields)[64], matvar_t **out,
+                              lv_error *err) {
+  size_t nf = s->n_cols;
+  const char **fp = malloc((nf + 3) * sizeof *fp);
+  if (!fp) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  /* reserved names first so that a column called "units" becomes units_2 */
+  size_t nres = 0;
+  if (s->units) snprintf(fields[nf + nres++], 64, "units");
+  if (s->summary_json) snprintf(fields[nf + nres++], 64, "summary");
+  for (size_t j = 0; j < nf; j++) {
+    char base[64];
+    lv_mat_field_name(s->names[j], base, sizeof base);
+    snprintf(fields[j], 64, "%s", base);
+    for (int k = 2; name_taken(fields, j, fields[j]) || name_taken(fields + nf, nres, fields[j]); k++) {
+      char suffix[16];
+      int ls = snprintf(suffix, sizeof suffix, "_%d", k);
+      snprintf(fields[j], 64, "%.*s%s", 63 - ls, base, suffix);
+    }
+  }
+  for (size_t j = 0; j < nf + nres; j++) fp[j] = fields[j];
+  size_t one[2] = {1, 1};
+  matvar_t *st = Mat_VarCreateStruct(s->name, 2, one, fp, (unsigned)(nf + nres));
+  matvar_t *ust = s->units ? Mat_VarCreateStruct(NULL, 2, one, fp, (unsigned)nf) : NULL;
+  free(fp);
+  if (!st || (s->units && !ust)) {
+    Mat_VarFree(st);
+    Mat_VarFree(ust);
+    return lv_error_set(err, LV_ERR_NOMEM, "out of memory building the MAT struct");
+  }
+  size_t dims[2] = {s->n_rows, 1};
+  int bad = 0;
+  for (size_t j = 0; j < nf && !bad; j++) {
+    matvar_t *v = Mat_VarCreate(NULL, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, (void *)s->cols[j],
+                                MAT_F_DONT_COPY_DATA);
+    bad = !v || Mat_VarSetStructFieldByName(st, fields[j], 0, v) != NULL;
+    if (ust && !bad) {
+      matvar_t *u = char_var(s->units[j] && s->units[j][0] ? s->units[j] : "1");
+      bad = !u || Mat_VarSetStructFieldByName(ust, fields[j], 0, u) != NULL;
+    }
+  }
+  if (ust && !bad) {
+    bad = Mat_VarSetStructFieldByName(st, "units", 0, ust) != NULL;
+    ust = NULL; /* owned by st now (or freed with it on failure below) */
+  }
+  if (s->summary_json && !bad) {
+    matvar_t *j = char_var(s->summary_json);
+    bad = !j || Mat_VarSetStructFieldByName(st, "summary", 0, j) != NULL;
+  }
+  if (bad) {
+    Mat_VarFree(st);
+    Mat_VarFree(ust);
+    return lv_error_set(err, LV_ERR_NOMEM, "out of memory building the MAT struct");
+  }
+  *out = st;
+  return LV_OK;
+}
+
+lv_status lv_mat_write(const char *path, const lv_mat_struct *s, lv_error *err) {
+  if (strcmp(path, "-") == 0)
+    return lv_error_set(err, LV_ERR_INPUT, "a MAT file cannot go to standard output: give a file name");
+  char check[64];
+  lv_mat_field_name(s->name, check, sizeof check);
+  if (strcmp(check, s->name) != 0)
+    return lv_error_set(err, LV_ERR_INPUT, "MAT struct name '%s' is not a MATLAB name", s->name);
+  lv_mat_version ver = s->version;
+  if (ver == LV_MAT_AUTO)
+    ver = s->n_cols && s->n_rows > LV_MAT_V73_THRESHOLD / 8 / s->n_cols ? LV_MAT_V73 : LV_MAT_V5;
+  char (*fields)[64] = calloc(s->n_cols + 3, sizeof *fields);
+  if (!fields) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  matvar_t *st = NULL;
+  lv_status rc = build_struct(s, fields, &st, err);
+  free(fields);
+  if (rc != LV_OK) return rc;
+  char tmp[4200];
+  rc = lv_tmp_path_for(path, tmp, sizeof tmp, err);
+  mat_t *mat = rc == LV_OK ? Mat_CreateVer(tmp, NULL, ver == LV_MAT_V73 ? MAT_FT_MAT73 : MAT_FT_MAT5)
+                           : NULL;
+  if (rc == LV_OK && !mat)
+    rc = lv_error_set(err, LV_ERR_IO, "cannot write %s (MAT %s)", path, ver == LV_MAT_V73 ? "7.3" : "5");
+  if (rc == LV_OK) {
+    int w = Mat_VarWrite(mat, st, MAT_COMPRESSION_ZLIB);
+    int c = Mat_Close(mat);
+    if (w != 0 || c != 0) rc = lv_error_set(err, LV_ERR_IO, "cannot write %s (disk full?)", path);
+    if (rc != LV_OK) remove(tmp);
+  }
+  Mat_VarFree(st);
+  if (rc == LV_OK) rc = lv_file_commit_tmp(tmp, path, err);
+  return rc;
+}
+
+/* ---------------------------------------------------------------- reading */
+
+static int numeric_class(enum matio_classes c) {
+  switch (c) {
+  case MAT_C_DOUBLE: case MAT_C_SINGLE: case MAT_C_INT8: case MAT_C_UINT8: case MAT_C_INT16:
+  case MAT_C_UINT16: case MAT_C_INT32: case MAT_C_UINT32: case MAT_C_INT64: case MAT_C_UINT64:
+    return 1;
+  default: return 0;
+  }
+}
+
+static size_t numel(const matvar_t *v) {
+  size_t n = 1;
+  for (int d = 0; d < v->rank; d++) n *= v->dims[d];
+  return n;
+}
+
+/* Converts the n elements of a real numeric variable to double (matio stores them in the
+ * variable's class). */
+static double *to_double(const matvar_t *v, size_t n) {
+  double *x = malloc((n ? n : 1) * sizeof *x);
+  if (!x || !v->data) {
+    free(x);
+    return NULL;
+  }
+  for (size_t i = 0; i < n; i++) {
+    switch (v->class_type) {
+    case MAT_C_DOUBLE: x[i] = ((const double *)v->data)[i]; break;
+    case MAT_C_SINGLE: x[i] = (double)((const float *)v->data)[i]; break;
+    case MAT_C_INT8: x[i] = ((const int8_t *)v->data)[i]; break;
+    case MAT_C_UINT8: x[i] = ((const uint8_t *)v->data)[i]; break;
+    case MAT_C_INT16: x[i] = ((const int16_t *)v->data)[i]; break;
+    case MAT_C_UINT16: x[i] = ((const uint16_t *)v->data)[i]; break;
+    case MAT_C_INT32: x[i] = ((const int32_t *)v->data)[i]; break;
+    case MAT_C_UINT32: x[i] = ((const uint32_t *)v->data)[i]; break;
+    case MAT_C_INT64: x[i] = (double)((const int64_t *)v->data)[i]; break;
+    case MAT_C_UINT64: x[i] = (double)((const uint64_t *)v->data)[i]; break;
+    default: x[i] = 0.0;
+    }
+  }
+  return x;
+}
+
+typedef struct {
+  lv_mat_column *c;
+  size_t n, cap;
+} col_list;
+
+static lv_mat_column *push(col_list *l) {
+  if (l->n == l->cap) {
+    size_t cap = l->cap ? 2 * l->cap : 16;
+    lv_mat_column *c = realloc(l->c, cap * sizeof *c);
+    if (!c) return NULL;
+    l->c = c;
+    l->cap = cap;
+  }
+  lv_mat_column *c = &l->c[l->n++];
+  memset(c, 0, sizeof *c);
+  return c;
+}
+
+/* A char row vector as a C string (8-bit, or 16-bit code units below 128). */
+static void char_value(const matvar_t *v, char *buf, size_t size) {
+  buf[0] = '\0';
+  if (!v || v->class_type != MAT_C_CHAR || !v->data || size == 0) return;
+  size_t n = numel(v), k = 0;
+  for (size_t i = 0; i < n && k + 1 < size; i++) {
+    unsigned c = v->data_size == 2 ? ((const uint16_t *)v->data)[i]
+                 : v->data_size == 4 ? (unsigned)((const uint32_t *)v->data)[i]
+                                     : ((const uint8_t *)v->data)[i];
+    buf[k++] = c < 128 ? (char)c : '?';
+  }
+  buf[k] = '\0';
+}
+
+/* One variable or field: a column when it is a real numeric vector. */
+static lv_status add_vector(col_list *l, const matvar_t *v, const char *name, const char *source,
+                            const char *unit, lv_error *err) {
+  lv_mat_column *c = push(l);
+  if (!c) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  snprintf(c->name, sizeof c->name, "%s", name);
+  snprintf(c->source, sizeof c->source, "%s", source);
+  snprintf(c->unit, sizeof c->unit, "%s", unit ? unit : "");
+  c->n = numel(v);
+  int vector = v->rank == 2 && (v->dims[0] == 1 || v->dims[1] == 1);
+  if (!numeric_class(v->class_type))
+    snprintf(c->note, sizeof c->note, "not numeric");
+  else if (v->isComplex)
+    snprintf(c->note, sizeof c->note, "complex");
+  else if (!vector)
+    snprintf(c->note, sizeof c->note, "not a vector (%zu x %zu%s)", v->dims[0],
+             v->rank > 1 ? v->dims[1] : (size_t)1, v->rank > 2 ? " x ..." : "");
+  else if (!(c->data = to_double(v, c->n)))
+    return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  return LV_OK;
+}
+
+lv_status lv_mat_read(const char *path, lv_mat_column **cols, size_t *n, lv_error *err) {
+  *cols = NULL;
+  *n = 0;
+  FILE *probe = fopen(path, "rb");
+  if (!probe) return lv_error_at(err, LV_ERR_IO, path, 0, NULL, "cannot open the MAT file");
+  fclose(probe);
+  mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
+  if (!mat) return lv_error_at(err, LV_ERR_INPUT, path, 0, NULL, "not a MAT file (version 4, 5 or 7.3)");
+  col_list l = {0};
+  lv_status st = LV_OK;
+  matvar_t *v;
+  while (st == LV_OK && (v = Mat_VarReadNext(mat)) != NULL) {
+    char src[192];
+    if (v->class_type == MAT_C_STRUCT && numel(v) == 1) {
+      unsigned nf = Mat_VarGetNumberOfFields(v);
+      char *const *fn = Mat_VarGetStructFieldnames(v);
+      matvar_t *units = Mat_VarGetStructFieldByName(v, "units", 0);
+      if (units && (units->class_type != MAT_C_STRUCT || numel(units) != 1)) units = NULL;
+      for (unsigned k = 0; st == LV_OK && k < nf; k++) {
+        matvar_t *f = Mat_VarGetStructFieldByIndex(v, k, 0);
+        if (!f || (units && f == units)) continue;
+        char unit[64] = "";
+        if (units) char_value(Mat_VarGetStructFieldByName(units, fn[k], 0), unit, sizeof unit);
+        snprintf(src, sizeof src, "field %.80s.%.80s", v->name ? v->name : "?", fn[k]);
+        st = add_vector(&l, f, fn[k], src, unit, err);
+      }
+    } else {
+      snprintf(src, sizeof src, "variable %.160s", v->name ? v->name : "?");
+      st = add_vector(&l, v, v->name ? v->name : "?", src, NULL, err);
+    }
+    Mat_VarFree(v);
+  }
+  Mat_Close(mat);
+  if (st != LV_OK) {
+    lv_mat_columns_free(l.c, l.n);
+    return st;
+  }
+  *cols = l.c;
+  *n = l.n;
+  return LV_OK;
+}
+
+void lv_mat_columns_free(lv_mat_column *cols, size_t n) {
+  for (size_t i = 0; cols && i < n; i++) free(cols[i].data);
+  free(cols);
+}
