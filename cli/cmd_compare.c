@@ -13,8 +13,10 @@
 #include "liftvib/json.h"
 #include "liftvib/plot.h"
 #include "liftvib/plots.h"
+#include "liftvib/recording.h"
 #include "liftvib/signal.h"
 #include "cli.h"
+#include "signal_cli.h"
 
 static const char *CMD = "compare";
 
@@ -28,6 +30,7 @@ static void usage(FILE *out) {
           "the thesis), aligned in time by the start of motion, and compared:\n"
           "  --column NAME        measured column (and simulated, unless --sim-column)\n"
           "  --time-column NAME   time column of both files, s (default t)\n"
+          "  --time-unit U        its unit: s, ms, us, min (default: from the files, else s)\n"
           "  --highpass HZ        cut-off (default 1; 0 = none)\n"
           "  --align motion       (default) start of motion: first sample where the motion\n"
           "                       column (--motion-column, default v_car, else omega_m, when both\n"
@@ -55,9 +58,10 @@ typedef struct {
   size_t nf;
 } sig;
 
-static lv_status load(sig *s, const char *file, const char *col, const char *tcol, lv_error *err) {
+static lv_status load(sig *s, const char *file, const char *col, const char *tcol,
+                      double time_scale, lv_error *err) {
   s->file = file;
-  lv_status st = lv_csv_read(file, NULL, &s->tab, err);
+  lv_status st = signal_cli_read_recording(CMD, file, tcol, time_scale, &s->tab, err);
   if (st == LV_OK) st = lv_table_require(s->tab, col, file, &s->x, err);
   if (st == LV_OK) st = lv_table_require(s->tab, tcol, file, &s->t, err);
   if (st != LV_OK) return st == LV_ERR_IO ? LV_ERR_INPUT : st;
@@ -191,11 +195,12 @@ int cmd_compare(int argc, char **argv) {
   }
   const char *col = NULL, *scol = NULL, *tcol = "t", *align = "motion", *mcol = NULL;
   const char *plot = NULL, *bands_arg = NULL;
-  double hp = 1.0, fhi = 0.0;
+  double hp = 1.0, fhi = 0.0, time_scale = 0.0;
   int json = 0;
   static const struct option lo[] = {{"column", required_argument, 0, 'c'},
                                      {"sim-column", required_argument, 0, 's'},
                                      {"time-column", required_argument, 0, 't'},
+                                     {"time-unit", required_argument, 0, 'T'},
                                      {"highpass", required_argument, 0, 'h'},
                                      {"align", required_argument, 0, 'a'},
                                      {"motion-column", required_argument, 0, 'm'},
@@ -213,6 +218,12 @@ int cmd_compare(int argc, char **argv) {
     case 'c': col = optarg; break;
     case 's': scol = optarg; break;
     case 't': tcol = optarg; break;
+    case 'T': {
+      lv_error terr;
+      ok = lv_recording_time_unit(optarg, &time_scale, &terr) == LV_OK;
+      if (!ok) cli_error(CMD, "--time-unit: %s", terr.message);
+      break;
+    }
     case 'h': ok = cli_parse_double(CMD, "--highpass", optarg, 0.0, 1e9, &hp); break;
     case 'a': align = optarg; break;
     case 'm': mcol = optarg; break;
@@ -264,8 +275,8 @@ int cmd_compare(int argc, char **argv) {
   sig m, s;
   memset(&m, 0, sizeof m);
   memset(&s, 0, sizeof s);
-  lv_status st = load(&m, argv[optind], col, tcol, &err);
-  if (st == LV_OK) st = load(&s, argv[optind + 1], scol, tcol, &err);
+  lv_status st = load(&m, argv[optind], col, tcol, time_scale, &err);
+  if (st == LV_OK) st = load(&s, argv[optind + 1], scol, tcol, time_scale, &err);
   double nyq = fmin(m.fs, s.fs) / 2.0;
   if (st == LV_OK && fhi <= 0.0) fhi = fmin(128.0, nyq);
   if (st == LV_OK && fhi > nyq)

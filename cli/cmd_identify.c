@@ -437,6 +437,7 @@ static int identify_friction(int argc, char **argv) {
   int json = 0;
   static const struct option lo[] = {{"torque-column", required_argument, 0, SIGCLI_COLUMN},
                                      {"time-column", required_argument, 0, SIGCLI_TIME_COLUMN},
+                                     {"time-unit", required_argument, 0, SIGCLI_TIME_UNIT},
                                      {"fs", required_argument, 0, SIGCLI_FS},
                                      {"speed-column", required_argument, 0, 's'},
                                      {"from", required_argument, 0, 'f'},

@@ -13,7 +13,9 @@
 #include "liftvib/csv.h"
 #include "liftvib/json.h"
 #include "liftvib/plot.h"
+#include "liftvib/recording.h"
 #include "liftvib/ride.h"
+#include "signal_cli.h"
 
 static const char *CMD = "ride";
 
@@ -27,6 +29,8 @@ static void usage(FILE *out) {
           "maximum speed and V95, travel time. Regions are found from the signal itself.\n\n"
           "input:\n"
           "  --column NAME           acceleration column (default a_car)\n"
+          "  --time-unit U           its unit: s, ms, us, min (default: from the header,\n"
+          "                          'Time (ms)', or the UFF abscissa; else s)\n"
           "  --time-column NAME      time stamps in s (default t); irregular stamps are\n"
           "                          resampled with a warning\n"
           "  --units m/s2|g          unit of the acceleration (default m/s2)\n"
@@ -170,12 +174,14 @@ int cmd_ride(int argc, char **argv) {
   }
   const char *column = "a_car", *time_column = "t", *vcolumn = NULL, *plot = NULL;
   int json = 0;
+  double time_scale = 0.0;
   lv_ride_options o;
   lv_ride_options_default(&o);
   lv_error err;
   lv_error_clear(&err);
   static const struct option longopts[] = {{"column", required_argument, 0, 'c'},
                                            {"time-column", required_argument, 0, 't'},
+                                           {"time-unit", required_argument, 0, 'T'},
                                            {"units", required_argument, 0, 'u'},
                                            {"axis", required_argument, 0, 'a'},
                                            {"vertical-column", required_argument, 0, 'v'},
@@ -192,6 +198,12 @@ int cmd_ride(int argc, char **argv) {
     switch (c) {
     case 'c': column = optarg; break;
     case 't': time_column = optarg; break;
+    case 'T':
+      if (lv_recording_time_unit(optarg, &time_scale, &err) != LV_OK) {
+        cli_error(CMD, "--time-unit: %s", err.message);
+        return CLI_BAD_INPUT;
+      }
+      break;
     case 'v': vcolumn = optarg; break;
     case 'u':
       if (strcmp(optarg, "g") == 0) o.units_g = 1;
@@ -235,11 +247,9 @@ int cmd_ride(int argc, char **argv) {
     return CLI_BAD_INPUT;
   }
   lv_table *tab = NULL;
-  lv_status st = lv_csv_read(file, NULL, &tab, &err);
-  if (st != LV_OK) {
-    cli_report(CMD, st, &err);
-    return CLI_BAD_INPUT;
-  }
+  int rrc = signal_cli_read_table(CMD, file, time_column, time_scale, &tab);
+  if (rrc != CLI_OK) return rrc;
+  lv_status st = LV_OK;
   const double *x = NULL, *t = NULL, *vz = NULL;
   st = lv_table_require(tab, column, file, &x, &err);
   if (st == LV_OK) st = lv_table_require(tab, time_column, file, &t, &err);

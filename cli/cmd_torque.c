@@ -12,6 +12,7 @@
 #include "liftvib/identify.h"
 #include "liftvib/json.h"
 #include "liftvib/plot.h"
+#include "liftvib/recording.h"
 #include "signal_cli.h"
 
 static const char *CMD = "torque";
@@ -62,10 +63,13 @@ static int load_mapped(const lv_identify_map *m, const char *file, const char *c
   memset(in, 0, sizeof *in);
   lv_error err;
   lv_error_clear(&err);
-  lv_table *raw = NULL;
-  lv_status st = lv_csv_read(file, NULL, &raw, &err);
-  if (st == LV_OK) st = lv_identify_map_apply(m, raw, file, &in->table, &err);
-  lv_table_free(raw);
+  lv_recording rec;
+  lv_recording_options ro = {0};
+  ro.time_column = m->time_column[0] ? m->time_column : "t";
+  lv_status st = lv_recording_read(file, &ro, &rec, &err);
+  for (size_t i = 0; i < rec.n_warnings; i++) cli_warn(CMD, "%s", rec.warnings[i]);
+  if (st == LV_OK) st = lv_recording_map(m, &rec, file, &in->table, &err);
+  lv_recording_free(&rec);
   if (st == LV_OK) st = lv_table_require(in->table, col_a, file, &in->x, &err);
   if (st == LV_OK) st = lv_table_require(in->table, "t", file, &in->t, &err);
   if (st == LV_OK && in->table->n_rows < 2)
@@ -113,6 +117,7 @@ int cmd_torque(int argc, char **argv) {
   lv_identify_harmonic_opts ho;
   lv_identify_harmonic_opts_default(&ho);
   static const struct option lo[] = {{"time-column", required_argument, 0, SIGCLI_TIME_COLUMN},
+                                     {"time-unit", required_argument, 0, SIGCLI_TIME_UNIT},
                                      {"fs", required_argument, 0, SIGCLI_FS},
                                      {"currents", required_argument, 0, 'c'},
                                      {"speed-column", required_argument, 0, 's'},
@@ -231,6 +236,10 @@ int cmd_torque(int argc, char **argv) {
     return CLI_BAD_INPUT;
   }
   signal_cli_input in;
+  if (a.time_scale > 0) {
+    map.time_scale = a.time_scale;
+    map.time_unit_given = 1;
+  }
   rc = mapped ? load_mapped(&map, a.file, a.column, &in) : signal_cli_load(CMD, &a, &in);
   if (rc != CLI_OK) return rc;
   lv_error err;

@@ -45,21 +45,27 @@ bool signal_cli_file(const char *cmd, int argc, char **argv, int optind_, signal
   return true;
 }
 
-int signal_cli_read_table(const char *cmd, const char *file, const char *time_column,
-                          double time_scale, lv_table **out) {
-  lv_error err;
-  lv_error_clear(&err);
+lv_status signal_cli_read_recording(const char *cmd, const char *file, const char *time_column,
+                                    double time_scale, lv_table **out, lv_error *err) {
   lv_recording rec;
   lv_recording_options o = {0};
   o.time_column = time_column;
   o.time_scale = time_scale;
-  lv_status st = lv_recording_read(file, &o, &rec, &err);
+  lv_status st = lv_recording_read(file, &o, &rec, err);
   for (size_t i = 0; i < rec.n_warnings; i++) cli_warn(cmd, "%s", rec.warnings[i]);
-  if (st == LV_OK) st = lv_recording_si(&rec, out, &err);
+  if (st == LV_OK) st = lv_recording_si(&rec, out, err);
   lv_recording_free(&rec);
+  return st == LV_ERR_IO ? LV_ERR_INPUT : st; /* an unreadable input is bad input */
+}
+
+int signal_cli_read_table(const char *cmd, const char *file, const char *time_column,
+                          double time_scale, lv_table **out) {
+  lv_error err;
+  lv_error_clear(&err);
+  lv_status st = signal_cli_read_recording(cmd, file, time_column, time_scale, out, &err);
   if (st != LV_OK) {
     cli_report(cmd, st, &err);
-    return CLI_BAD_INPUT; /* an unreadable input is bad input */
+    return CLI_BAD_INPUT;
   }
   return CLI_OK;
 }

@@ -41,6 +41,9 @@ bool signal_cli_file(const char *cmd, int argc, char **argv, int optind_, signal
  * column in the unit --time-unit gives; warnings printed. Returns CLI_OK or CLI_BAD_INPUT. */
 int signal_cli_read_table(const char *cmd, const char *file, const char *time_column,
                           double time_scale, lv_table **out);
+/* The same without printing the error (an unreadable file is LV_ERR_INPUT). */
+lv_status signal_cli_read_recording(const char *cmd, const char *file, const char *time_column,
+                                    double time_scale, lv_table **out, lv_error *err);
 /* Reads the file and resolves the column and sampling rate. Returns CLI_OK or
  * the exit code (2 for a missing column, a non-uniform time column, ...). */
 int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input *in);

@@ -13,7 +13,8 @@
  *   non-empty and distinct.
  * - The separator is detected from the header: ',' unless the header holds no comma, then ';',
  *   then tab (a one-column file has none). Every data row must have exactly as many fields.
- * - Numbers are parsed independently of the C locale ('.' is the decimal point); blanks around
+ * - Numbers are parsed independently of the C locale ('.' is the decimal point, or ',' as
+ *   spreadsheets in many languages export with ';' separators: see `decimal`); blanks around
  *   fields and double quotes around a number are ignored. Lines may end in "\n" or "\r\n".
  * - Empty fields and non-finite values ("nan", "inf", "-inf") are errors unless
  *   lv_csv_read_options.allow_nonfinite is set; then they are read as NaN (empty, "nan") or +-Inf.
@@ -47,6 +48,8 @@ typedef struct {
 typedef struct {
   int allow_nonfinite; /* nonzero: empty fields / nan -> NaN, inf -> Inf instead of an error */
   char separator;      /* 0: detect from the header (default); else ',', ';' or '\t' */
+  char decimal;        /* 0: detect (default): ',' when the separator is not ',' and the first
+                          data row holds a ','; else '.' or ',' */
 } lv_csv_read_options;
 
 /* Reads a CSV file into *out (set to NULL on failure). */

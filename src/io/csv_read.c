@@ -23,6 +23,7 @@ typedef struct {
   lv_error *err;
   int allow_nonfinite;
   locale_t c_locale;  /* created on first slow-path number */
+  int decimal_comma;  /* ',' is the decimal point */
 } parse_ctx;
 
 static const double k_exact_pow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
@@ -270,6 +271,15 @@ static lv_status field_error(parse_ctx *c, lv_table *t, int line, size_t j, cons
   return st;
 }
 
+/* A number with a decimal comma: parsed as with '.' (a token has at most one decimal mark). */
+static int comma_token(parse_ctx *c, const char *p, const char *e, double *out, int *nonfinite) {
+  char buf[128];
+  size_t n = (size_t)(e - p);
+  if (n >= sizeof buf) return 0;
+  for (size_t i = 0; i < n; i++) buf[i] = p[i] == ',' ? '.' : p[i] == '.' ? 'x' : p[i];
+  return parse_token(c, buf, buf + n, out, nonfinite);
+}
+
 /* Parses one data row [p, e) into row i of t. */
 static lv_status parse_row(parse_ctx *c, lv_table *t, const char *p, const char *e, char sep,
                            int line, size_t i) {
@@ -291,7 +301,9 @@ static lv_status parse_row(parse_ctx *c, lv_table *t, const char *p, const char 
     if (ts == te) {
       if (!c->allow_nonfinite) return field_error(c, t, line, j, fs, fe, "empty field");
       v = (double)NAN;
-    } else if (!parse_token(c, ts, te, &v, &nonfinite)) {
+    } else if (c->decimal_comma && comma_token(c, ts, te, &v, &nonfinite) == 0) {
+      return field_error(c, t, line, j, fs, fe, "not a number");
+    } else if (!c->decimal_comma && !parse_token(c, ts, te, &v, &nonfinite)) {
       return field_error(c, t, line, j, fs, fe, "not a number");
     } else if (nonfinite && !c->allow_nonfinite) {
       return field_error(c, t, line, j, fs, fe, "not a finite number");
@@ -343,6 +355,18 @@ static lv_status parse_text(parse_ctx *c, const char *text, size_t len,
     return st;
   }
   p = e < end ? e + 1 : end;
+  if (opt && opt->decimal) c->decimal_comma = opt->decimal == ',';
+  else if (sep != ',') /* detect: a ',' in the first data row */
+    for (const char *q = p; q < end;) {
+      const char *qe = line_end(q, end);
+      if (!skip_line(q, qe)) {
+        c->decimal_comma = memchr(q, ',', (size_t)(qe - q)) != NULL;
+        break;
+      }
+      q = qe < end ? qe + 1 : end;
+    }
+  if (c->decimal_comma && sep == ',')
+    return free_partial(t), lv_error_set(c->err, LV_ERR_INPUT, "%s: a decimal comma needs ';' or tab separators", c->name);
 
   /* Upper bound on data rows: the remaining line count. */
   size_t cap = 1;
@@ -397,7 +421,7 @@ lv_status lv_csv_parse(const char *text, size_t len, const char *name,
       opt->separator != '\t')
     return lv_error_set(err, LV_ERR_INPUT, "%s: unsupported CSV separator '%c'",
                         name ? name : "CSV", opt->separator);
-  parse_ctx c = {name ? name : "CSV", err, opt ? opt->allow_nonfinite : 0, (locale_t)0};
+  parse_ctx c = {name ? name : "CSV", err, opt ? opt->allow_nonfinite : 0, (locale_t)0, 0};
   lv_status st = parse_text(&c, text, len, opt, out);
   if (c.c_locale) freelocale(c.c_locale);
   return st;
