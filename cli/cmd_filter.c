@@ -10,6 +10,9 @@
 #include "commands.h"
 #include "liftvib/csv.h"
 #include "liftvib/signal.h"
+#include "exchange_cli.h"
+#include "liftvib/columns.h"
+#include "liftvib/uff.h"
 #include "signal_cli.h"
 
 static const char *CMD = "filter";
@@ -30,7 +33,9 @@ static void usage(FILE *out) {
           "                                2N poles, as Octave's butter(N, [lo hi]))\n"
           "  --causal                      one forward pass (phase lag, no look-ahead)\n"
           "output:\n"
-          "  --csv OUT                     CSV with the time column and NAME (default: stdout)\n\n"
+          "  --csv OUT                     CSV with the time column and NAME (default: stdout)\n");
+  cli_exchange_usage(out);
+  fprintf(out, "\n"
           "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n");
 }
 
@@ -53,7 +58,10 @@ int cmd_filter(int argc, char **argv) {
                                            {"order", required_argument, 0, 'n'},
                                            {"causal", no_argument, 0, 'c'},
                                            {"csv", required_argument, 0, 'o'},
+                                           CLI_EXCHANGE_LONGOPTS,
                                            {0, 0, 0, 0}};
+  cli_exchange xch = {0};
+  int csv_given = 0;
   opterr = 0;
   optind = 1;
   int c;
@@ -86,12 +94,13 @@ int cmd_filter(int argc, char **argv) {
       if (!cli_parse_int(CMD, "--order", optarg, 1, 32, &order)) return CLI_BAD_INPUT;
       break;
     case 'c': causal = 1; break;
-    case 'o': csv = optarg; break;
+    case 'o': csv = optarg; csv_given = 1; break;
     case '?':
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib filter --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;
     default:
-      if (!signal_cli_option(CMD, c, optarg, &a)) return CLI_BAD_INPUT;
+      if (!cli_exchange_option(&xch, c, optarg) && !signal_cli_option(CMD, c, optarg, &a))
+        return CLI_BAD_INPUT;
     }
   }
   if (nbands != 1) {
@@ -127,7 +136,10 @@ int cmd_filter(int argc, char **argv) {
   if (st == LV_OK) {
     const char *names[2] = {in.t ? a.time_column : "t", a.column};
     const double *cols[2] = {in.t ? in.t : t, y};
-    st = lv_csv_write(csv, names, cols, 2, in.n, &err);
+    if (csv_given || !cli_exchange_wanted(&xch)) st = lv_csv_write(csv, names, cols, 2, in.n, &err);
+    const char *units[2] = {"s", lv_io_column_unit(a.column)};
+    if (st == LV_OK && cli_exchange_wanted(&xch))
+      st = cli_exchange_write_st(CMD, &xch, names, cols, units, 2, in.n, LV_UFF_TIME, NULL, &err);
   }
   /* a too-short signal is the input's fault */
   rc = st == LV_OK ? CLI_OK : (st == LV_ERR_INPUT ? (cli_report(CMD, st, &err), CLI_BAD_INPUT)

@@ -14,6 +14,10 @@
 #include "liftvib/plots.h"
 #include "liftvib/resonance.h"
 #include "liftvib/signal.h"
+#include "exchange_cli.h"
+#include "liftvib/columns.h"
+#include "liftvib/mat.h"
+#include "liftvib/uff.h"
 #include "signal_cli.h"
 
 static const char *CMD = "spectrogram";
@@ -42,6 +46,9 @@ static void usage(FILE *out) {
           "  --csv OUT           long-form CSV, one row per cell: t (s, block centre), f (Hz),\n"
           "                      psd, psd_db (dB re 1 (unit)^2/Hz); stdout when no --plot\n"
           "  --plot OUT.png      heat map in dB\n"
+          "  --mat OUT.mat       the CSV's columns as MATLAB/Octave struct 'spectrogram'\n"
+          "  --uff OUT.uff       one UFF dataset 58b (PSD, function type 9) per block, its\n"
+          "                      block time the z-axis value (--uff-ascii: ASCII 58)\n"
           "  --installation FILE overlay on the plot the natural frequencies of that lift\n"
           "                      at each block's rope lengths (exact DPM) and the machine\n"
           "                      excitation frequencies (each ripple order at the block's\n"
@@ -98,7 +105,9 @@ int cmd_spectrogram(int argc, char **argv) {
                                            {"csv", required_argument, 0, 'o'},
                                            {"plot", required_argument, 0, 'P'},
                                            {"installation", required_argument, 0, 'I'},
+                                           CLI_EXCHANGE_LONGOPTS,
                                            {0, 0, 0, 0}};
+  cli_exchange xch = {0};
   opterr = 0;
   optind = 1;
   int c;
@@ -119,7 +128,7 @@ int cmd_spectrogram(int argc, char **argv) {
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib spectrogram --help)",
                 argv[optind - 1]);
       return CLI_BAD_INPUT;
-    default: ok = signal_cli_option(CMD, c, optarg, &a);
+    default: ok = cli_exchange_option(&xch, c, optarg) || signal_cli_option(CMD, c, optarg, &a);
     }
     if (!ok) return CLI_BAD_INPUT;
   }
@@ -171,7 +180,7 @@ int cmd_spectrogram(int argc, char **argv) {
     signal_cli_input_free(&in);
     return CLI_BAD_INPUT;
   }
-  if (!csv && !plot) csv = "-";
+  if (!csv && !plot && !cli_exchange_wanted(&xch)) csv = "-";
   FILE *info = csv && strcmp(csv, "-") == 0 ? stderr : stdout;
   o.block = (size_t)block;
   o.overlap = overlap;
@@ -192,7 +201,7 @@ int cmd_spectrogram(int argc, char **argv) {
     db = malloc(m * sizeof *db);
     if (!db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
     for (size_t k = 0; db && k < m; k++) db[k] = lv_signal_db(s.psd[k]);
-    if (st == LV_OK && csv) {
+    if (st == LV_OK && (csv || xch.mat)) {
       tt = malloc(m * sizeof *tt);
       ff = malloc(m * sizeof *ff);
       if (!tt || !ff) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
@@ -200,7 +209,18 @@ int cmd_spectrogram(int argc, char **argv) {
         for (size_t j = 0; j < s.nf; j++) tt[i * s.nf + j] = s.t[i], ff[i * s.nf + j] = s.f[j];
       const char *names[4] = {"t", "f", "psd", "psd_db"};
       const double *cols[4] = {tt, ff, s.psd, db};
-      if (st == LV_OK) st = lv_csv_write(csv, names, cols, 4, m, &err);
+      if (st == LV_OK && csv) st = lv_csv_write(csv, names, cols, 4, m, &err);
+      char pu[64];
+      lv_io_psd_unit(lv_io_column_unit(a.column), pu, sizeof pu);
+      const char *units[4] = {"s", "Hz", pu, "dB"};
+      lv_mat_struct ms = {"spectrogram", names, cols, units, 4, m, NULL, LV_MAT_AUTO};
+      if (st == LV_OK && xch.mat) st = lv_mat_write(xch.mat, &ms, &err);
+    }
+    if (st == LV_OK && xch.uff) {
+      char pu[64];
+      lv_io_psd_unit(lv_io_column_unit(a.column), pu, sizeof pu);
+      st = lv_uff58_write_waterfall(xch.uff, s.f, s.nf, s.t, s.nt, s.psd, "psd", pu, "t", "s",
+                                    LV_UFF_PSD, "liftvib spectrogram", !xch.uff_ascii, &err);
     }
     if (st == LV_OK && plot) {
       char title[512];

@@ -24,11 +24,12 @@ static const char *HELP =
     "  --lpm-masses N          lpm: masses per span (default 1); fe: elements (default 20)\n"
     "  --count K               modes per position, rigid-body mode included (default 6)\n"
     "  --csv OUT               CSV: car_rope, counterweight_rope, <model>_f<i> (Hz, i from 1)\n"
+    "  --mat OUT.mat           the same columns as MATLAB/Octave struct 'sweep' with units\n"
     "  --plot OUT.png          frequencies against position, the models overlaid\n"
     "  --shapes-plot OUT.png   mode shapes 2-5 at --shapes-at (DPM with the first discrete\n"
     "  --shapes-at L           model of --model, or lpm), by default at the start position\n"
     "\n"
-    "Without --csv and --plot the CSV goes to standard output.\n"
+    "Without --csv, --mat and --plot the CSV goes to standard output.\n"
     "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
 
 #define MAX_MODELS 3
@@ -85,7 +86,9 @@ int cmd_sweep(int argc, char **argv) {
       {"model", required_argument, 0, 'M'},       {"lpm-masses", required_argument, 0, 'n'},
       {"count", required_argument, 0, 'k'},       {"csv", required_argument, 0, 'o'},
       {"plot", required_argument, 0, 'p'},        {"shapes-plot", required_argument, 0, 's'},
-      {"shapes-at", required_argument, 0, 'a'},   {0, 0, 0, 0}};
+      {"shapes-at", required_argument, 0, 'a'},   {"mat", required_argument, 0, 'm'},
+      {0, 0, 0, 0}};
+  const char *mat = NULL;
   opterr = 0;
   optind = 1;
   int c;
@@ -106,6 +109,7 @@ int cmd_sweep(int argc, char **argv) {
       break;
     case 'M': model_list = optarg; break;
     case 'o': csv = optarg; break;
+    case 'm': mat = optarg; break;
     case 'p': plot = optarg; break;
     case 's': shapes_plot = optarg; break;
     case '?':
@@ -151,7 +155,8 @@ int cmd_sweep(int argc, char **argv) {
                o.elements);
     lbl[done] = labels[done];
   }
-  if (st == LV_OK && (csv || !plot)) st = lv_sweep_write_csv(csv ? csv : "-", sw, models, n_models, &err);
+  if (st == LV_OK && (csv || (!plot && !mat))) st = lv_sweep_write_csv(csv ? csv : "-", sw, models, n_models, &err);
+  if (st == LV_OK && mat) st = lv_sweep_write_mat(mat, sw, models, n_models, &err);
   rc = cli_report("sweep", st, &err);
   if (rc == CLI_OK && plot) {
     char title[400];

@@ -13,6 +13,8 @@
 #include "liftvib/json.h"
 #include "liftvib/plot.h"
 #include "liftvib/recording.h"
+#include "exchange_cli.h"
+#include "liftvib/uff.h"
 #include "signal_cli.h"
 
 static const char *CMD = "torque";
@@ -51,6 +53,8 @@ static void usage(FILE *out) {
           "  --harmonics N        keep the N largest (default 30)\n"
           "output:\n"
           "  --csv OUT            columns t, torque, i_d, i_q, theta_e\n"
+          "  --mat OUT.mat, --uff OUT.uff, --uff-ascii OUT.uff  the same columns as MAT\n"
+          "                       struct 'torque' or UFF datasets 58 (docs/file-formats.md)\n"
           "  --json               JSON object with the harmonic list on stdout\n"
           "  --plot OUT.png       torque against time and its ripple spectrum\n\n"
           "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n");
@@ -137,7 +141,9 @@ int cmd_torque(int argc, char **argv) {
                                      {"plot", required_argument, 0, 'P'},
                                      {"map", required_argument, 0, 'M'},
                                      {"map-column", required_argument, 0, 'C'},
+                                     CLI_EXCHANGE_LONGOPTS,
                                      {0, 0, 0, 0}};
+  cli_exchange xch = {0};
   lv_identify_map map;
   lv_identify_map_init(&map);
   int mapped = 0;
@@ -193,7 +199,7 @@ int cmd_torque(int argc, char **argv) {
     case '?':
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib torque --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;
-    default: ok = signal_cli_option(CMD, c, optarg, &a);
+    default: ok = cli_exchange_option(&xch, c, optarg) || signal_cli_option(CMD, c, optarg, &a);
     }
     if (!ok) return CLI_BAD_INPUT;
   }
@@ -334,6 +340,12 @@ int cmd_torque(int argc, char **argv) {
     const char *names[5] = {"t", "torque", "i_d", "i_q", "theta_e"};
     const double *cols[5] = {tt, tq, id, iq, th};
     st = lv_csv_write(csv, names, cols, 5, n, &err);
+  }
+  if (st == LV_OK && cli_exchange_wanted(&xch)) {
+    const char *names[5] = {"t", "torque", "i_d", "i_q", "theta_e"};
+    const char *units[5] = {"s", "N m", "A", "A", "rad"};
+    const double *cols[5] = {tt, tq, id, iq, th};
+    st = cli_exchange_write_st(CMD, &xch, names, cols, units, 5, n, LV_UFF_TIME, NULL, &err);
   }
   double fmech = fabs(wm) / (2.0 * M_PI), fel = (double)pp * fmech;
   if (st == LV_OK && plot) {

@@ -23,13 +23,21 @@ bool cli_exchange_wanted(const cli_exchange *x) { return x->mat || x->uff; }
 int cli_exchange_write(const char *cmd, const cli_exchange *x, const char *const names[],
                        const double *const cols[], const char *const units[], size_t n_cols,
                        size_t n_rows, int func_type, const char *summary_json) {
+  lv_error err;
+  lv_error_clear(&err);
+  lv_status st = cli_exchange_write_st(cmd, x, names, cols, units, n_cols, n_rows, func_type,
+                                       summary_json, &err);
+  return st == LV_OK ? CLI_OK : cli_report(cmd, st, &err);
+}
+
+lv_status cli_exchange_write_st(const char *cmd, const cli_exchange *x, const char *const names[],
+                                const double *const cols[], const char *const units[],
+                                size_t n_cols, size_t n_rows, int func_type,
+                                const char *summary_json, lv_error *errp) {
   const char **u = NULL;
   if (!units) {
     u = malloc((n_cols ? n_cols : 1) * sizeof *u);
-    if (!u) {
-      cli_error(cmd, "out of memory");
-      return CLI_FAIL;
-    }
+    if (!u) return lv_error_set(errp, LV_ERR_NOMEM, "out of memory");
     for (size_t j = 0; j < n_cols; j++) u[j] = lv_io_column_unit(names[j]);
     units = u;
   }
@@ -47,7 +55,8 @@ int cli_exchange_write(const char *cmd, const cli_exchange *x, const char *const
                               !x->uff_ascii, &err);
   }
   free(u);
-  return st == LV_OK ? CLI_OK : cli_report(cmd, st, &err);
+  if (st != LV_OK && errp) *errp = err;
+  return st;
 }
 
 void cli_exchange_usage(FILE *out) {

@@ -31,6 +31,12 @@ int cli_exchange_write(const char *cmd, const cli_exchange *x, const char *const
                        const double *const cols[], const char *const units[], size_t n_cols,
                        size_t n_rows, int func_type, const char *summary_json);
 
+/* The same without printing: the status and the error. */
+lv_status cli_exchange_write_st(const char *cmd, const cli_exchange *x, const char *const names[],
+                                const double *const cols[], const char *const units[],
+                                size_t n_cols, size_t n_rows, int func_type,
+                                const char *summary_json, lv_error *err);
+
 void cli_exchange_usage(FILE *out);
 
 #endif

@@ -261,6 +261,43 @@ static void test_uff_errors(void **state) {
   assert_int_equal(lv_uff58_read(test_scratch_path("none.uff"), &ds, &n, NULL, &err), LV_ERR_IO);
 }
 
+/* Tables and waterfalls: the abscissa even when uniform, else stored; z values kept. */
+static void test_uff_table_waterfall(void **state) {
+  (void)state;
+  double t[4] = {0.0, 0.25, 0.5, 0.75}, tu[4] = {0.0, 0.25, 0.5, 1.0}, y[4] = {1, 2, 3, 4};
+  const char *names[2] = {"t", "a_car"}, *units[2] = {"s", "m/s^2"};
+  const double *cols[2] = {t, y};
+  const char *path = test_scratch_path("table.uff");
+  lv_error err;
+  lv_uff58 *ds = NULL;
+  size_t n = 0;
+  for (int uneven = 0; uneven < 2; uneven++) {
+    cols[0] = uneven ? tu : t;
+    assert_int_equal(lv_uff58_write_table(path, names, cols, units, 2, 4, LV_UFF_TIME, "liftvib x", 1, &err), LV_OK);
+    assert_int_equal(lv_uff58_read(path, &ds, &n, NULL, &err), LV_OK);
+    assert_int_equal(n, 1);
+    assert_int_equal(ds[0].even, !uneven);
+    assert_string_equal(ds[0].id[0], "a_car");
+    assert_string_equal(ds[0].id[1], "liftvib x");
+    assert_string_equal(ds[0].axis[0].unit, "s");
+    assert_int_equal(ds[0].axis[1].data_type, LV_UFF_DATA_ACCELERATION);
+    assert_memory_equal(ds[0].x, cols[0], sizeof t);
+    lv_uff58_free(ds, n);
+  }
+  double f[3] = {0, 0.5, 1.0}, z[2] = {0.1, 0.35}, v[6] = {1, 2, 3, 4, 5, 6};
+  assert_int_equal(lv_uff58_write_waterfall(path, f, 3, z, 2, v, "psd", "1/Hz", "t", "s", LV_UFF_PSD,
+                                            NULL, 0, &err), LV_OK);
+  assert_int_equal(lv_uff58_read(path, &ds, &n, NULL, &err), LV_OK);
+  assert_int_equal(n, 2);
+  for (size_t i = 0; i < 2; i++) {
+    assert_true(fabs(ds[i].z - z[i]) <= 5e-6 * z[i]); /* record 7's E13.5 */
+    assert_string_equal(ds[i].axis[3].label, "t");
+    assert_int_equal(ds[i].func_type, LV_UFF_PSD);
+    for (size_t j = 0; j < 3; j++) assert_true(ds[i].re[j] == v[i * 3 + j] && ds[i].x[j] == f[j]);
+  }
+  lv_uff58_free(ds, n);
+}
+
 /* ------------------------------------------------------------------- MAT */
 
 static void test_mat_roundtrip(void **state) {
@@ -444,6 +481,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_uff_hand_ascii), cmocka_unit_test(test_uff_hand_binary),
       cmocka_unit_test(test_uff_roundtrip),  cmocka_unit_test(test_uff_errors),
+      cmocka_unit_test(test_uff_table_waterfall),
       cmocka_unit_test(test_mat_roundtrip),  cmocka_unit_test(test_mat_octave),
       cmocka_unit_test(test_mat_variables),  cmocka_unit_test(test_csv_exported),
       cmocka_unit_test(test_units),

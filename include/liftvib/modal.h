@@ -113,6 +113,9 @@ void lv_sweep_free(lv_sweep *sweep);
  * order and each mode i from 1. All sweeps must share the positions. */
 lv_status lv_sweep_write_csv(const char *path, const lv_sweep *sweeps, const lv_modal_model *models,
                              size_t n, lv_error *err);
+/* The same columns as MAT struct `sweep` with units (m, Hz) (docs/file-formats.md). */
+lv_status lv_sweep_write_mat(const char *path, const lv_sweep *sweeps, const lv_modal_model *models,
+                             size_t n, lv_error *err);
 
 /* Position of the installation where the chosen rope length is `length`. */
 lv_status lv_position_by(const lv_installation *inst, lv_sweep_axis by, double length,

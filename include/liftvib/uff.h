@@ -88,6 +88,15 @@ lv_status lv_uff58_write_table(const char *path, const char *const names[],
                                size_t n_cols, size_t n_rows, int func_type, const char *id2,
                                int binary, lv_error *err);
 
+/* A waterfall (spectrogram) as datasets 58: one dataset per row i of the nz x nf row-major
+ * values, all with ID line 1 `name`, the abscissa f (Hz, even), the z-axis value (record 7)
+ * z[i] labelled z_label / z_unit in record 11 (e.g. "t", "s": the block time). */
+lv_status lv_uff58_write_waterfall(const char *path, const double *f, size_t nf,
+                                   const double *z, size_t nz, const double *values,
+                                   const char *name, const char *unit, const char *z_label,
+                                   const char *z_unit, int func_type, const char *id2,
+                                   int binary, lv_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -56,3 +56,44 @@ lv_status lv_uff58_write_table(const char *path, const char *const names[],
   free(ds);
   return st;
 }
+
+lv_status lv_uff58_write_waterfall(const char *path, const double *f, size_t nf,
+                                   const double *z, size_t nz, const double *values,
+                                   const char *name, const char *unit, const char *z_label,
+                                   const char *z_unit, int func_type, const char *id2,
+                                   int binary, lv_error *err) {
+  if (nf < 1 || nz < 1) return lv_error_set(err, LV_ERR_INPUT, "UFF 58: an empty waterfall");
+  double df = nf > 1 ? (f[nf - 1] - f[0]) / (double)(nf - 1) : 1.0;
+  int even = df > 0.0;
+  for (size_t j = 1; even && j < nf; j++) even = fabs(f[j] - f[j - 1] - df) <= 1e-9 * df;
+  lv_uff58 *ds = calloc(nz, sizeof *ds);
+  if (!ds) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  for (size_t i = 0; i < nz; i++) {
+    lv_uff58 *d = &ds[i];
+    lv_uff58_init(d);
+    snprintf(d->id[0], sizeof d->id[0], "%s", name);
+    snprintf(d->id[1], sizeof d->id[1], "%s", id2 ? id2 : "liftvib");
+    d->func_type = func_type;
+    d->func_id = (int)(i + 1);
+    d->version = (int)(i + 1);
+    snprintf(d->axis[0].label, sizeof d->axis[0].label, "f");
+    snprintf(d->axis[0].unit, sizeof d->axis[0].unit, "Hz");
+    classify("Hz", &d->axis[0]);
+    snprintf(d->axis[1].label, sizeof d->axis[1].label, "%s", name);
+    snprintf(d->axis[1].unit, sizeof d->axis[1].unit, "%s", unit && unit[0] ? unit : "NONE");
+    classify(unit ? unit : "", &d->axis[1]);
+    snprintf(d->axis[3].label, sizeof d->axis[3].label, "%s", z_label);
+    snprintf(d->axis[3].unit, sizeof d->axis[3].unit, "%s", z_unit);
+    classify(z_unit, &d->axis[3]);
+    d->z = z[i];
+    d->n = nf;
+    d->even = even;
+    d->x0 = f[0];
+    d->dx = df;
+    d->x = (double *)f;
+    d->re = (double *)(values + i * nf);
+  }
+  lv_status st = lv_uff58_write(path, ds, nz, binary, 0, err);
+  free(ds);
+  return st;
+}

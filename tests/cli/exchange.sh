@@ -53,6 +53,19 @@ if command -v octave >/dev/null; then
     assert(strcmp(psd.units.psd, '(m/s^2)^2/Hz')); assert(strcmp(psd.units.f, 'Hz'))" >/dev/null 2>&1 ||
     fail "Octave load of the psd MAT file"
 fi
+# the other commands' --mat / --uff
+"$bin" filter "$s/sim.csv" --column a_car --lowpass 50 --mat "$s/fl.mat" --uff "$s/fl.uff" 2>/dev/null ||
+  fail "filter --mat --uff"
+"$bin" import "$s/fl.uff" --list 2>/dev/null | grep -q "a_car .*unit m/s^2" || fail "filter UFF"
+"$bin" spectrogram "$s/sim.csv" --column a_car --mat "$s/sg.mat" --uff "$s/sg.uff" >/dev/null 2>&1 ||
+  fail "spectrogram --mat --uff"
+"$bin" sweep --points 5 --mat "$s/sw.mat" >/dev/null 2>&1 || fail "sweep --mat"
+if command -v octave >/dev/null; then
+  octave --no-gui --quiet --norc --eval "load('$s/fl.mat'); assert(isfield(filter, 'a_car'));
+    load('$s/sg.mat'); assert(isequal(fieldnames(spectrogram), {'t'; 'f'; 'psd'; 'psd_db'; 'units'}));
+    load('$s/sw.mat'); assert(strcmp(sweep.units.dpm_f2, 'Hz')); assert(numel(sweep.dpm_f2) == 5)" \
+    >/dev/null 2>&1 || fail "Octave load of the filter, spectrogram and sweep MAT files"
+fi
 # a recording with the time in ms: --time-unit, or the unit in the header
 awk -F, 'NR == 1 { print "time_ms,a_car"; next } { printf "%.6f,%s\n", 1000 * $1, $6 }' "$s/sim.csv" >"$s/ms.csv"
 "$bin" ride "$s/sim.csv" --no-offset --json >"$s/r_s.json" 2>/dev/null || fail "ride s"
