@@ -256,86 +256,40 @@ int cmd_torque(int argc, char **argv) {
   if (st == LV_OK && (speed_col || angle_col))
     st = lv_table_require(in.table, speed_col ? speed_col : angle_col, a.file, &aux, &err);
   size_t n = in.n;
-  double *th = malloc(n * sizeof *th), *w = malloc(n * sizeof *w);
-  double *id = malloc(n * sizeof *id), *iq = malloc(n * sizeof *iq), *tq = malloc(n * sizeof *tq);
-  double *tt = malloc(n * sizeof *tt);
-  if (st == LV_OK && (!th || !w || !id || !iq || !tq || !tt))
-    st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
   const char *source = angle_col ? "encoder angle" : speed_col ? "encoder speed" : "currents";
-  int sign = 1;
+  lv_identify_torque_opts tro;
+  lv_identify_torque_opts_default(&tro);
+  tro.source = angle_col ? LV_IDENTIFY_ANGLE_ENCODER : speed_col ? LV_IDENTIFY_ANGLE_SPEED
+                                                               : LV_IDENTIFY_ANGLE_CURRENTS;
+  tro.aux = aux;
+  tro.pole_pairs = (int)pp;
+  tro.torque_constant = kt;
+  tro.torque_sign = (int)sign_opt;
+  tro.static_unbalance = inst.car.mass - inst.counterweight.mass;
+  tro.auto_offset = auto_offset;
+  tro.angle_offset = offset;
+  tro.t0 = in.t0;
+  tro.from = from;
+  tro.to = to;
+  tro.harmonics = ho;
+  tro.keep_spectrum = plot != NULL;
+  lv_identify_torque_result r = {0};
   if (st == LV_OK) {
-    /* shaft angle theta_m and speed w */
-    if (angle_col) {
-      for (size_t i = 0; i < n; i++) th[i] = aux[i];
-      for (size_t i = 0; i < n; i++)
-        w[i] = (aux[i < n - 1 ? i + 1 : i] - aux[i > 0 ? i - 1 : i]) * in.fs /
-               (double)((i < n - 1) + (i > 0));
-    } else if (speed_col) {
-      lv_identify_integrate_speed(aux, n, in.fs, th);
-      memcpy(w, aux, n * sizeof *w);
-    } else {
-      st = lv_identify_current_angle(ia, ib, ic, n, th, &err);
-      for (size_t i = 0; st == LV_OK && i < n; i++) th[i] /= (double)pp;
-      for (size_t i = 0; st == LV_OK && i < n; i++)
-        w[i] = (th[i < n - 1 ? i + 1 : i] - th[i > 0 ? i - 1 : i]) * in.fs /
-               (double)((i < n - 1) + (i > 0));
+    st = lv_identify_torque_run(ia, ib, ic, n, in.fs, &tro, &r, &err);
+    if (st == LV_ERR_INPUT) {
+      char msg[LV_ERROR_MSG_MAX];
+      snprintf(msg, sizeof msg, "%s", err.message);
+      lv_error_set(&err, st, "%s: %s", a.file, msg);
     }
   }
-  if (st == LV_OK) {
-    double wmean = 0.0;
-    for (size_t i = 0; i < n; i++) wmean += w[i];
-    double dm = inst.car.mass - inst.counterweight.mass;
-    sign = sign_opt ? (int)sign_opt : fabs(dm) > 1e-9 ? (dm > 0 ? 1 : -1) : (wmean >= 0 ? 1 : -1);
-    for (size_t i = 0; i < n; i++) th[i] *= (double)pp;
-    if (!angle_col && !speed_col) {
-      /* the current vector leads the d axis by +pi/2 (i_q > 0) or -pi/2 (i_q < 0) */
-      for (size_t i = 0; i < n; i++) th[i] -= sign * M_PI / 2.0;
-      offset = 0.0;
-      auto_offset = 0;
-    }
-    if (auto_offset) {
-      lv_identify_park(ia, ib, ic, th, n, id, iq);
-      offset = lv_identify_angle_offset(id, iq, n, sign);
-    }
-    for (size_t i = 0; i < n; i++) th[i] += offset;
-    lv_identify_park(ia, ib, ic, th, n, id, iq);
-    for (size_t i = 0; i < n; i++) {
-      tq[i] = kt * iq[i];
-      tt[i] = in.t0 + (double)i / in.fs;
-    }
-  }
-  /* constant-speed stage and harmonics */
-  size_t i0 = 0, i1 = n;
-  if (st == LV_OK && (isfinite(from) || isfinite(to))) {
-    if (isfinite(from)) i0 = (size_t)fmax(0.0, ceil((from - in.t0) * in.fs));
-    if (isfinite(to)) i1 = (size_t)fmin((double)n, floor((to - in.t0) * in.fs) + 1);
-    if (i1 <= i0 + 16)
-      st = lv_error_set(&err, LV_ERR_INPUT, "--from/--to: fewer than 16 samples of %s", a.file);
-  } else if (st == LV_OK) {
-    st = lv_identify_constant_speed(w, n, in.fs, 0.03, &i0, &i1, &err);
-    if (st == LV_OK && (double)(i1 - i0) < 0.5 * in.fs)
-      st = lv_error_set(&err, LV_ERR_INPUT,
-                        "%s: the constant-speed stage found lasts %g s; the ripple spectrum "
-                        "needs at least 0.5 s (give --from/--to)", a.file,
-                        (double)(i1 - i0) / in.fs);
-  }
-  double wm = 0.0, tm = 0.0, rms = 0.0;
-  lv_identify_harmonic *h = NULL;
-  size_t nh = 0, nf = 0;
-  double *sf = NULL, *sa = NULL;
-  if (st == LV_OK) {
-    for (size_t i = i0; i < i1; i++) {
-      wm += w[i];
-      tm += tq[i];
-    }
-    wm /= (double)(i1 - i0);
-    tm /= (double)(i1 - i0);
-    for (size_t i = i0; i < i1; i++) rms += (tq[i] - tm) * (tq[i] - tm);
-    rms = sqrt(rms / (double)(i1 - i0));
-    double fmech = fabs(wm) / (2.0 * M_PI);
-    st = lv_identify_harmonics(tq + i0, i1 - i0, in.fs, &ho, (double)pp * fmech, fmech, &h, &nh,
-                               plot ? &sf : NULL, plot ? &sa : NULL, &nf, &err);
-  }
+  /* the names the output code below uses */
+  double *th = r.theta_e, *id = r.i_d, *iq = r.i_q, *tq = r.torque, *tt = r.t;
+  size_t i0 = r.i0, i1 = r.i1, nh = r.n_harmonics, nf = r.n_spectrum;
+  double wm = r.shaft_speed, tm = r.mean_torque, rms = r.ripple_rms;
+  int sign = r.torque_sign;
+  offset = r.angle_offset;
+  lv_identify_harmonic *h = r.harmonics;
+  double *sf = r.spectrum_f, *sa = r.spectrum_amp;
   if (st == LV_OK && csv) {
     const char *names[5] = {"t", "torque", "i_d", "i_q", "theta_e"};
     const double *cols[5] = {tt, tq, id, iq, th};
@@ -347,7 +301,7 @@ int cmd_torque(int argc, char **argv) {
     const double *cols[5] = {tt, tq, id, iq, th};
     st = cli_exchange_write_st(CMD, &xch, names, cols, units, 5, n, LV_UFF_TIME, NULL, &err);
   }
-  double fmech = fabs(wm) / (2.0 * M_PI), fel = (double)pp * fmech;
+  double fmech = r.mechanical_hz, fel = r.electrical_hz;
   if (st == LV_OK && plot) {
     lv_figure *fig = lv_figure_create(2, 1, 1200, 900, &err);
     if (!fig) {
@@ -429,15 +383,7 @@ int cmd_torque(int argc, char **argv) {
       fprintf(o, "%12.4f %12.4g %12.3f %12.3f\n", h[k].frequency_hz, h[k].amplitude,
               h[k].order_electrical, h[k].order_mechanical);
   }
-  free(h);
-  free(sf);
-  free(sa);
-  free(th);
-  free(w);
-  free(id);
-  free(iq);
-  free(tq);
-  free(tt);
+  lv_identify_torque_result_free(&r);
   signal_cli_input_free(&in);
   if (st == LV_OK) return CLI_OK;
   cli_report(CMD, st, &err);

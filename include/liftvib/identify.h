@@ -198,6 +198,57 @@ lv_status lv_identify_harmonics(const double *x, size_t n, double fs,
                                 double f_mechanical, lv_identify_harmonic **out, size_t *count,
                                 double **freq, double **amp, size_t *nf, lv_error *err);
 
+/* The whole torque analysis of a recording (`liftvib torque`): shaft angle from the source,
+ * torque sign, angle offset, Park transform, torque = K_t i_q, the constant-speed stage and
+ * the ripple harmonics there. */
+typedef enum {
+  LV_IDENTIFY_ANGLE_CURRENTS = 0, /* phase of the current space vector (i_d = 0 assumed) */
+  LV_IDENTIFY_ANGLE_ENCODER,      /* aux: shaft angle, rad */
+  LV_IDENTIFY_ANGLE_SPEED         /* aux: shaft speed, rad/s, integrated from 0 */
+} lv_identify_angle_source;
+
+typedef struct {
+  lv_identify_angle_source source;
+  const double *aux;        /* the encoder angle or speed (n values), NULL for CURRENTS */
+  int pole_pairs;           /* > 0 */
+  double torque_constant;   /* K_t, N m/A */
+  int torque_sign;          /* +1 or -1; 0: the sign of static_unbalance, or of the mean
+                               speed when it is 0 */
+  double static_unbalance;  /* car minus counterweight mass, kg */
+  int auto_offset;          /* ENCODER / SPEED: calibrate the offset on mean i_d = 0 */
+  double angle_offset;      /* rad added to p theta_m when !auto_offset */
+  double t0;                /* time of the first sample, s */
+  double from, to;          /* stage in the record's time (s); NAN (both): detected, speed
+                               within 3 % of its maximum, at least 0.5 s */
+  lv_identify_harmonic_opts harmonics;
+  int keep_spectrum;        /* nonzero: the ripple amplitude spectrum in the result */
+} lv_identify_torque_opts;
+
+/* SPEED source, auto offset, sign from the unbalance (0 kg: from the speed), no stage, the
+ * harmonic defaults; pole_pairs and torque_constant must be set. */
+void lv_identify_torque_opts_default(lv_identify_torque_opts *o);
+
+typedef struct {
+  size_t n;
+  double *t, *theta_e, *omega, *i_d, *i_q, *torque; /* n values each (malloc'd) */
+  double angle_offset;      /* rad, used (0 for CURRENTS) */
+  int torque_sign;          /* used */
+  size_t i0, i1;            /* the stage [i0, i1) */
+  double shaft_speed;       /* mean over the stage, rad/s */
+  double mechanical_hz, electrical_hz, mean_torque, ripple_rms;
+  lv_identify_harmonic *harmonics; /* sorted by frequency (malloc'd) */
+  size_t n_harmonics;
+  double *spectrum_f, *spectrum_amp; /* keep_spectrum: n_spectrum bins (malloc'd) */
+  size_t n_spectrum;
+} lv_identify_torque_result;
+
+/* Runs the analysis on the phase currents ia, ib, ic (A, n samples at fs Hz). LV_ERR_INPUT
+ * when from/to hold fewer than 16 samples or the detected stage lasts under 0.5 s. */
+lv_status lv_identify_torque_run(const double *ia, const double *ib, const double *ic, size_t n,
+                                 double fs, const lv_identify_torque_opts *o,
+                                 lv_identify_torque_result *r, lv_error *err);
+void lv_identify_torque_result_free(lv_identify_torque_result *r);
+
 /* ------------------------------------------------------------ measurement import */
 
 /* Canonical signal names of a measurement (SI after conversion):
