@@ -52,10 +52,7 @@ typedef struct {
   lv_table *tab;
   const double *t, *x;
   size_t n;
-  double fs, start;
-  double *y; /* filtered */
-  double *f, *psd;
-  size_t nf;
+  double fs;
 } sig;
 
 static lv_status load(sig *s, const char *file, const char *col, const char *tcol,
@@ -74,117 +71,6 @@ static lv_status load(sig *s, const char *file, const char *col, const char *tco
       return lv_error_set(err, LV_ERR_INPUT, "%s: time column not uniformly sampled at row %zu",
                           file, i + 1);
   s->fs = 1.0 / dt;
-  s->y = malloc(s->n * sizeof *s->y);
-  return s->y ? LV_OK : lv_error_set(err, LV_ERR_NOMEM, "out of memory");
-}
-
-static lv_status motion_start(sig *s, const char *mcol, lv_error *err) {
-  const double *m = mcol ? lv_table_column(s->tab, mcol) : NULL;
-  if (m) {
-    double mx = 0.0;
-    for (size_t i = 0; i < s->n; i++) mx = fmax(mx, fabs(m[i]));
-    size_t i = 0;
-    while (i < s->n && !(fabs(m[i]) > 0.02 * mx)) i++;
-    s->start = s->t[i < s->n ? i : 0];
-    return LV_OK;
-  }
-  double *lp = malloc(s->n * sizeof *lp);
-  if (!lp) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
-  lv_signal_sos sos = {0};
-  lv_status st = LV_OK;
-  if (5.0 < 0.45 * s->fs) {
-    st = lv_signal_butter(2, LV_SIGNAL_LOWPASS, 5.0, 0.0, s->fs, &sos, err);
-    if (st == LV_OK) st = lv_signal_filtfilt(&sos, s->x, s->n, lp, err);
-    lv_signal_sos_free(&sos);
-  } else {
-    memcpy(lp, s->x, s->n * sizeof *lp);
-  }
-  double mx = 0.0;
-  for (size_t i = 0; st == LV_OK && i < s->n; i++) mx = fmax(mx, fabs(lp[i] - lp[0]));
-  size_t i = 0;
-  while (st == LV_OK && i < s->n && !(fabs(lp[i] - lp[0]) > 0.1 * mx)) i++;
-  s->start = s->t[i < s->n ? i : 0];
-  free(lp);
-  return st;
-}
-
-/* Welch PSD of y over [t0, t1] (aligned time), segments of about 4 s (resolution 0.25 Hz). */
-static lv_status psd_of(sig *s, double t0, double t1, lv_error *err) {
-  size_t i0 = (size_t)fmax(0.0, ceil((t0 + s->start - s->t[0]) * s->fs));
-  size_t i1 = (size_t)fmin((double)s->n, floor((t1 + s->start - s->t[0]) * s->fs) + 1);
-  if (i1 < i0 + 64)
-    return lv_error_set(err, LV_ERR_INPUT, "%s: fewer than 64 samples in the common time span",
-                        s->file);
-  lv_signal_welch_opts o;
-  lv_signal_welch_opts_default(&o);
-  size_t seg = 64;
-  while (seg * 2 <= (size_t)(4.0 * s->fs) && seg * 2 <= (i1 - i0) / 2) seg *= 2;
-  o.segment = seg;
-  return lv_signal_welch(s->y + i0, i1 - i0, s->fs, &o, &s->f, &s->psd, &s->nf, err);
-}
-
-static double band_rms(const sig *s, double lo, double hi) {
-  double sum = 0.0, df = s->f[1] - s->f[0];
-  for (size_t j = 0; j < s->nf; j++)
-    if (s->f[j] >= lo && s->f[j] < hi) sum += s->psd[j] * df;
-  return sqrt(sum);
-}
-
-/* Spectral peaks: local maxima over +-1 Hz, 10 dB above the median of [flo, fhi]. */
-static size_t peaks(const sig *s, double flo, double fhi, double *pf, double *pdb, size_t cap) {
-  double df = s->f[1] - s->f[0];
-  size_t w = (size_t)fmax(2.0, ceil(1.0 / df)), m = 0, np = 0;
-  double *tmp = malloc(s->nf * sizeof *tmp);
-  if (!tmp) return 0;
-  for (size_t j = 0; j < s->nf; j++)
-    if (s->f[j] >= flo && s->f[j] <= fhi) tmp[m++] = s->psd[j];
-  double med = 0.0;
-  if (m) {
-    for (size_t a = 1; a < m; a++) /* insertion sort is enough for a few thousand bins */
-      for (size_t b = a; b > 0 && tmp[b - 1] > tmp[b]; b--) {
-        double q = tmp[b];
-        tmp[b] = tmp[b - 1];
-        tmp[b - 1] = q;
-      }
-    med = tmp[m / 2];
-  }
-  free(tmp);
-  for (size_t j = 1; j + 1 < s->nf; j++) {
-    if (s->f[j] < flo || s->f[j] > fhi || !(s->psd[j] > 10.0 * med)) continue;
-    int top = 1;
-    for (size_t k = j >= w ? j - w : 0; k <= j + w && k < s->nf; k++)
-      if (s->psd[k] > s->psd[j]) top = 0;
-    if (!top) continue;
-    if (np < cap) {
-      pf[np] = s->f[j];
-      pdb[np] = lv_signal_db(s->psd[j]);
-      np++;
-    } else { /* keep the strongest */
-      size_t wk = 0;
-      for (size_t k = 1; k < cap; k++)
-        if (pdb[k] < pdb[wk]) wk = k;
-      if (lv_signal_db(s->psd[j]) > pdb[wk]) {
-        pf[wk] = s->f[j];
-        pdb[wk] = lv_signal_db(s->psd[j]);
-      }
-    }
-  }
-  return np;
-}
-
-/* Burg spectrogram of the filtered signal in dB, times from the start of motion. */
-static lv_status spectro(const sig *s, double fhi, lv_signal_spectrogram *sp, double *zmax,
-                         lv_error *err) {
-  memset(sp, 0, sizeof *sp);
-  lv_signal_spec_opts o;
-  lv_signal_spec_opts_default(&o);
-  o.fmax = fhi;
-  lv_status st = lv_signal_spectrogram_compute(s->y, s->n, s->fs, &o, sp, err);
-  if (st != LV_OK) return st;
-  for (size_t i = 0; i < sp->nt; i++) sp->t[i] += s->t[0] - s->start;
-  lv_signal_db_array(sp->psd, sp->nt * sp->nf);
-  for (size_t k = 0; k < sp->nt * sp->nf; k++)
-    if (isfinite(sp->psd[k])) *zmax = fmax(*zmax, sp->psd[k]);
   return LV_OK;
 }
 
@@ -277,52 +163,41 @@ int cmd_compare(int argc, char **argv) {
   memset(&s, 0, sizeof s);
   lv_status st = load(&m, argv[optind], col, tcol, time_scale, &err);
   if (st == LV_OK) st = load(&s, argv[optind + 1], scol, tcol, time_scale, &err);
-  double nyq = fmin(m.fs, s.fs) / 2.0;
-  if (st == LV_OK && fhi <= 0.0) fhi = fmin(128.0, nyq);
-  if (st == LV_OK && fhi > nyq)
-    st = lv_error_set(&err, LV_ERR_INPUT, "--fmax %g Hz is above the Nyquist frequency %g Hz", fhi, nyq);
-  if (st == LV_OK && hp > 0.0 && hp >= 0.45 * fmin(m.fs, s.fs))
-    st = lv_error_set(&err, LV_ERR_INPUT, "--highpass %g Hz is too close to fs/2", hp);
+  /* the motion column: given, else v_car or omega_m when both files have it */
+  const char *mc = mcol;
+  if (!mc) mc = lv_table_column(m.tab, "v_car") && lv_table_column(s.tab, "v_car") ? "v_car"
+                : lv_table_column(m.tab, "omega_m") && lv_table_column(s.tab, "omega_m")
+                    ? "omega_m" : NULL;
   sig *both[2] = {&m, &s};
+  lv_identify_compare_signal cs[2];
   for (int k = 0; k < 2 && st == LV_OK; k++) {
-    sig *q = both[k];
-    if (hp > 0.0) {
-      lv_signal_sos sos = {0};
-      st = lv_signal_butter(4, LV_SIGNAL_HIGHPASS, hp, 0.0, q->fs, &sos, &err);
-      if (st == LV_OK) st = lv_signal_filtfilt(&sos, q->x, q->n, q->y, &err);
-      lv_signal_sos_free(&sos);
-    } else {
-      memcpy(q->y, q->x, q->n * sizeof *q->y);
-    }
-    if (st != LV_OK) break;
-    if (by_motion) {
-      const char *mc = mcol;
-      if (!mc) mc = lv_table_column(m.tab, "v_car") && lv_table_column(s.tab, "v_car") ? "v_car"
-                    : lv_table_column(m.tab, "omega_m") && lv_table_column(s.tab, "omega_m")
-                        ? "omega_m" : NULL;
-      if (mcol && !lv_table_column(q->tab, mcol))
-        st = lv_error_set(&err, LV_ERR_INPUT, "%s: no motion column '%s'", q->file, mcol);
-      else
-        st = motion_start(q, mc, &err);
-    } else {
-      q->start = k == 0 ? -shift : 0.0;
-    }
+    cs[k] = (lv_identify_compare_signal){both[k]->file, both[k]->t, both[k]->x, both[k]->n,
+                                         both[k]->fs, NULL};
+    if (by_motion && mc) cs[k].motion = lv_table_column(both[k]->tab, mc);
+    if (by_motion && mcol && !cs[k].motion)
+      st = lv_error_set(&err, LV_ERR_INPUT, "%s: no motion column '%s'", both[k]->file, mcol);
   }
-  double t0 = 0, t1 = 0;
+  lv_identify_compare_opts co;
+  lv_identify_compare_opts_default(&co);
+  co.highpass = hp;
+  co.align = by_motion ? LV_IDENTIFY_ALIGN_MOTION : LV_IDENTIFY_ALIGN_SHIFT;
+  co.shift = shift;
+  co.fmax = fhi;
+  co.edges = edges;
+  co.n_edges = ne;
+  lv_identify_compare_result r;
+  memset(&r, 0, sizeof r);
   if (st == LV_OK) {
-    t0 = fmax(m.t[0] - m.start, s.t[0] - s.start);
-    t1 = fmin(m.t[m.n - 1] - m.start, s.t[s.n - 1] - s.start);
-    if (!(t1 > t0)) st = lv_error_set(&err, LV_ERR_INPUT, "the aligned records do not overlap in time");
+    st = lv_identify_compare(&cs[0], &cs[1], &co, &r, &err);
+    /* name the options the library's checks concern */
+    if (st == LV_ERR_INPUT &&
+        (strncmp(err.message, "fmax", 4) == 0 || strncmp(err.message, "highpass", 8) == 0)) {
+      char msg[LV_ERROR_MSG_MAX];
+      snprintf(msg, sizeof msg, "%.1000s", err.message);
+      lv_error_set(&err, st, "--%s", msg);
+    }
   }
-  if (st == LV_OK) st = psd_of(&m, t0, t1, &err);
-  if (st == LV_OK) st = psd_of(&s, t0, t1, &err);
-  double pfm[16], pdm[16], pfs[16], pds[16];
-  size_t npm = 0, nps = 0;
-  if (st == LV_OK) {
-    double flo = fmax(hp, 2.0 * (m.f[1] - m.f[0]));
-    npm = peaks(&m, flo, fhi, pfm, pdm, 16);
-    nps = peaks(&s, flo, fhi, pfs, pds, 16);
-  }
+  fhi = r.fmax;
   if (st == LV_OK && plot) {
     lv_figure *fig = lv_figure_create(2, 2, 1600, 1000, &err);
     if (!fig) {
@@ -336,38 +211,35 @@ int cmd_compare(int argc, char **argv) {
       double *tt = malloc(fmax((double)m.n, (double)s.n) * sizeof *tt);
       if (tt) {
         lv_panel_set_labels(p0, "time from start of motion (s)", col, "time");
-        for (size_t i = 0; i < m.n; i++) tt[i] = m.t[i] - m.start;
+        for (size_t i = 0; i < m.n; i++) tt[i] = m.t[i] - r.start[0];
         lv_line_style rs = {.color = LV_COLOR_RED, .width = 1.0, .label = "measured"};
-        lv_panel_line(p0, tt, m.y, m.n, &rs);
-        for (size_t i = 0; i < s.n; i++) tt[i] = s.t[i] - s.start;
+        lv_panel_line(p0, tt, r.y[0], m.n, &rs);
+        for (size_t i = 0; i < s.n; i++) tt[i] = s.t[i] - r.start[1];
         lv_line_style bs = {.color = LV_COLOR_BLACK, .width = 1.0, .label = "simulated"};
-        lv_panel_line(p0, tt, s.y, s.n, &bs);
+        lv_panel_line(p0, tt, r.y[1], s.n, &bs);
         free(tt);
       }
       char db[64], ylab[80];
       lv_plot_psd_db_label(col, db, sizeof db);
       snprintf(ylab, sizeof ylab, "PSD (%s)", db);
       lv_panel_set_labels(p1, "frequency (Hz)", ylab, "PSD, common time span");
-      size_t nm = 0, ns = 0;
-      while (nm < m.nf && m.f[nm] <= fhi) nm++;
-      while (ns < s.nf && s.f[ns] <= fhi) ns++;
-      double *dm = malloc(m.nf * sizeof *dm), *ds = malloc(s.nf * sizeof *ds);
-      if (dm && ds) {
-        for (size_t j = 0; j < m.nf; j++) dm[j] = lv_signal_db(m.psd[j]);
-        for (size_t j = 0; j < s.nf; j++) ds[j] = lv_signal_db(s.psd[j]);
-        lv_line_style rs = {.color = LV_COLOR_RED, .label = "measured"};
-        lv_line_style bs = {.color = LV_COLOR_BLACK, .label = "simulated"};
-        lv_panel_line(p1, m.f, dm, nm, &rs);
-        lv_panel_line(p1, s.f, ds, ns, &bs);
+      for (int k = 0; k < 2; k++) {
+        size_t nk = 0;
+        while (nk < r.nf[k] && r.f[k][nk] <= fhi) nk++;
+        double *d = malloc((r.nf[k] ? r.nf[k] : 1) * sizeof *d);
+        for (size_t j = 0; d && j < r.nf[k]; j++) d[j] = lv_signal_db(r.psd[k][j]);
+        lv_line_style ls = {.color = k ? LV_COLOR_BLACK : LV_COLOR_RED,
+                            .label = k ? "simulated" : "measured"};
+        if (d) lv_panel_line(p1, r.f[k], d, nk, &ls);
+        free(d);
       }
-      free(dm);
-      free(ds);
       /* one colour scale for both: 80 dB below the larger maximum */
       lv_signal_spectrogram sp[2];
       memset(sp, 0, sizeof sp);
       double zmax = -INFINITY;
-      st = spectro(&m, fhi, &sp[0], &zmax, &err);
-      if (st == LV_OK) st = spectro(&s, fhi, &sp[1], &zmax, &err);
+      for (int k = 0; k < 2 && st == LV_OK; k++)
+        st = lv_identify_compare_spectrogram(r.y[k], both[k]->n, both[k]->fs, both[k]->t[0],
+                                             r.start[k], fhi, &sp[k], &zmax, &err);
       for (int k = 0; k < 2 && st == LV_OK; k++) {
         lv_panel *p = lv_figure_panel(fig, 2 + k);
         lv_panel_set_labels(p, "time from start of motion (s)", "frequency (Hz)",
@@ -391,32 +263,31 @@ int cmd_compare(int argc, char **argv) {
       lv_json_kv_string(&j, "measured", m.file);
       lv_json_kv_string(&j, "simulated", s.file);
       lv_json_kv_number(&j, "highpass_hz", hp);
-      lv_json_kv_number(&j, "measured_start", m.start);
-      lv_json_kv_number(&j, "simulated_start", s.start);
-      lv_json_kv_number(&j, "from", t0);
-      lv_json_kv_number(&j, "to", t1);
+      lv_json_kv_number(&j, "measured_start", r.start[0]);
+      lv_json_kv_number(&j, "simulated_start", r.start[1]);
+      lv_json_kv_number(&j, "from", r.from);
+      lv_json_kv_number(&j, "to", r.to);
       lv_json_key(&j, "bands");
       lv_json_begin_array(&j);
     } else {
       fprintf(o, "aligned: measured start of motion %.4g s, simulated %.4g s; common span %.4g .. %.4g s\n",
-              m.start, s.start, t0, t1);
+              r.start[0], r.start[1], r.from, r.to);
       fprintf(o, "%10s %10s %14s %14s %10s\n", "band lo Hz", "hi Hz", "rms measured", "rms simulated", "ratio");
     }
-    for (size_t k = 0; k + 1 < ne; k++) {
-      if (edges[k] >= fhi) break;
-      double hi = fmin(edges[k + 1], fhi);
-      double rm = band_rms(&m, edges[k], hi), rs = band_rms(&s, edges[k], hi);
+    for (size_t k = 0; k < r.n_bands; k++) {
+      const lv_identify_band_rms *b = &r.bands[k];
       if (json) {
         lv_json_begin_object(&j);
-        lv_json_kv_number(&j, "low_hz", edges[k]);
-        lv_json_kv_number(&j, "high_hz", hi);
-        lv_json_kv_number(&j, "rms_measured", rm);
-        lv_json_kv_number(&j, "rms_simulated", rs);
+        lv_json_kv_number(&j, "low_hz", b->low_hz);
+        lv_json_kv_number(&j, "high_hz", b->high_hz);
+        lv_json_kv_number(&j, "rms_measured", b->rms_measured);
+        lv_json_kv_number(&j, "rms_simulated", b->rms_simulated);
         lv_json_key(&j, "ratio");
-        lv_json_number_or_null(&j, rm > 0 ? rs / rm : (double)NAN);
+        lv_json_number_or_null(&j, b->ratio);
         lv_json_end_object(&j);
       } else {
-        fprintf(o, "%10g %10g %14.4g %14.4g %10.3g\n", edges[k], hi, rm, rs, rm > 0 ? rs / rm : (double)NAN);
+        fprintf(o, "%10g %10g %14.4g %14.4g %10.3g\n", b->low_hz, b->high_hz, b->rms_measured,
+                b->rms_simulated, b->ratio);
       }
     }
     if (json) {
@@ -426,25 +297,24 @@ int cmd_compare(int argc, char **argv) {
     } else {
       fprintf(o, "%14s %14s %12s %12s\n", "peak meas Hz", "peak sim Hz", "meas dB", "sim dB");
     }
-    for (size_t a = 0; a < npm; a++) {
-      size_t best = nps;
-      double tol = fmax(3.0 * (m.f[1] - m.f[0]), 0.05 * pfm[a]);
-      for (size_t b = 0; b < nps; b++)
-        if (fabs(pfs[b] - pfm[a]) <= tol && (best == nps || fabs(pfs[b] - pfm[a]) < fabs(pfs[best] - pfm[a])))
-          best = b;
+    for (size_t a = 0; a < r.n_peaks; a++) {
+      const lv_identify_peak_pair *pk = &r.peaks[a];
+      int matched = isfinite(pk->frequency_simulated_hz);
       if (json) {
         lv_json_begin_object(&j);
-        lv_json_kv_number(&j, "frequency_measured_hz", pfm[a]);
-        lv_json_kv_number(&j, "level_measured_db", pdm[a]);
+        lv_json_kv_number(&j, "frequency_measured_hz", pk->frequency_measured_hz);
+        lv_json_kv_number(&j, "level_measured_db", pk->level_measured_db);
         lv_json_key(&j, "frequency_simulated_hz");
-        lv_json_number_or_null(&j, best < nps ? pfs[best] : (double)NAN);
+        lv_json_number_or_null(&j, pk->frequency_simulated_hz);
         lv_json_key(&j, "level_simulated_db");
-        lv_json_number_or_null(&j, best < nps ? pds[best] : (double)NAN);
+        lv_json_number_or_null(&j, pk->level_simulated_db);
         lv_json_end_object(&j);
-      } else if (best < nps) {
-        fprintf(o, "%14.4g %14.4g %12.1f %12.1f\n", pfm[a], pfs[best], pdm[a], pds[best]);
+      } else if (matched) {
+        fprintf(o, "%14.4g %14.4g %12.1f %12.1f\n", pk->frequency_measured_hz,
+                pk->frequency_simulated_hz, pk->level_measured_db, pk->level_simulated_db);
       } else {
-        fprintf(o, "%14.4g %14s %12.1f %12s\n", pfm[a], "-", pdm[a], "-");
+        fprintf(o, "%14.4g %14s %12.1f %12s\n", pk->frequency_measured_hz, "-",
+                pk->level_measured_db, "-");
       }
     }
     if (json) {
@@ -453,12 +323,8 @@ int cmd_compare(int argc, char **argv) {
       st = lv_json_finish(&j, &err);
     }
   }
-  for (int k = 0; k < 2; k++) {
-    lv_table_free(both[k]->tab);
-    free(both[k]->y);
-    free(both[k]->f);
-    free(both[k]->psd);
-  }
+  lv_identify_compare_result_free(&r);
+  for (int k = 0; k < 2; k++) lv_table_free(both[k]->tab);
   if (st == LV_OK) return CLI_OK;
   cli_report(CMD, st, &err);
   return st == LV_ERR_INPUT ? CLI_BAD_INPUT : CLI_FAIL;

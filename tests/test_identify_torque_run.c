@@ -108,8 +108,8 @@ static void test_sources(void **state) {
   o.from = 2.0;
   o.to = 8.0;
   assert_int_equal(lv_identify_torque_run(tr.ia, tr.ib, tr.ic, tr.n, FS, &o, &r, &err), LV_OK);
-  assert_close(r.t[r.i0], 2.0, 0, 1.0 / FS);
-  assert_close(r.t[r.i1 - 1], 8.0, 0, 1.0 / FS);
+  assert_true(fabs((r.t[r.i0]) - (2.0)) <= 1.0 / FS);
+  assert_true(fabs((r.t[r.i1 - 1]) - (8.0)) <= 1.0 / FS);
   lv_identify_torque_result_free(&r);
   o.to = 2.001;
   assert_int_equal(lv_identify_torque_run(tr.ia, tr.ib, tr.ic, tr.n, FS, &o, &r, &err), LV_ERR_INPUT);

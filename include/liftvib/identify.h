@@ -10,6 +10,7 @@
 #include <stddef.h>
 
 #include "liftvib/csv.h"
+#include "liftvib/signal.h"
 #include "liftvib/status.h"
 
 #ifdef __cplusplus
@@ -248,6 +249,70 @@ lv_status lv_identify_torque_run(const double *ia, const double *ib, const doubl
                                  double fs, const lv_identify_torque_opts *o,
                                  lv_identify_torque_result *r, lv_error *err);
 void lv_identify_torque_result_free(lv_identify_torque_result *r);
+
+/* ------------------------------------------------- measured against simulated */
+
+/* One side of a comparison (`liftvib compare`): a uniformly sampled signal. */
+typedef struct {
+  const char *name;      /* for messages (the file) */
+  const double *t, *x;   /* n time stamps (s) and values */
+  size_t n;
+  double fs;             /* Hz */
+  const double *motion;  /* speed-like column for the alignment (NULL: the signal itself) */
+} lv_identify_compare_signal;
+
+typedef enum { LV_IDENTIFY_ALIGN_MOTION = 0, LV_IDENTIFY_ALIGN_SHIFT } lv_identify_align;
+
+typedef struct {
+  double highpass;       /* Hz, zero-phase 4-pole Butterworth; 0: none (default 1) */
+  lv_identify_align align;
+  double shift;          /* ALIGN_SHIFT: the measured time is shifted by this, s */
+  double fmax;           /* Hz; 0: min(128, Nyquist) */
+  const double *edges;   /* band edges, Hz, increasing */
+  size_t n_edges;
+} lv_identify_compare_opts;
+
+typedef struct {
+  double low_hz, high_hz, rms_measured, rms_simulated, ratio; /* ratio NAN when rms_measured is 0 */
+} lv_identify_band_rms;
+
+typedef struct {
+  double frequency_measured_hz, level_measured_db;
+  double frequency_simulated_hz, level_simulated_db; /* NAN when unmatched */
+} lv_identify_peak_pair;
+
+typedef struct {
+  double start[2];       /* start of motion, measured and simulated, s */
+  double from, to;       /* the common span in aligned time (from the start of motion) */
+  double fmax;           /* Hz used */
+  double *y[2];          /* the filtered signals (malloc'd) */
+  double *f[2], *psd[2]; /* Welch PSDs over the common span (malloc'd) */
+  size_t nf[2];
+  lv_identify_band_rms *bands;  /* malloc'd */
+  size_t n_bands;
+  lv_identify_peak_pair *peaks; /* the measured peaks, each with its match (malloc'd) */
+  size_t n_peaks;
+} lv_identify_compare_result;
+
+void lv_identify_compare_opts_default(lv_identify_compare_opts *o);
+
+/* Both signals high-pass filtered alike, aligned at their start of motion (the motion series
+ * above 2 % of its maximum; without one, where the 5 Hz low-passed signal departs from its
+ * first value by 10 % of its largest departure) or by the given shift, Welch PSDs over the
+ * common span (segments of about 4 s), band RMS over [edges[k], edges[k+1]) up to fmax and
+ * spectral peaks (local maxima over +-1 Hz, 10 dB above the band's median, the 16 strongest)
+ * of the measured PSD matched to the nearest simulated one within max(3 bins, 5 %). */
+lv_status lv_identify_compare(const lv_identify_compare_signal *measured,
+                              const lv_identify_compare_signal *simulated,
+                              const lv_identify_compare_opts *o, lv_identify_compare_result *r,
+                              lv_error *err);
+void lv_identify_compare_result_free(lv_identify_compare_result *r);
+
+/* Burg spectrogram up to fmax of a filtered signal y in dB, its times from the start of
+ * motion (t0 the first time stamp); *zmax is raised to the largest finite level. */
+lv_status lv_identify_compare_spectrogram(const double *y, size_t n, double fs, double t0,
+                                          double start, double fmax, lv_signal_spectrogram *sp,
+                                          double *zmax, lv_error *err);
 
 /* ------------------------------------------------------------ measurement import */
 
