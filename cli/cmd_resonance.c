@@ -21,6 +21,7 @@ static const char *HELP =
     "  --points N     instants of the travel analysed (default 400)\n"
     "  --json         print the list as JSON (fields as summary.json's `resonances`)\n"
     "  --plot OUT.png the map against the car-side rope length\n"
+    "  --mat OUT.mat  the list as MATLAB/Octave struct 'resonance' (one vector per field)\n"
     "\n"
     "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
 
@@ -82,7 +83,9 @@ int cmd_resonance(int argc, char **argv) {
                                            {"points", required_argument, 0, 'n'},
                                            {"json", no_argument, 0, 'j'},
                                            {"plot", required_argument, 0, 'p'},
+                                           {"mat", required_argument, 0, 'M'},
                                            {0, 0, 0, 0}};
+  const char *mat = NULL;
   opterr = 0;
   optind = 1;
   int c;
@@ -94,6 +97,7 @@ int cmd_resonance(int argc, char **argv) {
     case 'n': ok = cli_parse_int("resonance", "--points", optarg, 3, 1000000, &points); break;
     case 'j': json = true; break;
     case 'p': plot = optarg; break;
+    case 'M': mat = optarg; break;
     default:
       cli_error("resonance", "unknown or incomplete option '%s' (liftvib resonance --help)",
                 argv[optind - 1]);
@@ -118,6 +122,7 @@ int cmd_resonance(int argc, char **argv) {
     snprintf(title, sizeof title, "%s: resonance map", inst.name[0] ? inst.name : "installation");
     rc = cli_report("resonance", lv_plot_resonance_map(&map, title, plot, &err), &err);
   }
+  if (rc == CLI_OK && mat) rc = cli_report("resonance", lv_resonance_write_mat(mat, &map, &err), &err);
   lv_resonance_map_free(&map);
   return rc;
 }

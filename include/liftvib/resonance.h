@@ -67,6 +67,11 @@ lv_status lv_resonance_map_compute(const lv_installation *inst, size_t n_points,
                                    double margin, lv_resonance_map *out, lv_error *err);
 void lv_resonance_map_free(lv_resonance_map *map);
 
+/* The resonance list as MAT struct `resonance`: n x 1 columns order, electrical (1: the
+ * order refers to the electrical frequency, 0: mechanical), mode, time, car_rope, car_speed,
+ * excitation_hz, natural_hz, crossing (1/0), separation, and their units. */
+lv_status lv_resonance_write_mat(const char *path, const lv_resonance_map *map, lv_error *err);
+
 #ifdef __cplusplus
 }
 #endif

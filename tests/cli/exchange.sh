@@ -60,10 +60,15 @@ fi
 "$bin" spectrogram "$s/sim.csv" --column a_car --mat "$s/sg.mat" --uff "$s/sg.uff" >/dev/null 2>&1 ||
   fail "spectrogram --mat --uff"
 "$bin" sweep --points 5 --mat "$s/sw.mat" >/dev/null 2>&1 || fail "sweep --mat"
+"$bin" resonance --points 50 --mat "$s/rs.mat" --json >"$s/rs.json" 2>/dev/null || fail "resonance --mat"
 if command -v octave >/dev/null; then
   octave --no-gui --quiet --norc --eval "load('$s/fl.mat'); assert(isfield(filter, 'a_car'));
     load('$s/sg.mat'); assert(isequal(fieldnames(spectrogram), {'t'; 'f'; 'psd'; 'psd_db'; 'units'}));
-    load('$s/sw.mat'); assert(strcmp(sweep.units.dpm_f2, 'Hz')); assert(numel(sweep.dpm_f2) == 5)" \
+    load('$s/sw.mat'); assert(strcmp(sweep.units.dpm_f2, 'Hz')); assert(numel(sweep.dpm_f2) == 5);
+    load('$s/rs.mat'); j = jsondecode(fileread('$s/rs.json')); r = j.resonances;
+    assert(numel(resonance.natural_hz) == numel(r)); assert(numel(r) > 0);
+    assert(abs(resonance.natural_hz(1) - r(1).natural_hz) <= 1e-9 * r(1).natural_hz);
+    assert(resonance.electrical(1) == strcmp(r(1).reference, 'electrical'))" \
     >/dev/null 2>&1 || fail "Octave load of the filter, spectrogram and sweep MAT files"
 fi
 # a recording with the time in ms: --time-unit, or the unit in the header
