@@ -52,6 +52,13 @@ static const char *ascii_file(void) {
   fprintf(fp, "    -1\n    58\n");
   put_header(fp, "Accel Z", 1, 4, 5, 1, "  0.00000E+00  1.00000E-03", "s", "furlong/s2");
   fprintf(fp, "%20.12E%20.12E%20.12E%20.12E\n%20.12E\n    -1\n", 1.0, 2.0, 3.0, 4.0, 5.0);
+  /* single precision: real even 6E13.5 (a Fortran D exponent), complex uneven 6E13.5 */
+  fprintf(fp, "    -1\n    58\n");
+  put_header(fp, "single", 1, 2, 5, 1, "  0.00000E+00  1.00000E-03", "s", "mm/s2");
+  fprintf(fp, "  1.50000D+00 -2.50000E-01  1.25000E-01  0.00000E+00  3.00000E+03\n    -1\n");
+  fprintf(fp, "    -1\n    58\n");
+  put_header(fp, "frf", 4, 5, 2, 0, "  0.00000E+00  0.00000E+00", "Hz", "g");
+  fprintf(fp, "  1.00000E+00  5.00000E-01 -5.00000E-01  2.00000E+00  1.00000E+00  0.00000E+00\n    -1\n");
   assert_int_equal(fclose(fp), 0);
   return path;
 }
@@ -63,8 +70,12 @@ static void test_uff_hand_ascii(void **state) {
   size_t n = 0, skipped = 0;
   lv_error err;
   assert_int_equal(lv_uff58_read(path, &ds, &n, &skipped, &err), LV_OK);
-  assert_int_equal(n, 4);
+  assert_int_equal(n, 6);
   assert_int_equal(skipped, 1);
+  assert_int_equal(ds[4].ord_type, 2);
+  assert_true(ds[4].re[0] == 1.5 && ds[4].re[1] == -0.25 && ds[4].re[4] == 3000.0);
+  assert_int_equal(ds[5].even, 0);
+  assert_true(ds[5].x[1] == 2.0 && ds[5].re[0] == 0.5 && ds[5].im[0] == -0.5 && ds[5].re[1] == 1.0);
   assert_string_equal(ds[0].id[0], "Accel Z");
   assert_int_equal(ds[0].func_type, 1);
   assert_int_equal(ds[0].rsp_node, 1);
@@ -88,7 +99,9 @@ static void test_uff_hand_ascii(void **state) {
   /* as a recording: the two time series on the first abscissa, SI by the unit label */
   lv_recording rec;
   assert_int_equal(lv_recording_read(path, NULL, &rec, &err), LV_OK);
-  assert_int_equal(rec.table->n_cols, 3); /* t, Accel Z, Accel Z_2 */
+  assert_int_equal(rec.table->n_cols, 4); /* t, Accel Z, Accel Z_2, single */
+  assert_string_equal(rec.table->names[3], "single");
+  assert_true(rec.factor[3] == 1e-3);
   assert_string_equal(rec.table->names[0], "t");
   assert_string_equal(rec.table->names[1], "Accel Z");
   assert_string_equal(rec.table->names[2], "Accel Z_2");
@@ -104,7 +117,8 @@ static void test_uff_hand_ascii(void **state) {
   assert_int_equal(lv_recording_si(&rec, &si, &err), LV_OK);
   assert_true(si->cols[1][1] == -0.5 * 9.80665);
   lv_table_free(si);
-  assert_int_equal(rec.n_items, 4);
+  assert_int_equal(rec.n_items, 6);
+  assert_non_null(strstr(rec.items[5].note, "function type 4"));
   assert_true(strstr(rec.items[1].note, "abscissa") != NULL);
   lv_recording_free(&rec);
 }
