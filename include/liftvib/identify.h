@@ -10,6 +10,7 @@
 #include <stddef.h>
 
 #include "liftvib/csv.h"
+#include "liftvib/signal.h"
 #include "liftvib/status.h"
 
 #ifdef __cplusplus
@@ -198,6 +199,121 @@ lv_status lv_identify_harmonics(const double *x, size_t n, double fs,
                                 double f_mechanical, lv_identify_harmonic **out, size_t *count,
                                 double **freq, double **amp, size_t *nf, lv_error *err);
 
+/* The whole torque analysis of a recording (`liftvib torque`): shaft angle from the source,
+ * torque sign, angle offset, Park transform, torque = K_t i_q, the constant-speed stage and
+ * the ripple harmonics there. */
+typedef enum {
+  LV_IDENTIFY_ANGLE_CURRENTS = 0, /* phase of the current space vector (i_d = 0 assumed) */
+  LV_IDENTIFY_ANGLE_ENCODER,      /* aux: shaft angle, rad */
+  LV_IDENTIFY_ANGLE_SPEED         /* aux: shaft speed, rad/s, integrated from 0 */
+} lv_identify_angle_source;
+
+typedef struct {
+  lv_identify_angle_source source;
+  const double *aux;        /* the encoder angle or speed (n values), NULL for CURRENTS */
+  int pole_pairs;           /* > 0 */
+  double torque_constant;   /* K_t, N m/A */
+  int torque_sign;          /* +1 or -1; 0: the sign of static_unbalance, or of the mean
+                               speed when it is 0 */
+  double static_unbalance;  /* car minus counterweight mass, kg */
+  int auto_offset;          /* ENCODER / SPEED: calibrate the offset on mean i_d = 0 */
+  double angle_offset;      /* rad added to p theta_m when !auto_offset */
+  double t0;                /* time of the first sample, s */
+  double from, to;          /* stage in the record's time (s); NAN (both): detected, speed
+                               within 3 % of its maximum, at least 0.5 s */
+  lv_identify_harmonic_opts harmonics;
+  int keep_spectrum;        /* nonzero: the ripple amplitude spectrum in the result */
+} lv_identify_torque_opts;
+
+/* SPEED source, auto offset, sign from the unbalance (0 kg: from the speed), no stage, the
+ * harmonic defaults; pole_pairs and torque_constant must be set. */
+void lv_identify_torque_opts_default(lv_identify_torque_opts *o);
+
+typedef struct {
+  size_t n;
+  double *t, *theta_e, *omega, *i_d, *i_q, *torque; /* n values each (malloc'd) */
+  double angle_offset;      /* rad, used (0 for CURRENTS) */
+  int torque_sign;          /* used */
+  size_t i0, i1;            /* the stage [i0, i1) */
+  double shaft_speed;       /* mean over the stage, rad/s */
+  double mechanical_hz, electrical_hz, mean_torque, ripple_rms;
+  lv_identify_harmonic *harmonics; /* sorted by frequency (malloc'd) */
+  size_t n_harmonics;
+  double *spectrum_f, *spectrum_amp; /* keep_spectrum: n_spectrum bins (malloc'd) */
+  size_t n_spectrum;
+} lv_identify_torque_result;
+
+/* Runs the analysis on the phase currents ia, ib, ic (A, n samples at fs Hz). LV_ERR_INPUT
+ * when from/to hold fewer than 16 samples or the detected stage lasts under 0.5 s. */
+lv_status lv_identify_torque_run(const double *ia, const double *ib, const double *ic, size_t n,
+                                 double fs, const lv_identify_torque_opts *o,
+                                 lv_identify_torque_result *r, lv_error *err);
+void lv_identify_torque_result_free(lv_identify_torque_result *r);
+
+/* ------------------------------------------------- measured against simulated */
+
+/* One side of a comparison (`liftvib compare`): a uniformly sampled signal. */
+typedef struct {
+  const char *name;      /* for messages (the file) */
+  const double *t, *x;   /* n time stamps (s) and values */
+  size_t n;
+  double fs;             /* Hz */
+  const double *motion;  /* speed-like column for the alignment (NULL: the signal itself) */
+} lv_identify_compare_signal;
+
+typedef enum { LV_IDENTIFY_ALIGN_MOTION = 0, LV_IDENTIFY_ALIGN_SHIFT } lv_identify_align;
+
+typedef struct {
+  double highpass;       /* Hz, zero-phase 4-pole Butterworth; 0: none (default 1) */
+  lv_identify_align align;
+  double shift;          /* ALIGN_SHIFT: the measured time is shifted by this, s */
+  double fmax;           /* Hz; 0: min(128, Nyquist) */
+  const double *edges;   /* band edges, Hz, increasing */
+  size_t n_edges;
+} lv_identify_compare_opts;
+
+typedef struct {
+  double low_hz, high_hz, rms_measured, rms_simulated, ratio; /* ratio NAN when rms_measured is 0 */
+} lv_identify_band_rms;
+
+typedef struct {
+  double frequency_measured_hz, level_measured_db;
+  double frequency_simulated_hz, level_simulated_db; /* NAN when unmatched */
+} lv_identify_peak_pair;
+
+typedef struct {
+  double start[2];       /* start of motion, measured and simulated, s */
+  double from, to;       /* the common span in aligned time (from the start of motion) */
+  double fmax;           /* Hz used */
+  double *y[2];          /* the filtered signals (malloc'd) */
+  double *f[2], *psd[2]; /* Welch PSDs over the common span (malloc'd) */
+  size_t nf[2];
+  lv_identify_band_rms *bands;  /* malloc'd */
+  size_t n_bands;
+  lv_identify_peak_pair *peaks; /* the measured peaks, each with its match (malloc'd) */
+  size_t n_peaks;
+} lv_identify_compare_result;
+
+void lv_identify_compare_opts_default(lv_identify_compare_opts *o);
+
+/* Both signals high-pass filtered alike, aligned at their start of motion (the motion series
+ * above 2 % of its maximum; without one, where the 5 Hz low-passed signal departs from its
+ * first value by 10 % of its largest departure) or by the given shift, Welch PSDs over the
+ * common span (segments of about 4 s), band RMS over [edges[k], edges[k+1]) up to fmax and
+ * spectral peaks (local maxima over +-1 Hz, 10 dB above the band's median, the 16 strongest)
+ * of the measured PSD matched to the nearest simulated one within max(3 bins, 5 %). */
+lv_status lv_identify_compare(const lv_identify_compare_signal *measured,
+                              const lv_identify_compare_signal *simulated,
+                              const lv_identify_compare_opts *o, lv_identify_compare_result *r,
+                              lv_error *err);
+void lv_identify_compare_result_free(lv_identify_compare_result *r);
+
+/* Burg spectrogram up to fmax of a filtered signal y in dB, its times from the start of
+ * motion (t0 the first time stamp); *zmax is raised to the largest finite level. */
+lv_status lv_identify_compare_spectrogram(const double *y, size_t n, double fs, double t0,
+                                          double start, double fmax, lv_signal_spectrogram *sp,
+                                          double *zmax, lv_error *err);
+
 /* ------------------------------------------------------------ measurement import */
 
 /* Canonical signal names of a measurement (SI after conversion):
@@ -210,6 +326,7 @@ typedef struct {
   char column[128]; /* column of the recording */
   double scale;     /* SI value = scale * (raw - offset), from the unit and an extra factor */
   double offset;    /* raw units */
+  int unit_given;   /* nonzero: the mapping named a unit (it overrides the file's unit label) */
 } lv_identify_map_entry;
 
 typedef struct {
@@ -219,6 +336,7 @@ typedef struct {
   size_t n;
   lv_identify_map_entry entry[LV_IDENTIFY_MAP_MAX];
   char file[1024];       /* recording named in the YAML description ("" when none) */
+  int time_unit_given;   /* nonzero: time_scale was set (overrides the file's time unit) */
 } lv_identify_map;
 
 void lv_identify_map_init(lv_identify_map *m);
@@ -235,6 +353,13 @@ lv_status lv_identify_map_load(const char *path, lv_identify_map *m, lv_error *e
  * in SI, and every other column of `in` unchanged (unless its name collides). */
 lv_status lv_identify_map_apply(const lv_identify_map *m, const lv_table *in, const char *file,
                                 lv_table **out, lv_error *err);
+/* As lv_identify_map_apply with the file's units: headers[j] (may be NULL) is column j's name
+ * as in the file, also accepted as a mapped column; factor[j] (may be NULL: all 1) converts
+ * column j to SI and applies to the time column unless time_unit_given, to mapped columns
+ * unless their entry has unit_given, and to unmapped columns. */
+lv_status lv_identify_map_apply_units(const lv_identify_map *m, const lv_table *in,
+                                      const char *const *headers, const double *factor,
+                                      const char *file, lv_table **out, lv_error *err);
 
 #ifdef __cplusplus
 }
