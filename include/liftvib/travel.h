@@ -63,8 +63,11 @@ typedef enum {
                                     fast choice for the 5-DOF model */
   LV_TRAVEL_INTEGRATOR_BDF_GMRES, /* CVODE BDF, matrix-free GMRES Newton solver with the O(N)
                                      structured preconditioner */
-  LV_TRAVEL_INTEGRATOR_BDF_STRUCT /* CVODE BDF, modified Newton whose matrix is that structured
+  LV_TRAVEL_INTEGRATOR_BDF_STRUCT, /* CVODE BDF, modified Newton whose matrix is that structured
                                      O(N) approximation: the fast choice for many nodes */
+  LV_TRAVEL_INTEGRATOR_DIRK_STRUCT /* ARKODE DIRK (one-step, L-stable ESDIRK), modified Newton on
+                                      the same structured matrix: restarts at discrete
+                                      controller samples without losing its order */
 } lv_travel_integrator;
 #define LV_TRAVEL_ERK_MAX_MASSES 2
 

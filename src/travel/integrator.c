@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <arkode/arkode_arkstep.h>
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
@@ -30,6 +31,11 @@
  * values and slopes (degrees 4 and 5 cost 1 and 2 extra right-hand sides
  * per output sample). */
 #define ERK_INTERP_DEGREE 3
+/* One-step implicit method: an L-stable, stiffly accurate ESDIRK (the
+ * implicit table of Kennedy and Carpenter's ARK4(3)6L, 5 implicit stages),
+ * which damps the unresolved rope modes instead of ringing and, being
+ * one-step, restarts at a controller sample without dropping to order 1. */
+#define DIRK_TABLE ARKODE_ARK436L2SA_DIRK_6_3_4
 /* Krylov dimension of GMRES: with the structured preconditioner a linear
  * solve takes a few iterations; more is a sign of a stale preconditioner,
  * which CVODE then refreshes. */
@@ -73,12 +79,16 @@ const char *trv_integ_method(int kind) {
   case LV_TRAVEL_INTEGRATOR_BDF_STRUCT:
     return "CVODE BDF, modified Newton with the structured O(N) Newton matrix";
   case LV_TRAVEL_INTEGRATOR_ERK: return "ARKODE ERK, ARK4(3)6L explicit table, Hermite dense output";
+  case LV_TRAVEL_INTEGRATOR_DIRK_STRUCT:
+    return "ARKODE ESDIRK, ARK4(3)6L implicit table, modified Newton with the structured O(N) "
+           "Newton matrix";
   default: return "unknown";
   }
 }
 
 const char *trv_integ_flag_name(const trv_integ *ig, int flag) {
-  if (ig->kind == LV_TRAVEL_INTEGRATOR_ERK) return "ARKODE error";
+  if (ig->kind == LV_TRAVEL_INTEGRATOR_ERK || ig->kind == LV_TRAVEL_INTEGRATOR_DIRK_STRUCT)
+    return "ARKODE error";
   return CVodeGetReturnFlagName(flag);
 }
 
@@ -105,7 +115,10 @@ static int hermite_push(trv_integ *ig, double t) {
   ig->ht1 = t;
   const size_t ny = ig->ode.ny;
   memcpy(ig->hy1, N_VGetArrayPointer(ig->y), ny * sizeof *ig->hy1);
-  if (ERKStepGetDky(ig->mem, t, 1, ig->ydout) != ARK_SUCCESS) return -1;
+  const int ok = ig->kind == LV_TRAVEL_INTEGRATOR_ERK
+                     ? ERKStepGetDky(ig->mem, t, 1, ig->ydout) == ARK_SUCCESS
+                     : ARKStepGetDky(ig->mem, t, 1, ig->ydout) == ARK_SUCCESS;
+  if (!ok) return -1;
   memcpy(ig->hf1, N_VGetArrayPointer(ig->ydout), ny * sizeof *ig->hf1);
   return 0;
 }
@@ -196,9 +209,15 @@ static SUNLinearSolver pn_create(SUNContext sctx) {
 }
 
 static bool uses_prec(int kind) {
-  return kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES || kind == LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
+  return kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES || kind == LV_TRAVEL_INTEGRATOR_BDF_STRUCT ||
+         kind == LV_TRAVEL_INTEGRATOR_DIRK_STRUCT;
 }
-static bool is_cvode(int kind) { return kind == LV_TRAVEL_INTEGRATOR_BDF || uses_prec(kind); }
+static bool is_dirk(int kind) { return kind == LV_TRAVEL_INTEGRATOR_DIRK_STRUCT; }
+static bool is_cvode(int kind) {
+  return kind == LV_TRAVEL_INTEGRATOR_BDF || (uses_prec(kind) && !is_dirk(kind));
+}
+/* The one-step methods keep their own Hermite data for the dense output. */
+static bool is_onestep(int kind) { return kind == LV_TRAVEL_INTEGRATOR_ERK || is_dirk(kind); }
 
 lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
                            const trv_ode *ode, const double *y0, double t0, double rtol,
@@ -214,7 +233,9 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator",
                        "%s needs a structured preconditioner, which the %s model does not have; "
                        "use bdf or erk",
-                       kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES ? "bdf-gmres" : "bdf-structured",
+                       kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES ? "bdf-gmres"
+                       : is_dirk(kind)                        ? "dirk-structured"
+                                                              : "bdf-structured",
                        name);
   if (SUNContext_Create(NULL, &ig->sctx) != 0)
     return lv_error_set(err, LV_ERR_NOMEM, "%s: SUNDIALS context", name);
@@ -256,6 +277,22 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
          CVodeSetMaxOrd(ig->mem, max_order) == CV_SUCCESS &&
          (!uses_prec(kind) ||
           CVodeSetPreconditioner(ig->mem, ode->prec_setup, ode->prec_solve) == CV_SUCCESS);
+  } else if (is_dirk(kind)) {
+    ig->mem = ARKStepCreate(NULL, ode->rhs, t0, ig->y, ig->sctx);
+    if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "%s: ARKODE allocation", name);
+    if (ode->prec_create(ode->user) != 0)
+      return lv_error_set(err, LV_ERR_NOMEM, "%s: preconditioner", name);
+    ig->prec_made = true;
+    ig->LS = pn_create(ig->sctx);
+    ok = ig->LS && ARKStepSVtolerances(ig->mem, rtol, ig->atol) == ARK_SUCCESS &&
+         ARKStepSetUserData(ig->mem, ode->user) == ARK_SUCCESS &&
+         ARKStepSetTableNum(ig->mem, DIRK_TABLE, ARKODE_ERK_NONE) == ARK_SUCCESS &&
+         ARKStepSetLinearSolver(ig->mem, ig->LS, NULL) == ARK_SUCCESS &&
+         ARKStepSetPreconditioner(ig->mem, ode->prec_setup, ode->prec_solve) == ARK_SUCCESS &&
+         ARKStepSetInterpolantType(ig->mem, ARK_INTERP_HERMITE) == ARK_SUCCESS &&
+         ARKStepSetInterpolantDegree(ig->mem, ERK_INTERP_DEGREE) == ARK_SUCCESS &&
+         ARKStepSetMaxNumSteps(ig->mem, 100000000L) == ARK_SUCCESS &&
+         ARKStepSetMaxStep(ig->mem, LV_TRAVEL_MAX_STEP) == ARK_SUCCESS;
   } else {
     ig->mem = ERKStepCreate(ode->rhs, t0, ig->y, ig->sctx);
     if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "%s: ARKODE allocation", name);
@@ -268,7 +305,7 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
          ERKStepSetMaxStep(ig->mem, fmin(h_max, LV_TRAVEL_MAX_STEP)) == ARK_SUCCESS;
   }
   if (!ok) return lv_error_set(err, LV_ERR_NUMERIC, "%s: integrator set-up failed", name);
-  if (kind == LV_TRAVEL_INTEGRATOR_ERK) {
+  if (is_onestep(kind)) {
     ig->hmem = malloc(4 * nys * sizeof *ig->hmem);
     if (!ig->hmem) return lv_error_set(err, LV_ERR_NOMEM, "%s: out of memory", name);
     ig->hy0 = ig->hmem;
@@ -291,6 +328,13 @@ int trv_integ_step(trv_integ *ig, double t_stop, double *t, int *at_stop) {
     if (flag < 0) return flag;
     if (flag == CV_TSTOP_RETURN) *at_stop = 1;
     CVodeGetLastStep(ig->mem, &ig->h_last);
+  } else if (is_dirk(ig->kind)) {
+    ARKStepSetStopTime(ig->mem, t_stop);
+    flag = ARKStepEvolve(ig->mem, t_stop, ig->y, &tret, ARK_ONE_STEP);
+    if (flag < 0) return flag;
+    if (flag == ARK_TSTOP_RETURN) *at_stop = 1;
+    ARKStepGetLastStep(ig->mem, &ig->h_last);
+    if (hermite_push(ig, *at_stop ? t_stop : tret) != 0) return -1;
   } else {
     ERKStepSetStopTime(ig->mem, t_stop);
     flag = ERKStepEvolve(ig->mem, t_stop, ig->y, &tret, ARK_ONE_STEP);
@@ -304,7 +348,7 @@ int trv_integ_step(trv_integ *ig, double t_stop, double *t, int *at_stop) {
 }
 
 int trv_integ_dky(trv_integ *ig, double t, int k) {
-  if (ig->kind == LV_TRAVEL_INTEGRATOR_ERK) {
+  if (is_onestep(ig->kind)) {
     /* value and derivative together: k = 1 after k = 0 at the same t is free */
     if (k == 0 || t != ig->dky_t) {
       hermite_eval(ig, t, N_VGetArrayPointer(ig->yout), N_VGetArrayPointer(ig->ydout));
@@ -322,6 +366,12 @@ int trv_integ_restart(trv_integ *ig, double t) {
   if (is_cvode(ig->kind)) {
     /* as the original method: CVODE estimates the first step again */
     return CVodeReInit(ig->mem, t, ig->y) == CV_SUCCESS ? 0 : -1;
+  }
+  if (is_dirk(ig->kind)) {
+    /* a reset keeps the method's settings and the Newton matrix's set-up */
+    if (ig->h_last > 0.0) ARKStepSetInitStep(ig->mem, ig->h_last);
+    if (ARKStepReset(ig->mem, t, ig->y) != ARK_SUCCESS) return -1;
+    return hermite_start(ig, t);
   }
   if (ig->h_last > 0.0) ERKStepSetInitStep(ig->mem, ig->h_last);
   if (ERKStepReInit(ig->mem, ig->ode.rhs, t, ig->y) != ARK_SUCCESS) return -1;
@@ -349,6 +399,23 @@ void trv_integ_stats(trv_integ *ig, lv_travel_summary *s) {
     CVodeGetNumErrTestFails(ig->mem, &v);
     s->error_test_fails += v;
     CVodeGetLastStep(ig->mem, &hl);
+  } else if (is_dirk(ig->kind)) {
+    long fe = 0, fi = 0;
+    ARKStepGetNumSteps(ig->mem, &v);
+    s->steps += v;
+    ARKStepGetNumRhsEvals(ig->mem, &fe, &fi);
+    s->rhs_evals += fe + fi;
+    ARKStepGetNumLinRhsEvals(ig->mem, &v);
+    s->rhs_evals += v;
+    ARKStepGetNumPrecEvals(ig->mem, &v);
+    s->jac_evals += v;
+    ARKStepGetNumNonlinSolvIters(ig->mem, &v);
+    s->newton_iters += v;
+    ARKStepGetNumNonlinSolvConvFails(ig->mem, &v);
+    s->newton_fails += v;
+    ARKStepGetNumErrTestFails(ig->mem, &v);
+    s->error_test_fails += v;
+    ARKStepGetLastStep(ig->mem, &hl);
   } else {
     ERKStepGetNumSteps(ig->mem, &v);
     s->steps += v;
@@ -365,6 +432,8 @@ void trv_integ_free(trv_integ *ig) {
   if (ig->mem) {
     if (is_cvode(ig->kind))
       CVodeFree(&ig->mem);
+    else if (is_dirk(ig->kind))
+      ARKStepFree(&ig->mem);
     else
       ERKStepFree(&ig->mem);
   }

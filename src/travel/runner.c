@@ -208,6 +208,7 @@ const char *lv_travel_integrator_name(lv_travel_integrator m) {
   case LV_TRAVEL_INTEGRATOR_ERK: return "erk";
   case LV_TRAVEL_INTEGRATOR_BDF_GMRES: return "bdf-gmres";
   case LV_TRAVEL_INTEGRATOR_BDF_STRUCT: return "bdf-structured";
+  case LV_TRAVEL_INTEGRATOR_DIRK_STRUCT: return "dirk-structured";
   }
   return "unknown";
 }
@@ -215,7 +216,8 @@ const char *lv_travel_integrator_name(lv_travel_integrator m) {
 bool lv_travel_integrator_parse(const char *name, lv_travel_integrator *m) {
   const lv_travel_integrator all[] = {LV_TRAVEL_INTEGRATOR_AUTO, LV_TRAVEL_INTEGRATOR_BDF,
                                       LV_TRAVEL_INTEGRATOR_ERK, LV_TRAVEL_INTEGRATOR_BDF_GMRES,
-                                      LV_TRAVEL_INTEGRATOR_BDF_STRUCT};
+                                      LV_TRAVEL_INTEGRATOR_BDF_STRUCT,
+                                      LV_TRAVEL_INTEGRATOR_DIRK_STRUCT};
   for (size_t k = 0; k < sizeof all / sizeof all[0]; k++)
     if (name && strcmp(name, lv_travel_integrator_name(all[k])) == 0) {
       *m = all[k];
@@ -225,7 +227,8 @@ bool lv_travel_integrator_parse(const char *name, lv_travel_integrator *m) {
 }
 
 static bool needs_prec(lv_travel_integrator k) {
-  return k == LV_TRAVEL_INTEGRATOR_BDF_GMRES || k == LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
+  return k == LV_TRAVEL_INTEGRATOR_BDF_GMRES || k == LV_TRAVEL_INTEGRATOR_BDF_STRUCT ||
+         k == LV_TRAVEL_INTEGRATOR_DIRK_STRUCT;
 }
 
 /* AUTO with continuous controllers is BDF: the explicit method is
@@ -288,7 +291,7 @@ static lv_status check_options(const lv_travel_options *o, const trv_model_ops *
     return lv_error_set(err, LV_ERR_INPUT, "travel: rtol %g must be in [1e-13, 1e-2]", o->rtol);
   if (o->max_order < 0 || o->max_order > 5)
     return lv_error_set(err, LV_ERR_INPUT, "travel: BDF order %d must be in 0..5", o->max_order);
-  if ((int)o->integrator < 0 || (int)o->integrator > (int)LV_TRAVEL_INTEGRATOR_BDF_STRUCT)
+  if ((int)o->integrator < 0 || (int)o->integrator > (int)LV_TRAVEL_INTEGRATOR_DIRK_STRUCT)
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator", "unknown integrator %d",
                        (int)o->integrator);
   if (o->integrator == LV_TRAVEL_INTEGRATOR_ERK && !ops->max_frequency)
