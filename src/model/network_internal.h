@@ -4,12 +4,6 @@
 
 #include "liftvib/network.h"
 
-/* Hoist rope of 1:1 roping over a diverting pulley (network_diverter.c):
- * fills net (initialised) with its coordinates and spans; *car and *cw get the
- * indices of the car and counterweight translations. Position checked. */
-lv_status network_hoist_diverter(const lv_installation *inst, const lv_position *pos,
-                                 lv_network *net, int *car, int *cw, lv_error *err);
-
 /* Adds the compensation ropes (network_compensation.c) to a network holding
  * the hoist rope: two spans hanging from the translations `car` and `cw`
  * (at heights z_car and z_cw, m, relative to the sheave contacts) round the
