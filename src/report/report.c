@@ -231,6 +231,16 @@ static void html_installation(FILE *fp, const report *r) {
                 "above the anchors", in->car.pulley.radius, in->car.pulley.inertia,
                 in->counterweight.pulley.radius, in->counterweight.pulley.inertia,
                 in->sheave.height_above_anchors);
+  if (in->has_diverting_pulley)
+    lv_html_row(fp, "diverting pulley", "r %g m, I %g kg m², span to the sheave %g m (damper %g "
+                "kg/s at the rim)", in->diverting_pulley.radius, in->diverting_pulley.inertia,
+                in->diverting_pulley.span, in->damping.diverting_pulley);
+  if (in->has_compensation)
+    lv_html_row(fp, "compensation", "%g m, %g kg/m, EA %g N (all ropes); tension pulley %g kg, "
+                "r %g m, I %g kg m² (damper %g kg/s)", in->compensation.length,
+                in->compensation.linear_density, in->compensation.axial_stiffness,
+                in->compensation.pulley.mass, in->compensation.pulley.radius,
+                in->compensation.pulley.inertia, in->damping.compensation_pulley);
   lv_html_row(fp, "damping",
               "modal ratio %g (total, lowest %zu elastic modes), guides car %g / counterweight %g "
               "kg/s, sheave %g kg/s",
