@@ -121,6 +121,10 @@ static void test_default_equals_lab_file(void **state) {
   assert_true(d.sheave.radius == f.sheave.radius);
   assert_true(d.sheave.inertia == f.sheave.inertia);
   assert_true(d.sheave.height_above_anchors == f.sheave.height_above_anchors);
+  assert_false(d.has_diverting_pulley || f.has_diverting_pulley); /* the thesis's model */
+  assert_false(d.has_compensation || f.has_compensation);
+  assert_true(d.damping.diverting_pulley == 0 && f.damping.diverting_pulley == 0);
+  assert_true(d.damping.compensation_pulley == 0 && f.damping.compensation_pulley == 0);
   assert_true(d.damping.modal_ratio == f.damping.modal_ratio);
   assert_true(d.damping.car_guides == f.damping.car_guides);
   assert_true(d.damping.counterweight_guides == f.damping.counterweight_guides);
