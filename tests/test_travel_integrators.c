@@ -230,12 +230,44 @@ static void test_integrator_errors(void **state) {
   assert_false(lv_travel_integrator_parse("rk4", &m));
 }
 
+/* The one-step implicit method (ESDIRK with the structured Newton matrix)
+ * on a 2:1 lift with N = 3 and discrete control at 8 kHz (a restart per
+ * sample): against BDF at a tight tolerance, and its energy balance. */
+static void test_dirk_matches_bdf(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_error e = {0};
+  assert_int_equal(lv_installation_load(test_source_path("examples/lab-2to1.yaml"), &in, &e), LV_OK);
+  in.control.sample_rate = 8000.0;
+  lv_travel_options o = lv_travel_options_default();
+  o.masses = 3;
+  o.t_end = 2.5;
+  o.integrator = LV_TRAVEL_INTEGRATOR_BDF;
+  o.rtol = 1e-10;
+  lv_travel_result ref, r;
+  run(&in, &o, &ref);
+  o.integrator = LV_TRAVEL_INTEGRATOR_DIRK_STRUCT;
+  o.rtol = LV_TRAVEL_DEFAULT_RTOL;
+  run(&in, &o, &r);
+  assert_int_equal(r.integrator, LV_TRAVEL_INTEGRATOR_DIRK_STRUCT);
+  assert_int_equal(r.n, ref.n);
+  const double amp = max_abs(ref.a_car, ref.n);
+  /* observed 1.3e-7 (car) and 1.4e-7 (counterweight) of the amplitudes */
+  assert_true(max_diff(r.a_car, ref.a_car, r.n) < 1e-4 * amp);
+  assert_true(max_diff(r.a_cw, ref.a_cw, r.n) < 1e-4 * max_abs(ref.a_cw, ref.n));
+  assert_true(r.summary.energy_residual_rel < 1e-6);
+  assert_true(r.restarts > 10000);
+  lv_travel_result_free(&ref);
+  lv_travel_result_free(&r);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_erk_matches_bdf),
       cmocka_unit_test(test_auto_discrete_control),     cmocka_unit_test(test_erk_energy_balance),
       cmocka_unit_test(test_erk_rest),            cmocka_unit_test(test_dense_accelerations),
       cmocka_unit_test(test_erk_rate_independent), cmocka_unit_test(test_integrator_errors),
+      cmocka_unit_test(test_dirk_matches_bdf),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -55,6 +55,9 @@ typedef struct {
    * from the end values and slopes (ARKODE's own costs ~100 ns a call) */
   double ht0, ht1, *hy0, *hf0, *hy1, *hf1, *hmem;
   double dky_t; /* time of the last Hermite evaluation */
+  /* DIRK: ARKStepReset keeps its counters, so the statistics add the
+   * differences since the last call */
+  long dirk_seen[7];
 } trv_integ;
 
 /* Creates the integrator for the state y0 (ny values copied) at t0; h_max

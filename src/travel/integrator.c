@@ -35,7 +35,7 @@
  * implicit table of Kennedy and Carpenter's ARK4(3)6L, 5 implicit stages),
  * which damps the unresolved rope modes instead of ringing and, being
  * one-step, restarts at a controller sample without dropping to order 1. */
-#define DIRK_TABLE ARKODE_ARK436L2SA_DIRK_6_3_4
+#define DIRK_TABLE ARKODE_ARK324L2SA_DIRK_4_2_3
 /* Krylov dimension of GMRES: with the structured preconditioner a linear
  * solve takes a few iterations; more is a sign of a stale preconditioner,
  * which CVODE then refreshes. */
@@ -400,21 +400,26 @@ void trv_integ_stats(trv_integ *ig, lv_travel_summary *s) {
     s->error_test_fails += v;
     CVodeGetLastStep(ig->mem, &hl);
   } else if (is_dirk(ig->kind)) {
-    long fe = 0, fi = 0;
-    ARKStepGetNumSteps(ig->mem, &v);
-    s->steps += v;
+    long now[7] = {0}, fe = 0, fi = 0;
+    ARKStepGetNumSteps(ig->mem, &now[0]);
     ARKStepGetNumRhsEvals(ig->mem, &fe, &fi);
-    s->rhs_evals += fe + fi;
-    ARKStepGetNumLinRhsEvals(ig->mem, &v);
-    s->rhs_evals += v;
-    ARKStepGetNumPrecEvals(ig->mem, &v);
-    s->jac_evals += v;
-    ARKStepGetNumNonlinSolvIters(ig->mem, &v);
-    s->newton_iters += v;
-    ARKStepGetNumNonlinSolvConvFails(ig->mem, &v);
-    s->newton_fails += v;
-    ARKStepGetNumErrTestFails(ig->mem, &v);
-    s->error_test_fails += v;
+    now[1] = fe + fi;
+    ARKStepGetNumLinRhsEvals(ig->mem, &now[2]);
+    ARKStepGetNumPrecEvals(ig->mem, &now[3]);
+    ARKStepGetNumNonlinSolvIters(ig->mem, &now[4]);
+    ARKStepGetNumNonlinSolvConvFails(ig->mem, &now[5]);
+    ARKStepGetNumErrTestFails(ig->mem, &now[6]);
+    long d[7];
+    for (int k = 0; k < 7; k++) {
+      d[k] = now[k] - ig->dirk_seen[k];
+      ig->dirk_seen[k] = now[k];
+    }
+    s->steps += d[0];
+    s->rhs_evals += d[1] + d[2];
+    s->jac_evals += d[3];
+    s->newton_iters += d[4];
+    s->newton_fails += d[5];
+    s->error_test_fails += d[6];
     ARKStepGetLastStep(ig->mem, &hl);
   } else {
     ERKStepGetNumSteps(ig->mem, &v);
