@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # liftvib simulate: the default travel writes the CSV with the interface columns, a JSON summary
 # with the documented fields, the three figures; bad options give exit 2 with one message and
-# leave no output behind; 2:1 and a DPM without modes are rejected clearly.
+# leave no output behind; a DPM on 2:1 and a DPM without modes are rejected clearly.
 # Usage: simulate.sh LIFTVIB_BINARY SOURCE_DIR SCRATCH_DIR
 set -u
 bin=$1 src=$2 scratch=$3
@@ -59,7 +59,7 @@ check_bad "--rate" --rate 0
 check_bad "--lpm-masses" --lpm-masses -1
 check_bad "--modes" --model dpm --modes 0
 check_bad "--modes" --modes 5
-check_bad "1:1" "$src/examples/lab-2to1.yaml"
+check_bad "plain 1:1" --model dpm "$src/examples/lab-2to1.yaml"
 
 [ $fails -eq 0 ] && echo "simulate CLI: all checks passed"
 exit $((fails > 0))

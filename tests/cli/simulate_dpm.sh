@@ -24,7 +24,7 @@ set -e
 grep -q '"integrator": "erk"' "$OUT/erk.json"
 "$BIN" simulate --model dpm --modes 2 --duration 1 --json "$OUT/auto.json" > /dev/null
 grep -q '"integrator": "bdf"' "$OUT/auto.json" # continuous control: BDF
-for kind in bdf-structured bdf-gmres; do
+for kind in bdf-structured bdf-gmres dirk-structured; do
   set +e
   "$BIN" simulate --model dpm --duration 1 --integrator $kind > /dev/null 2> "$OUT/err.txt"; rc=$?
   set -e
@@ -33,8 +33,8 @@ for kind in bdf-structured bdf-gmres; do
 done
 "$BIN" simulate "$SRC/examples/lab-1to1.yaml" --compare "$OUT/cmp" --duration 2 > "$OUT/cmp.txt" 2>&1
 [ -s "$OUT/cmp-compare.png" ]
-grep -q 'DPM n=2' "$OUT/cmp.txt"
+grep -q 'DPM n = 2' "$OUT/cmp.txt"
 # the lab rig's n = 5 table passes the rope-mode near-crossings: no fallback to n = 3
-grep -q 'DPM n=5' "$OUT/cmp.txt"
+grep -q 'DPM n = 5' "$OUT/cmp.txt"
 if grep -q 'instead' "$OUT/cmp.txt"; then exit 1; fi
 echo ok
