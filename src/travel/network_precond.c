@@ -27,6 +27,7 @@ typedef struct {
   double g[MAXD], jdq[MAXD], jdv[MAXD];
   int piv[MAXD];
   double *y1, *f1, *zv;
+  bool setup_done;
 } net_prec;
 
 void *trv_network_prec_create(void *model, const trv_system *sys);
@@ -115,9 +116,16 @@ static void drive_solve(const net_prec *p, double *z) {
 
 int trv_network_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jok,
                            sunbooleantype *jcur, double gamma, void *prec) {
-  (void)jok;
   (void)gamma; /* the solve factors with its own gamma (O(nodes)) */
   net_prec *p = prec;
+  /* The integrator allows reuse (jok): the set-up holds no gamma, so the
+   * matrix of the last set-up serves as it is, the Newton iteration
+   * converging more slowly where the state moved (then it asks again with
+   * jok false). */
+  if (jok && p->setup_done) {
+    *jcur = SUNFALSE;
+    return 0;
+  }
   const double *y = N_VGetArrayPointer(yv), *f0 = N_VGetArrayPointer(fy);
   nm_newton_setup(p->nw, &p->model->mech, y);
   const double *mrow = nm_newton_sheave_row(p->nw);
@@ -155,6 +163,7 @@ int trv_network_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jo
   N_VDestroy(f1v);
   if (ret != 0) return 1; /* recoverable: CVODE retries with a smaller step */
   p->lu_gamma = -1.0;
+  p->setup_done = true;
   *jcur = SUNTRUE;
   return 0;
 }
