@@ -25,9 +25,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "drive_coupling.h"
 #include "travel_internal.h"
-
-#define MAXD 8 /* drive states */
 
 struct trv_prec {
   trv_mech *mech;
@@ -35,13 +34,9 @@ struct trv_prec {
   size_t n, nd, ndrive, ny;
   /* at set-up: mass matrix bands (side-major, 2 n each), stiffness EA/(l h) per side */
   double mrr, *b, *td, *to, kst[2], damper[2], kappa[2], c_sheave;
-  /* drive block J_dd (row-major) and its LU of I - gamma J_dd */
-  double jdd[MAXD * MAXD], lu[MAXD * MAXD], lu_gamma;
-  /* drive-mechanics coupling: g (force on rho per drive state), J_dq, J_dv */
-  double g[MAXD], jdq[MAXD], jdv[MAXD];
-  int piv[MAXD];
-  /* scratch */
-  double *sd, *so, *sb, *cp, *x, *yv, *rw, *y1, *f1;
+  trv_drive_coupling dc; /* the drive's block and its coupling to rho */
+  /* scratch; row: M's rho row (mrr, b) for the coupling */
+  double *sd, *so, *sb, *cp, *x, *yv, *rw, *row;
   double *mem;
 };
 
@@ -54,74 +49,25 @@ trv_prec *trv_prec_create(trv_mech *mech, const trv_system *sys) {
   p->nd = sys->nd;
   p->ndrive = sys->ndrive;
   p->ny = sys->ny;
-  if (p->ndrive > MAXD) {
-    free(p);
-    return NULL;
-  }
   const size_t m = 2 * p->n;
-  p->mem = calloc(10 * m + 2 * p->ny, sizeof *p->mem);
-  if (!p->mem) {
+  p->mem = calloc(11 * m + 1, sizeof *p->mem);
+  if (!p->mem || trv_drive_coupling_init(&p->dc, sys, 0) != 0) {
+    free(p->mem);
     free(p);
     return NULL;
   }
-  double **arr[10] = {&p->b, &p->td, &p->to, &p->sd, &p->so, &p->sb, &p->cp, &p->x, &p->yv, &p->rw};
-  for (size_t k = 0; k < 10; k++) *arr[k] = p->mem + k * m;
-  p->y1 = p->mem + 10 * m;
-  p->f1 = p->y1 + p->ny;
-  p->lu_gamma = -1.0;
+  double **arr[9] = {&p->b, &p->td, &p->to, &p->sd, &p->so, &p->sb, &p->cp, &p->x, &p->yv};
+  for (size_t k = 0; k < 9; k++) *arr[k] = p->mem + k * m;
+  p->rw = p->mem + 9 * m;
+  p->row = p->mem + 10 * m; /* 1 + m values: row[0] = mrr, then b */
   return p;
 }
 
 void trv_prec_free(trv_prec *p) {
   if (!p) return;
+  trv_drive_coupling_free(&p->dc);
   free(p->mem);
   free(p);
-}
-
-/* LU with partial pivoting of A = I - gamma J_dd (d x d). */
-static void drive_factor(trv_prec *p, double gamma) {
-  const size_t d = p->ndrive;
-  double *a = p->lu;
-  for (size_t i = 0; i < d; i++)
-    for (size_t j = 0; j < d; j++) a[i * d + j] = (i == j ? 1.0 : 0.0) - gamma * p->jdd[i * d + j];
-  for (size_t k = 0; k < d; k++) {
-    size_t r = k;
-    for (size_t i = k + 1; i < d; i++)
-      if (fabs(a[i * d + k]) > fabs(a[r * d + k])) r = i;
-    p->piv[k] = (int)r;
-    if (r != k)
-      for (size_t j = 0; j < d; j++) {
-        const double t = a[k * d + j];
-        a[k * d + j] = a[r * d + j];
-        a[r * d + j] = t;
-      }
-    const double pk = a[k * d + k];
-    if (pk == 0.0) continue; /* singular: leaves that row's correction to GMRES */
-    for (size_t i = k + 1; i < d; i++) {
-      const double l = a[i * d + k] / pk;
-      a[i * d + k] = l;
-      for (size_t j = k + 1; j < d; j++) a[i * d + j] -= l * a[k * d + j];
-    }
-  }
-  p->lu_gamma = gamma;
-}
-
-static void drive_solve(const trv_prec *p, double *z) {
-  const size_t d = p->ndrive;
-  const double *a = p->lu;
-  for (size_t k = 0; k < d; k++) {
-    const size_t r = (size_t)p->piv[k];
-    if (r != k) {
-      const double t = z[k];
-      z[k] = z[r];
-      z[r] = t;
-    }
-    for (size_t i = k + 1; i < d; i++) z[i] -= a[i * d + k] * z[k];
-  }
-  for (size_t k = d; k-- > 0;) {
-    for (size_t j = k + 1; j < d; j++) z[k] -= a[k * d + j] * z[j];
-    if (a[k * d + k] != 0.0) z[k] /= a[k * d + k];
-  }
 }
 
 int trv_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jok, sunbooleantype *jcur,
@@ -141,47 +87,11 @@ int trv_prec_setup(double t, N_Vector yv, N_Vector fy, sunbooleantype jok, sunbo
     p->damper[k] = s->damper;
     p->kappa[k] = s->kappa;
   }
-  /* drive block and its coupling by forward differences of the right-hand side */
-  const size_t d = p->ndrive, i0 = 2 * p->nd;
-  const double *f0 = N_VGetArrayPointer(fy);
-  N_Vector y1v = N_VMake_Serial((sunindextype)p->ny, p->y1, yv->sunctx);
-  N_Vector f1v = N_VMake_Serial((sunindextype)p->ny, p->f1, yv->sunctx);
-  if (!y1v || !f1v) {
-    if (y1v) N_VDestroy(y1v);
-    if (f1v) N_VDestroy(f1v);
-    return -1;
-  }
-  int ret = 0;
-  memcpy(p->y1, y, p->ny * sizeof *y);
-  const size_t nd = p->nd, m = 2 * n;
-  for (size_t j = 0; j < d && ret == 0; j++) {
-    const double yj = y[i0 + j];
-    const double inc = sqrt(2.2e-16) * fmax(fabs(yj), 1e-3);
-    p->y1[i0 + j] = yj + inc;
-    ret = p->sys.rhs(t, y1v, f1v, p->sys.user);
-    p->y1[i0 + j] = yj;
-    for (size_t i = 0; i < d; i++) p->jdd[i * d + j] = (p->f1[i0 + i] - f0[i0 + i]) / inc;
-    /* the force: the rho row of M times the change of the accelerations */
-    double gj = p->mrr * (p->f1[nd] - f0[nd]);
-    for (size_t i = 0; i < m; i++) gj += p->b[i] * (p->f1[nd + 1 + i] - f0[nd + 1 + i]);
-    p->g[j] = gj / inc;
-  }
-  /* the drive rows' dependence on rho (angle) and rho_dot (speed) */
-  const size_t cols[2] = {0, nd};
-  double *jcol[2] = {p->jdq, p->jdv};
-  for (int c = 0; c < 2 && ret == 0; c++) {
-    const size_t j = cols[c];
-    const double yj = y[j];
-    const double inc = sqrt(2.2e-16) * fmax(fabs(yj), c ? 1e-3 : 1e-2);
-    p->y1[j] = yj + inc;
-    ret = p->sys.rhs(t, y1v, f1v, p->sys.user);
-    p->y1[j] = yj;
-    for (size_t i = 0; i < d; i++) jcol[c][i] = (p->f1[i0 + i] - f0[i0 + i]) / inc;
-  }
-  N_VDestroy(y1v);
-  N_VDestroy(f1v);
-  if (ret != 0) return 1; /* recoverable: CVODE retries with a smaller step */
-  p->lu_gamma = -1.0;
+  /* the drive's block and its coupling, with M's rho row (mrr, b) */
+  p->row[0] = p->mrr;
+  memcpy(p->row + 1, p->b, 2 * n * sizeof *p->row);
+  const int ret = trv_drive_coupling_setup(&p->dc, t, yv, fy, p->row);
+  if (ret != 0) return ret; /* 1: recoverable, CVODE retries with a smaller step */
   *jcur = SUNTRUE;
   return 0;
 }
@@ -256,24 +166,14 @@ int trv_prec_solve(double t, N_Vector yv, N_Vector fy, N_Vector rv, N_Vector zv,
     }
   }
   /* the drive: z_d = z_d0 + w z_v,rho, and its force on the rho equation */
-  const size_t i0 = 2 * nd, d = p->ndrive;
-  if (gamma != p->lu_gamma) drive_factor(p, gamma);
-  double w[MAXD];
-  memcpy(z + i0, r + i0, (p->ny - i0) * sizeof *z); /* work and dissipation: identity */
-  for (size_t i = 0; i < d; i++) {
-    z[i0 + i] += gamma * p->jdq[i] * rq[0];
-    w[i] = gamma * (gamma * p->jdq[i] + p->jdv[i]);
-  }
-  drive_solve(p, z + i0);
-  drive_solve(p, w);
-  for (size_t i = 0; i < d; i++) {
-    schur -= gamma * p->g[i] * w[i];
-    rhs += gamma * p->g[i] * z[i0 + i];
-  }
+  double ddiag, drhs;
+  trv_drive_coupling_begin(&p->dc, gamma, r, z, &ddiag, &drhs);
+  schur += ddiag;
+  rhs += drhs;
   const double zr = rhs / schur;
   z[nd] = zr;
   for (size_t i = 0; i < m; i++) z[nd + 1 + i] = p->x[i] - p->yv[i] * zr;
   for (size_t i = 0; i < nd; i++) z[i] = rq[i] + gamma * z[nd + i];
-  for (size_t i = 0; i < d; i++) z[i0 + i] += w[i] * zr;
+  trv_drive_coupling_end(&p->dc, zr, z);
   return 0;
 }
