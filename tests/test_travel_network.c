@@ -315,7 +315,7 @@ static void test_modal_damping_matches_1to1(void **state) {
       for (int p = 0; p < 3; p++) {
         const double rho = 0.2 * fmin(lc0, inst.rope.length - lc0) * (double)(p - 1);
         trv_modal *mo = NULL;
-        nm_modal *mn = NULL;
+        trv_modal_table *mn = NULL;
         assert_int_equal(trv_modal_build(&old, &inst, rho, rho, 1e-4, &mo, &err), LV_OK);
         assert_int_equal(nm_modal_build(&m, &inst, rho, rho, 1e-4, &mn, &err), LV_OK);
         assert_non_null(mo);
@@ -324,12 +324,12 @@ static void test_modal_damping_matches_1to1(void **state) {
           for (size_t i = 0; i < nd; i++) od[i] = urand(&seed);
           map_old_to_new(&m, n, od, qd);
           nm_deformation_rates(&m, qd, zd);
-          const double po = trv_modal_force(mo, rho, od + 1, NULL);
-          const double pn = nm_modal_force(mn, rho, zd, NULL);
+          const double po = trv_modal_table_force(mo, rho, od + 1, NULL);
+          const double pn = trv_modal_table_force(mn, rho, zd, NULL);
           assert_close(pn, po, 1e-6, 0.0);
         }
-        trv_modal_free(mo);
-        nm_modal_free(mn);
+        trv_modal_table_free(mo);
+        trv_modal_table_free(mn);
       }
       free(od);
       trv_mech_free(&old);

@@ -39,7 +39,7 @@ static lv_status lpm_create(const lv_installation *inst, const lv_travel_options
     trv_modal_travel_range(inst, &r0, &r1);
     if ((st = trv_mech_modal_init(&m->mech, inst, r0, r1, err)) == LV_OK) {
       lv_travel_modal_info mi;
-      trv_modal_get_info(m->mech.modal, &mi);
+      trv_modal_table_info(m->mech.modal, &mi);
       sum->modal_nodes = mi.nodes;
       sum->modal_interp_error = mi.max_interp_error;
     }

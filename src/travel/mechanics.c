@@ -74,7 +74,7 @@ lv_status trv_mech_init(trv_mech *m, const lv_installation *inst, int masses, do
 
 void trv_mech_free(trv_mech *m) {
   if (!m) return;
-  trv_modal_free(m->modal);
+  trv_modal_table_free(m->modal);
   m->modal = NULL;
   free(m->mem);
   m->mem = NULL;
@@ -82,7 +82,7 @@ void trv_mech_free(trv_mech *m) {
 
 lv_status trv_mech_modal_init(trv_mech *m, const lv_installation *inst, double rho_min,
                               double rho_max, lv_error *err) {
-  trv_modal_free(m->modal);
+  trv_modal_table_free(m->modal);
   m->modal = NULL;
   return trv_modal_build(m, inst, rho_min, rho_max, LV_TRAVEL_MODAL_TOL, &m->modal, err);
 }
@@ -206,7 +206,7 @@ int trv_mech_accel(trv_mech *m, const double *q, const double *qd, double tau, d
   m->modal_power = 0.0;
   if (m->modal) { /* on the elongations only: (M0 phi_k)_rho = 0 */
     memset(m->fmodal, 0, 2 * n * sizeof *m->fmodal);
-    m->modal_power = trv_modal_force(m->modal, rho, qd + 1, m->fmodal);
+    m->modal_power = trv_modal_table_force(m->modal, rho, qd + 1, m->fmodal);
     for (int k = 0; k < 2; k++)
       for (size_t j = 0; j < n; j++) m->side[k].fw[j] += m->fmodal[k * n + j];
     if (en) en->dissipation += m->modal_power;
@@ -332,7 +332,7 @@ void trv_mech_energy(const trv_mech *m, const double *q, const double *qd, trv_e
   }
   en->kinetic += 0.5 * m->m_sheave * rhod * rhod;
   en->dissipation += m->c_sheave * rhod * rhod;
-  if (m->modal) en->dissipation += trv_modal_force(m->modal, rho, qd + 1, NULL);
+  if (m->modal) en->dissipation += trv_modal_table_force(m->modal, rho, qd + 1, NULL);
 }
 
 /* The mass matrix at q in its bands (the preconditioner, precond.c): m_rr,

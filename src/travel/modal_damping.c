@@ -34,7 +34,6 @@
                              k is (omega_k / omega_{q+1})^2 per iteration */
 #define MAX_ITER 2000
 #define RES_TOL 1e-8      /* relative residual |K x - w^2 S x| / (w^2 |S x|) */
-#define MAX_NODES 65536
 
 double lv_travel_modal_excess(const lv_installation *inst, double omega, double delta,
                               double v_car, double v_cw) {
@@ -202,14 +201,22 @@ static lv_status eig_solve(eig_ctx *c, double rho, lv_error *err) {
   return LV_OK;
 }
 
-/* One position: the damped operators y_k = sqrt(c_k) z_k (nm x n2) and the
- * frequencies omega (rad/s, nm + 1 values when available). */
-static lv_status modal_point(eig_ctx *c, double rho, double *y, double *omega, lv_error *err) {
+/* One position as the table sees it (modal_table.h): the damped operators
+ * y_k = sqrt(c_k) z_k (nm x n2), the frequencies omega (rad/s), and the modes
+ * with |S x| for the error control. */
+static lv_status modal_point(void *cv, double rho, double *y, double *omega, double *xk,
+                             double *znorm, lv_error *err) {
+  eig_ctx *c = cv;
   set_position(c, rho);
   lv_status st = eig_solve(c, rho, err);
   if (st != LV_OK) return st;
   const size_t n = c->n, n2 = c->n2;
-  for (size_t k = 0; k < c->nm + (c->nm < c->q ? 1 : 0); k++) omega[k] = sqrt(fmax(c->theta[k], 0.0));
+  for (size_t k = 0; k < c->nm + (c->nm < c->q ? 1 : 0); k++) {
+    omega[k] = sqrt(fmax(c->theta[k], 0.0));
+    memcpy(xk + k * n2, c->X + k * n2, n2 * sizeof *xk);
+    apply_S(c, c->X + k * n2, c->Z);
+    znorm[k] = sqrt(dotn(c->Z, c->Z, n2));
+  }
   for (size_t k = 0; k < c->nm; k++) {
     const double *x = c->X + k * n2;
     double *z = y + k * n2;
@@ -222,117 +229,6 @@ static lv_status modal_point(eig_ctx *c, double rho, double *y, double *omega, l
   }
   return LV_OK;
 }
-
-/* Force error of the interpolated operator at a midpoint per unit modal
- * velocity of the midpoint's own modes 1..nm+1, relative to the mode's total
- * modal damping 2 zeta omega_k |z_k|. ya, yb: the nodes; ym: the midpoint. */
-static double midpoint_error(const eig_ctx *c, const double *ya, const double *yb,
-                             const double *ym, const double *om, double *f) {
-  const size_t n2 = c->n2, nm = c->nm;
-  const size_t kmax = nm + (nm < c->q ? 1 : 0);
-  double e = 0.0;
-  for (size_t k = 0; k < kmax; k++) {
-    const double *x = c->X + k * n2;
-    memset(f, 0, n2 * sizeof *f);
-    for (size_t j = 0; j < nm; j++) {
-      const double pa = 0.5 * dotn(ya + j * n2, x, n2), pb = 0.5 * dotn(yb + j * n2, x, n2);
-      const double pm = dotn(ym + j * n2, x, n2);
-      for (size_t i = 0; i < n2; i++)
-        f[i] += pa * ya[j * n2 + i] + pb * yb[j * n2 + i] - pm * ym[j * n2 + i];
-    }
-    double *z = c->Z; /* S x */
-    apply_S(c, x, z);
-    const double ref = 2.0 * c->inst->damping.modal_ratio * om[k] * sqrt(dotn(z, z, n2));
-    if (ref > 0.0) e = fmax(e, sqrt(dotn(f, f, n2)) / ref);
-  }
-  return e;
-}
-
-/* An interval in which two of the modes 1..nm+1 come closer (relative gap at
- * the midpoint) than twice their frequency change across the interval does
- * not resolve that near-crossing (docs/model-damping.md). */
-static bool near_crossing(size_t kmax, const double *oa, const double *ob, const double *om) {
-  double sweep = 0.0, gap = INFINITY;
-  for (size_t k = 0; k < kmax; k++) sweep = fmax(sweep, fabs(ob[k] - oa[k]) / om[k]);
-  for (size_t k = 0; k + 1 < kmax; k++) gap = fmin(gap, (om[k + 1] - om[k]) / om[k]);
-  return gap < 2.0 * sweep;
-}
-
-void trv_modal_free(trv_modal *md) {
-  if (!md) return;
-  free(md->rho);
-  free(md->y);
-  free(md);
-}
-
-/* The growing grid: nodes in increasing rho. */
-typedef struct {
-  eig_ctx *c;
-  trv_modal *md;
-  size_t cap, per, kw, kmax;
-  double *w;      /* frequencies per node (kw) */
-  double *stack;  /* one midpoint (per + kw) per bisection level */
-  double *f;      /* n2 scratch */
-  double h_min;
-  lv_error *err;
-} grid;
-
-static lv_status grid_push(grid *g, double rho, const double *y, const double *w) {
-  trv_modal *md = g->md;
-  if (md->nodes == g->cap) {
-    const size_t cap = g->cap ? 2 * g->cap : 64;
-    if (cap > MAX_NODES * 2)
-      return lv_error_set(g->err, LV_ERR_NUMERIC,
-                          "travel: modal damping table needs more than %d nodes", MAX_NODES);
-    double *r = realloc(md->rho, cap * sizeof *r);
-    if (r) md->rho = r;
-    double *yy = r ? realloc(md->y, cap * g->per * sizeof *yy) : NULL;
-    if (yy) md->y = yy;
-    double *ww = yy ? realloc(g->w, cap * g->kw * sizeof *ww) : NULL;
-    if (ww) g->w = ww;
-    if (!ww) return lv_error_set(g->err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
-    g->cap = cap;
-  }
-  md->rho[md->nodes] = rho;
-  memcpy(md->y + md->nodes * g->per, y, g->per * sizeof *y);
-  memcpy(g->w + md->nodes * g->kw, w, g->kw * sizeof *w);
-  md->nodes++;
-  return LV_OK;
-}
-
-/* The interval from the last node to (rb, yb, wb): bisected until the
- * midpoint error is below the tolerance; at the finest width an interval
- * across a near-crossing is accepted (counted), any other is an error. */
-static lv_status refine(grid *g, double rb, const double *yb, const double *wb, int depth) {
-  trv_modal *md = g->md;
-  const size_t per = g->per, kw = g->kw;
-  const size_t ia = md->nodes - 1;
-  const double ra = md->rho[ia], rm = 0.5 * (ra + rb);
-  double *ym = g->stack + (size_t)depth * (per + kw), *wm = ym + per;
-  lv_status st = modal_point(g->c, rm, ym, wm, g->err);
-  if (st != LV_OK) return st;
-  const double e = midpoint_error(g->c, md->y + ia * per, yb, ym, wm, g->f);
-  if (e <= md->tol) {
-    md->max_error = fmax(md->max_error, e);
-    return grid_push(g, rb, yb, wb);
-  }
-  if (rb - ra <= g->h_min) {
-    if (g->kmax > 1 && near_crossing(g->kmax, g->w + ia * kw, wb, wm)) {
-      md->n_cross++;
-      md->cross_error = fmax(md->cross_error, e);
-      return grid_push(g, rb, yb, wb);
-    }
-    return lv_error_set(g->err, LV_ERR_NUMERIC,
-                        "travel: modal damping table: error %.2e above %.1e at rho = %g m "
-                        "(interval %.2e m)",
-                        e, md->tol, rm, rb - ra);
-  }
-  if ((st = refine(g, rm, ym, wm, depth + 1)) != LV_OK) return st;
-  return refine(g, rb, yb, wb, depth + 1);
-}
-
-#define START_INTERVALS 16
-#define MAX_DEPTH 16 /* finest interval: the travel range / 2^20 (with the start grid) */
 
 lv_status trv_modal_build(trv_mech *m, const lv_installation *inst, double rho_min,
                           double rho_max, double tol, trv_modal **out, lv_error *err) {
@@ -348,23 +244,9 @@ lv_status trv_modal_build(trv_mech *m, const lv_installation *inst, double rho_m
   c.n2 = n2;
   c.nm = nm;
   c.q = nm + EXTRA_VECTORS < n2 ? nm + EXTRA_VECTORS : n2;
-  const size_t q = c.q, kw = nm + 1, per = nm * n2;
-  grid g;
-  memset(&g, 0, sizeof g);
-  g.c = &c;
-  g.per = per;
-  g.kw = kw;
-  g.kmax = nm + (nm < q ? 1 : 0);
-  g.err = err;
-  double *mem = calloc(3 * n2 + 4 * q * n2 + 2 * q * q + q + n2 + (MAX_DEPTH + 2) * (per + kw),
-                       sizeof *mem);
-  trv_modal *md = calloc(1, sizeof *md);
-  lv_status st = LV_OK;
-  if (!mem || !md) {
-    free(mem);
-    free(md);
-    return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
-  }
+  const size_t q = c.q;
+  double *mem = calloc(3 * n2 + 4 * q * n2 + 2 * q * q + q, sizeof *mem);
+  if (!mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
   double *p = mem;
   c.b = p; p += n2;
   c.td = p; p += n2;
@@ -375,96 +257,18 @@ lv_status trv_modal_build(trv_mech *m, const lv_installation *inst, double rho_m
   c.SY = p; p += q * n2;
   c.kr = p; p += q * q;
   c.sr = p; p += q * q;
-  c.theta = p; p += q;
-  g.f = p; p += n2;
-  g.stack = p; /* MAX_DEPTH + 1 levels, then the start grid's node */
-  double *yb = p + (MAX_DEPTH + 1) * (per + kw), *wb = yb + per;
-  md->n2 = n2;
-  md->nm = nm;
-  md->tol = tol;
-  g.md = md;
-  const bool single = !(rho_max > rho_min);
-  const double h0 = single ? 0.0 : (rho_max - rho_min) / START_INTERVALS;
-  g.h_min = h0 / (double)(1u << MAX_DEPTH) * 1.5;
-  if ((st = modal_point(&c, rho_min, yb, wb, err)) != LV_OK ||
-      (st = grid_push(&g, rho_min, yb, wb)) != LV_OK)
-    goto done;
-  for (int i = 1; !single && i <= START_INTERVALS; i++) {
-    const double rb = i == START_INTERVALS ? rho_max : rho_min + h0 * i;
-    if ((st = modal_point(&c, rb, yb, wb, err)) != LV_OK || (st = refine(&g, rb, yb, wb, 0)) != LV_OK)
-      goto done;
-  }
-  md->iterations = c.iters;
-done:
-  free(g.w);
+  c.theta = p;
+  const trv_modal_source src = {.ctx = &c,
+                                .nz = n2,
+                                .nm = nm,
+                                .kw = nm + 1,
+                                .kmax = nm + (nm < q ? 1 : 0),
+                                .zeta = inst->damping.modal_ratio,
+                                .point = modal_point};
+  lv_status st = trv_modal_table_build(&src, rho_min, rho_max, tol, out, err);
+  if (st == LV_OK) (*out)->iterations = c.iters;
   free(mem);
-  if (st != LV_OK) {
-    trv_modal_free(md);
-    return st;
-  }
-  *out = md;
-  return LV_OK;
-}
-
-/* Node index of the interval holding rho and the weight of its right node
- * (clamped to the table). */
-static size_t locate(const trv_modal *md, double rho, double *t) {
-  const size_t nn = md->nodes;
-  if (nn < 2 || rho <= md->rho[0]) {
-    *t = 0.0;
-    return 0;
-  }
-  if (rho >= md->rho[nn - 1]) {
-    *t = 1.0;
-    return nn - 2;
-  }
-  size_t lo = 0, hi = nn - 1; /* rho[lo] <= rho < rho[hi] */
-  while (hi - lo > 1) {
-    const size_t mid = (lo + hi) / 2;
-    if (md->rho[mid] <= rho) lo = mid;
-    else hi = mid;
-  }
-  *t = (rho - md->rho[lo]) / (md->rho[hi] - md->rho[lo]);
-  return lo;
-}
-
-double trv_modal_force(const trv_modal *md, double rho, const double *v, double *f) {
-  const size_t n2 = md->n2, nm = md->nm, per = nm * n2;
-  double t;
-  const size_t i = locate(md, rho, &t);
-  double power = 0.0;
-  for (int side = 0; side < 2; side++) {
-    const double wgt = side ? t : 1.0 - t;
-    if (wgt == 0.0) continue;
-    const double *y = md->y + (i + (size_t)side) * per;
-    for (size_t k = 0; k < nm; k++) {
-      const double *yk = y + k * n2;
-      const double a = dotn(yk, v, n2);
-      power += wgt * a * a;
-      if (f) {
-        const double s = wgt * a;
-        for (size_t j = 0; j < n2; j++) f[j] -= s * yk[j];
-      }
-    }
-  }
-  return power;
-}
-
-void trv_modal_get_info(const trv_modal *md, lv_travel_modal_info *info) {
-  memset(info, 0, sizeof *info);
-  if (!md) return;
-  info->nodes = md->nodes;
-  info->modes = md->nm;
-  info->rho_min = md->rho[0];
-  info->rho_max = md->rho[md->nodes - 1];
-  info->max_interp_error = md->max_error;
-  info->crossing_intervals = md->n_cross;
-  info->crossing_error = md->cross_error;
-  info->iterations = md->iterations;
-  info->min_interval = INFINITY;
-  for (size_t i = 0; i + 1 < md->nodes; i++)
-    info->min_interval = fmin(info->min_interval, md->rho[i + 1] - md->rho[i]);
-  if (md->nodes < 2) info->min_interval = 0.0;
+  return st;
 }
 
 void trv_modal_travel_range(const lv_installation *inst, double *rho_min, double *rho_max) {
@@ -488,7 +292,7 @@ lv_status lv_travel_modal_damping_info(const lv_installation *inst, int masses,
   double r0, r1;
   trv_modal_travel_range(inst, &r0, &r1);
   st = trv_mech_modal_init(&m, inst, r0, r1, err);
-  if (st == LV_OK) trv_modal_get_info(m.modal, info);
+  if (st == LV_OK) trv_modal_table_info(m.modal, info);
   trv_mech_free(&m);
   return st;
 }

@@ -135,7 +135,7 @@ lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity,
 
 void nm_free(nm_mech *m) {
   if (!m) return;
-  nm_modal_free(m->modal);
+  trv_modal_table_free(m->modal);
   m->modal = NULL;
   free(m->mem);
   m->mem = NULL;
@@ -422,7 +422,7 @@ int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, do
   if (m->modal) { /* on the deformation only; its W_n part acts on the coordinates */
     nm_deformation_rates(m, qd, m->zd);
     memset(m->fz, 0, m->nz * sizeof *m->fz);
-    m->modal_power = nm_modal_force(m->modal, q[m->sheave], m->zd, m->fz);
+    m->modal_power = trv_modal_table_force(m->modal, q[m->sheave], m->zd, m->fz);
     for (size_t k = 0; k < m->ns; k++) {
       const nm_span *s = &m->span[k];
       wn_force(s, m->fz[k * s->ne + s->ne - 1], r);
@@ -477,7 +477,7 @@ void nm_energy_at(nm_mech *m, const double *q, const double *qd, nm_energy *en) 
   }
   if (m->modal) {
     nm_deformation_rates(m, qd, m->zd);
-    en->dissipation += nm_modal_force(m->modal, q[m->sheave], m->zd, NULL);
+    en->dissipation += trv_modal_table_force(m->modal, q[m->sheave], m->zd, NULL);
   }
 }
 

@@ -30,6 +30,7 @@
 #include "liftvib/network.h"
 #include "liftvib/status.h"
 #include "liftvib/travel.h"
+#include "modal_table.h"
 
 #define NM_MAXC LV_NETWORK_MAX_COORDS
 
@@ -71,13 +72,13 @@ typedef struct {
   char names[NM_MAXC][48];
   double *mem;
   /* modal damping (netmech_modal.c), NULL: point dampers only */
-  struct nm_modal *modal;
+  trv_modal_table *modal;
   size_t nz;            /* deformation coordinates: per span W_1..W_n */
   double *zd, *fz;      /* nz scratch: their rates and the modal force */
   double modal_power;   /* W, of the last nm_accel */
 } nm_mech;
 
-typedef struct nm_modal nm_modal;
+
 
 /* Energies and dissipation at one state. */
 typedef struct {
@@ -138,17 +139,13 @@ void nm_mass_apply(const nm_mech *m, const double *x, double *y);
 void nm_deformation_rates(const nm_mech *m, const double *qd, double *zd);
 void nm_deformation_force(const nm_mech *m, const double *fz, double *f);
 
-/* Modal damping (netmech_modal.c): the table over the sheave position
- * rho in [rho_min, rho_max] (one position when rho_max <= rho_min) with
- * midpoint error <= tol; *out stays NULL when no mode gets any. nm_init'ed
- * m is used as scratch (call before a simulation). */
+/* Modal damping (netmech_modal.c): the table (modal_table.h) over the sheave
+ * position rho in [rho_min, rho_max] (one position when rho_max <= rho_min)
+ * with midpoint error <= tol, on the deformation rates (nm_deformation_rates);
+ * *out stays NULL when no mode gets any. nm_init'ed m is used as scratch
+ * (call before a simulation). */
 lv_status nm_modal_build(nm_mech *m, const lv_installation *inst, double rho_min,
-                         double rho_max, double tol, nm_modal **out, lv_error *err);
-void nm_modal_free(nm_modal *md);
-/* Adds the modal force at rho for the deformation rates zd to fz (may be
- * NULL) and returns its power (W, >= 0). */
-double nm_modal_force(const nm_modal *md, double rho, const double *zd, double *fz);
-void nm_modal_get_info(const nm_modal *md, lv_travel_modal_info *info);
+                         double rho_max, double tol, trv_modal_table **out, lv_error *err);
 
 /* The structured Newton matrix for BDF (netmech_newton.c): set up at the
  * state q (copies the mass blocks), then solves

@@ -27,21 +27,12 @@
 #include <string.h>
 
 #include "liftvib/travel.h"
+#include "modal_table.h"
 #include "netmech.h"
 
 #define EXTRA_VECTORS 6
 #define MAX_ITER 2000
 #define RES_TOL 1e-8
-#define MAX_NODES 65536
-#define START_INTERVALS 16
-#define MAX_DEPTH 16
-
-struct nm_modal {
-  size_t nz, nm, nodes;
-  double *rho, *y; /* [node][k][nz] */
-  double tol, max_error, cross_error;
-  size_t n_cross, iterations;
-};
 
 /* The stationary problem at one position. */
 typedef struct {
@@ -231,12 +222,21 @@ static double point_share(eig_ctx *c, const double *w) {
   return s;
 }
 
-static lv_status modal_point(eig_ctx *c, double rho, double *y, double *omega, lv_error *err) {
+/* The table's view of one position (modal_table.h): the damped operators,
+ * the frequencies, and the modes with |S x| for the error control. */
+static lv_status modal_point(void *ctxv, double rho, double *y, double *omega, double *xk,
+                             double *znorm, lv_error *err) {
+  eig_ctx *c = ctxv;
   set_position(c, rho);
   lv_status st = eig_solve(c, rho, err);
   if (st != LV_OK) return st;
   const size_t nz = c->nz, kw = c->nm + (c->nm < c->q ? 1 : 0);
-  for (size_t k = 0; k < kw; k++) omega[k] = sqrt(fmax(c->theta[k], 0.0));
+  for (size_t k = 0; k < kw; k++) {
+    omega[k] = sqrt(fmax(c->theta[k], 0.0));
+    memcpy(xk + k * nz, c->X + k * nz, nz * sizeof *xk);
+    apply_S(c, c->X + k * nz, c->Z);
+    znorm[k] = sqrt(dotn(c->Z, c->Z, nz));
+  }
   for (size_t k = 0; k < c->nm; k++) {
     const double *x = c->X + k * nz;
     const double ck =
@@ -247,100 +247,6 @@ static lv_status modal_point(eig_ctx *c, double rho, double *y, double *omega, l
     for (size_t i = 0; i < nz; i++) z[i] *= sc;
   }
   return LV_OK;
-}
-
-/* Force error of the interpolated operator at a midpoint per unit modal
- * velocity of the midpoint's modes 1..nm+1, relative to 2 zeta omega_k |z_k|. */
-static double midpoint_error(eig_ctx *c, const double *ya, const double *yb, const double *ym,
-                             const double *om, double *f) {
-  const size_t nz = c->nz, nm = c->nm, kmax = nm + (nm < c->q ? 1 : 0);
-  double e = 0.0;
-  for (size_t k = 0; k < kmax; k++) {
-    const double *x = c->X + k * nz;
-    memset(f, 0, nz * sizeof *f);
-    for (size_t j = 0; j < nm; j++) {
-      const double pa = 0.5 * dotn(ya + j * nz, x, nz), pb = 0.5 * dotn(yb + j * nz, x, nz);
-      const double pm = dotn(ym + j * nz, x, nz);
-      for (size_t i = 0; i < nz; i++)
-        f[i] += pa * ya[j * nz + i] + pb * yb[j * nz + i] - pm * ym[j * nz + i];
-    }
-    apply_S(c, x, c->Z);
-    const double ref = 2.0 * c->inst->damping.modal_ratio * om[k] * sqrt(dotn(c->Z, c->Z, nz));
-    if (ref > 0.0) e = fmax(e, sqrt(dotn(f, f, nz)) / ref);
-  }
-  return e;
-}
-
-static bool near_crossing(size_t kmax, const double *oa, const double *ob, const double *om) {
-  double sweep = 0.0, gap = INFINITY;
-  for (size_t k = 0; k < kmax; k++) sweep = fmax(sweep, fabs(ob[k] - oa[k]) / om[k]);
-  for (size_t k = 0; k + 1 < kmax; k++) gap = fmin(gap, (om[k + 1] - om[k]) / om[k]);
-  return gap < 2.0 * sweep;
-}
-
-void nm_modal_free(nm_modal *md) {
-  if (!md) return;
-  free(md->rho);
-  free(md->y);
-  free(md);
-}
-
-typedef struct {
-  eig_ctx *c;
-  nm_modal *md;
-  size_t cap, per, kw, kmax;
-  double *w, *stack, *f, h_min;
-  lv_error *err;
-} grid;
-
-static lv_status grid_push(grid *g, double rho, const double *y, const double *w) {
-  nm_modal *md = g->md;
-  if (md->nodes == g->cap) {
-    const size_t cap = g->cap ? 2 * g->cap : 64;
-    if (cap > MAX_NODES * 2)
-      return lv_error_set(g->err, LV_ERR_NUMERIC,
-                          "travel: modal damping table needs more than %d nodes", MAX_NODES);
-    double *r = realloc(md->rho, cap * sizeof *r);
-    if (r) md->rho = r;
-    double *yy = r ? realloc(md->y, cap * g->per * sizeof *yy) : NULL;
-    if (yy) md->y = yy;
-    double *ww = yy ? realloc(g->w, cap * g->kw * sizeof *ww) : NULL;
-    if (ww) g->w = ww;
-    if (!ww) return lv_error_set(g->err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
-    g->cap = cap;
-  }
-  md->rho[md->nodes] = rho;
-  memcpy(md->y + md->nodes * g->per, y, g->per * sizeof *y);
-  memcpy(g->w + md->nodes * g->kw, w, g->kw * sizeof *w);
-  md->nodes++;
-  return LV_OK;
-}
-
-static lv_status refine(grid *g, double rb, const double *yb, const double *wb, int depth) {
-  nm_modal *md = g->md;
-  const size_t per = g->per, kw = g->kw, ia = md->nodes - 1;
-  const double ra = md->rho[ia], rm = 0.5 * (ra + rb);
-  double *ym = g->stack + (size_t)depth * (per + kw), *wm = ym + per;
-  lv_status st = modal_point(g->c, rm, ym, wm, g->err);
-  if (st != LV_OK) return st;
-  const double e = midpoint_error(g->c, md->y + ia * per, yb, ym, wm, g->f);
-  if (e <= md->tol) {
-    md->max_error = fmax(md->max_error, e);
-    return grid_push(g, rb, yb, wb);
-  }
-  if (rb - ra <= g->h_min || depth >= MAX_DEPTH) {
-    if (g->kmax > 1 && near_crossing(g->kmax, g->w + ia * kw, wb, wm)) {
-      md->n_cross++;
-      md->cross_error = fmax(md->cross_error, e);
-      return grid_push(g, rb, yb, wb);
-    }
-    return lv_error_set(g->err, LV_ERR_NUMERIC,
-                        "travel: modal damping table: error %.2e above %.1e at rho = %g m "
-                        "(interval %.2e m)",
-                        e, md->tol, rm, rb - ra);
-  }
-  if ((st = refine(g, rm, ym, wm, depth + 1)) != LV_OK) return st;
-  return refine(g, rb, yb, wb, depth + 1);
 }
 
 /* The coordinates per unit span elongation with the sheave held (G's
@@ -372,7 +278,7 @@ static lv_status elongation_map(const nm_mech *m, double *ginv, lv_error *err) {
 }
 
 lv_status nm_modal_build(nm_mech *m, const lv_installation *inst, double rho_min,
-                         double rho_max, double tol, nm_modal **out, lv_error *err) {
+                         double rho_max, double tol, trv_modal_table **out, lv_error *err) {
   *out = NULL;
   size_t nz = 0;
   for (size_t k = 0; k < m->ns; k++) nz += m->span[k].ne;
@@ -389,23 +295,9 @@ lv_status nm_modal_build(nm_mech *m, const lv_installation *inst, double rho_min
   lv_status st = nm_rigid_mode(m, c.R, err);
   if (st == LV_OK) st = elongation_map(m, c.ginv, err);
   if (st != LV_OK) return st;
-  const size_t q = c.q, kw = nm + 1, per = nm * nz;
-  grid g;
-  memset(&g, 0, sizeof g);
-  g.c = &c;
-  g.per = per;
-  g.kw = kw;
-  g.kmax = nm + (nm < q ? 1 : 0);
-  g.err = err;
-  double *mem = calloc(3 * c.nd + nz + 4 * q * nz + 2 * q * q + q + nz +
-                           (MAX_DEPTH + 2) * (per + kw),
-                       sizeof *mem);
-  nm_modal *md = calloc(1, sizeof *md);
-  if (!mem || !md) {
-    free(mem);
-    free(md);
-    return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
-  }
+  const size_t q = c.q;
+  double *mem = calloc(3 * c.nd + nz + 4 * q * nz + 2 * q * q + q, sizeof *mem);
+  if (!mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
   double *p = mem;
   c.qs = p; p += c.nd;
   c.tq = p; p += c.nd;
@@ -417,90 +309,16 @@ lv_status nm_modal_build(nm_mech *m, const lv_installation *inst, double rho_min
   c.SY = p; p += q * nz;
   c.kr = p; p += q * q;
   c.sr = p; p += q * q;
-  c.theta = p; p += q;
-  g.f = p; p += nz;
-  g.stack = p;
-  double *yb = p + (MAX_DEPTH + 1) * (per + kw), *wb = yb + per;
-  md->nz = nz;
-  md->nm = nm;
-  md->tol = tol;
-  g.md = md;
-  const bool single = !(rho_max > rho_min);
-  const double h0 = single ? 0.0 : (rho_max - rho_min) / START_INTERVALS;
-  g.h_min = h0 / (double)(1u << MAX_DEPTH) * 1.5;
-  if ((st = modal_point(&c, rho_min, yb, wb, err)) != LV_OK ||
-      (st = grid_push(&g, rho_min, yb, wb)) != LV_OK)
-    goto done;
-  for (int i = 1; !single && i <= START_INTERVALS; i++) {
-    const double rb = i == START_INTERVALS ? rho_max : rho_min + h0 * i;
-    if ((st = modal_point(&c, rb, yb, wb, err)) != LV_OK ||
-        (st = refine(&g, rb, yb, wb, 0)) != LV_OK)
-      goto done;
-  }
-  md->iterations = c.iters;
-done:
-  free(g.w);
+  c.theta = p;
+  const trv_modal_source src = {.ctx = &c,
+                                .nz = nz,
+                                .nm = nm,
+                                .kw = nm + 1,
+                                .kmax = nm + (nm < q ? 1 : 0),
+                                .zeta = inst->damping.modal_ratio,
+                                .point = modal_point};
+  st = trv_modal_table_build(&src, rho_min, rho_max, tol, out, err);
+  if (st == LV_OK) (*out)->iterations = c.iters;
   free(mem);
-  if (st != LV_OK) {
-    nm_modal_free(md);
-    return st;
-  }
-  *out = md;
-  return LV_OK;
-}
-
-static size_t locate(const nm_modal *md, double rho, double *t) {
-  const size_t nn = md->nodes;
-  if (nn < 2 || rho <= md->rho[0]) {
-    *t = 0.0;
-    return 0;
-  }
-  if (rho >= md->rho[nn - 1]) {
-    *t = 1.0;
-    return nn - 2;
-  }
-  size_t lo = 0, hi = nn - 1;
-  while (hi - lo > 1) {
-    const size_t mid = (lo + hi) / 2;
-    if (md->rho[mid] <= rho) lo = mid;
-    else hi = mid;
-  }
-  *t = (rho - md->rho[lo]) / (md->rho[hi] - md->rho[lo]);
-  return lo;
-}
-
-double nm_modal_force(const nm_modal *md, double rho, const double *zd, double *fz) {
-  const size_t nz = md->nz, nm = md->nm, per = nm * nz;
-  double t, power = 0.0;
-  const size_t i = locate(md, rho, &t);
-  for (int side = 0; side < 2; side++) {
-    const double wgt = side ? t : 1.0 - t;
-    if (wgt == 0.0) continue;
-    const double *y = md->y + (i + (size_t)side) * per;
-    for (size_t k = 0; k < nm; k++) {
-      const double *yk = y + k * nz, a = dotn(yk, zd, nz);
-      power += wgt * a * a;
-      if (fz) {
-        const double s = wgt * a;
-        for (size_t j = 0; j < nz; j++) fz[j] -= s * yk[j];
-      }
-    }
-  }
-  return power;
-}
-
-void nm_modal_get_info(const nm_modal *md, lv_travel_modal_info *info) {
-  memset(info, 0, sizeof *info);
-  if (!md) return;
-  info->nodes = md->nodes;
-  info->modes = md->nm;
-  info->rho_min = md->rho[0];
-  info->rho_max = md->rho[md->nodes - 1];
-  info->max_interp_error = md->max_error;
-  info->crossing_intervals = md->n_cross;
-  info->crossing_error = md->cross_error;
-  info->iterations = md->iterations;
-  info->min_interval = md->nodes < 2 ? 0.0 : (double)INFINITY;
-  for (size_t i = 0; i + 1 < md->nodes; i++)
-    info->min_interval = fmin(info->min_interval, md->rho[i + 1] - md->rho[i]);
+  return st;
 }

@@ -147,7 +147,7 @@ static lv_status net_create(const lv_installation *inst, const lv_travel_options
   if (st != LV_OK) return st;
   if (m->mech.modal) {
     lv_travel_modal_info mi;
-    nm_modal_get_info(m->mech.modal, &mi);
+    trv_modal_table_info(m->mech.modal, &mi);
     sum->modal_nodes = mi.nodes;
     sum->modal_interp_error = mi.max_interp_error;
   }

@@ -30,8 +30,7 @@
 
 struct trv_prec {
   trv_mech *mech;
-  trv_system sys; /* the runner's right-hand side */
-  size_t n, nd, ndrive, ny;
+  size_t n, nd;
   /* at set-up: mass matrix bands (side-major, 2 n each), stiffness EA/(l h) per side */
   double mrr, *b, *td, *to, kst[2], damper[2], kappa[2], c_sheave;
   trv_drive_coupling dc; /* the drive's block and its coupling to rho */
@@ -44,11 +43,8 @@ trv_prec *trv_prec_create(trv_mech *mech, const trv_system *sys) {
   trv_prec *p = calloc(1, sizeof *p);
   if (!p) return NULL;
   p->mech = mech;
-  p->sys = *sys;
   p->n = mech->n;
   p->nd = sys->nd;
-  p->ndrive = sys->ndrive;
-  p->ny = sys->ny;
   const size_t m = 2 * p->n;
   p->mem = calloc(11 * m + 1, sizeof *p->mem);
   if (!p->mem || trv_drive_coupling_init(&p->dc, sys, 0) != 0) {

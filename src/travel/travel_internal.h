@@ -18,6 +18,7 @@
 #include "liftvib/model.h"
 #include "liftvib/status.h"
 #include "liftvib/travel.h"
+#include "modal_table.h"
 #include "runner.h"
 
 /* One rope side: the unstretched length is l = l0 - kappa * rho; the
@@ -38,16 +39,9 @@ typedef struct {
   double *b, *td, *to, *fw, *cw, *kw, *dtw, *dv, *dtv, *pv, *x, *y, *cp;
 } trv_side;
 
-/* Table of the modal damping over the travel (modal_damping.c). */
-typedef struct {
-  size_t n2;            /* elongation unknowns of both sides, 2 n */
-  size_t nm;            /* damped modes */
-  size_t nodes;         /* adaptive grid in rho */
-  double *rho;          /* m, increasing */
-  double *y;            /* [node][k][n2]: sqrt(c_k) (M0 phi_k)_w */
-  double tol, max_error, cross_error;
-  size_t n_cross, iterations;
-} trv_modal;
+/* Table of the modal damping over the travel (modal_damping.c builds it on
+ * the shared adaptive table, modal_table.h). */
+typedef trv_modal_table trv_modal;
 
 typedef struct {
   trv_side side[2]; /* 0 car, 1 counterweight */
@@ -104,11 +98,8 @@ void trv_mech_energy(const trv_mech *m, const double *q, const double *qd, trv_e
  * midpoint error <= tol. *out stays NULL when no mode gets any (zeta = 0). */
 lv_status trv_modal_build(trv_mech *m, const lv_installation *inst, double rho_min,
                           double rho_max, double tol, trv_modal **out, lv_error *err);
-void trv_modal_free(trv_modal *md);
-/* Adds the modal damping force at rho for the elongation velocities v (2 n)
- * to f (may be NULL) and returns its power v' C v (W, >= 0). */
-double trv_modal_force(const trv_modal *md, double rho, const double *v, double *f);
-void trv_modal_get_info(const trv_modal *md, lv_travel_modal_info *info);
+/* The force and the table's description: trv_modal_table_force (on the
+ * elongation velocities, 2 n values) and trv_modal_table_info. */
 /* The rho range of the table: the travel of inst plus a margin. */
 void trv_modal_travel_range(const lv_installation *inst, double *rho_min, double *rho_max);
 /* Builds m->modal over [rho_min, rho_max] with LV_TRAVEL_MODAL_TOL. */
