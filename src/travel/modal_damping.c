@@ -22,18 +22,16 @@
  * damped set, so modes need no tracking). An interval is bisected while the
  * error at its midpoint is above the tolerance (near-crossings excepted, see
  * below and the doc). */
-#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "liftvib/travel.h"
+#include "subspace.h"
 #include "travel_internal.h"
 
 #define EXTRA_VECTORS 6   /* subspace beyond the damped modes: convergence ratio of mode
                              k is (omega_k / omega_{q+1})^2 per iteration */
-#define MAX_ITER 2000
-#define RES_TOL 1e-8      /* relative residual |K x - w^2 S x| / (w^2 |S x|) */
 
 double lv_travel_modal_excess(const lv_installation *inst, double omega, double delta,
                               double v_car, double v_cw) {
@@ -53,12 +51,9 @@ size_t lv_travel_modal_count(const lv_installation *inst, size_t available) {
 typedef struct {
   trv_mech *m;
   const lv_installation *inst;
-  size_t n, n2, nm, q;
+  size_t n, n2, nm;
   double mrr, *b, *td, *to, lh_ea[2]; /* l h / EA per side */
-  /* subspace: X, Y, SX (q x n2 each), Ritz problem */
-  double *X, *Y, *Z, *SY, *kr, *sr, *theta, *theta_old;
-  bool warm;
-  size_t iters;
+  trv_subspace sp;              /* the lowest modes at the current position */
 } eig_ctx;
 
 static void apply_S(const eig_ctx *c, const double *x, double *y) {
@@ -111,6 +106,11 @@ static void apply_K(const eig_ctx *c, const double *x, double *y) {
   }
 }
 
+/* The operators as the subspace iteration calls them. */
+static void sub_apply_S(void *c, const double *x, double *y) { apply_S(c, x, y); }
+static void sub_solve_K(void *c, const double *x, double *y) { solve_K(c, x, y); }
+static void sub_apply_K(void *c, const double *x, double *y) { apply_K(c, x, y); }
+
 static double dotn(const double *x, const double *y, size_t n) {
   double s = 0.0;
   for (size_t i = 0; i < n; i++) s += x[i] * y[i];
@@ -120,7 +120,7 @@ static double dotn(const double *x, const double *y, size_t n) {
 /* Operators at rho from the mechanics' own mass bands at w = 0, rest. */
 static void set_position(eig_ctx *c, double rho) {
   trv_mech *m = c->m;
-  double *q0 = c->SY; /* ndof = n2 + 1 <= q n2 scratch */
+  double *q0 = c->sp.SY; /* ndof = n2 + 1 <= q n2 scratch */
   memset(q0, 0, (c->n2 + 1) * sizeof *q0);
   q0[0] = rho;
   trv_mech_mass_bands(m, q0, &c->mrr, c->b, c->td, c->to);
@@ -130,76 +130,6 @@ static void set_position(eig_ctx *c, double rho) {
   }
 }
 
-/* The lowest q modes at the current position into X (S-orthonormal) and
- * theta (omega^2, ascending). */
-static lv_status eig_solve(eig_ctx *c, double rho, lv_error *err) {
-  const size_t n2 = c->n2, q = c->q, kmax = c->nm + (c->nm < q ? 1 : 0);
-  if (!c->warm) { /* deterministic pseudo-random start (any start without a gap converges) */
-    unsigned long long r = 0x9E3779B97F4A7C15ull;
-    for (size_t i = 0; i < q * n2; i++) {
-      r = r * 6364136223846793005ull + 1442695040888963407ull;
-      c->X[i] = (double)(r >> 11) / 9007199254740992.0 - 0.5;
-    }
-  }
-  for (size_t it = 0; it < MAX_ITER; it++) {
-    c->iters++;
-    for (size_t k = 0; k < q; k++) {
-      apply_S(c, c->X + k * n2, c->Z + k * n2);
-      solve_K(c, c->Z + k * n2, c->Y + k * n2);
-    }
-    for (size_t k = 0; k < q; k++) apply_S(c, c->Y + k * n2, c->SY + k * n2);
-    /* Rayleigh-Ritz: K Y = S X = Z, so Y^T K Y = Y^T Z */
-    for (size_t a = 0; a < q; a++)
-      for (size_t bb = a; bb < q; bb++) {
-        const double kab = 0.5 * (dotn(c->Y + a * n2, c->Z + bb * n2, n2) +
-                                  dotn(c->Y + bb * n2, c->Z + a * n2, n2));
-        const double sab = 0.5 * (dotn(c->Y + a * n2, c->SY + bb * n2, n2) +
-                                  dotn(c->Y + bb * n2, c->SY + a * n2, n2));
-        c->kr[a * q + bb] = c->kr[bb * q + a] = kab;
-        c->sr[a * q + bb] = c->sr[bb * q + a] = sab;
-      }
-    lapack_int info = LAPACKE_dsygv(LAPACK_ROW_MAJOR, 1, 'V', 'U', (lapack_int)q, c->kr,
-                                    (lapack_int)q, c->sr, (lapack_int)q, c->theta);
-    if (info != 0)
-      return lv_error_set(err, LV_ERR_NUMERIC,
-                          "travel: modal damping: Ritz problem failed at rho = %g m (LAPACK %d)",
-                          rho, (int)info);
-    /* X = Y V (V in the columns of kr) */
-    for (size_t k = 0; k < q; k++) {
-      double *x = c->X + k * n2;
-      memset(x, 0, n2 * sizeof *x);
-      for (size_t a = 0; a < q; a++) {
-        const double v = c->kr[a * q + k];
-        const double *y = c->Y + a * n2;
-        for (size_t i = 0; i < n2; i++) x[i] += v * y[i];
-      }
-    }
-    /* converged when the residuals of the damped modes and the first
-     * undamped one are small (the Ritz values converge twice as fast as the
-     * vectors, so they are no criterion) */
-    double res = 0.0;
-    for (size_t k = 0; k < kmax; k++) {
-      double *kx = c->Z, *sx = c->SY; /* scratch: rows 0 (recomputed next iteration) */
-      apply_K(c, c->X + k * n2, kx);
-      apply_S(c, c->X + k * n2, sx);
-      double r = 0.0, sn = 0.0;
-      for (size_t i = 0; i < n2; i++) {
-        const double d = kx[i] - c->theta[k] * sx[i];
-        r += d * d;
-        sn += sx[i] * sx[i];
-      }
-      res = fmax(res, sqrt(r) / (c->theta[k] * sqrt(sn)));
-    }
-    if (res <= RES_TOL) break;
-    if (it + 1 == MAX_ITER)
-      return lv_error_set(err, LV_ERR_NUMERIC,
-                          "travel: modal damping: modes not converged at rho = %g m "
-                          "(residual %.2e after %d iterations)",
-                          rho, res, MAX_ITER);
-  }
-  c->warm = true;
-  return LV_OK;
-}
 
 /* One position as the table sees it (modal_table.h): the damped operators
  * y_k = sqrt(c_k) z_k (nm x n2), the frequencies omega (rad/s), and the modes
@@ -208,17 +138,17 @@ static lv_status modal_point(void *cv, double rho, double *y, double *omega, dou
                              double *znorm, lv_error *err) {
   eig_ctx *c = cv;
   set_position(c, rho);
-  lv_status st = eig_solve(c, rho, err);
+  lv_status st = trv_subspace_solve(&c->sp, rho, err);
   if (st != LV_OK) return st;
   const size_t n = c->n, n2 = c->n2;
-  for (size_t k = 0; k < c->nm + (c->nm < c->q ? 1 : 0); k++) {
-    omega[k] = sqrt(fmax(c->theta[k], 0.0));
-    memcpy(xk + k * n2, c->X + k * n2, n2 * sizeof *xk);
-    apply_S(c, c->X + k * n2, c->Z);
-    znorm[k] = sqrt(dotn(c->Z, c->Z, n2));
+  for (size_t k = 0; k < c->nm + (c->nm < c->sp.q ? 1 : 0); k++) {
+    omega[k] = sqrt(fmax(c->sp.theta[k], 0.0));
+    memcpy(xk + k * n2, c->sp.X + k * n2, n2 * sizeof *xk);
+    apply_S(c, c->sp.X + k * n2, c->sp.Z);
+    znorm[k] = sqrt(dotn(c->sp.Z, c->sp.Z, n2));
   }
   for (size_t k = 0; k < c->nm; k++) {
-    const double *x = c->X + k * n2;
+    const double *x = c->sp.X + k * n2;
     double *z = y + k * n2;
     apply_S(c, x, z);
     const double delta = -dotn(c->b, x, n2) / c->mrr; /* rho part of the full mode */
@@ -243,21 +173,19 @@ lv_status trv_modal_build(trv_mech *m, const lv_installation *inst, double rho_m
   c.n = n;
   c.n2 = n2;
   c.nm = nm;
-  c.q = nm + EXTRA_VECTORS < n2 ? nm + EXTRA_VECTORS : n2;
-  const size_t q = c.q;
-  double *mem = calloc(3 * n2 + 4 * q * n2 + 2 * q * q + q, sizeof *mem);
-  if (!mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
-  double *p = mem;
-  c.b = p; p += n2;
-  c.td = p; p += n2;
-  c.to = p; p += n2;
-  c.X = p; p += q * n2;
-  c.Y = p; p += q * n2;
-  c.Z = p; p += q * n2;
-  c.SY = p; p += q * n2;
-  c.kr = p; p += q * q;
-  c.sr = p; p += q * q;
-  c.theta = p;
+  const size_t q = nm + EXTRA_VECTORS < n2 ? nm + EXTRA_VECTORS : n2;
+  double *mem = calloc(3 * n2, sizeof *mem);
+  if (!mem || trv_subspace_alloc(&c.sp, n2, q, nm + (nm < q ? 1 : 0)) != 0) {
+    free(mem);
+    return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
+  }
+  c.sp.ctx = &c;
+  c.sp.apply_S = sub_apply_S;
+  c.sp.solve_K = sub_solve_K;
+  c.sp.apply_K = sub_apply_K;
+  c.b = mem;
+  c.td = mem + n2;
+  c.to = mem + 2 * n2;
   const trv_modal_source src = {.ctx = &c,
                                 .nz = n2,
                                 .nm = nm,
@@ -266,7 +194,8 @@ lv_status trv_modal_build(trv_mech *m, const lv_installation *inst, double rho_m
                                 .zeta = inst->damping.modal_ratio,
                                 .point = modal_point};
   lv_status st = trv_modal_table_build(&src, rho_min, rho_max, tol, out, err);
-  if (st == LV_OK) (*out)->iterations = c.iters;
+  if (st == LV_OK) (*out)->iterations = c.sp.iters;
+  trv_subspace_free(&c.sp);
   free(mem);
   return st;
 }

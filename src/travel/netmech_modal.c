@@ -28,27 +28,32 @@
 
 #include "liftvib/travel.h"
 #include "modal_table.h"
+#include "subspace.h"
 #include "netmech.h"
 
 #define EXTRA_VECTORS 6
-#define MAX_ITER 2000
-#define RES_TOL 1e-8
 
 /* The stationary problem at one position. */
 typedef struct {
   nm_mech *m;
   const lv_installation *inst;
-  size_t nz, nm, q, nd;
+  size_t nz, nm, nd;
   double R[NM_MAXC];            /* rigid mode (coordinates) */
   double ginv[NM_MAXC * LV_NETWORK_MAX_SPANS]; /* coordinates per unit span elongation */
   double lh_ea[LV_NETWORK_MAX_SPANS];
   double *qs, *tq, *tm;         /* nd: the rigid state at rho, scratch */
   double *mr;                   /* nz: G' M R */
   double mrr;                   /* R' M R */
-  double *X, *Y, *Z, *SY, *kr, *sr, *theta;
-  bool warm;
-  size_t iters;
+  trv_subspace sp;              /* the lowest modes at the current position */
 } eig_ctx;
+
+static void apply_S(eig_ctx *c, const double *x, double *y);
+static void solve_K(const eig_ctx *c, const double *x, double *y);
+static void apply_K(const eig_ctx *c, const double *x, double *y);
+/* The operators as the subspace iteration calls them. */
+static void sub_apply_S(void *c, const double *x, double *y) { apply_S(c, x, y); }
+static void sub_solve_K(void *c, const double *x, double *y) { solve_K(c, x, y); }
+static void sub_apply_K(void *c, const double *x, double *y) { apply_K(c, x, y); }
 
 static double dotn(const double *x, const double *y, size_t n) {
   double s = 0.0;
@@ -133,80 +138,6 @@ static void set_position(eig_ctx *c, double rho) {
     c->lh_ea[k] = nm_span_length(m, k, c->qs) * m->span[k].h / m->span[k].ea;
 }
 
-static lv_status eig_solve(eig_ctx *c, double rho, lv_error *err) {
-  const size_t nz = c->nz, q = c->q, kmax = c->nm + (c->nm < q ? 1 : 0);
-  if (!c->warm) { /* deterministic pseudo-random start */
-    unsigned long long r = 0x9E3779B97F4A7C15ull;
-    for (size_t i = 0; i < q * nz; i++) {
-      r = r * 6364136223846793005ull + 1442695040888963407ull;
-      c->X[i] = (double)(r >> 11) / 9007199254740992.0 - 0.5;
-    }
-  }
-  for (size_t it = 0; it < MAX_ITER; it++) {
-    c->iters++;
-    for (size_t k = 0; k < q; k++) {
-      apply_S(c, c->X + k * nz, c->Z + k * nz);
-      solve_K(c, c->Z + k * nz, c->Y + k * nz);
-    }
-    for (size_t k = 0; k < q; k++) {
-      /* unit S-norm columns (and Z with them, K Y = Z): the stiff modes' 1 / theta
-       * would otherwise make the Ritz mass matrix singular in rounding */
-      double *y = c->Y + k * nz, *z = c->Z + k * nz, *sy = c->SY + k * nz;
-      apply_S(c, y, sy);
-      const double nrm = sqrt(dotn(y, sy, nz));
-      if (nrm > 0.0)
-        for (size_t i = 0; i < nz; i++) {
-          y[i] /= nrm;
-          z[i] /= nrm;
-          sy[i] /= nrm;
-        }
-    }
-    for (size_t a = 0; a < q; a++) /* Rayleigh-Ritz: K Y = Z */
-      for (size_t b = a; b < q; b++) {
-        c->kr[a * q + b] = c->kr[b * q + a] =
-            0.5 * (dotn(c->Y + a * nz, c->Z + b * nz, nz) + dotn(c->Y + b * nz, c->Z + a * nz, nz));
-        c->sr[a * q + b] = c->sr[b * q + a] = 0.5 * (dotn(c->Y + a * nz, c->SY + b * nz, nz) +
-                                                     dotn(c->Y + b * nz, c->SY + a * nz, nz));
-      }
-    lapack_int info = LAPACKE_dsygv(LAPACK_ROW_MAJOR, 1, 'V', 'U', (lapack_int)q, c->kr,
-                                    (lapack_int)q, c->sr, (lapack_int)q, c->theta);
-    if (info != 0)
-      return lv_error_set(err, LV_ERR_NUMERIC,
-                          "travel: modal damping: Ritz problem failed at rho = %g m (LAPACK %d)",
-                          rho, (int)info);
-    for (size_t k = 0; k < q; k++) {
-      double *x = c->X + k * nz;
-      memset(x, 0, nz * sizeof *x);
-      for (size_t a = 0; a < q; a++) {
-        const double v = c->kr[a * q + k], *y = c->Y + a * nz;
-        for (size_t i = 0; i < nz; i++) x[i] += v * y[i];
-      }
-    }
-    /* converged when the residuals of the damped modes and the first
-     * undamped one are small (Ritz values converge faster than vectors) */
-    double res = 0.0;
-    for (size_t k = 0; k < kmax; k++) {
-      double *kx = c->Z, *sx = c->SY;
-      apply_K(c, c->X + k * nz, kx);
-      apply_S(c, c->X + k * nz, sx);
-      double r = 0.0, sn = 0.0;
-      for (size_t i = 0; i < nz; i++) {
-        const double d = kx[i] - c->theta[k] * sx[i];
-        r += d * d;
-        sn += sx[i] * sx[i];
-      }
-      res = fmax(res, sqrt(r) / (c->theta[k] * sqrt(sn)));
-    }
-    if (res <= RES_TOL) break;
-    if (it + 1 == MAX_ITER)
-      return lv_error_set(err, LV_ERR_NUMERIC,
-                          "travel: modal damping: modes not converged at rho = %g m "
-                          "(residual %.2e after %d iterations)",
-                          rho, res, MAX_ITER);
-  }
-  c->warm = true;
-  return LV_OK;
-}
 
 /* The point dampers' share c_kk of mode w (S-normalised): sum_c damper_c
  * phi_c^2 with the full mode phi = G w + R delta, delta = -(G'MR).w / R'MR. */
@@ -228,17 +159,17 @@ static lv_status modal_point(void *ctxv, double rho, double *y, double *omega, d
                              double *znorm, lv_error *err) {
   eig_ctx *c = ctxv;
   set_position(c, rho);
-  lv_status st = eig_solve(c, rho, err);
+  lv_status st = trv_subspace_solve(&c->sp, rho, err);
   if (st != LV_OK) return st;
-  const size_t nz = c->nz, kw = c->nm + (c->nm < c->q ? 1 : 0);
+  const size_t nz = c->nz, kw = c->nm + (c->nm < c->sp.q ? 1 : 0);
   for (size_t k = 0; k < kw; k++) {
-    omega[k] = sqrt(fmax(c->theta[k], 0.0));
-    memcpy(xk + k * nz, c->X + k * nz, nz * sizeof *xk);
-    apply_S(c, c->X + k * nz, c->Z);
-    znorm[k] = sqrt(dotn(c->Z, c->Z, nz));
+    omega[k] = sqrt(fmax(c->sp.theta[k], 0.0));
+    memcpy(xk + k * nz, c->sp.X + k * nz, nz * sizeof *xk);
+    apply_S(c, c->sp.X + k * nz, c->sp.Z);
+    znorm[k] = sqrt(dotn(c->sp.Z, c->sp.Z, nz));
   }
   for (size_t k = 0; k < c->nm; k++) {
-    const double *x = c->X + k * nz;
+    const double *x = c->sp.X + k * nz;
     const double ck =
         fmax(0.0, 2.0 * c->inst->damping.modal_ratio * omega[k] - point_share(c, x));
     double *z = y + k * nz;
@@ -291,25 +222,23 @@ lv_status nm_modal_build(nm_mech *m, const lv_installation *inst, double rho_min
   c.nz = nz;
   c.nd = m->ndof;
   c.nm = nm;
-  c.q = nm + EXTRA_VECTORS < nz ? nm + EXTRA_VECTORS : nz;
+  const size_t q = nm + EXTRA_VECTORS < nz ? nm + EXTRA_VECTORS : nz;
   lv_status st = nm_rigid_mode(m, c.R, err);
   if (st == LV_OK) st = elongation_map(m, c.ginv, err);
   if (st != LV_OK) return st;
-  const size_t q = c.q;
-  double *mem = calloc(3 * c.nd + nz + 4 * q * nz + 2 * q * q + q, sizeof *mem);
-  if (!mem) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
-  double *p = mem;
-  c.qs = p; p += c.nd;
-  c.tq = p; p += c.nd;
-  c.tm = p; p += c.nd;
-  c.mr = p; p += nz;
-  c.X = p; p += q * nz;
-  c.Y = p; p += q * nz;
-  c.Z = p; p += q * nz;
-  c.SY = p; p += q * nz;
-  c.kr = p; p += q * q;
-  c.sr = p; p += q * q;
-  c.theta = p;
+  double *mem = calloc(3 * c.nd + nz, sizeof *mem);
+  if (!mem || trv_subspace_alloc(&c.sp, nz, q, nm + (nm < q ? 1 : 0)) != 0) {
+    free(mem);
+    return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
+  }
+  c.sp.ctx = &c;
+  c.sp.apply_S = sub_apply_S;
+  c.sp.solve_K = sub_solve_K;
+  c.sp.apply_K = sub_apply_K;
+  c.qs = mem;
+  c.tq = mem + c.nd;
+  c.tm = mem + 2 * c.nd;
+  c.mr = mem + 3 * c.nd;
   const trv_modal_source src = {.ctx = &c,
                                 .nz = nz,
                                 .nm = nm,
@@ -318,7 +247,8 @@ lv_status nm_modal_build(nm_mech *m, const lv_installation *inst, double rho_min
                                 .zeta = inst->damping.modal_ratio,
                                 .point = modal_point};
   st = trv_modal_table_build(&src, rho_min, rho_max, tol, out, err);
-  if (st == LV_OK) (*out)->iterations = c.iters;
+  if (st == LV_OK) (*out)->iterations = c.sp.iters;
+  trv_subspace_free(&c.sp);
   free(mem);
   return st;
 }
