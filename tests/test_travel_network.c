@@ -26,13 +26,25 @@ static void load_example(const char *name, lv_installation *inst) {
   assert_int_equal(lv_installation_load(path, inst, &err), LV_OK);
 }
 
-static void build(const lv_installation *inst, double car_rope, int masses, nm_mech *m) {
+/* The installation's network at its travel's start. */
+static void network_of(const lv_installation *inst, double car_rope, lv_network *net) {
   lv_position pos;
-  lv_network net;
   lv_error err = {0};
   assert_int_equal(lv_position_from_car_rope(inst, car_rope, &pos, &err), LV_OK);
-  assert_int_equal(lv_network_build(inst, &pos, &net, &err), LV_OK);
-  assert_int_equal(nm_init(m, &net, masses, inst->gravity, &err), LV_OK);
+  assert_int_equal(lv_network_build(inst, &pos, net, &err), LV_OK);
+}
+
+/* The model of that network with `masses` nodes per span and gravity g. */
+static void build_g(const lv_installation *inst, double car_rope, int masses, double g,
+                    nm_mech *m) {
+  lv_network net;
+  lv_error err = {0};
+  network_of(inst, car_rope, &net);
+  assert_int_equal(nm_init(m, &net, masses, g, &err), LV_OK);
+}
+
+static void build(const lv_installation *inst, double car_rope, int masses, nm_mech *m) {
+  build_g(inst, car_rope, masses, inst->gravity, m);
 }
 
 /* The old state [rho, w_c (n), w_w (n)] (elongations from the sheave) in the
@@ -230,13 +242,9 @@ static void test_linear_is_fe(void **state) {
     inst.gravity = 0.0;
     for (int masses = 0; masses <= 6; masses += 3) {
       nm_mech m;
-      lv_position pos;
       lv_network net;
-      lv_error err = {0};
-      assert_int_equal(lv_position_from_car_rope(&inst, inst.travel.from_car_rope, &pos, &err),
-                       LV_OK);
-      assert_int_equal(lv_network_build(&inst, &pos, &net, &err), LV_OK);
-      assert_int_equal(nm_init(&m, &net, masses, 0.0, &err), LV_OK);
+      network_of(&inst, inst.travel.from_car_rope, &net);
+      build_g(&inst, inst.travel.from_car_rope, masses, 0.0, &m);
       double *fr = calloc(m.ndof, sizeof *fr);
       linear_freqs(&m, fr);
       const size_t count = m.ndof < 12 ? m.ndof : 12;
@@ -260,12 +268,9 @@ static void test_linear_converges_to_dpm(void **state) {
   for (int f = 0; f < 2; f++) {
     lv_installation inst;
     load_example(files[f], &inst);
-    lv_position pos;
     lv_network net;
     lv_error err = {0};
-    assert_int_equal(lv_position_from_car_rope(&inst, inst.travel.from_car_rope, &pos, &err),
-                     LV_OK);
-    assert_int_equal(lv_network_build(&inst, &pos, &net, &err), LV_OK);
+    network_of(&inst, inst.travel.from_car_rope, &net);
     lv_modes dpm = test_solve_modes(&net, LV_MODAL_DPM, 0, 4, false);
     double e_prev[4] = {0};
     for (int ne = 4; ne <= 16; ne *= 2) {
@@ -350,13 +355,10 @@ static void test_newton_solve_dense(void **state) {
     load_example(files[f], &inst);
     for (int masses = 0; masses <= 4; masses += 4) {
       nm_mech m;
-      lv_position pos;
       lv_network net;
       lv_error err = {0};
-      assert_int_equal(lv_position_from_car_rope(&inst, inst.travel.from_car_rope, &pos, &err),
-                       LV_OK);
-      assert_int_equal(lv_network_build(&inst, &pos, &net, &err), LV_OK);
-      assert_int_equal(nm_init(&m, &net, masses, 0.0, &err), LV_OK);
+      network_of(&inst, inst.travel.from_car_rope, &net);
+      build_g(&inst, inst.travel.from_car_rope, masses, 0.0, &m);
       const size_t nd = m.ndof;
       double *buf = calloc(8 * nd + 3 * nd * nd, sizeof *buf);
       double *q = buf, *fp = q + nd, *fm = fp + nd, *rq = fm + nd, *rv = rq + nd, *b = rv + nd,
