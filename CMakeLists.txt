@@ -41,6 +41,22 @@ target_include_directories(liftvib
 target_compile_options(liftvib PRIVATE ${LIFTVIB_WARNINGS})
 target_link_libraries(liftvib PUBLIC PkgConfig::DEPS ${SUNDIALS_ARKODE} ${SUNDIALS_CVODE}
   ${SUNDIALS_NVECSERIAL} ${MATH_LIB})
+# Design studies run cases on POSIX threads and, when MPI is found (Debian's
+# Open MPI), across the ranks of mpirun (docs/study.md).
+find_package(Threads REQUIRED)
+target_link_libraries(liftvib PUBLIC Threads::Threads)
+option(LIFTVIB_MPI "Share the cases of design studies among MPI ranks when MPI is found" ON)
+if(LIFTVIB_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(LIFTVIB_MPI AND MPI_C_FOUND)
+  target_link_libraries(liftvib PUBLIC MPI::MPI_C)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/study/mpi.c PROPERTIES
+    COMPILE_DEFINITIONS LIFTVIB_HAVE_MPI=1)
+  message(STATUS "liftvib: design studies with MPI (${MPI_C_LIBRARIES})")
+else()
+  message(STATUS "liftvib: design studies without MPI")
+endif()
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/liftvib_version.h @ONLY)
 
 file(GLOB LIFTVIB_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)

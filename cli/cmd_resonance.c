@@ -1,6 +1,7 @@
 /* liftvib resonance: where along the travel machine harmonics meet natural frequencies. */
 #include <getopt.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "cli.h"
 #include "commands.h"
@@ -20,36 +21,31 @@ static const char *HELP =
     "                 ripple frequency at rated speed)\n"
     "  --points N     instants of the travel analysed (default 400)\n"
     "  --json         print the list as JSON (fields as summary.json's `resonances`)\n"
+    "  --closest K    with --json: also the closest approach of each order to each of the\n"
+    "                 lowest K elastic modes over the travel (`closest`, `min_separation`)\n"
     "  --plot OUT.png the map against the car-side rope length\n"
     "\n"
     "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
 
-static int print_json(const lv_resonance_map *m) {
+static int print_json(const lv_installation *inst, const lv_resonance_map *m, long closest) {
+  lv_resonance_closest *c = NULL;
+  lv_error err;
+  if (closest > 0) {
+    c = calloc(m->freq.n_orders * (size_t)closest + 1, sizeof *c);
+    if (!c) return cli_report("resonance", lv_error_set(&err, LV_ERR_NOMEM, "out of memory"), &err);
+    lv_status st = lv_resonance_closest_compute(inst, m, (size_t)closest, c, &err);
+    if (st != LV_OK) {
+      free(c);
+      return cli_report("resonance", st, &err);
+    }
+  }
   lv_json j;
   lv_json_init(&j, stdout, 2);
   lv_json_begin_object(&j);
-  lv_json_kv_number(&j, "margin", m->margin);
-  lv_json_kv_number(&j, "fmax_hz", m->fmax_hz);
-  lv_json_key(&j, "resonances");
-  lv_json_begin_array(&j);
-  for (size_t i = 0; i < m->n_resonances; i++) {
-    const lv_resonance *r = &m->resonances[i];
-    lv_json_begin_object(&j);
-    lv_json_kv_number(&j, "order", r->order);
-    lv_json_kv_string(&j, "reference", lv_installation_ripple_reference_str(r->reference));
-    lv_json_kv_int(&j, "mode", (long long)r->mode);
-    lv_json_kv_number(&j, "car_rope", r->car_rope);
-    lv_json_kv_number(&j, "time", r->time);
-    lv_json_kv_number(&j, "car_speed", r->car_speed);
-    lv_json_kv_number(&j, "excitation_hz", r->excitation_hz);
-    lv_json_kv_number(&j, "natural_hz", r->natural_hz);
-    lv_json_kv_bool(&j, "crossing", r->crossing);
-    lv_json_kv_number(&j, "separation", r->separation);
-    lv_json_end_object(&j);
-  }
-  lv_json_end_array(&j);
+  lv_resonance_map_json(&j, m);
+  if (c) lv_resonance_closest_json(&j, c, m->freq.n_orders, (size_t)closest);
   lv_json_end_object(&j);
-  lv_error err;
+  free(c);
   return cli_report("resonance", lv_json_finish(&j, &err), &err);
 }
 
@@ -74,7 +70,7 @@ int cmd_resonance(int argc, char **argv) {
     return CLI_OK;
   }
   double margin = 0.1, fmax = 0.0;
-  long points = 400;
+  long points = 400, closest = 0;
   const char *plot = NULL;
   bool json = false;
   static const struct option longopts[] = {{"margin", required_argument, 0, 'm'},
@@ -82,6 +78,7 @@ int cmd_resonance(int argc, char **argv) {
                                            {"points", required_argument, 0, 'n'},
                                            {"json", no_argument, 0, 'j'},
                                            {"plot", required_argument, 0, 'p'},
+                                           {"closest", required_argument, 0, 'k'},
                                            {0, 0, 0, 0}};
   opterr = 0;
   optind = 1;
@@ -93,6 +90,7 @@ int cmd_resonance(int argc, char **argv) {
     case 'f': ok = cli_parse_double("resonance", "--fmax", optarg, 1e-3, 1e6, &fmax); break;
     case 'n': ok = cli_parse_int("resonance", "--points", optarg, 3, 1000000, &points); break;
     case 'j': json = true; break;
+    case 'k': ok = cli_parse_int("resonance", "--closest", optarg, 1, 1000, &closest); break;
     case 'p': plot = optarg; break;
     default:
       cli_error("resonance", "unknown or incomplete option '%s' (liftvib resonance --help)",
@@ -105,6 +103,10 @@ int cmd_resonance(int argc, char **argv) {
     cli_error("resonance", "more than one installation file given");
     return CLI_BAD_INPUT;
   }
+  if (closest > 0 && !json) {
+    cli_error("resonance", "--closest goes with --json");
+    return CLI_BAD_INPUT;
+  }
   lv_installation inst;
   int rc = cli_load_installation("resonance", optind < argc ? argv[optind] : NULL, &inst);
   if (rc != CLI_OK) return rc;
@@ -112,7 +114,7 @@ int cmd_resonance(int argc, char **argv) {
   lv_error err;
   lv_status st = lv_resonance_map_compute(&inst, (size_t)points, fmax, margin, &map, &err);
   if (st != LV_OK) return cli_report("resonance", st, &err);
-  rc = json ? print_json(&map) : (print_text(&map), CLI_OK);
+  rc = json ? print_json(&inst, &map, closest) : (print_text(&map), CLI_OK);
   if (rc == CLI_OK && plot) {
     char title[400];
     snprintf(title, sizeof title, "%s: resonance map", inst.name[0] ? inst.name : "installation");

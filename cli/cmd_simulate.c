@@ -78,16 +78,11 @@ static void print_text(const lv_travel_result *r) {
          s->jac_evals, s->n_states);
 }
 
-/* ISO 18738-1 values of the simulated car acceleration (absolute, without
- * gravity, so no offset is removed). NULL when the run holds no whole travel. */
+/* ISO 18738-1 values of the simulated car acceleration; NULL when the run
+ * holds no whole travel. */
 static lv_ride_result *evaluate_ride(const lv_travel_result *r, lv_ride_result *ride,
                                      lv_error *err) {
-  lv_ride_options o;
-  lv_ride_options_default(&o);
-  o.remove_offset = 0;
-  o.t0 = r->t[0];
-  if (lv_ride_evaluate(r->a_car, r->n, r->rate, &o, ride, err) != LV_OK) return NULL;
-  return ride;
+  return lv_travel_ride(r, ride, err) == LV_OK ? ride : NULL;
 }
 
 static int write_json(const lv_travel_result *r, const lv_ride_result *ride,
@@ -99,16 +94,7 @@ static int write_json(const lv_travel_result *r, const lv_ride_result *ride,
   lv_json j;
   lv_json_init(&j, out.fp ? out.fp : stdout, 2);
   lv_json_begin_object(&j);
-  lv_travel_summary_json(&j, r);
-  lv_json_key(&j, "ride");
-  if (ride) {
-    lv_json_begin_object(&j);
-    lv_ride_result_json(&j, ride);
-    lv_json_end_object(&j);
-  } else {
-    lv_json_null(&j);
-    lv_json_kv_string(&j, "ride_error", ride_err->message);
-  }
+  lv_travel_result_json(&j, r, ride, ride_err->message);
   lv_json_end_object(&j);
   st = lv_json_finish(&j, &err);
   if (st != LV_OK) {

@@ -16,5 +16,6 @@ int cmd_identify(int argc, char **argv);
 int cmd_torque(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
+int cmd_study(int argc, char **argv);
 
 #endif

@@ -14,6 +14,7 @@ static const cli_command commands[] = {
     {"sweep", "natural frequencies against position over the travel, with plots", cmd_sweep},
     {"simulate", "electromechanical travel simulation (1:1): time series, summary, figures", cmd_simulate},
     {"resonance", "where along the travel machine harmonics meet natural frequencies", cmd_resonance},
+    {"study", "parameter sweeps and Monte Carlo over installations, on all cores or MPI", cmd_study},
     {"import", "a recording to a liftvib time series: column mapping, units, time", cmd_import},
     {"report", "the full analysis of an installation: figures, summary.json, index.html", cmd_report},
     {"filter", "Butterworth low-, high- or band-pass filtering of a CSV column", cmd_filter},

@@ -20,5 +20,6 @@
 #include "liftvib/galerkin.h"
 #include "liftvib/weighting.h"
 #include "liftvib/ride.h"
+#include "liftvib/study.h"
 
 #endif

@@ -140,6 +140,13 @@ lv_status lv_installation_load(const char *path, lv_installation *inst, lv_error
 lv_status lv_installation_load_string(const char *yaml, size_t len, const char *name,
                                       lv_installation *inst, lv_error *err);
 
+/* The installation as YAML text (malloc'ed, NUL-terminated) in the keys of the
+ * installation file, numbers with 17 digits: loading it gives back the same
+ * values. lv_installation_default_yaml: that of the built-in default. */
+lv_status lv_installation_write_yaml(const lv_installation *inst, char **text, size_t *len,
+                                     lv_error *err);
+lv_status lv_installation_default_yaml(char **text, size_t *len, lv_error *err);
+
 /* Rope lengths at a position. For 1:1: car_rope = l_c, counterweight_rope =
  * l_w = rope.length - l_c. For 2:1: car_rope = l1, counterweight_rope = l2
  * with l1 + l2 given by lv_installation_hoist_sum. */

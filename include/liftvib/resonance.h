@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "liftvib/json.h"
 #include "liftvib/model.h"
 #include "liftvib/status.h"
 
@@ -66,6 +67,36 @@ typedef struct {
 lv_status lv_resonance_map_compute(const lv_installation *inst, size_t n_points, double fmax_hz,
                                    double margin, lv_resonance_map *out, lv_error *err);
 void lv_resonance_map_free(lv_resonance_map *map);
+
+/* The members of `resonance --json`: margin, fmax_hz and the list `resonances`. */
+void lv_resonance_map_json(lv_json *j, const lv_resonance_map *map);
+
+/* ---- closest approach of each order to each mode ------------------------ */
+
+/* Over the whole reference travel: the smallest relative separation
+ * |f_exc - f_nat| / f_nat of one ripple order and one mode, and where. */
+typedef struct {
+  size_t order_index;  /* into the installation's ripple list */
+  double order;
+  lv_ripple_reference reference;
+  size_t mode;         /* as in `modes` (1 = rigid-body mode), so >= 2 */
+  int found;           /* 0: the mode is above fmax at every instant (other fields 0) */
+  int crossing;        /* 1: the frequencies cross (separation 0, at the first crossing) */
+  double separation;   /* smallest |f_exc - f_nat| / f_nat over the sampled instants */
+  double time, car_rope, car_speed, excitation_hz, natural_hz; /* where it is smallest */
+} lv_resonance_closest;
+
+/* For every ripple order and the lowest n_modes elastic modes (modes 2 ..
+ * n_modes + 1): out[k * n_modes + m], n_orders * n_modes entries. */
+lv_status lv_resonance_closest_compute(const lv_installation *inst, const lv_resonance_map *map,
+                                       size_t n_modes,
+                                       lv_resonance_closest *out, lv_error *err);
+/* Writes them as members of an open object: "min_separation" (the smallest of
+ * all, null when no mode was found) and "closest": {"<order>x_<reference>":
+ * {"mode_<m>": {separation, crossing, time, car_rope, car_speed, excitation_hz,
+ * natural_hz}}} (values null where not found). */
+void lv_resonance_closest_json(lv_json *j, const lv_resonance_closest *c, size_t n_orders,
+                               size_t n_modes);
 
 #ifdef __cplusplus
 }

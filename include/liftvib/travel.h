@@ -27,6 +27,7 @@
 #include "liftvib/drive.h"
 #include "liftvib/json.h"
 #include "liftvib/model.h"
+#include "liftvib/ride.h"
 #include "liftvib/status.h"
 
 #ifdef __cplusplus
@@ -146,6 +147,14 @@ lv_status lv_travel_write_csv(const lv_travel_result *res, const char *path, int
                               lv_error *err);
 /* Writes the summary as the members of an open JSON object. */
 void lv_travel_summary_json(lv_json *j, const lv_travel_result *res);
+
+/* ISO 18738-1 values of the simulated car acceleration (absolute, without
+ * gravity: no offset removed); the run must hold the whole travel. */
+lv_status lv_travel_ride(const lv_travel_result *r, lv_ride_result *ride, lv_error *err);
+/* The object of `simulate --json`: the summary members, then "ride" (the ride
+ * values, or null and "ride_error" with the reason when ride is NULL). */
+void lv_travel_result_json(lv_json *j, const lv_travel_result *r,
+                           const lv_ride_result *ride, const char *ride_error);
 
 /* Figures: PREFIX-speed.png (reference and actual speed, rope lengths),
  * PREFIX-accel.png (car and counterweight acceleration), PREFIX-torque.png. */
