@@ -23,17 +23,20 @@ static const char *HELP =
     "  --json         print the list as JSON (fields as summary.json's `resonances`)\n"
     "  --closest K    with --json: also the closest approach of each order to each of the\n"
     "                 lowest K elastic modes over the travel (`closest`, `min_separation`)\n"
+    "                 and at constant speed (`closest_cruise`, `min_separation_cruise`)\n"
     "  --plot OUT.png the map against the car-side rope length\n"
     "\n"
     "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
 
 static int print_json(const lv_installation *inst, const lv_resonance_map *m, long closest) {
   lv_resonance_closest *c = NULL;
+  size_t n = m->freq.n_orders * (size_t)closest;
   lv_error err;
-  if (closest > 0) {
-    c = calloc(m->freq.n_orders * (size_t)closest + 1, sizeof *c);
+  if (closest > 0) { /* the whole travel, then the constant-speed stage */
+    c = calloc(2 * n + 1, sizeof *c);
     if (!c) return cli_report("resonance", lv_error_set(&err, LV_ERR_NOMEM, "out of memory"), &err);
-    lv_status st = lv_resonance_closest_compute(inst, m, (size_t)closest, c, &err);
+    lv_status st = lv_resonance_closest_compute(inst, m, (size_t)closest, false, c, &err);
+    if (st == LV_OK) st = lv_resonance_closest_compute(inst, m, (size_t)closest, true, c + n, &err);
     if (st != LV_OK) {
       free(c);
       return cli_report("resonance", st, &err);
@@ -43,7 +46,10 @@ static int print_json(const lv_installation *inst, const lv_resonance_map *m, lo
   lv_json_init(&j, stdout, 2);
   lv_json_begin_object(&j);
   lv_resonance_map_json(&j, m);
-  if (c) lv_resonance_closest_json(&j, c, m->freq.n_orders, (size_t)closest);
+  if (c) {
+    lv_resonance_closest_json(&j, c, m->freq.n_orders, (size_t)closest, "");
+    lv_resonance_closest_json(&j, c + n, m->freq.n_orders, (size_t)closest, "_cruise");
+  }
   lv_json_end_object(&j);
   free(c);
   return cli_report("resonance", lv_json_finish(&j, &err), &err);

@@ -210,7 +210,9 @@ static void test_closest_approach(void **state) {
   const size_t nm = 2, points = 60;
   assert_int_equal(lv_resonance_map_compute(&in, points, 0.0, 0.1, &map, &e), LV_OK);
   lv_resonance_closest *c = calloc(in.n_ripple * nm, sizeof *c);
-  assert_int_equal(lv_resonance_closest_compute(&in, &map, nm, c, &e), LV_OK);
+  lv_resonance_closest *cc = calloc(in.n_ripple * nm, sizeof *cc);
+  assert_int_equal(lv_resonance_closest_compute(&in, &map, nm, false, c, &e), LV_OK);
+  assert_int_equal(lv_resonance_closest_compute(&in, &map, nm, true, cc, &e), LV_OK);
   const lv_travel_frequencies *F = &map.freq;
   /* natural frequencies from the modes solver at every sample */
   double *fn = malloc(points * nm * sizeof *fn);
@@ -255,6 +257,28 @@ static void test_closest_approach(void **state) {
                    1e-12, 0.0);
     }
   assert_true(crossings > 0); /* the lab rig's orders cross its modes while accelerating */
+  /* at constant speed: the smallest separation over the samples at the reached speed (the
+   * excitation is constant there; a crossing only where a sign change lies inside) */
+  size_t cruise = 0;
+  for (size_t i = 0; i < points; i++) cruise += fabs(F->car_speed[i]) == in.travel.speed;
+  assert_true(cruise > points / 2);
+  for (size_t k = 0; k < in.n_ripple; k++)
+    for (size_t m = 0; m < nm; m++) {
+      const lv_resonance_closest *q = &cc[k * nm + m];
+      double best = INFINITY, d0 = NAN;
+      bool cross = false;
+      for (size_t i = 0; i < points; i++) {
+        if (fabs(F->car_speed[i]) != in.travel.speed) continue;
+        double d = F->excitation_hz[i * F->n_orders + k] - fn[i * nm + m];
+        if (d * d0 <= 0.0) cross = true;
+        d0 = d;
+        if (fabs(d) / fn[i * nm + m] < best) best = fabs(d) / fn[i * nm + m];
+      }
+      assert_int_equal(q->crossing, cross);
+      if (!cross) assert_close(q->separation, best, 1e-9, 1e-12);
+      assert_true(q->separation >= c[k * nm + m].separation); /* a subset of the travel */
+    }
+  free(cc);
   free(fn);
   free(c);
   lv_resonance_map_free(&map);

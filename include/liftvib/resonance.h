@@ -5,6 +5,7 @@
 #ifndef LIFTVIB_RESONANCE_H
 #define LIFTVIB_RESONANCE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "liftvib/json.h"
@@ -87,16 +88,20 @@ typedef struct {
 } lv_resonance_closest;
 
 /* For every ripple order and the lowest n_modes elastic modes (modes 2 ..
- * n_modes + 1): out[k * n_modes + m], n_orders * n_modes entries. */
+ * n_modes + 1): out[k * n_modes + m], n_orders * n_modes entries. Over the
+ * whole travel every order sweeps up from 0 Hz while the car accelerates and
+ * so crosses every mode below its frequency at rated speed; cruise_only
+ * restricts the search to the constant-speed samples, where the car spends
+ * most of its time and the excitation is steady. */
 lv_status lv_resonance_closest_compute(const lv_installation *inst, const lv_resonance_map *map,
-                                       size_t n_modes,
+                                       size_t n_modes, bool cruise_only,
                                        lv_resonance_closest *out, lv_error *err);
-/* Writes them as members of an open object: "min_separation" (the smallest of
- * all, null when no mode was found) and "closest": {"<order>x_<reference>":
- * {"mode_<m>": {separation, crossing, time, car_rope, car_speed, excitation_hz,
- * natural_hz}}} (values null where not found). */
+/* Writes them as members of an open object: "min_separation<suffix>" (the
+ * smallest of all, null when no mode was found) and "closest<suffix>":
+ * {"<order>x_<reference>": {"mode_<m>": {separation, crossing, time, car_rope,
+ * car_speed, excitation_hz, natural_hz}}} (values null where not found). */
 void lv_resonance_closest_json(lv_json *j, const lv_resonance_closest *c, size_t n_orders,
-                               size_t n_modes);
+                               size_t n_modes, const char *suffix);
 
 #ifdef __cplusplus
 }

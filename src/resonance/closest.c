@@ -4,6 +4,7 @@
  * far from resonance is each pair at worst", the figure of merit of a machine
  * design that keeps its orders away from the natural frequencies. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -34,10 +35,18 @@ void lv_resonance_map_json(lv_json *j, const lv_resonance_map *m) {
 
 static double lerp(double a, double b, double w) { return a + (b - a) * w; }
 
+/* Constant speed: the samples at the reached speed (to rounding). */
+static bool cruising(const lv_travel_frequencies *F, size_t i, double vmax) {
+  return fabs(F->car_speed[i]) >= (1.0 - 1e-9) * vmax;
+}
+
 lv_status lv_resonance_closest_compute(const lv_installation *inst, const lv_resonance_map *map,
-                                       size_t n_modes,
+                                       size_t n_modes, bool cruise_only,
                                        lv_resonance_closest *out, lv_error *err) {
   const lv_travel_frequencies *F = &map->freq;
+  double vmax = 0.0;
+  for (size_t i = 0; i < F->n_times; i++)
+    if (fabs(F->car_speed[i]) > vmax) vmax = fabs(F->car_speed[i]);
   if (F->n_orders > inst->n_ripple)
     return lv_error_set(err, LV_ERR_INPUT, "closest approach: the map is of another installation");
   if (n_modes < 1 || n_modes > 1000)
@@ -56,9 +65,9 @@ lv_status lv_resonance_closest_compute(const lv_installation *inst, const lv_res
       if (m >= F->n_modes) continue;
       for (size_t i = 0; i < F->n_times; i++) {
         double fn = F->natural_hz[i * F->n_modes + m], fe = F->excitation_hz[i * F->n_orders + k];
-        if (isnan(fn)) continue;
+        if (isnan(fn) || (cruise_only && !cruising(F, i, vmax))) continue;
         double d = fe - fn, s = fabs(d) / fn;
-        if (i > 0 && !c->crossing) {
+        if (i > 0 && !c->crossing && (!cruise_only || cruising(F, i - 1, vmax))) {
           double fn0 = F->natural_hz[(i - 1) * F->n_modes + m];
           double d0 = F->excitation_hz[(i - 1) * F->n_orders + k] - fn0;
           /* a sign change between samples: the first crossing, as campbell.c locates it */
@@ -90,13 +99,16 @@ lv_status lv_resonance_closest_compute(const lv_installation *inst, const lv_res
 }
 
 void lv_resonance_closest_json(lv_json *j, const lv_resonance_closest *c, size_t n_orders,
-                               size_t n_modes) {
+                               size_t n_modes, const char *suffix) {
+  char key[64];
   double worst = INFINITY;
   for (size_t i = 0; i < n_orders * n_modes; i++)
     if (c[i].found && c[i].separation < worst) worst = c[i].separation;
-  lv_json_key(j, "min_separation");
+  snprintf(key, sizeof key, "min_separation%s", suffix);
+  lv_json_key(j, key);
   lv_json_number_or_null(j, worst);
-  lv_json_key(j, "closest");
+  snprintf(key, sizeof key, "closest%s", suffix);
+  lv_json_key(j, key);
   lv_json_begin_object(j);
   for (size_t k = 0; k < n_orders; k++) {
     char label[64];

@@ -247,9 +247,13 @@ static lv_status run_resonance(const lv_study *s, const lv_installation *inst, c
   if (st != LV_OK) return st;
   r->have_map = true;
   size_t n = r->map.freq.n_orders * s->resonance.closest_modes;
-  r->closest = calloc(n + 1, sizeof *r->closest);
+  r->closest = calloc(2 * n + 1, sizeof *r->closest); /* whole travel, then cruise */
   if (!r->closest) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
-  return lv_resonance_closest_compute(inst, &r->map, s->resonance.closest_modes, r->closest, err);
+  st = lv_resonance_closest_compute(inst, &r->map, s->resonance.closest_modes, false, r->closest,
+                                    err);
+  if (st != LV_OK) return st;
+  return lv_resonance_closest_compute(inst, &r->map, s->resonance.closest_modes, true,
+                                      r->closest + n, err);
 }
 
 static lv_status run_simulate(const lv_study *s, const lv_installation *inst, case_results *r,
@@ -310,7 +314,10 @@ static void write_line(lv_json *j, const lv_study *s, size_t c, const char *stat
     lv_json_key(j, "resonance");
     lv_json_begin_object(j);
     lv_resonance_map_json(j, &r->map);
-    lv_resonance_closest_json(j, r->closest, r->map.freq.n_orders, s->resonance.closest_modes);
+    size_t n = r->map.freq.n_orders * s->resonance.closest_modes;
+    lv_resonance_closest_json(j, r->closest, r->map.freq.n_orders, s->resonance.closest_modes, "");
+    lv_resonance_closest_json(j, r->closest + n, r->map.freq.n_orders, s->resonance.closest_modes,
+                              "_cruise");
     lv_json_end_object(j);
   }
   if (r && s->do_simulate) {

@@ -161,10 +161,14 @@ static lv_status load_var(lv_yr *r, const char *key, int line, const yaml_node_t
   var->values = malloc((size_t)steps * sizeof(double));
   if (!var->values) return lv_error_set(r->err, LV_ERR_NOMEM, "out of memory");
   var->n_values = (size_t)steps;
-  for (long i = 0; i < steps; i++) /* ends exact: from + (to - from) * i / (steps - 1) */
-    var->values[i] = steps == 1 ? from
-                     : i == steps - 1 ? to
-                                      : from + (to - from) * (double)i / (double)(steps - 1);
+  for (long i = 0; i < steps; i++) { /* ends exact, the rest to 15 digits: 0.07, not 0.06999... */
+    double x = steps == 1 ? from
+               : i == steps - 1 ? to
+                                : from + (to - from) * (double)i / (double)(steps - 1);
+    char t[40];
+    snprintf(t, sizeof t, "%.15g", x);
+    var->values[i] = strtod(t, NULL);
+  }
   return LV_OK;
 }
 
