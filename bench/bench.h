@@ -25,5 +25,6 @@ void bench_signal(void);
 void bench_travel_lpm(void);
 void bench_identify(void);
 void bench_galerkin(void);
+void bench_study(void);
 
 #endif

@@ -33,6 +33,7 @@ static const struct {
     {"travel", bench_travel_lpm},
     {"identify", bench_identify},
     {"galerkin", bench_galerkin},
+    {"study", bench_study},
 };
 
 int main(int argc, char **argv) {

@@ -1,7 +1,10 @@
 # Design study: the passenger lift (../passenger-1to1.yaml) from empty to full
 # car and from four start floors, each travel going up to the top floor.
-# Questions: where is the ride worst (ISO 18738-1 A95 at constant speed), and
-# how close do the machine orders come to the two lowest elastic modes?
+# Questions: where is the car vibration at constant speed largest, how do the
+# natural frequencies move with the load, and how close do the machine orders
+# come to the two lowest elastic modes? (The ISO 18738-1 A95 is in the results
+# too, but it is empty in most cases: the weighted vibration of this lift stays
+# below the 0.005 m/s^2 level a half-period must pass to count; docs/study.md.)
 # Run:   liftvib study examples/studies/passenger-load-floor.yaml --out out/passenger-study
 # Walk-through: docs/study.md.
 name: Passenger lift 1275 kg - car load and start floor
@@ -17,7 +20,8 @@ modes: {car_rope: [3.5, 28.5, 53.5], count: 4}   # top, middle and bottom floor
 resonance: {closest_modes: 2}
 simulate: {model: lpm, lpm_masses: 1, rate: 2048}
 figures:
-  - {x: car.mass, y: simulate.ride.vibration_a95_pk_pk, file: a95-load.png}
-  - {x: car.mass, y: travel.from_car_rope, z: simulate.ride.vibration_a95_pk_pk, file: a95-map.png}
+  - {x: car.mass, y: simulate.car_acceleration_rms, file: accel-load.png}
+  - {x: car.mass, y: travel.from_car_rope, z: simulate.car_acceleration_max, file: accel-map.png}
   - {x: car.mass, y: modes.28.5.f2, file: mode2-load.png}
-worst: {metric: simulate.ride.vibration_a95_pk_pk, count: 5}
+  - {x: car.mass, y: travel.from_car_rope, z: resonance.min_separation_cruise, file: separation-map.png}
+worst: {metric: simulate.car_acceleration_max, count: 5}
