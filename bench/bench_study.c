@@ -11,13 +11,19 @@
 #include "bench.h"
 #include "liftvib/liftvib.h"
 
-static double bare(const lv_study *s) {
+/* Wall and CPU seconds of the bare work (one thread) and of the study runs: on a shared
+ * machine the wall times follow the load, the CPU times much less. */
+typedef struct {
+  double wall, cpu;
+} timing;
+
+static timing bare(const lv_study *s) {
   lv_installation *in = malloc(sizeof *in);
   lv_error e;
-  double t = 0.0;
+  timing t = {0.0, 0.0};
   for (size_t c = 0; c < s->n_cases; c++) {
     if (lv_study_case_installation(s, c, in, &e) != LV_OK) break; /* untimed: the input */
-    double w0 = bench_now();
+    double w0 = bench_now(), c0 = bench_cpu();
     lv_resonance_map map;
     lv_resonance_closest cl[64];
     if (lv_resonance_map_compute(in, 400, 0.0, 0.1, &map, &e) == LV_OK) {
@@ -32,23 +38,24 @@ static double bare(const lv_study *s) {
     if (lv_travel_simulate(in, &o, &r, &e) == LV_OK && lv_travel_ride(&r, &ride, &e) == LV_OK)
       lv_ride_result_free(&ride);
     lv_travel_result_free(&r);
-    t += bench_now() - w0;
+    t.wall += bench_now() - w0;
+    t.cpu += bench_cpu() - c0;
   }
   free(in);
   return t;
 }
 
-static double run(const lv_study *s, size_t jobs) {
+static timing run(const lv_study *s, size_t jobs) {
   lv_study_run_options o = lv_study_run_options_default();
   o.out_dir = "bench-study-out";
   o.jobs = jobs;
   lv_error e;
-  double w0 = bench_now();
+  double w0 = bench_now(), c0 = bench_cpu();
   lv_status st = lv_study_run(s, &o, NULL, &e);
-  double w = bench_now() - w0;
+  timing t = {bench_now() - w0, bench_cpu() - c0};
   if (st != LV_OK) printf("study failed: %s\n", e.message);
   if (system("rm -rf bench-study-out") != 0) printf("could not remove bench-study-out\n");
-  return w;
+  return t;
 }
 
 void bench_study(void) {
@@ -61,13 +68,19 @@ void bench_study(void) {
     return;
   }
   printf("load and validate %zu cases: %.3f s\n", s->n_cases, bench_now() - w0);
-  double b = bare(s), t1 = run(s, 1), t2 = run(s, 2);
+  timing b = bare(s), t1 = run(s, 1), t2 = run(s, 2);
   double n = (double)s->n_cases;
-  printf("bare per-case work, 1 thread:  %7.2f s, %6.2f cases/s\n", b, n / b);
-  printf("study --jobs 1:                %7.2f s, %6.2f cases/s (overhead %+.1f %%)\n", t1, n / t1,
-         100.0 * (t1 / b - 1.0));
-  printf("study --jobs 2:                %7.2f s, %6.2f cases/s (%.2fx one thread)\n", t2, n / t2,
-         t1 / t2);
+  printf("bare per-case work, 1 thread: %7.2f s wall, %7.2f s CPU, %5.2f cases/s\n", b.wall,
+         b.cpu, n / b.wall);
+  printf("study --jobs 1:               %7.2f s wall, %7.2f s CPU, %5.2f cases/s; overhead "
+         "%+.1f %% wall, %+.1f %% CPU\n",
+         t1.wall, t1.cpu, n / t1.wall, 100.0 * (t1.wall / b.wall - 1.0),
+         100.0 * (t1.cpu / b.cpu - 1.0));
+  printf("study --jobs 2:               %7.2f s wall, %7.2f s CPU, %5.2f cases/s; %.2fx one "
+         "thread (wall)\n",
+         t2.wall, t2.cpu, n / t2.wall, t1.wall / t2.wall);
+  double load[3];
+  if (getloadavg(load, 3) == 3) printf("load average at the end: %.2f\n", load[0]);
   lv_study_free(s);
   free(s);
 }

@@ -14,6 +14,21 @@ static lv_status load_study(const char *text, lv_study *s, lv_error *e) {
   return lv_study_load_string(text, strlen(text), "t.yaml", s, e);
 }
 
+/* The numeric fields compared by the round trip. */
+static size_t numbers(const lv_installation *a, double *v) {
+  const double x[] = {a->gravity, a->rope.linear_density, a->rope.axial_stiffness,
+                      a->rope.length, a->car.mass, a->counterweight.mass, a->car.pulley.radius,
+                      a->counterweight.pulley.inertia, a->sheave.radius, a->sheave.inertia,
+                      a->sheave.height_above_anchors, a->damping.modal_ratio,
+                      a->damping.car_guides, a->damping.sheave, a->motor.resistance,
+                      a->motor.torque_constant, a->motor.flux_linkage_rms,
+                      a->control.speed_bandwidth, a->control.speed_kp, a->control.sample_rate,
+                      a->travel.from_car_rope, a->travel.speed, a->travel.jerk,
+                      a->travel.dwell};
+  memcpy(v, x, sizeof x);
+  return sizeof x / sizeof x[0];
+}
+
 /* Written and read back, each example is the same installation, bit for bit. */
 static void test_yaml_round_trip(void **state) {
   (void)state;
@@ -31,25 +46,10 @@ static void test_yaml_round_trip(void **state) {
     free(text);
     assert_string_equal(a->name, b->name);
     assert_int_equal(a->roping, b->roping);
-    const double va[] = {a->gravity, a->rope.linear_density, a->rope.axial_stiffness,
-                         a->rope.length, a->car.mass, a->counterweight.mass,
-                         a->car.pulley.radius, a->counterweight.pulley.inertia, a->sheave.radius,
-                         a->sheave.inertia, a->sheave.height_above_anchors,
-                         a->damping.modal_ratio, a->damping.car_guides, a->damping.sheave,
-                         a->motor.resistance, a->motor.torque_constant,
-                         a->motor.flux_linkage_rms, a->control.speed_bandwidth,
-                         a->control.speed_kp, a->control.sample_rate, a->travel.from_car_rope,
-                         a->travel.speed, a->travel.jerk, a->travel.dwell};
-    const double vb[] = {b->gravity, b->rope.linear_density, b->rope.axial_stiffness,
-                         b->rope.length, b->car.mass, b->counterweight.mass,
-                         b->car.pulley.radius, b->counterweight.pulley.inertia, b->sheave.radius,
-                         b->sheave.inertia, b->sheave.height_above_anchors,
-                         b->damping.modal_ratio, b->damping.car_guides, b->damping.sheave,
-                         b->motor.resistance, b->motor.torque_constant,
-                         b->motor.flux_linkage_rms, b->control.speed_bandwidth,
-                         b->control.speed_kp, b->control.sample_rate, b->travel.from_car_rope,
-                         b->travel.speed, b->travel.jerk, b->travel.dwell};
-    for (size_t k = 0; k < sizeof va / sizeof va[0]; k++) assert_true(va[k] == vb[k]);
+    double va[32], vb[32];
+    size_t nf = numbers(a, va);
+    assert_int_equal(numbers(b, vb), nf);
+    for (size_t k = 0; k < nf; k++) assert_true(va[k] == vb[k]);
     assert_int_equal(a->motor.pole_pairs, b->motor.pole_pairs);
     assert_int_equal(a->damping.modal_modes, b->damping.modal_modes);
     assert_int_equal(a->n_ripple, b->n_ripple);

@@ -256,6 +256,8 @@ static lv_status run_resonance(const lv_study *s, const lv_installation *inst, c
                                       r->closest + n, err);
 }
 
+/* The two travel models have their own options today; once lv_travel_options
+ * carries the model, this is one call. */
 static lv_status run_simulate(const lv_study *s, const lv_installation *inst, case_results *r,
                               lv_error *err) {
   lv_status st;

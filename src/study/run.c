@@ -11,6 +11,7 @@
  * figures, after the cases, on the calling thread. GSL's error handler is
  * process-wide: it is switched off before the threads start, so the
  * save-and-restore pairs inside the solvers all write the same value. */
+#include <dirent.h>
 #include <errno.h>
 #include <gsl/gsl_errno.h>
 #include <stdio.h>
@@ -159,11 +160,30 @@ static size_t default_jobs(const lv_study_run_options *o) {
   return n > 0 ? (size_t)n : 1;
 }
 
+/* Temporary files a killed run left of this shard's cases (".case-NNNNNN.json.tmp.PID.N",
+ * src/io/outfile.c): removed, the case runs again. Other shards' are theirs. */
+static void remove_leftovers(const char *dir, size_t i, size_t k) {
+  DIR *d = opendir(dir);
+  if (!d) return;
+  struct dirent *e;
+  while ((e = readdir(d)) != NULL) {
+    unsigned long c;
+    int used = 0;
+    if (sscanf(e->d_name, ".case-%6lu.json.tmp.%n", &c, &used) == 1 && used > 0 && c % k == i) {
+      char path[4400];
+      snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+      remove(path);
+    }
+  }
+  closedir(d);
+}
+
 /* The cases of this run: the shard's, without those on disk when resuming. */
 static lv_status plan(st_pool *p, lv_error *err) {
   const lv_study *s = p->s;
   const lv_study_run_options *o = p->opt;
   size_t k = o->shard_count > 1 ? o->shard_count : 1, i = o->shard_count > 1 ? o->shard_index : 0;
+  remove_leftovers(p->cases_dir, i, k);
   p->todo = malloc((s->n_cases / k + 1) * sizeof *p->todo);
   if (!p->todo) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
   for (size_t c = i; c < s->n_cases; c += k) {

@@ -103,6 +103,7 @@ echo '{"case":' >res/cases/.case-000003.json.tmp.1
 "$bin" study grid.yaml --out res --resume 2>err || fail "resume: $(cat err)"
 grep -q "2/2 cases (2 done before)" err || fail "resume did not skip the finished cases: $(cat err)"
 for f in results.csv results.jsonl; do cmp -s j1/$f res/$f || fail "resumed run differs: $f"; done
+[ ! -e res/cases/.case-000003.json.tmp.1 ] || fail "resume left the temporary file of the killed run"
 # a real kill: a bigger study stopped by SIGKILL after its first case, then resumed
 sed 's/steps: 2}/steps: 4}/' grid.yaml >grid8.yaml
 "$bin" study grid8.yaml --out full8 --jobs 1 --quiet || fail "grid8"
