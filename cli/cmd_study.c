@@ -23,7 +23,7 @@ static const char *HELP =
     "row per case, in case order), DIR/worst.csv and the figures of the study file, and\n"
     "each finished case to DIR/cases/. File format and examples: docs/study.md.\n"
     "\n"
-    "  --out DIR      output directory (default: STUDY-results beside the current directory)\n"
+    "  --out DIR      output directory (default: STUDY-results in the current directory)\n"
     "  --jobs N       threads, 1..1024 (default: all cores; 1 per rank under mpirun)\n"
     "  --shard I/K    run only the cases c with c mod K = I (0 <= I < K), for job arrays;\n"
     "                 the results are written by --merge\n"

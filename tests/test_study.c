@@ -180,6 +180,30 @@ static void test_distributions(void **state) {
   lv_study_free(&s);
 }
 
+/* Lists and distributions together: every grid point gets the same draws, in the same
+ * order, the draws varying fastest. */
+static void test_grid_times_draws(void **state) {
+  (void)state;
+  lv_study s;
+  lv_error e;
+  assert_int_equal(load_study("vary:\n  car.mass: [50, 60, 70]\n"
+                              "  rope.axial_stiffness: {lognormal: {mean: 1.0e6, sd: 2.0e5}}\n"
+                              "design: lhs\nsamples: 4\ncompute: [modes]\nmodes: {car_rope: [2]}\n",
+                              &s, &e),
+                   LV_OK);
+  assert_int_equal(s.n_cases, 12);
+  for (size_t c = 0; c < 12; c++) {
+    assert_true(s.values[c * 2] == 50 + 10 * (double)(c / 4));
+    assert_true(s.values[c * 2 + 1] == s.values[(c % 4) * 2 + 1]);
+  }
+  lv_study_free(&s);
+  assert_int_equal(load_study("vary:\n  car.mass: [50]\nsamples: 3\ncompute: [modes]\n"
+                              "modes: {car_rope: [2]}\n",
+                              &s, &e),
+                   LV_ERR_INPUT);
+  assert_non_null(strstr(e.message, "samples: only with a distribution"));
+}
+
 static void test_flatten(void **state) {
   (void)state;
   const char *j = "{\"case\":3,\"a.b\":0.1,\"status\":\"x, \\\"y\\\"\",\"m\":{\"2.1\":{\"f1\":0}},"
@@ -289,6 +313,7 @@ int main(void) {
       cmocka_unit_test(test_yaml_round_trip),   cmocka_unit_test(test_grid_cases),
       cmocka_unit_test(test_bad_case_messages), cmocka_unit_test(test_distributions),
       cmocka_unit_test(test_flatten),           cmocka_unit_test(test_closest_approach),
+      cmocka_unit_test(test_grid_times_draws),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -69,8 +69,9 @@ typedef struct {
 
   size_t n_vars;
   lv_study_var vars[LV_STUDY_MAX_VARS];
-  lv_study_design design;
-  size_t samples;         /* random, lhs */
+  lv_study_design design; /* how distributions are drawn (grid: like random) */
+  size_t samples;         /* draws of the distributions; each grid point of the lists and
+                             ranges gets the same draws (cases = grid points x samples) */
   unsigned long seed;
 
   bool do_modes, do_resonance, do_simulate;

@@ -403,22 +403,21 @@ static lv_status load_design(lv_yr *r, const yaml_node_t *root, lv_study *s) {
   TRY(lv_yr_field_integer(r, root, "", "samples", false, 1, LV_STUDY_MAX_CASES, &samples,
                           &has_samples, &line));
   TRY(lv_yr_field_integer(r, root, "", "seed", false, 0, 4294967295L, &seed, NULL, NULL));
-  if (s->design == LV_STUDY_GRID && has_samples)
-    return lv_error_at(r->err, LV_ERR_INPUT, r->file, line, "samples",
-                       "only for design random or lhs (a grid has every combination)");
-  if (s->design != LV_STUDY_GRID && !has_samples)
-    return lv_yr_missing(r, root, "samples", "(the number of cases of a random or lhs design)");
   s->samples = (size_t)samples;
   s->seed = (unsigned long)seed;
-  for (size_t i = 0; i < s->n_vars; i++) {
-    bool dist = s->vars[i].kind >= LV_STUDY_UNIFORM;
-    if (dist != (s->design != LV_STUDY_GRID))
-      return lv_error_at(r->err, LV_ERR_INPUT, r->file, s->vars[i].line, s->vars[i].key,
-                         dist ? "a distribution needs design random or lhs"
-                              : "design %s needs a distribution (uniform, normal, lognormal), "
-                                "not a list or range",
-                         s->design == LV_STUDY_LHS ? "lhs" : "random");
-  }
+  /* lists and ranges form a grid; the distributions are drawn `samples` times and every
+   * grid point gets the same draws */
+  size_t n_dist = 0;
+  for (size_t i = 0; i < s->n_vars; i++) n_dist += s->vars[i].kind >= LV_STUDY_UNIFORM;
+  if (n_dist && !has_samples)
+    return lv_yr_missing(r, root, "samples", "(how many draws of the distributions)");
+  if (!n_dist && s->design != LV_STUDY_GRID)
+    return lv_error_at(r->err, LV_ERR_INPUT, r->file, d ? lv_yr_line(d) : 0, "design",
+                       "design %s needs a distribution (uniform, normal, lognormal) to sample",
+                       s->design == LV_STUDY_LHS ? "lhs" : "random");
+  if (!n_dist && has_samples)
+    return lv_error_at(r->err, LV_ERR_INPUT, r->file, line, "samples",
+                       "only with a distribution in vary (lists and ranges form a grid)");
   return LV_OK;
 }
 

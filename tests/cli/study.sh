@@ -113,8 +113,10 @@ for _ in $(seq 1 600); do
   [ -e kill8/cases/case-000000.json ] && break
   sleep 0.05
 done
-kill -9 $pid 2>/dev/null
-wait $pid 2>/dev/null
+exec 3>&2 2>/dev/null # bash reports the killed job on stderr
+kill -9 $pid
+wait $pid
+exec 2>&3 3>&-
 "$bin" study grid8.yaml --out kill8 --resume --quiet || fail "resume after kill"
 for f in results.csv results.jsonl; do cmp -s full8/$f kill8/$f || fail "killed and resumed differs: $f"; done
 # --resume refuses the cases of another study
