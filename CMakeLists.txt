@@ -49,8 +49,12 @@ option(LIFTVIB_MPI "Share the cases of design studies among MPI ranks when MPI i
 if(LIFTVIB_MPI)
   find_package(MPI COMPONENTS C)
 endif()
+set(LIFTVIB_PC_LIBS_EXTRA "-lpthread")
 if(LIFTVIB_MPI AND MPI_C_FOUND)
   target_link_libraries(liftvib PUBLIC MPI::MPI_C)
+  foreach(lib ${MPI_C_LIBRARIES})
+    string(APPEND LIFTVIB_PC_LIBS_EXTRA " ${lib}")
+  endforeach()
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/study/mpi.c PROPERTIES
     COMPILE_DEFINITIONS LIFTVIB_HAVE_MPI=1)
   message(STATUS "liftvib: design studies with MPI (${MPI_C_LIBRARIES})")
