@@ -67,10 +67,12 @@ static void progress(void *ctx, const lv_study_progress *p, bool final) {
     fmt_time(p->elapsed / (double)p->done * (double)(p->total - p->done), t, sizeof t);
     snprintf(left, sizeof left, ", about %s left", t);
   }
-  char skipped[48] = "";
+  char skipped[48] = "", remote[48] = "";
   if (p->skipped) snprintf(skipped, sizeof skipped, " (%zu done before)", p->skipped);
-  fprintf(stderr, "%sliftvib study: %zu/%zu cases%s, %zu failed, %s%s%s", ps->tty ? "\r" : "",
-          p->done, p->total, skipped, p->failed, el, left, ps->tty ? "\033[K" : "\n");
+  if (p->remote) snprintf(remote, sizeof remote, " (%zu by other ranks)", p->remote);
+  fprintf(stderr, "%sliftvib study: %zu/%zu cases%s%s, %zu failed, %s%s%s",
+          ps->tty ? "\r" : "", p->done, p->total, skipped, remote, p->failed, el, left,
+          ps->tty ? "\033[K" : "\n");
   if (ps->tty && final) fputc('\n', stderr);
   fflush(stderr);
 }

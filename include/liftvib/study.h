@@ -139,6 +139,7 @@ lv_status lv_study_case_run(const lv_study *s, size_t c, char **line, bool *ok, 
 typedef struct {
   size_t done, total, failed; /* cases of this run (shard), skipped ones excluded */
   size_t skipped;             /* found on disk (--resume) */
+  size_t remote;              /* of done: run by other MPI ranks */
   double elapsed;             /* s */
 } lv_study_progress;
 

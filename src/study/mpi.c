@@ -92,7 +92,7 @@ lv_status st_mpi_serve(st_pool *p, lv_error *err) {
     buf[n] = '\0';
     long long prev;
     memcpy(&prev, buf, sizeof prev);
-    if (prev >= 0) st_pool_finish(p, (size_t)prev, buf + 1 + sizeof prev, buf[sizeof prev] == 1);
+    if (prev >= 0) st_pool_finish(p, (size_t)prev, buf + 1 + sizeof prev, buf[sizeof prev] == 1, true);
     size_t c;
     long long next = st_pool_take(p, &c) ? (long long)c : -1;
     if (next < 0) stopped++;

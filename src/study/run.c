@@ -108,7 +108,7 @@ bool st_pool_take(st_pool *p, size_t *c) {
   return any;
 }
 
-void st_pool_finish(st_pool *p, size_t c, const char *line, bool ok) {
+void st_pool_finish(st_pool *p, size_t c, const char *line, bool ok, bool remote) {
   lv_error e = {0};
   lv_status st = st_case_write(p->cases_dir, c, line, &e);
   if (st != LV_OK) {
@@ -118,6 +118,7 @@ void st_pool_finish(st_pool *p, size_t c, const char *line, bool ok) {
   pthread_mutex_lock(&p->lock);
   p->prog.done++;
   if (!ok) p->prog.failed++;
+  if (remote) p->prog.remote++;
   p->prog.elapsed = now() - p->t0;
   if (p->opt->progress) p->opt->progress(p->opt->progress_ctx, &p->prog, false);
   pthread_mutex_unlock(&p->lock);
@@ -134,7 +135,7 @@ static void *worker(void *arg) {
     if (p->remote) {
       more = st_mpi_exchange(p, prev, line, ok, &c);
     } else {
-      if (prev >= 0) st_pool_finish(p, (size_t)prev, line, ok);
+      if (prev >= 0) st_pool_finish(p, (size_t)prev, line, ok, false);
       more = st_pool_take(p, &c);
     }
     free(line);

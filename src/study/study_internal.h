@@ -64,7 +64,7 @@ struct st_pool {
 };
 
 /* Records a finished case: written to its file, counted, progress reported. */
-void st_pool_finish(st_pool *p, size_t c, const char *line, bool ok);
+void st_pool_finish(st_pool *p, size_t c, const char *line, bool ok, bool remote);
 /* The next case to run from this process's list; false when none is left. */
 bool st_pool_take(st_pool *p, size_t *c);
 void st_pool_fail(st_pool *p, lv_status st, const lv_error *e);

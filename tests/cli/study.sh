@@ -128,7 +128,9 @@ for f in results.csv results.jsonl; do cmp -s full8/$f kill8/$f || fail "killed 
 if [ -n "${ASAN_OPTIONS:-}" ]; then
   echo "study: sanitizer build, MPI run skipped"
 elif command -v mpirun >/dev/null; then
-  mpirun --oversubscribe --allow-run-as-root -n 2 "$bin" study grid.yaml --out mpi --quiet >mpi.log 2>&1
+  # containers (CI) often forbid the cross-memory attach of Open MPI's shared-memory transport
+  OMPI_MCA_btl_vader_single_copy_mechanism=none \
+    mpirun --oversubscribe --allow-run-as-root -n 2 "$bin" study grid.yaml --out mpi >mpi.log 2>&1
   rc=$?
   if grep -q "built without MPI" mpi.log; then
     echo "study: liftvib built without MPI, MPI run skipped"
@@ -136,6 +138,8 @@ elif command -v mpirun >/dev/null; then
     fail "mpirun -n 2: $(cat mpi.log)"
   else
     for f in results.csv results.jsonl; do cmp -s j1/$f mpi/$f || fail "MPI run differs: $f"; done
+    # rank 1 asks for its first case as soon as it has read the study: it runs some
+    grep -q "4/4 cases ([1-4] by other ranks)" mpi.log || fail "rank 1 ran no case: $(cat mpi.log)"
   fi
 fi
 
