@@ -204,4 +204,9 @@ for i, x in enumerate(m): assert 40 + 4 * i <= x < 40 + 4 * (i + 1), (i, x)
 assert all(r["status"] == "ok" for r in rows)
 PY
 fi
+# the example studies stay valid (every case loads)
+for f in "$src"/examples/studies/*.yaml; do
+  case $f in *lab-machine.yaml) continue ;; esac # an installation file, not a study
+  "$bin" study "$f" --case 0 >/dev/null 2>err || fail "example $(basename "$f"): $(cat err)"
+done
 [ "$fails" -eq 0 ] && echo "study: all checks passed"
