@@ -148,7 +148,7 @@ typedef struct {
   size_t jobs;                /* threads per process; 0 = all cores (1 per rank under MPI) */
   size_t shard_index, shard_count; /* run cases c with c % count == index; count 0 or 1: all */
   bool resume;                /* skip cases whose files are on disk */
-  bool mpi;                   /* share the cases among the MPI ranks (lv_study_mpi_active) */
+  bool mpi;                   /* share the cases among the MPI ranks (after lv_study_mpi_init) */
   /* called after each case (under a lock, on any thread) and at the end; may be NULL */
   void (*progress)(void *ctx, const lv_study_progress *p, bool final);
   void *progress_ctx;
@@ -186,9 +186,10 @@ typedef struct {
 lv_status lv_study_flatten(const char *json, size_t len, lv_study_flat *out, lv_error *err);
 void lv_study_flat_free(lv_study_flat *f);
 
-/* MPI: true when the program runs under mpirun with more than one rank and
- * liftvib was built with MPI; lv_study_mpi_init/finalize wrap MPI_Init_thread
- * and MPI_Finalize for the command line (no-ops without MPI). */
+/* MPI: lv_study_mpi_built tells whether liftvib was built with MPI;
+ * lv_study_mpi_init/finalize wrap MPI_Init_thread (MPI_THREAD_SERIALIZED) and
+ * MPI_Finalize for the program (no-ops without MPI): call them once, around
+ * lv_study_run with opt.mpi on every rank. */
 bool lv_study_mpi_built(void);
 lv_status lv_study_mpi_init(int *argc, char ***argv, int *rank, int *size, lv_error *err);
 void lv_study_mpi_finalize(void);
