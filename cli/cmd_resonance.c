@@ -8,7 +8,7 @@
 #include "liftvib/json.h"
 
 static const char *HELP =
-    "usage: liftvib resonance [FILE] [--margin F] [--fmax HZ] [--points N] [--json]\n"
+    "usage: liftvib resonance [FILE] [--margin F] [--fmax HZ] [--points N] [--json [--closest K]]\n"
     "                         [--plot OUT.png]\n"
     "\n"
     "Resonance (Campbell) map of the installation's reference travel (travel and motor\n"
