@@ -26,5 +26,6 @@ void bench_travel_lpm(void);
 void bench_travel_network(void);
 void bench_identify(void);
 void bench_galerkin(void);
+void bench_study(void);
 
 #endif

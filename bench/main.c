@@ -34,6 +34,7 @@ static const struct {
     {"travel_network", bench_travel_network},
     {"identify", bench_identify},
     {"galerkin", bench_galerkin},
+    {"study", bench_study},
 };
 
 int main(int argc, char **argv) {
