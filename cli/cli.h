@@ -9,8 +9,13 @@
 
 #include "liftvib/liftvib.h"
 
-/* Exit codes: 0 success, 1 numerical failure or output error, 2 bad input. */
+/* Exit codes: 0 success, 1 numerical failure or output error, 2 bad input (128 + signal
+ * when interrupted, set by main). */
 enum { CLI_OK = 0, CLI_FAIL = 1, CLI_BAD_INPUT = 2 };
+
+/* Memory budget of large computations (--max-memory, taken out of argv by main before the
+ * command parses its options; LV_MAX_MEMORY_DEFAULT otherwise). */
+extern size_t cli_max_memory;
 
 typedef struct {
   const char *name;

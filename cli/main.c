@@ -1,4 +1,5 @@
 /* liftvib command line: dispatches to one subcommand per file (cli/cmd_*.c). */
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -35,7 +36,64 @@ static void usage(FILE *out) {
     fprintf(out, "  %-12s %s\n", commands[i].name, commands[i].summary);
   fprintf(out, "\nWithout an installation FILE, commands use the built-in default: the 1:1\n"
                "laboratory rig of the reference thesis (car 70.5 kg, rope 8.6 m).\n"
-               "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n");
+               "Every command accepts --max-memory SIZE (e.g. 512M, 8G; default 2G), the\n"
+               "budget checked before large allocations (docs/limits.md).\n"
+               "Exit codes: 0 success, 1 numerical failure, 2 bad input, 130/143 interrupted;\n"
+               "on failure no output file is left (all outputs are committed together).\n");
+}
+
+size_t cli_max_memory = LV_MAX_MEMORY_DEFAULT;
+
+/* Takes --max-memory SIZE (or --max-memory=SIZE) out of argv: it applies to every command.
+ * Returns false (message printed) on a bad value. */
+static bool take_max_memory(const char *cmd, int *argc, char **argv) {
+  int out = 0;
+  for (int i = 0; i < *argc; i++) {
+    const char *val = NULL;
+    if (strcmp(argv[i], "--max-memory") == 0) {
+      if (i + 1 >= *argc) {
+        cli_error(cmd, "--max-memory needs a value (e.g. 4G)");
+        return false;
+      }
+      val = argv[++i];
+    } else if (strncmp(argv[i], "--max-memory=", 13) == 0) {
+      val = argv[i] + 13;
+    } else {
+      argv[out++] = argv[i];
+      continue;
+    }
+    lv_error err;
+    if (lv_mem_parse(val, &cli_max_memory, &err) != LV_OK) {
+      cli_error(cmd, "%s", err.message);
+      return false;
+    }
+  }
+  argv[out] = NULL;
+  *argc = out;
+  return true;
+}
+
+/* Runs one command inside an output transaction: its outputs are renamed into place only
+ * when it succeeds, removed when it fails or is interrupted. */
+static int run_command(const cli_command *c, int argc, char **argv) {
+  if (!take_max_memory(c->name, &argc, argv)) return CLI_BAD_INPUT;
+  lv_interrupt_install();
+  lv_outtx_begin();
+  int rc = c->run(argc, argv);
+  lv_error err;
+  lv_error_clear(&err);
+  if (rc == CLI_OK && lv_outtx_commit(&err) != LV_OK) {
+    rc = lv_interrupted() ? rc : cli_report(c->name, err.status, &err);
+    if (rc == CLI_OK) rc = CLI_FAIL;
+  }
+  if (rc != CLI_OK) lv_outtx_rollback();
+  int sig = lv_interrupted();
+  if (sig) {
+    cli_error(c->name, "interrupted (%s); no output file written",
+              sig == SIGINT ? "SIGINT" : "SIGTERM");
+    return 128 + sig;
+  }
+  return rc;
 }
 
 int main(int argc, char **argv) {
@@ -58,7 +116,7 @@ int main(int argc, char **argv) {
     return CLI_OK;
   }
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-    if (strcmp(argv[1], commands[i].name) == 0) return commands[i].run(argc - 1, argv + 1);
+    if (strcmp(argv[1], commands[i].name) == 0) return run_command(&commands[i], argc - 1, argv + 1);
   fprintf(stderr, "liftvib: error: unknown command '%s' (liftvib --help lists them)\n", argv[1]);
   return CLI_BAD_INPUT;
 }

@@ -192,10 +192,10 @@ static void too_deep(lv_json *j) {
 
 static void test_errors(void **state) {
   (void)state;
-  expect_failure(nan_value, LV_ERR_INPUT,
-                 "JSON: cannot write NaN for key 'damping_ratio' (JSON has no NaN or infinity)");
-  expect_failure(inf_in_array, LV_ERR_INPUT,
-                 "JSON: cannot write an infinite value as a number (JSON has no NaN or infinity)");
+  expect_failure(nan_value, LV_ERR_NUMERIC,
+                 "JSON: 'damping_ratio' is NaN (numerical failure; JSON has no NaN or infinity)");
+  expect_failure(inf_in_array, LV_ERR_NUMERIC,
+                 "JSON: a result is infinite (numerical failure; JSON has no NaN or infinity)");
   expect_failure(value_without_key, LV_ERR_INPUT, "JSON: number inside an object without a key");
   expect_failure(key_in_array, LV_ERR_INPUT, "JSON: key inside an array");
   expect_failure(unclosed, LV_ERR_INPUT, "JSON: 2 unclosed array(s)");

@@ -75,7 +75,9 @@ void lv_table_free(lv_table *t);
 
 /* Writes a header of `names` and n_rows rows of the n_cols columns cols[j][i] to `path`
  * atomically ("-" is standard output), with LV_CSV_DEFAULT_DIGITS significant digits.
- * NaN is written as "nan", infinities as "inf" / "-inf". */
+ * A NaN or infinite value is a numerical failure (LV_ERR_NUMERIC naming the column and row),
+ * checked before anything is written; a received SIGINT/SIGTERM (lv_interrupted) stops the
+ * write (LV_ERR_IO "interrupted") and removes the temporary. */
 lv_status lv_csv_write(const char *path, const char *const names[], const double *const cols[],
                        size_t n_cols, size_t n_rows, lv_error *err);
 /* As lv_csv_write with a chosen number of significant digits (1..17). */

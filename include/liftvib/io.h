@@ -34,6 +34,38 @@ void lv_outfile_abort(lv_outfile *out);
  * FILE* (PLplot, for instance); rename it with lv_file_commit_tmp. */
 lv_status lv_tmp_path_for(const char *path, char *tmp, size_t tmp_size, lv_error *err);
 lv_status lv_file_commit_tmp(const char *tmp, const char *path, lv_error *err);
+/* Removes a temporary from lv_tmp_path_for that is not to be committed. */
+void lv_file_abort_tmp(const char *tmp);
+
+/* Output transaction: all outputs of one command are committed together or not at all.
+ * Between lv_outtx_begin and lv_outtx_commit / lv_outtx_rollback, committing an output
+ * (lv_outfile_commit, lv_file_commit_tmp, and so every writer built on them) only closes its
+ * temporary; lv_outtx_commit renames all of them into place, lv_outtx_rollback removes them
+ * (and the directories noted with lv_outtx_note_dir, when empty). Without a transaction,
+ * commits rename at once. Standard output ("-") is written directly and cannot be rolled back.
+ *
+ * The registry of open temporaries is process-wide on purpose: an interrupt concerns the
+ * whole process, and it is what the interrupt handler consults (see lv_interrupt_install). */
+void lv_outtx_begin(void);
+lv_status lv_outtx_commit(lv_error *err);
+void lv_outtx_rollback(void);
+/* A directory created for this command's outputs (report --out DIR). */
+void lv_outtx_note_dir(const char *path);
+/* Number of temporaries on disk (opened, not yet renamed or removed). */
+int lv_outtx_pending(void);
+
+/* Interrupts. lv_interrupt_install sets handlers for SIGINT and SIGTERM that only record the
+ * signal, except that when no temporary output is open there is nothing to clean up and the
+ * handler restores the default action and re-raises it (so Ctrl-C stops a long computation
+ * at once). Writers check lv_interrupted() and fail with "interrupted"; the command line then
+ * rolls its transaction back and exits with 128 + the signal number. */
+void lv_interrupt_install(void);
+/* The signal received (SIGINT, SIGTERM), 0 when none. */
+int lv_interrupted(void);
+/* Forgets a recorded signal (tests). */
+void lv_interrupt_clear(void);
+/* LV_ERR_IO "interrupted (SIGINT): WHAT not written" when a signal has been received. */
+lv_status lv_interrupt_check(const char *what, lv_error *err);
 
 #ifdef __cplusplus
 }

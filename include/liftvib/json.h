@@ -14,9 +14,9 @@
  * Calls never fail individually: the first misuse (a value without a key inside an object, a
  * key inside an array, an unbalanced end, a NaN or infinite number, nesting deeper than
  * LV_JSON_MAX_DEPTH, a second top-level value) or write error is remembered, later calls are
- * ignored, and lv_json_finish reports it. Misuse and non-finite numbers are LV_ERR_INPUT (JSON
- * has no NaN: write lv_json_number_or_null for values that may be missing), write failures
- * LV_ERR_IO. lv_json_finish also checks that every object and array was closed and ends the
+ * ignored, and lv_json_finish reports it. Misuse is LV_ERR_INPUT, a non-finite number
+ * LV_ERR_NUMERIC (a result that is NaN or infinite is a numerical failure; JSON has no NaN:
+ * write lv_json_number_or_null for values that may be missing), write failures LV_ERR_IO. lv_json_finish also checks that every object and array was closed and ends the
  * output with a newline. Strings must be UTF-8; '"', '\\' and control characters are escaped.
  * Numbers are written in the shortest form that reads back to the same double ("%.15g" ..
  * "%.17g"), integers exactly. */

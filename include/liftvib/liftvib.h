@@ -4,6 +4,7 @@
 
 #include "liftvib/status.h"
 #include "liftvib/io.h"
+#include "liftvib/limits.h"
 #include "liftvib/csv.h"
 #include "liftvib/json.h"
 #include "liftvib/plot.h"

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "liftvib/io.h"
+#include "liftvib/limits.h"
 
 #define WRITE_BUF (256 * 1024)
 
@@ -41,6 +42,11 @@ lv_status lv_csv_write_fp(FILE *fp, const char *const names[], const double *con
   for (size_t j = 0; j < n_cols; j++)
     if (!names || !names[j] || (n_rows > 0 && !cols[j]))
       return lv_error_set(err, LV_ERR_INPUT, "CSV output column %zu has no name or no data", j);
+  /* Every value is checked before anything is written: NaN or inf is a numerical failure. */
+  for (size_t j = 0; j < n_cols; j++) {
+    lv_status st = lv_check_finite(cols[j], n_rows, "CSV output", names[j], err);
+    if (st != LV_OK) return st;
+  }
   write_header(fp, names, n_cols);
   char *buf = malloc(WRITE_BUF);
   if (!buf) return lv_error_set(err, LV_ERR_NOMEM, "out of memory writing CSV");
@@ -48,7 +54,9 @@ lv_status lv_csv_write_fp(FILE *fp, const char *const names[], const double *con
   size_t row_max = n_cols * 32 + 1;
   size_t used = 0;
   int bad = 0;
+  lv_status st = LV_OK;
   for (size_t i = 0; i < n_rows && !bad; i++) {
+    if ((i & 4095) == 0 && (st = lv_interrupt_check("CSV output", err)) != LV_OK) break;
     if (used + row_max > WRITE_BUF) {
       if (used && fwrite(buf, 1, used, fp) != used) bad = 1;
       used = 0;
@@ -68,6 +76,10 @@ lv_status lv_csv_write_fp(FILE *fp, const char *const names[], const double *con
       buf[used++] = j + 1 < n_cols ? ',' : '\n';
     }
   }
+  if (st != LV_OK) {
+    free(buf);
+    return st;
+  }
   if (!bad && used && fwrite(buf, 1, used, fp) != used) bad = 1;
   free(buf);
   if (bad || ferror(fp)) return lv_error_set(err, LV_ERR_IO, "cannot write CSV: %s", strerror(errno));
@@ -84,7 +96,8 @@ lv_status lv_csv_write_digits(const char *path, const char *const names[],
   st = lv_csv_write_fp(fp, names, cols, n_cols, n_rows, digits, err);
   if (st != LV_OK) {
     lv_outfile_abort(&out);
-    if (st == LV_ERR_IO) return lv_error_set(err, LV_ERR_IO, "cannot write %s", path);
+    if (st == LV_ERR_IO && !lv_interrupted())
+      return lv_error_set(err, LV_ERR_IO, "cannot write %s", path);
     return st;
   }
   return lv_outfile_commit(&out, err);

@@ -180,8 +180,8 @@ static void format_number(char *buf, size_t n, double x) {
 void lv_json_number(lv_json *j, double x) {
   if (j->status != LV_OK) return;
   if (!isfinite(x)) {
-    fail(j, LV_ERR_INPUT, "JSON: cannot write %s as a number (JSON has no NaN or infinity)",
-         isnan(x) ? "NaN" : "an infinite value");
+    fail(j, LV_ERR_NUMERIC, "JSON: a result is %s (numerical failure; JSON has no NaN or infinity)",
+         isnan(x) ? "NaN" : "infinite");
     return;
   }
   if (!before(j, 0, "number")) return;
@@ -230,8 +230,8 @@ void lv_json_kv_string(lv_json *j, const char *key, const char *s) {
 void lv_json_kv_number(lv_json *j, const char *key, double x) {
   lv_json_key(j, key);
   if (j->status == LV_OK && !isfinite(x)) {
-    fail(j, LV_ERR_INPUT, "JSON: cannot write %s for key '%s' (JSON has no NaN or infinity)",
-         isnan(x) ? "NaN" : "an infinite value", key);
+    fail(j, LV_ERR_NUMERIC, "JSON: '%s' is %s (numerical failure; JSON has no NaN or infinity)",
+         key, isnan(x) ? "NaN" : "infinite");
     return;
   }
   lv_json_number(j, x);

@@ -1,15 +1,89 @@
-/* Atomic output files: write to "<dir>/.<name>.tmp.<pid>.<n>", rename when done. */
+/* Atomic output files: write to "<dir>/.<name>.tmp.<pid>.<n>", rename when done; an optional
+ * transaction defers every rename to one commit (see include/liftvib/io.h). */
 #include "liftvib/io.h"
 
 #include <errno.h>
+#include <pthread.h>
 #include <stdatomic.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static atomic_uint tmp_counter;
+/* Temporaries on disk; read by the signal handler (lock-free atomic: async-signal-safe). */
+static atomic_int open_tmps;
+
+typedef struct {
+  char *tmp, *path; /* path NULL while the temporary is still being written */
+} entry;
+
+/* The registry: every temporary not yet renamed or removed, and the transaction state. */
+static struct {
+  pthread_mutex_t lock;
+  entry *e;
+  size_t n, cap;
+  int active;
+  char **dirs;
+  size_t ndirs;
+} reg = {PTHREAD_MUTEX_INITIALIZER, NULL, 0, 0, 0, NULL, 0};
+
+static void reg_add(const char *tmp) {
+  atomic_fetch_add(&open_tmps, 1);
+  pthread_mutex_lock(&reg.lock);
+  if (reg.n == reg.cap) {
+    size_t cap = reg.cap ? 2 * reg.cap : 16;
+    entry *e = realloc(reg.e, cap * sizeof *e);
+    if (e) {
+      reg.e = e;
+      reg.cap = cap;
+    }
+  }
+  if (reg.n < reg.cap) {
+    reg.e[reg.n].tmp = strdup(tmp);
+    reg.e[reg.n].path = NULL;
+    if (reg.e[reg.n].tmp) reg.n++;
+  }
+  pthread_mutex_unlock(&reg.lock);
+}
+
+static void entry_free(entry *e) {
+  free(e->tmp);
+  free(e->path);
+}
+
+/* Forgets tmp (renamed or removed); returns whether it was registered. */
+static void reg_drop(const char *tmp) {
+  atomic_fetch_sub(&open_tmps, 1);
+  pthread_mutex_lock(&reg.lock);
+  for (size_t i = 0; i < reg.n; i++)
+    if (strcmp(reg.e[i].tmp, tmp) == 0) {
+      entry_free(&reg.e[i]);
+      reg.e[i] = reg.e[--reg.n];
+      break;
+    }
+  pthread_mutex_unlock(&reg.lock);
+}
+
+/* In a transaction: records the final name and returns 1 (the rename is deferred). */
+static int reg_defer(const char *tmp, const char *path) {
+  int deferred = 0;
+  pthread_mutex_lock(&reg.lock);
+  if (reg.active)
+    for (size_t i = 0; i < reg.n; i++)
+      if (strcmp(reg.e[i].tmp, tmp) == 0 && !reg.e[i].path) {
+        reg.e[i].path = strdup(path);
+        deferred = reg.e[i].path != NULL;
+        break;
+      }
+  pthread_mutex_unlock(&reg.lock);
+  return deferred;
+}
 
 lv_status lv_tmp_path_for(const char *path, char *tmp, size_t tmp_size, lv_error *err) {
+  lv_status st = lv_interrupt_check(path, err);
+  if (st != LV_OK) return st;
   const char *slash = strrchr(path, '/');
   int dir_len = slash ? (int)(slash - path + 1) : 0;
   const char *base = slash ? slash + 1 : path;
@@ -17,17 +91,105 @@ lv_status lv_tmp_path_for(const char *path, char *tmp, size_t tmp_size, lv_error
   int w = snprintf(tmp, tmp_size, "%.*s.%s.tmp.%ld.%u", dir_len, path, base, (long)getpid(), n);
   if (w < 0 || (size_t)w >= tmp_size)
     return lv_error_set(err, LV_ERR_IO, "output path too long: %s", path);
+  /* Registered before the file exists, so that an interrupt never misses it. */
+  reg_add(tmp);
   return LV_OK;
 }
 
+void lv_file_abort_tmp(const char *tmp) {
+  remove(tmp);
+  reg_drop(tmp);
+}
+
 lv_status lv_file_commit_tmp(const char *tmp, const char *path, lv_error *err) {
+  lv_status st = lv_interrupt_check(path, err);
+  if (st != LV_OK) {
+    lv_file_abort_tmp(tmp);
+    return st;
+  }
+  if (reg_defer(tmp, path)) return LV_OK;
   if (rename(tmp, path) != 0) {
     int e = errno;
-    remove(tmp);
+    lv_file_abort_tmp(tmp);
     return lv_error_set(err, LV_ERR_IO, "cannot write %s: %s", path, strerror(e));
   }
+  reg_drop(tmp);
   return LV_OK;
 }
+
+void lv_outtx_begin(void) {
+  pthread_mutex_lock(&reg.lock);
+  reg.active = 1;
+  pthread_mutex_unlock(&reg.lock);
+}
+
+static void tx_end(void) {
+  for (size_t i = 0; i < reg.n; i++) entry_free(&reg.e[i]);
+  for (size_t i = 0; i < reg.ndirs; i++) free(reg.dirs[i]);
+  free(reg.e);
+  free(reg.dirs);
+  reg.e = NULL;
+  reg.dirs = NULL;
+  reg.n = reg.cap = reg.ndirs = 0;
+  reg.active = 0;
+}
+
+void lv_outtx_rollback(void) {
+  pthread_mutex_lock(&reg.lock);
+  for (size_t i = 0; i < reg.n; i++) {
+    remove(reg.e[i].tmp);
+    atomic_fetch_sub(&open_tmps, 1);
+  }
+  for (size_t i = reg.ndirs; i-- > 0;) rmdir(reg.dirs[i]); /* only when empty */
+  tx_end();
+  pthread_mutex_unlock(&reg.lock);
+}
+
+lv_status lv_outtx_commit(lv_error *err) {
+  lv_status st = lv_interrupt_check("the outputs", err);
+  if (st != LV_OK) {
+    lv_outtx_rollback();
+    return st;
+  }
+  pthread_mutex_lock(&reg.lock);
+  /* A target that is a directory would fail half-way through the renames: refuse first. */
+  for (size_t i = 0; i < reg.n && st == LV_OK; i++) {
+    struct stat sb;
+    if (!reg.e[i].path)
+      st = lv_error_set(err, LV_ERR_IO, "internal: output %s was never completed", reg.e[i].tmp);
+    else if (stat(reg.e[i].path, &sb) == 0 && S_ISDIR(sb.st_mode))
+      st = lv_error_set(err, LV_ERR_IO, "cannot write %s: it is a directory", reg.e[i].path);
+  }
+  for (size_t i = 0; i < reg.n && st == LV_OK; i++) {
+    if (rename(reg.e[i].tmp, reg.e[i].path) != 0)
+      st = lv_error_set(err, LV_ERR_IO, "cannot write %s: %s", reg.e[i].path, strerror(errno));
+    else
+      reg.e[i].tmp[0] = '\0';
+  }
+  for (size_t i = 0; i < reg.n; i++) {
+    if (reg.e[i].tmp[0]) remove(reg.e[i].tmp);
+    atomic_fetch_sub(&open_tmps, 1);
+  }
+  if (st != LV_OK)
+    for (size_t i = reg.ndirs; i-- > 0;) rmdir(reg.dirs[i]);
+  tx_end();
+  pthread_mutex_unlock(&reg.lock);
+  return st;
+}
+
+void lv_outtx_note_dir(const char *path) {
+  pthread_mutex_lock(&reg.lock);
+  if (reg.active) {
+    char **d = realloc(reg.dirs, (reg.ndirs + 1) * sizeof *d);
+    if (d) {
+      reg.dirs = d;
+      if ((d[reg.ndirs] = strdup(path)) != NULL) reg.ndirs++;
+    }
+  }
+  pthread_mutex_unlock(&reg.lock);
+}
+
+int lv_outtx_pending(void) { return atomic_load(&open_tmps); }
 
 lv_status lv_outfile_open(lv_outfile *out, const char *path, lv_error *err) {
   memset(out, 0, sizeof *out);
@@ -41,6 +203,7 @@ lv_status lv_outfile_open(lv_outfile *out, const char *path, lv_error *err) {
   out->fp = fopen(out->tmp_path, "w");
   if (!out->fp) {
     int e = errno;
+    lv_file_abort_tmp(out->tmp_path);
     out->tmp_path[0] = '\0';
     return lv_error_set(err, LV_ERR_IO, "cannot write %s: %s", path, strerror(e));
   }
@@ -58,7 +221,7 @@ lv_status lv_outfile_commit(lv_outfile *out, lv_error *err) {
   if (fclose(out->fp) != 0) bad = 1;
   out->fp = NULL;
   if (bad) {
-    remove(out->tmp_path);
+    lv_file_abort_tmp(out->tmp_path);
     out->tmp_path[0] = '\0';
     return lv_error_set(err, LV_ERR_IO, "cannot write %s (disk full?)", out->path);
   }
@@ -70,6 +233,6 @@ lv_status lv_outfile_commit(lv_outfile *out, lv_error *err) {
 void lv_outfile_abort(lv_outfile *out) {
   if (out->fp && out->fp != stdout) fclose(out->fp);
   out->fp = NULL;
-  if (out->tmp_path[0]) remove(out->tmp_path);
+  if (out->tmp_path[0]) lv_file_abort_tmp(out->tmp_path);
   out->tmp_path[0] = '\0';
 }

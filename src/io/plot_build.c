@@ -396,12 +396,13 @@ lv_status lv_figure_save_png(lv_figure *fig, const char *path, lv_error *err) {
   FILE *probe = fopen(tmp, "wb");
   if (!probe) {
     int e = errno;
+    lv_file_abort_tmp(tmp);
     return lv_error_set(err, LV_ERR_IO, "cannot write %s: %s", path, strerror(e));
   }
   fclose(probe);
   st = lv_plot_render(fig, tmp, err);
   if (st != LV_OK) {
-    remove(tmp);
+    lv_file_abort_tmp(tmp);
     return st;
   }
   /* Check that PLplot really wrote a PNG before putting it in place. */
@@ -411,7 +412,7 @@ lv_status lv_figure_save_png(lv_figure *fig, const char *path, lv_error *err) {
   if (f) fclose(f);
   static const unsigned char png_sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (got != sizeof sig || memcmp(sig, png_sig, sizeof sig) != 0) {
-    remove(tmp);
+    lv_file_abort_tmp(tmp);
     return lv_error_set(err, LV_ERR_IO, "cannot write %s: the plotting library wrote no PNG",
                         path);
   }
