@@ -248,8 +248,8 @@ int cmd_ride(int argc, char **argv) {
   size_t ny = 0, nyv = 0;
   double fs = 0.0, t0 = 0.0;
   lv_ride_warnings iw = {0}, dummy = {0};
-  if (st == LV_OK) st = lv_ride_resample(t, x, tab->n_rows, &y, &ny, &fs, &t0, &iw, &err);
-  if (st == LV_OK && vz) st = lv_ride_resample(t, vz, tab->n_rows, &yv, &nyv, &fs, &t0, &dummy, &err);
+  if (st == LV_OK) st = lv_ride_resample(t, x, tab->n_rows, cli_max_memory, &y, &ny, &fs, &t0, &iw, &err);
+  if (st == LV_OK && vz) st = lv_ride_resample(t, vz, tab->n_rows, cli_max_memory, &yv, &nyv, &fs, &t0, &dummy, &err);
   if (st != LV_OK) {
     int rc = cli_report(CMD, st, &err);
     if (st == LV_ERR_INPUT && strstr(err.message, file) == NULL)

@@ -38,7 +38,7 @@ static void test_resample(void **state) {
     t[i] = 5.0 + (double)i / 100.0 + ((i % 2) ? 5e-5 : 0.0);
     x[i] = 2.0 * t[i];
   }
-  assert_int_equal(lv_ride_resample(t, x, n, &y, &ny, &fs, &t0, &w, NULL), LV_OK);
+  assert_int_equal(lv_ride_resample(t, x, n, 0, &y, &ny, &fs, &t0, &w, NULL), LV_OK);
   assert_int_equal((int)ny, (int)n);
   assert_close(fs, 100.0, 1e-3, 0.0);
   assert_close(t0, 5.0, 1e-15, 0.0);
@@ -52,7 +52,7 @@ static void test_resample(void **state) {
     x[i] = 3.0 * tt + 1.0;
     tt += (i == 500) ? 0.2 : 0.008 + 0.004 * (double)((i * 7) % 5) / 4.0;
   }
-  assert_int_equal(lv_ride_resample(t, x, n, &y, &ny, &fs, &t0, &w, NULL), LV_OK);
+  assert_int_equal(lv_ride_resample(t, x, n, 0, &y, &ny, &fs, &t0, &w, NULL), LV_OK);
   assert_true(has_warning(&w, "irregular time stamps"));
   assert_true(has_warning(&w, "1 gaps longer than 5 sampling steps (longest 0.2 s"));
   for (size_t i = 0; i < ny; i++) assert_close(y[i], 3.0 * ((double)i / fs) + 1.0, 1e-12, 1.0);
@@ -61,20 +61,51 @@ static void test_resample(void **state) {
   /* repeated stamps are dropped */
   memset(&w, 0, sizeof w);
   for (size_t i = 0; i < n; i++) t[i] = (double)(i - (i == 10)) / 100.0;
-  assert_int_equal(lv_ride_resample(t, x, n, &y, &ny, &fs, &t0, &w, NULL), LV_OK);
+  assert_int_equal(lv_ride_resample(t, x, n, 0, &y, &ny, &fs, &t0, &w, NULL), LV_OK);
   assert_true(has_warning(&w, "1 repeated time stamps"));
   free(y);
   /* decreasing stamps and non-finite values are errors naming the sample */
   lv_error err;
   t[10] = t[8];
-  assert_int_equal(lv_ride_resample(t, x, n, &y, &ny, &fs, &t0, &w, &err), LV_ERR_INPUT);
+  assert_int_equal(lv_ride_resample(t, x, n, 0, &y, &ny, &fs, &t0, &w, &err), LV_ERR_INPUT);
   assert_non_null(strstr(err.message, "decrease at sample 11"));
   t[10] = 0.1;
   x[3] = NAN;
-  assert_int_equal(lv_ride_resample(t, x, n, &y, &ny, &fs, &t0, &w, &err), LV_ERR_INPUT);
+  assert_int_equal(lv_ride_resample(t, x, n, 0, &y, &ny, &fs, &t0, &w, &err), LV_ERR_INPUT);
   assert_non_null(strstr(err.message, "sample 4"));
   free(t);
   free(x);
+}
+
+/* Issue 18: 40-byte files whose median step is tiny against their span asked for 1e8..1e21
+ * samples (3.9 GB, 800 GB, a size_t overflow and a heap overflow). Refused before allocating. */
+static void test_resample_bounds(void **state) {
+  (void)state;
+  const double spans[3][4] = {{0, 1e-6, 2e-6, 100}, {0, 1e-9, 2e-9, 100}, {0, 1e-15, 2e-15, 1e6}};
+  double x[4] = {0, 0, 0, 0};
+  double *y = NULL, fs, t0;
+  size_t ny;
+  lv_ride_warnings w;
+  lv_error err;
+  for (int i = 0; i < 3; i++) {
+    memset(&w, 0, sizeof w);
+    assert_int_equal(lv_ride_resample(spans[i], x, 4, 0, &y, &ny, &fs, &t0, &w, &err),
+                     LV_ERR_INPUT);
+    assert_null(y);
+    assert_non_null(strstr(err.message, "interpolated across gaps"));
+  }
+  /* within the ratio but beyond an explicit budget: the estimate is in the message */
+  enum { N = 1000 };
+  double *t = malloc(N * sizeof *t), *v = calloc(N, sizeof *v);
+  for (size_t i = 0; i < N; i++) t[i] = (double)i * 0.01 + (i % 2 ? 0.001 : 0.0);
+  memset(&w, 0, sizeof w);
+  assert_int_equal(lv_ride_resample(t, v, N, 1024, &y, &ny, &fs, &t0, &w, &err), LV_ERR_INPUT);
+  assert_string_equal(err.message, "resampling to 909 samples needs about 7.1 KiB, more than the "
+                                   "memory budget of 1 KiB (raise it with --max-memory)");
+  assert_int_equal(lv_ride_resample(t, v, N, 0, &y, &ny, &fs, &t0, &w, &err), LV_OK);
+  free(y);
+  free(t);
+  free(v);
 }
 
 static void test_errors(void **state) {
@@ -145,6 +176,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_resample),
       cmocka_unit_test(test_errors),
+      cmocka_unit_test(test_resample_bounds),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -129,9 +129,12 @@ void lv_ride_result_json(lv_json *j, const lv_ride_result *r);
  * step (warning). Repeated time stamps are dropped (warning), a decreasing time stamp is an
  * error; steps longer than 5 median steps are reported as gaps (warning, filled by the linear
  * interpolation). *y (malloc'ed, free it), *ny, *fs and *t0 (the first time stamp) receive the
- * result; warnings are appended to *w. */
-lv_status lv_ride_resample(const double *t, const double *x, size_t n, double **y, size_t *ny,
-                           double *fs, double *t0, lv_ride_warnings *w, lv_error *err);
+ * result; warnings are appended to *w. Bounded before allocating: a grid of more than 10 points
+ * per distinct time stamp (over 90 % interpolated) or beyond max_bytes (0: LV_MAX_MEMORY_DEFAULT)
+ * is refused (LV_ERR_INPUT). */
+lv_status lv_ride_resample(const double *t, const double *x, size_t n, size_t max_bytes, double **y,
+                           size_t *ny, double *fs, double *t0, lv_ride_warnings *w,
+                           lv_error *err);
 
 /* Half-period peak-to-peak values of x[i0..i1] sampled at fs (time of sample i: t0 + i / fs):
  * the signal is cut at its zero crossings (with hysteresis h: after a crossing the sign changes

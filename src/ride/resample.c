@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "liftvib/limits.h"
 #include "liftvib/ride.h"
 #include "ride/ride_internal.h"
 
@@ -23,8 +24,9 @@ static int cmp_double(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-lv_status lv_ride_resample(const double *t, const double *x, size_t n, double **y, size_t *ny,
-                           double *fs, double *t0, lv_ride_warnings *w, lv_error *err) {
+lv_status lv_ride_resample(const double *t, const double *x, size_t n, size_t max_bytes, double **y,
+                           size_t *ny, double *fs, double *t0, lv_ride_warnings *w,
+                           lv_error *err) {
   *y = NULL;
   *ny = 0;
   if (n < 2) return lv_error_set(err, LV_ERR_INPUT, "%zu samples: a time series needs at least 2", n);
@@ -94,7 +96,29 @@ lv_status lv_ride_resample(const double *t, const double *x, size_t n, double **
     lv_ride_warn(w, "%zu gaps longer than 5 sampling steps (longest %.3g s at t = %.6g s), filled "
                  "by linear interpolation: values there are not measured",
                  gaps, longest, at);
-  size_t k = (size_t)floor((tt[m - 1] - tt[0]) / med + 1e-9) + 1;
+  /* Bounded before anything is allocated: the grid is computed as a double (hostile stamps give
+   * 1e21 points, more than size_t holds), must stay mostly measured (at most 10 grid points
+   * per distinct stamp: more means that over 90 % of it would be interpolated across gaps) and
+   * within the memory budget. */
+  double kd = floor((tt[m - 1] - tt[0]) / med + 1e-9) + 1.0;
+  if (kd > 10.0 * (double)m) {
+    double span = tt[m - 1] - tt[0];
+    free(tt);
+    free(xx);
+    return lv_error_set(err, LV_ERR_INPUT,
+                        "resampling %.6g s at the median step %.3g s would give %.3g samples from "
+                        "%zu time stamps: over 90 %% of the series would be interpolated across "
+                        "gaps, not measured (check the time column)",
+                        span, med, kd, m);
+  }
+  char what[96];
+  snprintf(what, sizeof what, "resampling to %.3g samples", kd);
+  if ((st = lv_mem_check(kd * (double)sizeof(double), max_bytes, what, err)) != LV_OK) {
+    free(tt);
+    free(xx);
+    return st;
+  }
+  size_t k = (size_t)kd;
   double *r = malloc(k * sizeof *r);
   if (!r) {
     free(tt);
