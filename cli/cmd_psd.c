@@ -15,6 +15,7 @@
 #include "liftvib/plot.h"
 #include "liftvib/plots.h"
 #include "liftvib/signal.h"
+#include "liftvib/limits.h"
 #include "signal_cli.h"
 
 static const char *CMD = "psd";
@@ -86,6 +87,15 @@ static lv_status one_psd(const double *x_in, size_t n_in, double fs_in, const ps
       size_t grid = ps->nfft ? (size_t)ps->nfft : 4096;
       if (grid < (size_t)ps->order + 1) grid = (size_t)ps->order + 1;
       nf = grid / 2 + 1;
+      char what[64];
+      snprintf(what, sizeof what, "burg (nfft %zu)", grid);
+      /* the plan's FFT input and output, and f and psd */
+      st = lv_mem_check(8.0 * (double)grid + 32.0 * (double)nf + 16.0 * (double)n, cli_max_memory,
+                        what, err);
+    }
+    if (st == LV_OK && ps->burg && (size_t)ps->order < n) {
+      size_t grid = ps->nfft ? (size_t)ps->nfft : 4096;
+      if (grid < (size_t)ps->order + 1) grid = (size_t)ps->order + 1;
       double *a_ = malloc(((size_t)ps->order + 1) * sizeof *a_), *xc = malloc(n * sizeof *xc), v;
       f = malloc(nf * sizeof *f);
       psd = malloc(nf * sizeof *psd);
@@ -113,6 +123,7 @@ static lv_status one_psd(const double *x_in, size_t n_in, double fs_in, const ps
     o.overlap = ps->overlap;
     o.window = ps->win;
     o.nfft = ps->nfft ? (size_t)ps->nfft : 0;
+    o.max_bytes = cli_max_memory;
     st = lv_signal_welch(x, n, fs, &o, &f, &psd, &nf, err);
     if (st == LV_OK)
       fprintf(info,
@@ -123,6 +134,13 @@ static lv_status one_psd(const double *x_in, size_t n_in, double fs_in, const ps
   }
   if (st == LV_OK && ps->fmax > 0.0)
     while (nf > 1 && f[nf - 1] > ps->fmax * (1.0 + 1e-12)) nf--;
+  /* A constant series has a PSD of exactly zero, which has no dB value: say why. */
+  int nonzero = 0;
+  for (size_t j = 0; st == LV_OK && j < nf && !nonzero; j++) nonzero = psd[j] != 0.0;
+  if (st == LV_OK && !nonzero)
+    st = lv_error_set(err, LV_ERR_INPUT,
+                      "%s is constant (after removing its mean): its PSD is zero everywhere",
+                      label);
   free(xd);
   if (st != LV_OK) {
     free(f);

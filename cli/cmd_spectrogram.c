@@ -14,6 +14,7 @@
 #include "liftvib/plots.h"
 #include "liftvib/resonance.h"
 #include "liftvib/signal.h"
+#include "liftvib/limits.h"
 #include "signal_cli.h"
 
 static const char *CMD = "spectrogram";
@@ -178,6 +179,7 @@ int cmd_spectrogram(int argc, char **argv) {
   o.order = (int)order;
   o.fmax = fmax;
   o.nfft = (size_t)nfft;
+  o.max_bytes = cli_max_memory;
   lv_signal_spectrogram s;
   lv_status st = lv_signal_spectrogram_compute(in.x, in.n, in.fs, &o, &s, &err);
   double *tt = NULL, *ff = NULL, *db = NULL;
@@ -189,8 +191,11 @@ int cmd_spectrogram(int argc, char **argv) {
             method, s.decimation, s.fs_analysis, s.nt, o.block, (double)o.block / s.fs_analysis,
             s.step, s.nf, s.fs_analysis / (double)s.nfft, s.f[s.nf - 1]);
     size_t m = s.nt * s.nf;
-    db = malloc(m * sizeof *db);
-    if (!db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
+    /* the dB grid, and for the CSV the t and f of every cell */
+    st = lv_mem_check(8.0 * (double)m * (csv ? 4.0 : 2.0), cli_max_memory, "spectrogram output",
+                      &err);
+    db = st == LV_OK ? malloc(m * sizeof *db) : NULL;
+    if (st == LV_OK && !db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
     for (size_t k = 0; db && k < m; k++) db[k] = lv_signal_db(s.psd[k]);
     if (st == LV_OK && csv) {
       tt = malloc(m * sizeof *tt);

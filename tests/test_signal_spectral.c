@@ -314,7 +314,7 @@ static void test_octave_reference(void **state) {
   size_t m;
   for (size_t c = 0; c < NW; c++) {
     const welch_case *d = &wcases[c];
-    lv_signal_welch_opts o = {d->seg, d->overlap, d->win, d->periodic, d->det, d->nfft};
+    lv_signal_welch_opts o = {d->seg, d->overlap, d->win, d->periodic, d->det, d->nfft, 0};
     double *f, *psd;
     size_t nf;
     assert_int_equal(lv_signal_welch(x, nx, fs, &o, &f, &psd, &nf, NULL), LV_OK);

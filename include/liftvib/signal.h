@@ -141,7 +141,12 @@ typedef struct {
   int periodic;             /* 0: symmetric window (default, as Octave hann(n)) */
   lv_signal_detrend detrend;/* per segment; default MEAN */
   size_t nfft;              /* FFT length >= segment (zero padding); 0 means segment */
+  size_t max_bytes;         /* memory budget of the plan and result; 0: LV_MAX_MEMORY_DEFAULT */
 } lv_signal_welch_opts;
+
+/* Bytes a Welch plan and its result take (window, FFT buffers, f and psd), checked against
+ * opts->max_bytes before anything is allocated. */
+double lv_signal_welch_bytes(const lv_signal_welch_opts *opts);
 
 /* segment 256, overlap 0.5, Hann symmetric, detrend mean, nfft = segment. */
 void lv_signal_welch_opts_default(lv_signal_welch_opts *opts);
@@ -213,6 +218,7 @@ typedef struct {
   size_t nfft;             /* frequency grid: bins k fs_a / nfft; 0: automatic (see below) */
   lv_signal_window window; /* STFT window (default Hann); Burg uses none */
   lv_signal_detrend detrend; /* per block before analysis (default MEAN) */
+  size_t max_bytes;        /* memory budget of the result; 0: LV_MAX_MEMORY_DEFAULT */
 } lv_signal_spec_opts;
 
 /* Burg, block 200, overlap 0.9, order 150 (the reference thesis's settings),

@@ -3,9 +3,11 @@
  * evaluated on a common frequency grid. Workspaces and FFT plans are made once
  * and reused for every block. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "liftvib/limits.h"
 #include "liftvib/signal.h"
 #include "signal/signal_internal.h"
 
@@ -99,6 +101,15 @@ lv_status lv_signal_spectrogram_compute(const double *x, size_t n, double fs,
   size_t nf = (size_t)floor(fmax * (double)nfft / fsa * (1.0 + 1e-12)) + 1;
   if (nf > nfft / 2 + 1) nf = nfft / 2 + 1;
 
+  /* The result and the per-block buffers, checked before they are allocated. */
+  double bytes = 8.0 * ((double)nt * (double)nf + (double)nt + (double)nf + 3.0 * (double)L +
+                        3.0 * (double)nfft);
+  char what[96];
+  snprintf(what, sizeof what, "spectrogram (%zu blocks x %zu bins)", nt, nf);
+  if ((st = lv_mem_check(bytes, o->max_bytes, what, err)) != LV_OK) {
+    free(xa);
+    return st;
+  }
   out->t = malloc(nt * sizeof *out->t);
   out->f = malloc(nf * sizeof *out->f);
   out->psd = malloc(nt * nf * sizeof *out->psd);
@@ -134,6 +145,18 @@ lv_status lv_signal_spectrogram_compute(const double *x, size_t n, double fs,
       st = lv_signal_welch_execute(wp, src, L, fsa, row, NULL, err);
       if (st == LV_OK) memcpy(dst, row, nf * sizeof *dst);
     }
+    /* An infinite density (an AR pole on the unit circle: Burg fitting the rounding of a
+     * noise-free signal) or an overflow (samples near 1e308) is a numerical failure. */
+    for (size_t j = 0; st == LV_OK && j < nf; j++)
+      if (!isfinite(dst[j]))
+        st = lv_error_set(err, LV_ERR_NUMERIC,
+                          "spectrogram: the %s density of block %zu is %s at %g Hz (%s)",
+                          o->method == LV_SIGNAL_SPEC_BURG ? "Burg" : "STFT", i + 1,
+                          isnan(dst[j]) ? "nan" : "infinite", (double)j * fsa / (double)nfft,
+                          o->method == LV_SIGNAL_SPEC_BURG
+                              ? "an AR pole on the unit circle: a noise-free signal, or an order "
+                                "too high for the block?"
+                              : "values too large?");
     /* time of analysis sample m is m * q / fs; the block centre is at
      * m = start + (L - 1) / 2 */
     out->t[i] = ((double)(i * step) + 0.5 * (double)(L - 1)) * q / fs;

@@ -3,9 +3,11 @@
  * DC bin (and the Nyquist bin of an even FFT) not doubled. */
 #include <fftw3.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "liftvib/limits.h"
 #include "liftvib/signal.h"
 
 struct lv_signal_welch_plan {
@@ -25,6 +27,12 @@ void lv_signal_welch_opts_default(lv_signal_welch_opts *opts) {
   opts->periodic = 0;
   opts->detrend = LV_SIGNAL_DETREND_MEAN;
   opts->nfft = 0;
+}
+
+double lv_signal_welch_bytes(const lv_signal_welch_opts *opts) {
+  double nfft = (double)(opts->nfft ? opts->nfft : opts->segment);
+  /* window, FFT input, FFT output (complex), and the result's f and psd arrays */
+  return 8.0 * (double)opts->segment + 8.0 * nfft + 4.0 * 8.0 * (nfft / 2.0 + 1.0);
 }
 
 void lv_signal_welch_plan_free(lv_signal_welch_plan *p) {
@@ -51,6 +59,11 @@ lv_status lv_signal_welch_plan_create(const lv_signal_welch_opts *opts,
   if (opts->detrend != LV_SIGNAL_DETREND_NONE && opts->detrend != LV_SIGNAL_DETREND_MEAN &&
       opts->detrend != LV_SIGNAL_DETREND_LINEAR)
     return lv_error_set(err, LV_ERR_INPUT, "welch: unknown detrend type %d", (int)opts->detrend);
+  size_t nfft_ = opts->nfft ? opts->nfft : opts->segment;
+  char what[96];
+  snprintf(what, sizeof what, "welch (segment %zu, nfft %zu)", opts->segment, nfft_);
+  lv_status st = lv_mem_check(lv_signal_welch_bytes(opts), opts->max_bytes, what, err);
+  if (st != LV_OK) return st;
   lv_signal_welch_plan *p = calloc(1, sizeof *p);
   if (!p) return lv_error_set(err, LV_ERR_NOMEM, "welch: out of memory");
   p->opts = *opts;
@@ -66,7 +79,7 @@ lv_status lv_signal_welch_plan_create(const lv_signal_welch_opts *opts,
     lv_signal_welch_plan_free(p);
     return lv_error_set(err, LV_ERR_NOMEM, "welch: out of memory (nfft %zu)", nfft);
   }
-  lv_status st = lv_signal_window_fill(opts->window, opts->periodic, p->seg, p->win, err);
+  st = lv_signal_window_fill(opts->window, opts->periodic, p->seg, p->win, err);
   if (st != LV_OK) {
     lv_signal_welch_plan_free(p);
     return st;
@@ -127,6 +140,11 @@ lv_status lv_signal_welch(const double *x, size_t n, double fs, const lv_signal_
   *f = NULL;
   *psd = NULL;
   *nf = 0;
+  /* Checked before the plan allocates anything: a segment of 2^26 on 4096 samples. */
+  if (n < opts->segment)
+    return lv_error_set(err, LV_ERR_INPUT,
+                        "welch: signal of %zu samples is shorter than one segment (%zu)", n,
+                        opts->segment);
   lv_signal_welch_plan *p;
   lv_status st = lv_signal_welch_plan_create(opts, &p, err);
   if (st != LV_OK) return st;
