@@ -263,6 +263,116 @@ static void poly_from_sos(const lv_signal_sos *sos, double *b, double *a) {
   }
 }
 
+/* Reference for a zero-phase Butterworth high-pass far below fs: the textbook route (poles
+ * from the analog prototype, bilinear transform, [1 a1 a2] sections in transposed direct
+ * form II, filtfilt's odd-reflection padding and steady-state start) in long double, whose
+ * 64-bit mantissa resolves poles 6e-7 from z = 1 (Im(p)^2 = 4e-13 >> 1e-19). The library
+ * computes in double with the delta-operator form: a second method. */
+static void ld_highpass_filtfilt(int order, double fc, double fs, const double *x, size_t n,
+                                 double *y) {
+  long double pi = 3.141592653589793238462643383279503L;
+  long double w = tanl(pi * fc / fs);
+  size_t nsec = (size_t)(order + 1) / 2;
+  long double c[32][5]; /* b0 b1 b2 a1 a2 */
+  for (int k = 1, s = 0; k <= order / 2; k++, s++) {
+    long double th = pi * (2.0L * k + order - 1) / (2.0L * order);
+    long double complex pa = cexpl(th * (long double complex)J);
+    long double complex sp = w / pa; /* high-pass transformation */
+    long double complex zp = (1.0L + sp) / (1.0L - sp);
+    c[s][3] = -2.0L * creall(zp);
+    c[s][4] = creall(zp) * creall(zp) + cimagl(zp) * cimagl(zp);
+    long double g = 4.0L / (1.0L - c[s][3] + c[s][4]); /* unit gain at Nyquist */
+    c[s][0] = 1.0L / g, c[s][1] = -2.0L / g, c[s][2] = 1.0L / g;
+  }
+  if (order % 2) {
+    long double zp = (1.0L - w) / (1.0L + w);
+    size_t s = nsec - 1;
+    c[s][3] = -zp, c[s][4] = 0.0L;
+    long double g = 2.0L / (1.0L + zp);
+    c[s][0] = 1.0L / g, c[s][1] = -1.0L / g, c[s][2] = 0.0L;
+  }
+  size_t pad = 3 * (size_t)order, nv = n + 2 * pad;
+  long double *v = malloc(nv * sizeof *v);
+  for (size_t i = 0; i < pad; i++) v[i] = 2.0L * x[0] - x[pad - i];
+  for (size_t i = 0; i < n; i++) v[pad + i] = x[i];
+  for (size_t i = 0; i < pad; i++) v[pad + n + i] = 2.0L * x[n - 1] - x[n - 2 - i];
+  for (int pass = 0; pass < 2; pass++) {
+    long double u = v[0]; /* steady state for a constant input: DC gain 0 after section 1 */
+    for (size_t s = 0; s < nsec; s++) {
+      long double z1 = (c[s][1] + c[s][2]) * u, z2 = c[s][2] * u;
+      for (size_t i = 0; i < nv; i++) {
+        long double xi = v[i], yi = c[s][0] * xi + z1;
+        z1 = c[s][1] * xi - c[s][3] * yi + z2;
+        z2 = c[s][2] * xi - c[s][4] * yi;
+        v[i] = yi;
+      }
+      u = 0.0L;
+    }
+    for (size_t i = 0, j = nv - 1; i < j; i++, j--) {
+      long double t = v[i];
+      v[i] = v[j], v[j] = t;
+    }
+  }
+  for (size_t i = 0; i < n; i++) y[i] = (double)v[pad + i];
+  free(v);
+}
+
+/* Issue 18: `filter --highpass 1e-6` on 1 kHz data wrote only nan (the steady state divided
+ * 0 by 1 + a1 + a2, which had cancelled to 0), and 1e-4 offset a +-1.1 signal by 2.65 (the
+ * [1 a1 a2] sections cannot resolve poles that close to z = 1). */
+static void test_highpass_far_below_fs(void **state) {
+  (void)state;
+  enum { N = 10000 };
+  const double fs = 1000.0;
+  double *x = malloc(N * sizeof *x), *y = malloc(N * sizeof *y), *r = malloc(N * sizeof *r);
+  for (size_t i = 0; i < N; i++) x[i] = 1.1 * sin(2.0 * TS_PI * 5.0 * (double)i / fs + 0.3);
+  const double cuts[] = {1e-4, 1e-3, 1e-1};
+  const int orders[] = {2, 4, 5};
+  for (size_t ic = 0; ic < 3; ic++)
+    for (size_t io = 0; io < 3; io++) {
+      lv_signal_sos sos;
+      assert_int_equal(lv_signal_butter(orders[io], LV_SIGNAL_HIGHPASS, cuts[ic], 0, fs, &sos,
+                                        NULL), LV_OK);
+      assert_int_equal(lv_signal_filtfilt(&sos, x, N, y, NULL), LV_OK);
+      ld_highpass_filtfilt(orders[io], cuts[ic], fs, x, N, r);
+      double e = 0.0;
+      for (size_t i = 0; i < N; i++) e = fmax(e, fabs(y[i] - r[i]));
+      printf("high-pass %g Hz order %d at 1 kHz: max |double delta form - long double| = %.2e\n",
+             cuts[ic], orders[io], e);
+      /* double rounding amplified by the pole distance: eps / |1 - p| = 4e-10 at 1e-4 Hz */
+      assert_true(e < 1e-9);
+      lv_signal_sos_free(&sos);
+    }
+  /* 1e-6 Hz: beyond the long double reference as well (Im(p)^2 = 4e-17); what must hold:
+   * finite, and the 5 Hz tone passed unchanged (|H|^2 = 1 - 1e-45) up to an offset that is
+   * constant over the record (it drifts with time constant 1 / (2 pi fc) = 1.6e5 s). */
+  for (size_t io = 0; io < 3; io++) {
+    lv_signal_sos sos;
+    assert_int_equal(lv_signal_butter(orders[io], LV_SIGNAL_HIGHPASS, 1e-6, 0, fs, &sos, NULL),
+                     LV_OK);
+    assert_int_equal(lv_signal_filtfilt(&sos, x, N, y, NULL), LV_OK);
+    double off0 = y[0] - x[0], var = 0.0;
+    for (size_t i = 0; i < N; i++) {
+      assert_true(isfinite(y[i]));
+      var = fmax(var, fabs(y[i] - x[i] - off0));
+    }
+    /* the drift over 10 s of a 1.6e5 s time constant: about 10 / 1.6e5 of the offset */
+    assert_true(var < 1e-3 * fabs(off0) + 1e-9);
+    assert_true(fabs(off0) <= 2.0 * 1.1 * 2.0);
+    lv_signal_sos_free(&sos);
+  }
+  /* a constant input gives zero output (the DC gain of a high-pass), exactly enough */
+  for (size_t i = 0; i < N; i++) x[i] = 3.0;
+  lv_signal_sos sos;
+  assert_int_equal(lv_signal_butter(4, LV_SIGNAL_HIGHPASS, 1e-6, 0, fs, &sos, NULL), LV_OK);
+  assert_int_equal(lv_signal_filtfilt(&sos, x, N, y, NULL), LV_OK);
+  for (size_t i = 0; i < N; i++) assert_true(fabs(y[i]) < 1e-12);
+  lv_signal_sos_free(&sos);
+  free(x);
+  free(y);
+  free(r);
+}
+
 static void test_octave_reference(void **state) {
   (void)state;
   ts_require_octave();
@@ -375,6 +485,7 @@ int main(void) {
       cmocka_unit_test(test_decimate),
       cmocka_unit_test(test_bad_input),
       cmocka_unit_test(test_octave_reference),
+      cmocka_unit_test(test_highpass_far_below_fs),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -73,6 +73,13 @@ typedef struct {
   size_t nsections; /* rows of coef */
   int order;        /* number of poles of the whole filter */
   double *coef;     /* nsections x 6, row-major: b0 b1 b2 1 a1 a2 */
+  /* NULL, or nsections x 5: the same sections in delta-operator form (delta = z - 1),
+   * [d c1 c0 alpha1 alpha0] for H = d + (c1 delta + c0) / (delta^2 + alpha1 delta + alpha0),
+   * with alpha computed from the poles (alpha0 = |1 - p|^2). Set by lv_signal_butter; the
+   * filters use it when present. Far below fs the poles crowd z = 1 and a1, a2 no longer
+   * resolve them (at 1e-6 fs, Im(p)^2 = 4e-17 is below the rounding of a2), while the delta
+   * form keeps full relative precision and sums only small increments. */
+  double *delta;
 } lv_signal_sos;
 
 /* Digital Butterworth filter by the bilinear transform with pre-warping, so
@@ -100,7 +107,8 @@ lv_status lv_signal_butter_zpk(int order, lv_signal_band type, double f1, double
 /* Complex frequency response H(exp(j 2 pi f / fs)) of the cascade. */
 void lv_signal_sos_freqz(const lv_signal_sos *sos, double f, double fs, double *re, double *im);
 
-/* Causal filtering, transposed direct form II per section. y may equal x.
+/* Causal filtering, transposed direct form II per section (the delta-operator
+ * form when sos->delta is set). y may equal x.
  * state: NULL (zero initial state), or 2 * nsections values used as initial
  * conditions and replaced by the final ones (so a long signal can be fed in
  * pieces). */

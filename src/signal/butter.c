@@ -33,7 +33,8 @@ static lv_status check_design(int order, lv_signal_band type, double f1, double 
 
 /* Digital zeros, poles and gain; arrays of np = order or 2*order entries. */
 static void design_zpk(int order, lv_signal_band type, double f1, double f2, double fs,
-                       double complex *zz, double complex *zp, double *gain, size_t *np) {
+                       double complex *zz, double complex *zp, double complex *zd, double *gain,
+                       size_t *np) {
   int n = order;
   /* Pre-warping: the analog edge tan(pi f / fs) maps exactly onto f under the
    * bilinear transform s = (z - 1) / (z + 1) (Octave's T = 2 convention). */
@@ -72,6 +73,8 @@ static void design_zpk(int order, lv_signal_band type, double f1, double f2, dou
   for (size_t i = 0; i < nsp; i++) den *= (1.0 - sp[i]);
   *gain = creal(sg * num / den);
   for (size_t i = 0; i < nsp; i++) zp[i] = (1.0 + sp[i]) / (1.0 - sp[i]);
+  /* 1 - p without the cancellation of 1 - zp[i] (p near 1 far below fs) */
+  for (size_t i = 0; zd && i < nsp; i++) zd[i] = -2.0 * sp[i] / (1.0 - sp[i]);
   for (size_t i = 0; i < nsp; i++) zz[i] = i < nsz ? (1.0 + sz[i]) / (1.0 - sz[i]) : -1.0;
   *np = nsp;
 }
@@ -84,7 +87,7 @@ lv_status lv_signal_butter_zpk(int order, lv_signal_band type, double f1, double
   double complex zz[128], zp[128];
   double g;
   size_t np;
-  design_zpk(order, type, f1, f2, fs, zz, zp, &g, &np);
+  design_zpk(order, type, f1, f2, fs, zz, zp, NULL, &g, &np);
   for (size_t i = 0; i < np; i++) {
     if (z_re) z_re[i] = creal(zz[i]);
     if (z_im) z_im[i] = cimag(zz[i]);
@@ -110,33 +113,48 @@ lv_status lv_signal_butter(int order, lv_signal_band type, double f1, double f2,
   memset(sos, 0, sizeof *sos);
   lv_status st = check_design(order, type, f1, f2, fs, err);
   if (st != LV_OK) return st;
-  double complex zz[128], zp[128];
+  double complex zz[128], zp[128], zd[128];
   double g;
   size_t np;
-  design_zpk(order, type, f1, f2, fs, zz, zp, &g, &np);
+  design_zpk(order, type, f1, f2, fs, zz, zp, zd, &g, &np);
 
   /* One section per conjugate pair (leader: Im > 0), and real poles two by
    * two. A pole counts as real when its imaginary part is at rounding level;
-   * the designs above produce real poles with exactly zero imaginary part. */
-  double complex lead[128], real_p[128];
+   * the designs above produce real poles with exactly zero imaginary part.
+   * Each pole travels with its accurate 1 - p. */
+  double complex lead[128], real_p[128], lead_d[128], real_d[128];
   size_t nlead = 0, nreal = 0;
   for (size_t i = 0; i < np; i++) {
     double tol = 1e-12 * cabs(zp[i]);
-    if (fabs(cimag(zp[i])) <= tol)
+    if (fabs(cimag(zp[i])) <= tol) {
+      real_d[nreal] = creal(zd[i]);
       real_p[nreal++] = creal(zp[i]);
-    else if (cimag(zp[i]) > 0.0)
+    } else if (cimag(zp[i]) > 0.0) {
+      lead_d[nlead] = zd[i];
       lead[nlead++] = zp[i];
+    }
   }
   if (2 * nlead + nreal != np)
     return lv_error_set(err, LV_ERR_NUMERIC, "butter: poles do not form conjugate pairs");
-  qsort(real_p, nreal, sizeof real_p[0], cmp_radius);
+  /* sort the real poles by radius, keeping each 1 - p with its pole */
+  for (size_t i = 1; i < nreal; i++)
+    for (size_t j = i; j > 0 && cmp_radius(&real_p[j - 1], &real_p[j]) > 0; j--) {
+      double complex t = real_p[j], u = real_d[j];
+      real_p[j] = real_p[j - 1], real_d[j] = real_d[j - 1];
+      real_p[j - 1] = t, real_d[j - 1] = u;
+    }
   size_t nsec = nlead + (nreal + 1) / 2;
   /* Entries: for ordering, the largest radius of the section's poles. */
   double *coef = calloc(nsec * 6, sizeof *coef);
+  double *delta = calloc(nsec * 5, sizeof *delta);
   double *rad = calloc(nsec, sizeof *rad);
-  if (!coef || !rad) {
+  /* per section, the delta-form denominator delta^2 + al1 delta + al0 from 1 - p */
+  double *al = calloc(nsec * 2, sizeof *al);
+  if (!coef || !rad || !delta || !al) {
     free(coef);
     free(rad);
+    free(delta);
+    free(al);
     return lv_error_set(err, LV_ERR_NOMEM, "butter: out of memory");
   }
   size_t s = 0;
@@ -146,6 +164,8 @@ lv_status lv_signal_butter(int order, lv_signal_band type, double f1, double f2,
     c[4] = -2.0 * creal(lead[i]);
     c[5] = creal(lead[i]) * creal(lead[i]) + cimag(lead[i]) * cimag(lead[i]);
     rad[s] = cabs(lead[i]);
+    al[2 * s] = 2.0 * creal(lead_d[i]);
+    al[2 * s + 1] = creal(lead_d[i]) * creal(lead_d[i]) + cimag(lead_d[i]) * cimag(lead_d[i]);
   }
   for (size_t i = 0; i < nreal; i += 2, s++) {
     double *c = coef + 6 * s;
@@ -154,10 +174,15 @@ lv_status lv_signal_butter(int order, lv_signal_band type, double f1, double f2,
       c[4] = -(creal(real_p[i]) + creal(real_p[i + 1]));
       c[5] = creal(real_p[i]) * creal(real_p[i + 1]);
       rad[s] = fmax(fabs(creal(real_p[i])), fabs(creal(real_p[i + 1])));
+      al[2 * s] = creal(real_d[i]) + creal(real_d[i + 1]);
+      al[2 * s + 1] = creal(real_d[i]) * creal(real_d[i + 1]);
     } else {
       c[4] = -creal(real_p[i]);
       c[5] = 0.0;
       rad[s] = fabs(creal(real_p[i]));
+      /* a first-order section is z (z - p) / z^2: the second pole at z = 0, 1 - 0 = 1 */
+      al[2 * s] = creal(real_d[i]) + 1.0;
+      al[2 * s + 1] = creal(real_d[i]);
     }
   }
   /* Zeros of each section and the reference point where |H| = 1 exactly. */
@@ -179,9 +204,23 @@ lv_status lv_signal_butter(int order, lv_signal_band type, double f1, double f2,
     } else {
       c[0] = 1.0, c[1] = 0.0, c[2] = -1.0;
     }
-    double m = cabs(section_response(c, 1.0 / zref));
+    /* Gain at zref from the delta form: its denominator, from 1 - p, is accurate where
+     * 1 + a1 + a2 (the low-pass reference z = 1) has cancelled to nothing. */
+    double complex dz = zref - 1.0;
+    double complex num = c[0] * dz * dz + (2.0 * c[0] + c[1]) * dz + (c[0] + c[1] + c[2]);
+    double complex den = dz * dz + al[2 * s] * dz + al[2 * s + 1];
+    double m = cabs(num / den);
     c[0] /= m, c[1] /= m, c[2] /= m;
+    /* numerator in delta: exact, the b are small integers times 1/m */
+    double be2 = c[0], be1 = 2.0 * c[0] + c[1], be0 = c[0] + c[1] + c[2];
+    double *d = delta + 5 * s;
+    d[0] = be2;
+    d[1] = be1 - al[2 * s] * be2;
+    d[2] = be0 - al[2 * s + 1] * be2;
+    d[3] = al[2 * s];
+    d[4] = al[2 * s + 1];
   }
+  free(al);
   /* Insertion sort by radius (few sections): poles near the unit circle last. */
   for (size_t i = 1; i < nsec; i++)
     for (size_t j = i; j > 0 && rad[j - 1] > rad[j]; j--) {
@@ -191,19 +230,26 @@ lv_status lv_signal_butter(int order, lv_signal_band type, double f1, double f2,
         double u = coef[6 * j + q];
         coef[6 * j + q] = coef[6 * (j - 1) + q], coef[6 * (j - 1) + q] = u;
       }
+      for (int q = 0; q < 5; q++) {
+        double u = delta[5 * j + q];
+        delta[5 * j + q] = delta[5 * (j - 1) + q], delta[5 * (j - 1) + q] = u;
+      }
     }
   free(rad);
   (void)g; /* the product of the section gains reproduces g; see the tests */
   sos->nsections = nsec;
   sos->order = (int)np;
   sos->coef = coef;
+  sos->delta = delta;
   return LV_OK;
 }
 
 void lv_signal_sos_free(lv_signal_sos *sos) {
   if (!sos) return;
   free(sos->coef);
+  free(sos->delta);
   sos->coef = NULL;
+  sos->delta = NULL;
   sos->nsections = 0;
   sos->order = 0;
 }

@@ -35,13 +35,40 @@ static void run_section(const double *c, const double *x, size_t n, double *y, d
   st[1] = z2;
 }
 
+/* The same section in delta-operator form (see lv_signal_sos): observer canonical states,
+ * w1 += -alpha1 w1 + w2 + c1 x, w2 += -alpha0 w1 + c0 x, y = w1 + d x. Near z = 1 the
+ * increments are small and carry full relative precision. */
+static void run_section_delta(const double *c, const double *x, size_t n, double *y, double *st) {
+  double d = c[0], c1 = c[1], c0 = c[2], al1 = c[3], al0 = c[4];
+  double w1 = st[0], w2 = st[1];
+  for (size_t i = 0; i < n; i++) {
+    double xi = x[i];
+    double yi = w1 + d * xi;
+    double dw1 = w2 + c1 * xi - al1 * w1;
+    double dw2 = c0 * xi - al0 * w1;
+    w1 += dw1;
+    w2 += dw2;
+    y[i] = yi;
+  }
+  st[0] = w1;
+  st[1] = w2;
+}
+
+static void section(const lv_signal_sos *sos, size_t s, const double *x, size_t n, double *y,
+                    double *st) {
+  if (sos->delta)
+    run_section_delta(sos->delta + 5 * s, x, n, y, st);
+  else
+    run_section(sos->coef + 6 * s, x, n, y, st);
+}
+
 lv_status lv_signal_sosfilt(const lv_signal_sos *sos, const double *x, size_t n, double *y,
                             double *state, lv_error *err) {
   lv_status st = check_sos(sos, err);
   if (st != LV_OK) return st;
   for (size_t s = 0; s < sos->nsections; s++) {
     double zero[2] = {0.0, 0.0};
-    run_section(sos->coef + 6 * s, s == 0 ? x : y, n, y, state ? state + 2 * s : zero);
+    section(sos, s, s == 0 ? x : y, n, y, state ? state + 2 * s : zero);
   }
   return LV_OK;
 }
@@ -54,7 +81,17 @@ lv_status lv_signal_sosfilt(const lv_signal_sos *sos, const double *x, size_t n,
  * same state of the same system. */
 static void steady_state(const lv_signal_sos *sos, double *zi) {
   double u = 1.0;
-  for (size_t s = 0; s < sos->nsections; s++) {
+  /* Delta form: the increments vanish, w1 = c0 u / alpha0, w2 = alpha1 w1 - c1 u, and the
+   * section's DC gain is d + c0 / alpha0 (alpha0 = |1 - p|^2 is accurate, so a high-pass far
+   * below fs gets exactly zero gain instead of 0/0). */
+  for (size_t s = 0; sos->delta && s < sos->nsections; s++) {
+    const double *c = sos->delta + 5 * s;
+    double w1 = c[2] * u / c[4];
+    zi[2 * s] = w1;
+    zi[2 * s + 1] = c[3] * w1 - c[1] * u;
+    u *= c[0] + c[2] / c[4];
+  }
+  for (size_t s = 0; !sos->delta && s < sos->nsections; s++) {
     const double *c = sos->coef + 6 * s;
     double g = (c[0] + c[1] + c[2]) / (1.0 + c[4] + c[5]);
     zi[2 * s + 1] = (c[2] - c[5] * g) * u;
@@ -66,7 +103,7 @@ static void steady_state(const lv_signal_sos *sos, double *zi) {
 static void cascade(const lv_signal_sos *sos, double *v, size_t n, const double *zi, double scale,
                     double *st) {
   for (size_t s = 0; s < 2 * sos->nsections; s++) st[s] = zi[s] * scale;
-  for (size_t s = 0; s < sos->nsections; s++) run_section(sos->coef + 6 * s, v, n, v, st + 2 * s);
+  for (size_t s = 0; s < sos->nsections; s++) section(sos, s, v, n, v, st + 2 * s);
 }
 
 static void reverse(double *v, size_t n) {
