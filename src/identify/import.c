@@ -7,6 +7,8 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "model/yaml_read.h"
+
 #include "liftvib/identify.h"
 
 void lv_identify_map_init(lv_identify_map *m) {
@@ -112,6 +114,36 @@ lv_status lv_identify_map_add_spec(lv_identify_map *m, const char *spec, lv_erro
   return add_entry(m, buf, col, unit, scale, 0.0, where, err);
 }
 
+/* Units of time only: "g" (9.80665) or "mm" are units, but not of time. */
+static lv_status time_unit_factor(const char *u, double *f) {
+  static const struct {
+    const char *name;
+    double f;
+  } t[] = {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}, {"min", 60.0}, {"h", 3600.0}};
+  for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
+    if (strcmp(u, t[i].name) == 0) {
+      *f = t[i].f;
+      return LV_OK;
+    }
+  return LV_ERR_INPUT;
+}
+
+/* A quantity named twice under columns: the second would silently replace the first. */
+static lv_status check_unique_names(yaml_document_t *d, yaml_node_t *cols, const char *path,
+                                    lv_error *err) {
+  for (yaml_node_pair_t *a = cols->data.mapping.pairs.start; a < cols->data.mapping.pairs.top; a++)
+    for (yaml_node_pair_t *b = a + 1; b < cols->data.mapping.pairs.top; b++) {
+      yaml_node_t *ka = yaml_document_get_node(d, a->key), *kb = yaml_document_get_node(d, b->key);
+      if (ka && kb && ka->type == YAML_SCALAR_NODE && kb->type == YAML_SCALAR_NODE &&
+          strcmp((const char *)ka->data.scalar.value, (const char *)kb->data.scalar.value) == 0)
+        return lv_error_at(err, LV_ERR_INPUT, path, (int)kb->start_mark.line + 1,
+                           (const char *)kb->data.scalar.value,
+                           "named twice under columns (first at line %d)",
+                           (int)ka->start_mark.line + 1);
+    }
+  return LV_OK;
+}
+
 static const char *scalar(yaml_document_t *d, yaml_node_t *n) {
   (void)d;
   return n && n->type == YAML_SCALAR_NODE ? (const char *)n->data.scalar.value : NULL;
@@ -130,20 +162,51 @@ static lv_status num(const char *path, yaml_node_t *n, const char *key, double *
 
 lv_status lv_identify_map_load(const char *path, lv_identify_map *m, lv_error *err) {
   lv_identify_map_init(m);
-  FILE *fp = fopen(path, "rb");
-  if (!fp) return lv_error_at(err, LV_ERR_IO, path, 0, "", "cannot open the mapping file");
+  /* the same bounds as installation files: size, nesting, one document, no repeated key */
+  char *text;
+  size_t len;
+  lv_status st = lv_yr_read_file(path, "mapping file", &text, &len, err);
+  if (st == LV_OK) st = lv_yr_check_limits(text, len, path, err);
+  if (st != LV_OK) {
+    free(text);
+    return st;
+  }
   yaml_parser_t p;
   yaml_document_t d;
-  yaml_parser_initialize(&p);
-  yaml_parser_set_input_file(&p, fp);
-  lv_status st = LV_OK;
+  if (!yaml_parser_initialize(&p)) {
+    free(text);
+    return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  }
+  yaml_parser_set_input_string(&p, (const unsigned char *)text, len);
   if (!yaml_parser_load(&p, &d)) {
     st = lv_error_at(err, LV_ERR_INPUT, path, (int)p.problem_mark.line + 1, "", "YAML: %s",
                      p.problem ? p.problem : "parse error");
     yaml_parser_delete(&p);
-    fclose(fp);
+    free(text);
     return st;
   }
+  if (yaml_document_get_root_node(&d)) {
+    yaml_document_t extra;
+    if (!yaml_parser_load(&p, &extra)) {
+      st = lv_error_at(err, LV_ERR_INPUT, path, (int)p.problem_mark.line + 1, "", "YAML: %s",
+                       p.problem ? p.problem : "parse error");
+    } else {
+      yaml_node_t *x = yaml_document_get_root_node(&extra);
+      if (x)
+        st = lv_error_at(err, LV_ERR_INPUT, path, lv_yr_line(x), "",
+                         "a second YAML document starts here; a mapping file holds one");
+      yaml_document_delete(&extra);
+    }
+  }
+  static const char *const top_keys[] = {"file", "time_column", "time_unit", "sampling_rate",
+                                         "columns", NULL};
+  lv_yr r = {&d, path, err};
+  yaml_node_t *root0 = yaml_document_get_root_node(&d);
+  if (st == LV_OK && root0 && root0->type == YAML_MAPPING_NODE)
+    st = lv_yr_check_keys(&r, root0, "", top_keys);
+  yaml_node_t *cols0 = st == LV_OK && root0 ? lv_yr_get(&r, root0, "columns", NULL) : NULL;
+  if (cols0 && cols0->type == YAML_MAPPING_NODE)
+    st = check_unique_names(&d, cols0, path, err);
   yaml_node_t *root = yaml_document_get_root_node(&d);
   if (!root || root->type != YAML_MAPPING_NODE)
     st = lv_error_at(err, LV_ERR_INPUT, path, 1, "", "expected a mapping (time_column, columns)");
@@ -157,8 +220,10 @@ lv_status lv_identify_map_load(const char *path, lv_identify_map *m, lv_error *e
     } else if (strcmp(k, "time_column") == 0 && scalar(&d, v)) {
       snprintf(m->time_column, sizeof m->time_column, "%s", scalar(&d, v));
     } else if (strcmp(k, "time_unit") == 0 && scalar(&d, v)) {
-      st = lv_identify_unit_factor(scalar(&d, v), &m->time_scale, err);
-      if (st != LV_OK) st = lv_error_at(err, st, path, line, k, "unknown time unit '%s'", scalar(&d, v));
+      st = time_unit_factor(scalar(&d, v), &m->time_scale);
+      if (st != LV_OK)
+        st = lv_error_at(err, st, path, line, k, "unknown time unit '%s' (s, ms, us, min, h)",
+                         scalar(&d, v));
     } else if (strcmp(k, "sampling_rate") == 0) {
       st = num(path, v, k, &m->fs, err);
       if (st == LV_OK && !(m->fs > 0))
@@ -206,7 +271,7 @@ lv_status lv_identify_map_load(const char *path, lv_identify_map *m, lv_error *e
     st = lv_error_at(err, LV_ERR_INPUT, path, 0, "", "give time_column or sampling_rate, not both");
   yaml_document_delete(&d);
   yaml_parser_delete(&p);
-  fclose(fp);
+  free(text);
   return st;
 }
 

@@ -6,6 +6,7 @@
  * scaled by 10^k with |k| <= 22, is one correctly rounded multiplication or division (both
  * operands exact). Anything else falls back to strtod under a "C" locale. */
 #include "liftvib/csv.h"
+#include "liftvib/limits.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -165,6 +166,39 @@ static void free_partial(lv_table *t) {
 
 void lv_table_free(lv_table *t) { free_partial(t); }
 
+typedef struct {
+  const char *name;
+  size_t idx;
+} name_idx;
+
+static int cmp_name_idx(const void *a, const void *b) {
+  const name_idx *x = a, *y = b;
+  int c = strcmp(x->name, y->name);
+  return c ? c : (x->idx > y->idx) - (x->idx < y->idx);
+}
+
+/* Names must be distinct: sorted, so that the check is n log n (pairwise comparison of an
+ * 80 000-column header took 7.5 s). Reports the repeat that comes first in the header. */
+static lv_status check_distinct(parse_ctx *c, int line, const lv_table *t) {
+  if (t->n_cols < 2) return LV_OK;
+  name_idx *v = malloc(t->n_cols * sizeof *v);
+  if (!v) return lv_error_set(c->err, LV_ERR_NOMEM, "out of memory reading %s", c->name);
+  for (size_t j = 0; j < t->n_cols; j++) v[j] = (name_idx){t->names[j], j};
+  qsort(v, t->n_cols, sizeof *v, cmp_name_idx);
+  size_t best = (size_t)-1, first = 0;
+  for (size_t j = 1; j < t->n_cols; j++)
+    if (strcmp(v[j].name, v[j - 1].name) == 0 && (j < 2 || strcmp(v[j].name, v[j - 2].name) != 0) &&
+        v[j].idx < best) {
+      best = v[j].idx;
+      first = v[j - 1].idx;
+    }
+  free(v);
+  if (best == (size_t)-1) return LV_OK;
+  return lv_error_at(c->err, LV_ERR_INPUT, c->name, line, NULL,
+                     "header: column name '%s' appears twice (columns %zu and %zu)",
+                     t->names[best], first + 1, best + 1);
+}
+
 /* Splits the header [p, e) into names; handles quoted names with "" escapes. */
 static lv_status parse_header(parse_ctx *c, const char *p, const char *e, char sep, int line,
                               lv_table *t) {
@@ -226,15 +260,17 @@ static lv_status parse_header(parse_ctx *c, const char *p, const char *e, char s
     if (len == 0)
       return lv_error_at(c->err, LV_ERR_INPUT, c->name, line, NULL,
                          "header: column %zu has an empty name", t->n_cols);
-    for (size_t j = 0; j + 1 < t->n_cols; j++)
-      if (strcmp(t->names[j], name) == 0)
-        return lv_error_at(c->err, LV_ERR_INPUT, c->name, line, NULL,
-                           "header: column name '%s' appears twice (columns %zu and %zu)", name,
-                           j + 1, t->n_cols);
+    if (memchr(name, '\0', len))
+      return lv_error_at(c->err, LV_ERR_INPUT, c->name, line, NULL,
+                         "header: the name of column %zu holds a NUL byte (not a text file?)",
+                         t->n_cols);
+    if (t->n_cols > LV_CSV_MAX_COLUMNS)
+      return lv_error_at(c->err, LV_ERR_INPUT, c->name, line, NULL,
+                         "header: more than %d columns", LV_CSV_MAX_COLUMNS);
     if (p >= e || *p == '\r') break;
     p++; /* separator */
   }
-  return LV_OK;
+  return check_distinct(c, line, t);
 }
 
 static char detect_separator(const char *p, const char *e) {

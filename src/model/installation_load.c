@@ -24,7 +24,6 @@
 
 /* Largest file accepted: an installation is a few kB; this only stops a
  * wrong path (a measurement file, a device) from being read whole. */
-#define LV_INSTALLATION_MAX_BYTES (16u * 1024u * 1024u)
 
 /* Torque constant vs flux linkage disagreement that triggers a warning. */
 #define LV_KT_FLUX_TOLERANCE 0.02
@@ -494,6 +493,8 @@ lv_status lv_installation_load_string(const char *yaml, size_t len, const char *
   lv_error_clear(err);
   const char *file = name ? name : "<string>";
   if (!yaml || !inst) return lv_error_set(err, LV_ERR_INPUT, "no installation text given");
+  lv_status lim = lv_yr_check_limits(yaml, len, file, err);
+  if (lim != LV_OK) return lim;
   yaml_parser_t parser;
   if (!yaml_parser_initialize(&parser)) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
   yaml_parser_set_input_string(&parser, (const unsigned char *)yaml, len);
@@ -537,40 +538,10 @@ lv_status lv_installation_load_string(const char *yaml, size_t len, const char *
 lv_status lv_installation_load(const char *path, lv_installation *inst, lv_error *err) {
   lv_error_clear(err);
   if (!path || !path[0]) return lv_error_set(err, LV_ERR_IO, "no installation file name given");
-  FILE *fp = fopen(path, "rb");
-  if (!fp)
-    return lv_error_at(err, LV_ERR_IO, path, 0, "", "cannot open the installation file: %s",
-                       strerror(errno));
-  char *buf = NULL;
-  size_t len = 0, cap = 0;
-  lv_status st = LV_OK;
-  for (;;) {
-    if (len == cap) {
-      if (cap >= LV_INSTALLATION_MAX_BYTES) {
-        st = lv_error_at(err, LV_ERR_INPUT, path, 0, "",
-                         "larger than %u bytes: not an installation file",
-                         LV_INSTALLATION_MAX_BYTES);
-        break;
-      }
-      cap = cap ? 2 * cap : 8192;
-      char *nb = realloc(buf, cap);
-      if (!nb) {
-        st = lv_error_set(err, LV_ERR_NOMEM, "out of memory reading %s", path);
-        break;
-      }
-      buf = nb;
-    }
-    size_t got = fread(buf + len, 1, cap - len, fp);
-    len += got;
-    if (got == 0) {
-      if (ferror(fp))
-        st = lv_error_at(err, LV_ERR_IO, path, 0, "", "cannot read the installation file: %s",
-                         strerror(errno));
-      break;
-    }
-  }
-  fclose(fp);
-  if (st == LV_OK) st = lv_installation_load_string(buf ? buf : "", len, path, inst, err);
+  char *buf;
+  size_t len;
+  lv_status st = lv_yr_read_file(path, "installation file", &buf, &len, err);
+  if (st == LV_OK) st = lv_installation_load_string(buf, len, path, inst, err);
   free(buf);
   return st;
 }

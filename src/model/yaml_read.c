@@ -5,12 +5,77 @@
  * booleans, `.nan`/`.inf` are numbers but not finite ones. */
 #include "model/yaml_read.h"
 
+#include "liftvib/limits.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+lv_status lv_yr_read_file(const char *path, const char *what, char **buf, size_t *len,
+                          lv_error *err) {
+  *buf = NULL;
+  *len = 0;
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return lv_error_at(err, LV_ERR_IO, path, 0, "", "cannot open the %s: %s", what, strerror(errno));
+  char *b = malloc(LV_YAML_MAX_BYTES + 2);
+  if (!b) {
+    fclose(fp);
+    return lv_error_set(err, LV_ERR_NOMEM, "out of memory reading %s", path);
+  }
+  /* one byte more than allowed tells a file that is too large */
+  size_t n = fread(b, 1, LV_YAML_MAX_BYTES + 1, fp);
+  int bad = ferror(fp);
+  fclose(fp);
+  lv_status st = LV_OK;
+  if (bad)
+    st = lv_error_at(err, LV_ERR_IO, path, 0, "", "cannot read the %s: %s", what, strerror(errno));
+  else if (n > LV_YAML_MAX_BYTES)
+    st = lv_error_at(err, LV_ERR_INPUT, path, 0, "", "larger than %zu bytes, the limit for a %s",
+                     (size_t)LV_YAML_MAX_BYTES, what);
+  if (st != LV_OK) {
+    free(b);
+    return st;
+  }
+  b[n] = '\0';
+  *buf = b;
+  *len = n;
+  return LV_OK;
+}
+
+lv_status lv_yr_check_limits(const char *text, size_t len, const char *file, lv_error *err) {
+  if (len > LV_YAML_MAX_BYTES)
+    return lv_error_at(err, LV_ERR_INPUT, file, 0, "", "larger than %zu bytes: not accepted",
+                       (size_t)LV_YAML_MAX_BYTES);
+  yaml_parser_t p;
+  if (!yaml_parser_initialize(&p)) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  yaml_parser_set_input_string(&p, (const unsigned char *)text, len);
+  lv_status st = LV_OK;
+  int depth = 0;
+  for (;;) {
+    yaml_event_t ev;
+    if (!yaml_parser_parse(&p, &ev)) break; /* the loader reports syntax errors */
+    yaml_event_type_t type = ev.type;
+    int line = (int)ev.start_mark.line + 1;
+    yaml_event_delete(&ev);
+    if (type == YAML_MAPPING_START_EVENT || type == YAML_SEQUENCE_START_EVENT) {
+      if (++depth > LV_YAML_MAX_DEPTH) {
+        st = lv_error_at(err, LV_ERR_INPUT, file, line, "",
+                         "maps and lists nested more than %d deep: not accepted",
+                         LV_YAML_MAX_DEPTH);
+        break;
+      }
+    } else if (type == YAML_MAPPING_END_EVENT || type == YAML_SEQUENCE_END_EVENT) {
+      depth--;
+    } else if (type == YAML_STREAM_END_EVENT) {
+      break;
+    }
+  }
+  yaml_parser_delete(&p);
+  return st;
+}
 
 int lv_yr_line(const yaml_node_t *n) { return n ? (int)n->start_mark.line + 1 : 0; }
 

@@ -29,6 +29,17 @@ typedef enum {
   LV_YR_GRAVITY   /* (0, 100] */
 } lv_yr_range;
 
+/* Reads a whole YAML file of at most LV_YAML_MAX_BYTES into *buf (malloc'ed, NUL-terminated,
+ * free it); `what` names the kind of file in messages ("installation file"). */
+lv_status lv_yr_read_file(const char *path, const char *what, char **buf, size_t *len,
+                          lv_error *err);
+
+/* Bounds that keep libyaml linear in its input, checked before a document is loaded: at most
+ * LV_YAML_MAX_BYTES, and maps and lists nested at most LV_YAML_MAX_DEPTH deep (found with
+ * libyaml's event parser, which stops at the first level too deep; libyaml's own cost grows
+ * with the square of the depth). Syntax errors are left to the loader. */
+lv_status lv_yr_check_limits(const char *text, size_t len, const char *file, lv_error *err);
+
 /* 1-based line of a node (libyaml marks are 0-based). */
 int lv_yr_line(const yaml_node_t *n);
 

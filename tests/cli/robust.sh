@@ -47,5 +47,76 @@ expect 2 "max-memory 'lots'" "$bin" psd "$scratch/s.csv" --column x --max-memory
 awk 'BEGIN { print "t,x"; for (i = 0; i < 4096; i++) printf "%.6g,3\n", i / 1000 }' >"$scratch/c.csv"
 expect 2 "x is constant" "$bin" psd "$scratch/c.csv" --column x --csv "$scratch/o/p.csv"
 
+# --- item 2: loaders stay linear: YAML size and nesting, CSV header width
+awk 'BEGIN { for (i = 0; i < 100000; i++) printf "["; for (i = 0; i < 100000; i++) printf "]"; print "" }' \
+  >"$scratch/deep.yaml"
+expect 2 "deep.yaml:1: maps and lists nested more than 32 deep" "$bin" check "$scratch/deep.yaml"
+awk 'BEGIN { for (i = 0; i < 100000; i++) printf "{a: "; for (i = 0; i < 100000; i++) printf "}"; print "" }' \
+  >"$scratch/deep2.yaml"
+expect 2 "nested more than 32 deep" "$bin" check "$scratch/deep2.yaml"
+awk 'BEGIN { for (i = 0; i < 70000; i++) print "# padding line of a file far too large....." }' \
+  >"$scratch/big.yaml"
+expect 2 "larger than 1048576 bytes, the limit for a installation file|larger than 1048576 bytes" \
+  "$bin" check "$scratch/big.yaml"
+awk 'BEGIN { for (i = 0; i < 80000; i++) printf "%sc%d", (i ? "," : ""), i; print "" }' >"$scratch/wide.csv"
+expect 2 "header: more than 10000 columns" "$bin" psd "$scratch/wide.csv" --column c1
+awk 'BEGIN { for (i = 0; i < 9000; i++) printf "c%d,", i; print "c5"; for (i = 0; i < 9000; i++) printf "0,"; print "0" }' \
+  >"$scratch/dup.csv"
+expect 2 "column name 'c5' appears twice \(columns 6 and 9001\)" "$bin" psd "$scratch/dup.csv" --column c1
+printf 't,\0\0\0\n0,1\n1,2\n' >"$scratch/nul.csv"
+expect 2 "holds a NUL byte" "$bin" psd "$scratch/nul.csv" --column t
+
+# --- item 6: the import mapping file is as strict as installation files
+printf 't,acc,b\n0,1,2\n0.1,2,3\n0.2,3,4\n' >"$scratch/in.csv"
+printf 'time_column: t\ntime_column: x\ncolumns:\n  a_car: acc\n' >"$scratch/m1.yaml"
+printf 'time_column: t\ncolumns:\n  a_car: acc\n---\ntime_column: x\n' >"$scratch/m2.yaml"
+printf 'time_column: t\ntime_unit: g\ncolumns:\n  a_car: acc\n' >"$scratch/m3.yaml"
+printf 'time_column: t\ncolumns:\n  a_car: acc\n  a_car: b\n' >"$scratch/m4.yaml"
+expect 2 "m1.yaml:2: time_column: duplicate key" "$bin" import "$scratch/in.csv" --map "$scratch/m1.yaml" --csv "$scratch/o/i.csv"
+expect 2 "m2.yaml:5: a second YAML document" "$bin" import "$scratch/in.csv" --map "$scratch/m2.yaml" --csv "$scratch/o/i.csv"
+expect 2 "unknown time unit 'g'" "$bin" import "$scratch/in.csv" --map "$scratch/m3.yaml" --csv "$scratch/o/i.csv"
+expect 2 "a_car: named twice under columns" "$bin" import "$scratch/in.csv" --map "$scratch/m4.yaml" --csv "$scratch/o/i.csv"
+
+# --- item 4: no NaN or inf with exit 0
+awk 'BEGIN { pi = atan2(0, -1); print "t,x"; for (i = 0; i < 10000; i++) { t = i / 1000;
+  printf "%.9g,%.12g\n", t, 1.1 * sin(2 * pi * 5 * t + 0.3) } }' >"$scratch/hp.csv"
+for fc in 1e-6 1e-4; do
+  "$bin" filter "$scratch/hp.csv" --column x --highpass $fc --csv "$scratch/hp_out.csv" >"$out" 2>&1 ||
+    fail "filter --highpass $fc exited $?: $(cat "$out")"
+  # the 5 Hz tone passes unchanged up to a constant offset (cut-off far below 1 / duration)
+  awk -F, 'NR > 1 { pi = atan2(0, -1); d = $2 - 1.1 * sin(2 * pi * 5 * $1 + 0.3); if (NR == 2) d0 = d;
+    if (d != d || (d - d0) > 0.02 || (d0 - d) > 0.02 || d0 > 2.2 || d0 < -2.2) { print $0; exit 1 } }' \
+    "$scratch/hp_out.csv" || fail "filter --highpass $fc: not the tone plus an offset"
+done
+awk 'BEGIN { print "t,x"; for (i = 0; i < 4096; i++) printf "%.6g,%s\n", i / 1000, (i % 2 ? "1e308" : "-1e308") }' \
+  >"$scratch/huge.csv"
+expect 1 "numerical failure" "$bin" psd "$scratch/huge.csv" --column x --csv "$scratch/o/p.csv"
+expect 1 "numerical failure" "$bin" filter "$scratch/huge.csv" --column x --lowpass 100 --csv "$scratch/o/f.csv"
+
+# --- item 5: a failing later output rolls back the earlier ones
+expect 1 "nonexistent" "$bin" simulate --csv "$scratch/o/s.csv" --json "$scratch/nonexistent/j.json"
+
+# --- item 5: SIGINT or SIGTERM at any moment leaves either the complete output or nothing, and
+# never a temporary (the moment the signal lands varies: both outcomes are checked)
+awk 'BEGIN { print "t,x"; for (i = 0; i < 400000; i++) printf "%.9g,%.9g\n", i / 1000, sin(i / 7) }' \
+  >"$scratch/long.csv"
+for sig in INT TERM; do
+  for delay in 0.05 0.3; do
+    rm -rf "$scratch/o"; mkdir -p "$scratch/o"
+    "$bin" filter "$scratch/long.csv" --column x --lowpass 50 --csv "$scratch/o/f.csv" >"$out" 2>&1 &
+    pid=$!
+    sleep $delay
+    kill -$sig $pid 2>/dev/null
+    wait $pid
+    rc=$?
+    left=$(ls -A "$scratch/o")
+    case "$rc" in
+      0) [ "$left" = "f.csv" ] || fail "SIG$sig after ${delay}s, exit 0: left '$left'" ;;
+      130 | 143) [ -z "$left" ] || fail "SIG$sig after ${delay}s, exit $rc: left '$left'" ;;
+      *) fail "SIG$sig after ${delay}s: exit $rc: $(cat "$out")" ;;
+    esac
+  done
+done
+
 [ "$fails" -eq 0 ] || { echo "$fails failure(s)" >&2; exit 1; }
 echo "robust: all checks passed"
