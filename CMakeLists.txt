@@ -12,6 +12,7 @@ endif()
 option(LIFTVIB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LIFTVIB_TESTS "Build the test suite" ON)
 option(LIFTVIB_BENCH "Build the benchmarks" ON)
+option(LIFTVIB_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang; see docs/limits.md)" OFF)
 
 # Warnings are errors. -Wconversion is left out on purpose: numeric code converts
 # between size_t, int and double constantly and the noise would hide real warnings.
@@ -20,6 +21,14 @@ set(LIFTVIB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
 if(LIFTVIB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(LIFTVIB_FUZZ)
+  # Everything instrumented for coverage and the sanitizers; only the harnesses link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # gcc's warnings are the gate; clang warns differently (float NAN promoted to double).
+  list(APPEND LIFTVIB_WARNINGS -Wno-error)
 endif()
 # POSIX 2008 and the glibc extras (M_PI, ...) on top of strict C11.
 add_compile_definitions(_DEFAULT_SOURCE)
@@ -66,4 +75,7 @@ if(LIFTVIB_TESTS)
 endif()
 if(LIFTVIB_BENCH)
   add_subdirectory(bench)
+endif()
+if(LIFTVIB_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -2,12 +2,13 @@
 # Installs the Debian packages liftvib needs to build, run and test (as root).
 #   scripts/install-deps.sh          build and run
 #   scripts/install-deps.sh --test   also the test references (GNU Octave + signal, Chromium)
+#                                    and clang for the libFuzzer harnesses
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config
       libyaml-dev liblapacke-dev libopenblas-dev libsundials-dev libfftw3-dev libgsl-dev
       libplplot-dev plplot-driver-cairo fonts-dejavu-core)
 if [ "${1:-}" = "--test" ]; then
-  pkgs+=(libcmocka-dev octave octave-signal chromium)
+  pkgs+=(libcmocka-dev octave octave-signal chromium clang)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

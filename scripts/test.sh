@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: install (with the Octave and Chromium references), build
-# normally, in Release (compile check) and with ASan+UBSan, and run every test in the
-# normal and the sanitizer builds.
+# normally, in Release (compile check) and with ASan+UBSan, run every test in the
+# normal and the sanitizer builds, and fuzz the loaders (clang libFuzzer, about 3 minutes
+# after its build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh --test
@@ -15,3 +16,5 @@ cmake --build build-release -j"$jobs"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DLIFTVIB_SANITIZE=ON -DLIFTVIB_BENCH=OFF >/dev/null
 cmake --build build-sanitize -j"$jobs"
 (cd build-sanitize && ctest --output-on-failure -j"$jobs")
+# libFuzzer: replay the seed corpus, then 45 s per harness (docs/limits.md).
+scripts/fuzz.sh 45

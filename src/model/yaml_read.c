@@ -59,6 +59,20 @@ lv_status lv_yr_check_limits(const char *text, size_t len, const char *file, lv_
     if (!yaml_parser_parse(&p, &ev)) break; /* the loader reports syntax errors */
     yaml_event_type_t type = ev.type;
     int line = (int)ev.start_mark.line + 1;
+    /* An explicit tag (mass: !!str 70.5) would be lost by the document API, which tags every
+     * plain scalar as a string: refused rather than misread. */
+    const yaml_char_t *tag = type == YAML_SCALAR_EVENT ? ev.data.scalar.tag
+                             : type == YAML_MAPPING_START_EVENT ? ev.data.mapping_start.tag
+                             : type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.tag
+                                                                  : NULL;
+    if (tag) {
+      st = lv_error_at(err, LV_ERR_INPUT, file, line, "",
+                       "explicit YAML tags such as '%.40s' are not accepted; write the value "
+                       "plainly",
+                       (const char *)tag);
+      yaml_event_delete(&ev);
+      break;
+    }
     yaml_event_delete(&ev);
     if (type == YAML_MAPPING_START_EVENT || type == YAML_SEQUENCE_START_EVENT) {
       if (++depth > LV_YAML_MAX_DEPTH) {
@@ -281,6 +295,12 @@ static lv_status read_number(lv_yr *r, const yaml_node_t *node, const char *path
   if (!isfinite(v))
     return lv_error_at(r->err, LV_ERR_INPUT, r->file, line, path,
                        "must be a finite number, '%s' overflows", s);
+  /* No parameter of a lift is anywhere near these in SI units; beyond them products of a few
+   * parameters overflow (flux_linkage_rms: 1e308 gave a torque constant of inf). */
+  if (v != 0.0 && !(fabs(v) >= LV_YR_MIN_MAGNITUDE && fabs(v) <= LV_YR_MAX_MAGNITUDE))
+    return lv_error_at(r->err, LV_ERR_INPUT, r->file, line, path,
+                       "%g is out of the range of physical values (0 or a magnitude in [%g, %g])",
+                       v, LV_YR_MIN_MAGNITUDE, LV_YR_MAX_MAGNITUDE);
   *out = v;
   return LV_OK;
 }

@@ -20,6 +20,10 @@ typedef struct {
   lv_error *err;
 } lv_yr;
 
+/* Every nonzero number of an installation file has a magnitude in this range. */
+#define LV_YR_MIN_MAGNITUDE 1e-12
+#define LV_YR_MAX_MAGNITUDE 1e12
+
 /* Valid ranges of numeric values; the message names the range. */
 typedef enum {
   LV_YR_ANY,      /* any finite value */
