@@ -67,7 +67,7 @@ printf 't,\0\0\0\n0,1\n1,2\n' >"$scratch/nul.csv"
 expect 2 "holds a NUL byte" "$bin" psd "$scratch/nul.csv" --column t
 
 # --- installation values beyond physical magnitudes, explicit tags
-sed 's/^  torque_constant:.*/  flux_linkage_rms: 1e308/' "$src/examples/lab-1to1.yaml" >"$scratch/fl.yaml"
+sed '/^  flux_linkage_rms:/d; s/^  torque_constant:.*/  flux_linkage_rms: 1e308/' "$src/examples/lab-1to1.yaml" >"$scratch/fl.yaml"
 expect 2 "motor.flux_linkage_rms: 1e\+308 is out of the range of physical values" "$bin" check "$scratch/fl.yaml"
 sed 's/^  mass: 70.5/  mass: !!str 70.5/' "$src/examples/lab-1to1.yaml" >"$scratch/tag.yaml"
 expect 2 "tag.yaml:[0-9]+: explicit YAML tags" "$bin" check "$scratch/tag.yaml"
