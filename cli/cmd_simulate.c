@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "liftvib/limits.h"
 #include "commands.h"
 #include "liftvib/io.h"
 #include "liftvib/json.h"
@@ -273,7 +274,10 @@ int cmd_simulate(int argc, char **argv) {
   lv_travel_result res;
   lv_error err = {0};
   if (compare) return simulate_compare(&inst, &opt, compare);
-  lv_status st;
+  char what[96];
+  snprintf(what, sizeof what, "the time series of %.3g samples", lv_travel_result_samples(&inst, &opt));
+  lv_status st = lv_mem_check(lv_travel_result_bytes(&inst, &opt), cli_max_memory, what, &err);
+  if (st != LV_OK) return cli_report("simulate", st, &err);
   if (dpm) {
     gopt.rate = opt.rate;
     gopt.rtol = opt.rtol;

@@ -16,6 +16,9 @@
 #include "liftvib/io.h"
 #include "liftvib/json.h"
 #include "liftvib/limits.h"
+#include "liftvib/drive.h"
+#include "liftvib/model.h"
+#include "liftvib/travel.h"
 #include "test_support.h"
 
 /* A fresh, empty directory in the scratch area. */
@@ -205,6 +208,23 @@ static void test_interrupt_during_write(void **state) {
   signal(SIGINT, SIG_DFL);
 }
 
+/* The simulation's result estimate: duration x rate + 1 samples of 19 columns; the whole
+ * profile when no duration is given (its total time from lv_drive_profile). */
+static void test_travel_result_bytes(void **state) {
+  (void)state;
+  lv_installation inst;
+  lv_installation_default(&inst);
+  lv_travel_options o = lv_travel_options_default();
+  o.t_end = 1e4;
+  o.rate = 2048;
+  assert_true(lv_travel_result_samples(&inst, &o) == 1e4 * 2048 + 1);
+  assert_true(lv_travel_result_bytes(&inst, &o) == (1e4 * 2048 + 1) * 19 * 8);
+  o.t_end = 0;
+  lv_drive_profile prof;
+  assert_int_equal(lv_drive_profile_from_installation(&inst, &prof, NULL), LV_OK);
+  assert_true(lv_travel_result_samples(&inst, &o) == floor(prof.total_time * 2048 + 1e-9) + 1);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_mem_parse),
@@ -214,6 +234,7 @@ int main(void) {
       cmocka_unit_test(test_transaction),
       cmocka_unit_test(test_commit_refuses_directory_target),
       cmocka_unit_test(test_interrupt_during_write),
+      cmocka_unit_test(test_travel_result_bytes),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -123,6 +123,13 @@ typedef struct {
   size_t restarts;                 /* integrator restarts (segments, controller samples) */
 } lv_travel_result;
 
+/* Output samples (duration x rate + 1) and bytes of the time series a run with these options
+ * produces, known before it starts (0 when the installation has no valid travel); the
+ * command line checks them against its memory budget (--duration 1e4 needs 3 GB). The
+ * solver's own state is small beside them. */
+double lv_travel_result_samples(const lv_installation *inst, const lv_travel_options *opt);
+double lv_travel_result_bytes(const lv_installation *inst, const lv_travel_options *opt);
+
 /* Name of an integrator ("auto", "bdf", "erk") and the inverse
  * (returns false for an unknown name). */
 const char *lv_travel_integrator_name(lv_travel_integrator m);

@@ -99,6 +99,10 @@ awk 'BEGIN { print "t,x"; for (i = 0; i < 4096; i++) printf "%.6g,%s\n", i / 100
 expect 1 "numerical failure" "$bin" psd "$scratch/huge.csv" --column x --csv "$scratch/o/p.csv"
 expect 1 "numerical failure" "$bin" filter "$scratch/huge.csv" --column x --lowpass 100 --csv "$scratch/o/f.csv"
 
+# --- simulate --duration 1e4: refused with its estimate before it starts (it grew to 3 GB)
+expect 2 "the time series of 2.05e\+07 samples needs about 2.9 GiB" \
+  "$bin" simulate --duration 1e4 --csv "$scratch/o/s.csv"
+
 # --- item 5: a failing later output rolls back the earlier ones
 expect 1 "nonexistent" "$bin" simulate --csv "$scratch/o/s.csv" --json "$scratch/nonexistent/j.json"
 
