@@ -59,6 +59,11 @@ static lv_status add_entry(lv_identify_map *m, const char *name, const char *col
   for (size_t i = 0; i < m->n; i++)
     if (strcmp(m->entry[i].name, name) == 0)
       return lv_error_set(err, LV_ERR_INPUT, "%s: '%s' is mapped twice", where, name);
+  if (strcmp(name, "t") == 0)
+    return lv_error_set(err, LV_ERR_INPUT,
+                        "%s: 't' is the output's time column; give the time with time_column "
+                        "(or --time-column) instead",
+                        where);
   double f = 1.0;
   if (unit && unit[0]) {
     lv_status st = lv_identify_unit_factor(unit, &f, err);
@@ -290,6 +295,16 @@ lv_status lv_identify_map_apply(const lv_identify_map *m, const lv_table *in, co
   }
   size_t nc = 1 + m->n, nr = in->n_rows;
   for (size_t j = 0; j < in->n_cols; j++) nc++;
+  if (nr < 2)
+    return lv_error_set(err, LV_ERR_INPUT, "%s: %zu data rows; a time series needs at least 2",
+                        file ? file : "input", nr);
+  for (size_t i = 1; tcol && i < nr; i++)
+    if (!(tcol[i] > tcol[i - 1]))
+      return lv_error_set(err, LV_ERR_INPUT,
+                          "%s: time column '%s' does not increase at data row %zu (%.9g after "
+                          "%.9g)",
+                          file ? file : "input", m->time_column[0] ? m->time_column : "t", i + 1,
+                          tcol[i], tcol[i - 1]);
   lv_table *t = calloc(1, sizeof *t);
   if (!t) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
   t->names = calloc(nc, sizeof *t->names);
@@ -314,8 +329,18 @@ lv_status lv_identify_map_apply(const lv_identify_map *m, const lv_table *in, co
     t->cols[0][i] = tcol ? m->time_scale * tcol[i] : (double)i / m->fs;
   for (size_t k = 0; st == LV_OK && k < m->n; k++) {
     NEWCOL(m->entry[k].name);
-    for (size_t i = 0; st == LV_OK && i < nr; i++)
-      t->cols[c - 1][i] = m->entry[k].scale * (src[k][i] - m->entry[k].offset);
+    for (size_t i = 0; st == LV_OK && i < nr; i++) {
+      double v = m->entry[k].scale * (src[k][i] - m->entry[k].offset);
+      if (!isfinite(v)) { /* a scale of 1e308 on a value of 2 */
+        lv_table_free(t);
+        return lv_error_set(err, LV_ERR_INPUT,
+                            "%s: %s = %g * (%g - %g) overflows at data row %zu (check the "
+                            "scale and unit)",
+                            file ? file : "input", m->entry[k].name, m->entry[k].scale, src[k][i],
+                            m->entry[k].offset, i + 1);
+      }
+      t->cols[c - 1][i] = v;
+    }
   }
   /* unmapped columns pass through under their own names unless one is already taken */
   for (size_t j = 0; st == LV_OK && j < in->n_cols; j++) {

@@ -83,6 +83,17 @@ expect 2 "m2.yaml:5: a second YAML document" "$bin" import "$scratch/in.csv" --m
 expect 2 "unknown time unit 'g'" "$bin" import "$scratch/in.csv" --map "$scratch/m3.yaml" --csv "$scratch/o/i.csv"
 expect 2 "a_car: named twice under columns" "$bin" import "$scratch/in.csv" --map "$scratch/m4.yaml" --csv "$scratch/o/i.csv"
 
+# --- item 7 (import): too few rows, decreasing time, overflowing scale, a second 't'
+printf 't,acc\n' >"$scratch/i0.csv"
+printf 't,acc\n0,1\n' >"$scratch/i1.csv"
+printf 't,acc\n0,1\n1,2\n0.5,3\n' >"$scratch/idec.csv"
+printf 't,acc\n0,1\n1,2\n2,3\n' >"$scratch/i3.csv"
+expect 2 "0 data rows; a time series needs at least 2" "$bin" import "$scratch/i0.csv" --map-column a_car=acc --csv "$scratch/o/i.csv"
+expect 2 "1 data rows; a time series needs at least 2" "$bin" import "$scratch/i1.csv" --map-column a_car=acc --csv "$scratch/o/i.csv"
+expect 2 "does not increase at data row 3" "$bin" import "$scratch/idec.csv" --map-column a_car=acc --csv "$scratch/o/i.csv"
+expect 2 "a_car = 1e\+308 \* \(2 - 0\) overflows at data row 2" "$bin" import "$scratch/i3.csv" --map-column 'a_car=acc*1e308' --csv "$scratch/o/i.csv"
+expect 2 "'t' is the output's time column" "$bin" import "$scratch/i3.csv" --map-column t=acc --csv "$scratch/o/i.csv"
+
 # --- item 4: no NaN or inf with exit 0
 awk 'BEGIN { pi = atan2(0, -1); print "t,x"; for (i = 0; i < 10000; i++) { t = i / 1000;
   printf "%.9g,%.12g\n", t, 1.1 * sin(2 * pi * 5 * t + 0.3) } }' >"$scratch/hp.csv"
