@@ -330,6 +330,10 @@ int cmd_psd(int argc, char **argv) {
     int q = ps.fmax > 0.0 ? lv_signal_decimation_factor(sr[0].in.fs, ps.fmax) : 1;
     size_t nd = q > 1 ? nmin / (size_t)q : nmin;
     size_t segment = (size_t)ps.segment;
+    if (!segment && nd < 8) /* a 2-sample Hann window is all zero: say what is short */
+      st = lv_error_set(&err, LV_ERR_INPUT,
+                        "%zu samples%s are too few for a spectrum (at least 8)", nd,
+                        q > 1 ? " after decimation" : "");
     if (!segment) {
       size_t s2 = 2;
       while (s2 * 2 <= nd / 4 && s2 * 2 <= 65536) s2 *= 2;

@@ -59,8 +59,9 @@ int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input 
     return CLI_BAD_INPUT;
   }
   in->n = in->table->n_rows;
+  const char *file = lv_csv_display_name(a->file);
   if (in->n < 2) {
-    cli_error(cmd, "%s: %zu data rows; a time series needs at least 2", a->file, in->n);
+    cli_error(cmd, "%s: %zu data rows; a time series needs at least 2", file, in->n);
     signal_cli_input_free(in);
     return CLI_BAD_INPUT;
   }
@@ -74,7 +75,7 @@ int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input 
   const double *t = in->t;
   double dt = (t[in->n - 1] - t[0]) / (double)(in->n - 1);
   if (!(dt > 0.0)) {
-    cli_error(cmd, "%s: time column '%s' does not increase (%g to %g)", a->file, a->time_column,
+    cli_error(cmd, "%s: time column '%s' does not increase (%g to %g)", file, a->time_column,
               t[0], t[in->n - 1]);
     signal_cli_input_free(in);
     return CLI_BAD_INPUT;
@@ -84,7 +85,7 @@ int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input 
       cli_error(cmd,
                 "%s: time column '%s' is not uniformly sampled: step %g s at data row %zu "
                 "(t = %g s), mean step %g s; resample the data or give --fs HZ",
-                a->file, a->time_column, t[i] - t[i - 1], i + 1, t[i], dt);
+                file, a->time_column, t[i] - t[i - 1], i + 1, t[i], dt);
       signal_cli_input_free(in);
       return CLI_BAD_INPUT;
     }

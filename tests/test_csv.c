@@ -378,6 +378,23 @@ static void test_stdin(void **state) {
   lv_table_free(t);
 }
 
+/* Issue 18: a valid number of 600 digits was "not a number" (a fixed 512-byte buffer). */
+static void test_long_number(void **state) {
+  (void)state;
+  char num[700], text[800];
+  size_t k = 0;
+  num[k++] = '1';
+  for (int i = 0; i < 300; i++) num[k++] = '0';
+  num[k++] = '.';
+  for (int i = 0; i < 298; i++) num[k++] = (char)('0' + i % 10);
+  num[k] = '\0';
+  assert_true(strlen(num) == 600);
+  snprintf(text, sizeof text, "a\n%s\n", num);
+  lv_table *t = parse_ok(text, NULL);
+  assert_true(t->cols[0][0] == strtod(num, NULL));
+  lv_table_free(t);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_format_matches_snprintf),
@@ -388,6 +405,7 @@ int main(void) {
       cmocka_unit_test(test_write_errors),
       cmocka_unit_test(test_large_file),
       cmocka_unit_test(test_stdin),
+      cmocka_unit_test(test_long_number),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -55,11 +55,22 @@ static void test_outfile_atomic(void **state) {
   assert_int_not_equal(lv_outfile_open(&out, "/nonexistent-dir/x.csv", &e), LV_OK);
 }
 
+/* Binary input quoted in a message is escaped, valid UTF-8 kept (issue 18). */
+static void test_message_sanitized(void **state) {
+  (void)state;
+  lv_error err;
+  lv_error_set(&err, LV_ERR_INPUT, "field '%s'", "a\x01\xff\x1b[31m\xc3\xa9z");
+  assert_string_equal(err.message, "field 'a\\x01\\xFF\\x1B[31m\xc3\xa9z'");
+  lv_error_at(&err, LV_ERR_INPUT, "f\x7f.csv", 2, "k", "x");
+  assert_string_equal(err.message, "f\\x7F.csv:2: k: x");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_error_at_layout),
       cmocka_unit_test(test_exit_codes),
       cmocka_unit_test(test_outfile_atomic),
+      cmocka_unit_test(test_message_sanitized),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

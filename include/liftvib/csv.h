@@ -66,6 +66,8 @@ int lv_table_column_index(const lv_table *t, const char *name);
  * columns that exist ("rec.csv: no column 'a_car' (columns: t, v_car)"); `file` may be NULL. */
 lv_status lv_table_require(const lv_table *t, const char *name, const char *file,
                            const double **col, lv_error *err);
+/* The name of an input in messages: "<stdin>" for "-", "input" for NULL, else the path. */
+const char *lv_csv_display_name(const char *path);
 /* Frees a table and its columns; NULL is allowed. */
 void lv_table_free(lv_table *t);
 

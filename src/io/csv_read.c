@@ -41,9 +41,12 @@ static int match_word(const char *p, const char *end, const char *word) {
 }
 
 static double slow_strtod(parse_ctx *c, const char *p, const char *end, int *ok) {
-  char buf[512];
+  char small[512];
   size_t n = (size_t)(end - p);
-  if (n >= sizeof buf) {
+  /* A valid number may have hundreds of digits (600 were "not a number"): the syntax is
+   * already checked, so a longer token only needs a longer buffer. */
+  char *buf = n < sizeof small ? small : malloc(n + 1);
+  if (!buf) {
     *ok = 0;
     return 0;
   }
@@ -55,6 +58,7 @@ static double slow_strtod(parse_ctx *c, const char *p, const char *end, int *ok)
   double v = strtod(buf, &q);
   if (c->c_locale) uselocale(old);
   *ok = (q == buf + n);
+  if (buf != small) free(buf);
   return v;
 }
 
@@ -473,7 +477,7 @@ lv_status lv_csv_read(const char *path, const lv_csv_read_options *opt, lv_table
                       lv_error *err) {
   *out = NULL;
   int use_stdin = strcmp(path, "-") == 0;
-  const char *name = use_stdin ? "<stdin>" : path;
+  const char *name = lv_csv_display_name(path);
   int fd = use_stdin ? STDIN_FILENO : open(path, O_RDONLY);
   if (fd < 0) {
     int e = errno;
@@ -518,8 +522,13 @@ const double *lv_table_column(const lv_table *t, const char *name) {
   return j < 0 ? NULL : t->cols[j];
 }
 
+const char *lv_csv_display_name(const char *path) {
+  return !path ? "input" : strcmp(path, "-") == 0 ? "<stdin>" : path;
+}
+
 lv_status lv_table_require(const lv_table *t, const char *name, const char *file,
                            const double **col, lv_error *err) {
+  if (file) file = lv_csv_display_name(file);
   *col = lv_table_column(t, name);
   if (*col) return LV_OK;
   char list[512];

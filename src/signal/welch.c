@@ -89,7 +89,10 @@ lv_status lv_signal_welch_plan_create(const lv_signal_welch_opts *opts,
   if (!(p->wss > 0.0)) {
     size_t seg = p->seg;
     lv_signal_welch_plan_free(p);
-    return lv_error_set(err, LV_ERR_INPUT, "welch: window of %zu samples is all zero", seg);
+    return lv_error_set(err, LV_ERR_INPUT,
+                        "welch: the window of a %zu-sample segment is all zero (a segment too "
+                        "short for this window: use more samples, or --window rect)",
+                        seg);
   }
   /* FFTW_ESTIMATE: planning in microseconds; MEASURE would cost more than a
    * typical analysis saves. */

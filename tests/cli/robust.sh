@@ -94,6 +94,14 @@ expect 2 "does not increase at data row 3" "$bin" import "$scratch/idec.csv" --m
 expect 2 "a_car = 1e\+308 \* \(2 - 0\) overflows at data row 2" "$bin" import "$scratch/i3.csv" --map-column 'a_car=acc*1e308' --csv "$scratch/o/i.csv"
 expect 2 "'t' is the output's time column" "$bin" import "$scratch/i3.csv" --map-column t=acc --csv "$scratch/o/i.csv"
 
+# --- item 7: smaller ones
+printf 't,x\n0,\001\377\376\033[31m\n' >"$scratch/bin.csv"
+expect 2 "not a number '\\\\x01\\\\xFF\\\\xFE\\\\x1B\[31m'" "$bin" psd "$scratch/bin.csv" --column x
+printf 't,x\n0,1\n1,2\n' | "$bin" psd - --column y >"$out" 2>&1
+grep -q "<stdin>: no column 'y'" "$out" || fail "stdin not named <stdin>: $(cat "$out")"
+expect 2 "3 samples are too few for a spectrum" "$bin" psd "$scratch/i3.csv" --column acc --fs 10 \
+  --csv "$scratch/o/p.csv"
+
 # --- item 4: no NaN or inf with exit 0
 awk 'BEGIN { pi = atan2(0, -1); print "t,x"; for (i = 0; i < 10000; i++) { t = i / 1000;
   printf "%.9g,%.12g\n", t, 1.1 * sin(2 * pi * 5 * t + 0.3) } }' >"$scratch/hp.csv"
