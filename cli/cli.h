@@ -41,6 +41,10 @@ bool cli_parse_int(const char *cmd, const char *opt, const char *text, long lo, 
  * Returns CLI_OK or the exit code to use. */
 int cli_load_installation(const char *cmd, const char *path, lv_installation *inst);
 
+/* "%.4g" of v, or "n/a" when v is NaN or infinite (text summaries then say what the JSON
+ * says with null). Returns one of 8 rotating buffers: up to 8 per printf. */
+const char *cli_num(double v);
+
 /* True when argv[i] asks for help. */
 bool cli_wants_help(int argc, char **argv);
 

@@ -26,6 +26,17 @@ void cli_warn(const char *cmd, const char *fmt, ...) {
   va_end(ap);
 }
 
+const char *cli_num(double v) {
+  static char buf[8][32];
+  static unsigned k;
+  char *b = buf[k++ % 8];
+  if (isfinite(v))
+    snprintf(b, sizeof buf[0], "%.4g", v);
+  else
+    snprintf(b, sizeof buf[0], "n/a");
+  return b;
+}
+
 int cli_report(const char *cmd, lv_status st, const lv_error *err) {
   if (st == LV_OK) return CLI_OK;
   cli_error(cmd, "%s", err && err->message[0] ? err->message : lv_status_str(st));

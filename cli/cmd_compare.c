@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "liftvib/limits.h"
 #include "liftvib/csv.h"
 #include "liftvib/json.h"
 #include "liftvib/plot.h"
@@ -283,6 +284,10 @@ int cmd_compare(int argc, char **argv) {
     } else {
       memcpy(q->y, q->x, q->n * sizeof *q->y);
     }
+    /* values near 1e308 overflow in the filter: a numerical failure, before any output */
+    if (st == LV_OK)
+      st = lv_check_finite(q->y, q->n, q->file, hp > 0.0 ? "the high-passed signal" : "the signal",
+                           &err);
     if (st != LV_OK) break;
     if (by_motion) {
       const char *mc = mcol;
@@ -305,6 +310,8 @@ int cmd_compare(int argc, char **argv) {
   }
   if (st == LV_OK) st = psd_of(&m, t0, t1, &err);
   if (st == LV_OK) st = psd_of(&s, t0, t1, &err);
+  if (st == LV_OK) st = lv_check_finite(m.psd, m.nf, m.file, "the PSD", &err);
+  if (st == LV_OK) st = lv_check_finite(s.psd, s.nf, s.file, "the PSD", &err);
   double pfm[16], pdm[16], pfs[16], pds[16];
   size_t npm = 0, nps = 0;
   if (st == LV_OK) {
@@ -405,7 +412,10 @@ int cmd_compare(int argc, char **argv) {
         lv_json_number_or_null(&j, rm > 0 ? rs / rm : (double)NAN);
         lv_json_end_object(&j);
       } else {
-        fprintf(o, "%10g %10g %14.4g %14.4g %10.3g\n", edges[k], hi, rm, rs, rm > 0 ? rs / rm : (double)NAN);
+        if (rm > 0) /* as the JSON's null: no ratio when the measured band is empty */
+          fprintf(o, "%10g %10g %14.4g %14.4g %10.3g\n", edges[k], hi, rm, rs, rs / rm);
+        else
+          fprintf(o, "%10g %10g %14.4g %14.4g %10s\n", edges[k], hi, rm, rs, "-");
       }
     }
     if (json) {

@@ -98,17 +98,17 @@ static void print_summary(const lv_ride_result *r) {
   else
     printf("regions: acceleration %.3f-%.3f s, deceleration %.3f-%.3f s\n", g->start,
            g->accel_end, g->decel_start, g->stop);
-  printf("vibration (%s) constant speed: max pk-pk %.4g m/s^2, A95 %.4g m/s^2 (%zu values)\n",
-         lv_weighting_name(r->weighting), r->vibration_max_pk_pk, r->vibration_a95_pk_pk,
-         r->n_pk_pk);
-  printf("vibration (%s) whole travel:   max pk-pk %.4g m/s^2, A95 %.4g m/s^2 (%zu values)\n",
-         lv_weighting_name(r->weighting), r->vibration_travel_max_pk_pk,
-         r->vibration_travel_a95_pk_pk, r->n_pk_pk_travel);
-  printf("acceleration max %.4g m/s^2, A95 %.4g m/s^2; deceleration max %.4g m/s^2, A95 %.4g "
-         "m/s^2\n",
-         r->acceleration_max, r->acceleration_a95, r->deceleration_max, r->deceleration_a95);
-  printf("jerk max %.4g m/s^3; speed max %.4g m/s, V95 %.4g m/s\n", r->jerk_max, r->speed_max,
-         r->speed_v95);
+  printf("vibration (%s) constant speed: max pk-pk %s m/s^2, A95 %s m/s^2 (%zu values)\n",
+         lv_weighting_name(r->weighting), cli_num(r->vibration_max_pk_pk),
+         cli_num(r->vibration_a95_pk_pk), r->n_pk_pk);
+  printf("vibration (%s) whole travel:   max pk-pk %s m/s^2, A95 %s m/s^2 (%zu values)\n",
+         lv_weighting_name(r->weighting), cli_num(r->vibration_travel_max_pk_pk),
+         cli_num(r->vibration_travel_a95_pk_pk), r->n_pk_pk_travel);
+  printf("acceleration max %s m/s^2, A95 %s m/s^2; deceleration max %s m/s^2, A95 %s m/s^2\n",
+         cli_num(r->acceleration_max), cli_num(r->acceleration_a95), cli_num(r->deceleration_max),
+         cli_num(r->deceleration_a95));
+  printf("jerk max %s m/s^3; speed max %s m/s, V95 %s m/s\n", cli_num(r->jerk_max),
+         cli_num(r->speed_max), cli_num(r->speed_v95));
 }
 
 static lv_status make_figure(const lv_ride_result *r, const char *path, const char *title,

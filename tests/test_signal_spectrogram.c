@@ -240,12 +240,36 @@ static void test_octave_reference(void **state) {
   free(xd);
 }
 
+/* Issue 18: a noise-free tone (samples printed with 12 digits) gave inf in the Burg
+ * spectrogram (an AR pole on the unit circle at 0 Hz in some blocks); such points now hold the
+ * bin bound power / df, and every value is finite and non-negative. */
+static void test_burg_noise_free_is_finite(void **state) {
+  (void)state;
+  enum { N = 4 * 2048 };
+  double *x = malloc(N * sizeof *x);
+  for (size_t i = 0; i < N; i++) {
+    double t = (double)i / 2048.0;
+    char buf[40];
+    snprintf(buf, sizeof buf, "%.12g", sin(2 * M_PI * 50 * t) + 0.5 * sin(2 * M_PI * 300 * t));
+    x[i] = strtod(buf, NULL);
+  }
+  lv_signal_spec_opts o;
+  lv_signal_spec_opts_default(&o);
+  o.fmax = 128;
+  lv_signal_spectrogram s;
+  assert_int_equal(lv_signal_spectrogram_compute(x, N, 2048, &o, &s, NULL), LV_OK);
+  for (size_t k = 0; k < s.nt * s.nf; k++) assert_true(isfinite(s.psd[k]) && s.psd[k] >= 0.0);
+  lv_signal_spectrogram_free(&s);
+  free(x);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_burg_spectrogram_tracks_tones),
       cmocka_unit_test(test_stft_rows_are_welch),
       cmocka_unit_test(test_bad_options),
       cmocka_unit_test(test_octave_reference),
+      cmocka_unit_test(test_burg_noise_free_is_finite),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -141,6 +141,17 @@ lv_status lv_signal_spectrogram_compute(const double *x, size_t n, double fs,
       double v;
       st = lv_signal_burg(blk, L, o->order, a, &v, NULL, blk + L, err);
       if (st == LV_OK) st = lv_signal_arpsd_execute(arp, a, o->order, v, fsa, nf, dst, err);
+      /* A noise-free block (simulated data, a decaying transient) is predicted to rounding
+       * level and its AR model can put a pole on the unit circle: at that grid point |A|^2
+       * is 0 and the density infinite (or 0/0 when the prediction error is 0 as well). Such a
+       * point gets the largest value the density averaged over its bin can have, the block's
+       * power / df (the one-sided density integrates to the power); finite values, however
+       * sharp the peak, are left as they are. */
+      double pw = 0.0;
+      for (size_t k = 0; k < L; k++) pw += blk[k] * blk[k];
+      double cap = pw / (double)L / (fsa / (double)nfft);
+      for (size_t j = 0; st == LV_OK && isfinite(cap) && j < nf; j++)
+        if (!isfinite(dst[j])) dst[j] = cap;
     } else {
       st = lv_signal_welch_execute(wp, src, L, fsa, row, NULL, err);
       if (st == LV_OK) memcpy(dst, row, nf * sizeof *dst);
@@ -153,7 +164,8 @@ lv_status lv_signal_spectrogram_compute(const double *x, size_t n, double fs,
                           "spectrogram: the %s density of block %zu is %s at %g Hz (%s)",
                           o->method == LV_SIGNAL_SPEC_BURG ? "Burg" : "STFT", i + 1,
                           isnan(dst[j]) ? "nan" : "infinite", (double)j * fsa / (double)nfft,
-                          o->method == LV_SIGNAL_SPEC_BURG
+                          isnan(dst[j]) ? "the block's values overflow: samples near 1e308?"
+                          : o->method == LV_SIGNAL_SPEC_BURG
                               ? "an AR pole on the unit circle: a noise-free signal, or an order "
                                 "too high for the block?"
                               : "values too large?");

@@ -45,15 +45,8 @@ awk -F, 'NR > 1 { if ($2 > m) { m = $2; f = $1 } last = $1 } END {
   if (f < 49.5 || f > 50.5 || last > 128) { print f, last; exit 1 } }' "$scratch/burg.csv" ||
   fail "psd burg: peak not at 50 Hz or band beyond 128 Hz"
 
-# --- spectrogram: thesis defaults, band 0-128 Hz. Burg of order 150 on a noise-free tone fits
-# the rounding of the printed samples and puts poles on the unit circle (an infinite density,
-# refused as a numerical failure): measured signals have noise, so has this one (1e-3, a
-# deterministic generator).
-noisy="$scratch/noisy.csv"
-awk -F, 'BEGIN { s = 12345 } NR == 1 { print "t,a"; next }
-  { s = (s * 1103515245 + 12345) % 2147483648; printf "%s,%.12g\n", $1, $2 + 1e-3 * (s / 2147483648 - 0.5) }' \
-  "$rec" >"$noisy"
-"$bin" spectrogram "$noisy" --column a --fmax 128 --csv "$scratch/spec.csv" --plot "$scratch/spec.png" \
+# --- spectrogram: thesis defaults, band 0-128 Hz
+"$bin" spectrogram "$rec" --column a --fmax 128 --csv "$scratch/spec.csv" --plot "$scratch/spec.png" \
   >"$scratch/out" 2>&1 || fail "spectrogram exited $?: $(cat "$scratch/out")"
 grep -q "decimation 4 (analysis rate 512 Hz)" "$scratch/out" || fail "spectrogram info: $(cat "$scratch/out")"
 head -1 "$scratch/spec.csv" | grep -q '^t,f,psd,psd_db$' || fail "spectrogram columns"
@@ -66,7 +59,7 @@ awk -F, 'NR > 1 && $2 > m { m = $2 } END { if (m != 128) exit 1 }' "$scratch/spe
 awk -F, 'NR == 2 { d = $1 - 99.5 / 512; if (d > 1e-9 || d < -1e-9) exit 1 }' "$scratch/spec.csv" ||
   fail "first block time is not the block centre"
 head -c 8 "$scratch/spec.png" | grep -q PNG || fail "spectrogram --plot wrote no PNG"
-"$bin" spectrogram "$noisy" --column a --method stft --block 256 --overlap 0.5 --csv "$scratch/stft.csv" \
+"$bin" spectrogram "$rec" --column a --method stft --block 256 --overlap 0.5 --csv "$scratch/stft.csv" \
   >/dev/null 2>&1 || fail "spectrogram stft failed"
 # (the --installation overlay is tested in tests/cli/overlay.sh)
 
