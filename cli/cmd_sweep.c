@@ -128,6 +128,9 @@ int cmd_sweep(int argc, char **argv) {
   if (rc != CLI_OK) return rc;
   double d_from, d_to;
   default_range(&inst, by, &d_from, &d_to);
+  if (!isnan(from) && !isnan(to) && from > to)
+    cli_warn("sweep", "--from %g is above --to %g: the sweep runs downwards, from %g to %g", from,
+             to, from, to);
   if (isnan(from)) from = d_from;
   if (isnan(to)) to = d_to;
   if (isnan(shapes_at)) shapes_at = from;

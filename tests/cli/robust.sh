@@ -102,6 +102,9 @@ grep -q "<stdin>: no column 'y'" "$out" || fail "stdin not named <stdin>: $(cat 
 expect 2 "3 samples are too few for a spectrum" "$bin" psd "$scratch/i3.csv" --column acc --fs 10 \
   --csv "$scratch/o/p.csv"
 
+"$bin" sweep --from 5 --to 1 --points 3 --csv "$scratch/sw.csv" >"$out" 2>&1 || fail "sweep --from 5 --to 1: $(cat "$out")"
+grep -q "the sweep runs downwards, from 5 to 1" "$out" || fail "descending sweep not mentioned: $(cat "$out")"
+
 # --- item 4: no NaN or inf with exit 0
 awk 'BEGIN { pi = atan2(0, -1); print "t,x"; for (i = 0; i < 10000; i++) { t = i / 1000;
   printf "%.9g,%.12g\n", t, 1.1 * sin(2 * pi * 5 * t + 0.3) } }' >"$scratch/hp.csv"
