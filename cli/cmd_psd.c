@@ -4,6 +4,7 @@
  * several series (every column of every file), by Welch or by Burg's AR
  * method, on one common frequency grid and overlaid in one plot.
  * CSV columns: one series f, psd, psd_db; several f, psd_<label>, psd_db_<label>. */
+#include <float.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -348,7 +349,7 @@ int cmd_psd(int argc, char **argv) {
       if (st == LV_OK) {
         sr[i].db = malloc(sr[i].nf * sizeof *sr[i].db);
         if (!sr[i].db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
-        for (size_t j = 0; sr[i].db && j < sr[i].nf; j++) sr[i].db[j] = lv_signal_db(sr[i].psd[j]);
+        for (size_t j = 0; sr[i].db && j < sr[i].nf; j++) sr[i].db[j] = lv_signal_db(fmax(sr[i].psd[j], DBL_MIN)); /* 0: -3077 dB, not -inf */
       }
     }
     if (st == LV_OK && csv) st = write_series_csv(csv, sr, ns, &err);

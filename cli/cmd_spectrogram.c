@@ -3,6 +3,7 @@
  * [--plot OUT.png] [--installation FILE]: time-frequency PSD of one column.
  * Defaults are the reference thesis's: Burg, blocks of 200 samples, 90 %
  * overlap, AR order 150. CSV in long form: t, f, psd, psd_db. */
+#include <float.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -196,7 +197,16 @@ int cmd_spectrogram(int argc, char **argv) {
                       &err);
     db = st == LV_OK ? malloc(m * sizeof *db) : NULL;
     if (st == LV_OK && !db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
-    for (size_t k = 0; db && k < m; k++) db[k] = lv_signal_db(s.psd[k]);
+    /* An exactly zero density (a block of exact zeros, simulated data before the start) has
+     * no dB value: it is written as the dB of the smallest normal double, -3077 dB. */
+    for (size_t k = 0; db && k < m; k++) db[k] = lv_signal_db(s.psd[k] > DBL_MIN ? s.psd[k] : DBL_MIN);
+    int nonzero = 0;
+    for (size_t k = 0; st == LV_OK && k < m && !nonzero; k++) nonzero = s.psd[k] != 0.0;
+    if (st == LV_OK && !nonzero)
+      st = lv_error_set(&err, LV_ERR_INPUT,
+                        "%s: column '%s' is constant (after removing the mean of each block): "
+                        "its spectrogram is zero everywhere",
+                        a.file, a.column);
     if (st == LV_OK && csv) {
       tt = malloc(m * sizeof *tt);
       ff = malloc(m * sizeof *ff);

@@ -47,6 +47,13 @@ expect 2 "max-memory 'lots'" "$bin" psd "$scratch/s.csv" --column x --max-memory
 awk 'BEGIN { print "t,x"; for (i = 0; i < 4096; i++) printf "%.6g,3\n", i / 1000 }' >"$scratch/c.csv"
 expect 2 "x is constant" "$bin" psd "$scratch/c.csv" --column x --csv "$scratch/o/p.csv"
 
+expect 2 "column 'x' is constant" "$bin" spectrogram "$scratch/c.csv" --column x --csv "$scratch/o/s.csv"
+# exact zeros in part of a record (simulated data before the start): finite dB, exit 0
+awk 'BEGIN { print "t,x"; for (i = 0; i < 4096; i++) printf "%.6g,%.6g\n", i / 1000, (i < 2000 ? 0 : sin(i / 3) + 0.01 * sin(i * i)) }' \
+  >"$scratch/z.csv"
+"$bin" spectrogram "$scratch/z.csv" --column x --csv "$scratch/zs.csv" >"$out" 2>&1 || fail "spectrogram with zeros: $(cat "$out")"
+awk -F, 'NR > 1 && ($4 != $4 + 0 || $4 < -3077) { exit 1 }' "$scratch/zs.csv" || fail "spectrogram with zeros: bad dB"
+
 # --- item 2: loaders stay linear: YAML size and nesting, CSV header width
 awk 'BEGIN { for (i = 0; i < 100000; i++) printf "["; for (i = 0; i < 100000; i++) printf "]"; print "" }' \
   >"$scratch/deep.yaml"
