@@ -51,7 +51,8 @@ lv_status lv_outtx_commit(lv_error *err);
 void lv_outtx_rollback(void);
 /* A directory created for this command's outputs (report --out DIR). */
 void lv_outtx_note_dir(const char *path);
-/* Number of temporaries on disk (opened, not yet renamed or removed). */
+/* Number of temporaries on disk (opened, not yet renamed or removed) plus directories noted
+ * in the current transaction: what a rollback would clean up. */
 int lv_outtx_pending(void);
 
 /* Interrupts. lv_interrupt_install sets handlers for SIGINT and SIGTERM that only record the

@@ -12,7 +12,8 @@
 #include <unistd.h>
 
 static atomic_uint tmp_counter;
-/* Temporaries on disk; read by the signal handler (lock-free atomic: async-signal-safe). */
+/* Temporaries on disk and directories created in the transaction: what an interrupt must
+ * clean up. Read by the signal handler (lock-free atomic: async-signal-safe). */
 static atomic_int open_tmps;
 
 typedef struct {
@@ -141,6 +142,7 @@ void lv_outtx_rollback(void) {
     atomic_fetch_sub(&open_tmps, 1);
   }
   for (size_t i = reg.ndirs; i-- > 0;) rmdir(reg.dirs[i]); /* only when empty */
+  atomic_fetch_sub(&open_tmps, (int)reg.ndirs);
   tx_end();
   pthread_mutex_unlock(&reg.lock);
 }
@@ -172,6 +174,7 @@ lv_status lv_outtx_commit(lv_error *err) {
   }
   if (st != LV_OK)
     for (size_t i = reg.ndirs; i-- > 0;) rmdir(reg.dirs[i]);
+  atomic_fetch_sub(&open_tmps, (int)reg.ndirs);
   tx_end();
   pthread_mutex_unlock(&reg.lock);
   return st;
@@ -183,7 +186,11 @@ void lv_outtx_note_dir(const char *path) {
     char **d = realloc(reg.dirs, (reg.ndirs + 1) * sizeof *d);
     if (d) {
       reg.dirs = d;
-      if ((d[reg.ndirs] = strdup(path)) != NULL) reg.ndirs++;
+      /* counted as pending: an interrupt must roll back, not kill, to remove it */
+      if ((d[reg.ndirs] = strdup(path)) != NULL) {
+        reg.ndirs++;
+        atomic_fetch_add(&open_tmps, 1);
+      }
     }
   }
   pthread_mutex_unlock(&reg.lock);

@@ -157,5 +157,21 @@ for sig in INT TERM; do
   done
 done
 
+# an interrupted report leaves no folder (it created it) and no partial figures
+for delay in 0.3 1.5; do
+  rm -rf "$scratch/rep"
+  "$bin" report --out "$scratch/rep/deep" >"$out" 2>&1 &
+  pid=$!
+  sleep $delay
+  kill -INT $pid 2>/dev/null
+  wait $pid
+  rc=$?
+  case "$rc" in
+    0) [ -f "$scratch/rep/deep/index.html" ] || fail "report exit 0 without index.html" ;;
+    130) [ ! -e "$scratch/rep" ] || fail "interrupted report left $(find "$scratch/rep" | head -5)" ;;
+    *) fail "report interrupted after ${delay}s: exit $rc: $(tail -3 "$out")" ;;
+  esac
+done
+
 [ "$fails" -eq 0 ] || { echo "$fails failure(s)" >&2; exit 1; }
 echo "robust: all checks passed"
