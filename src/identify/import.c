@@ -171,37 +171,12 @@ lv_status lv_identify_map_load(const char *path, lv_identify_map *m, lv_error *e
   char *text;
   size_t len;
   lv_status st = lv_yr_read_file(path, "mapping file", &text, &len, err);
-  if (st == LV_OK) st = lv_yr_check_limits(text, len, path, err);
+  if (st != LV_OK) return st;
+  yaml_document_t d;
+  st = lv_yr_load_single(text, len, path, "a mapping file", &d, err);
   if (st != LV_OK) {
     free(text);
     return st;
-  }
-  yaml_parser_t p;
-  yaml_document_t d;
-  if (!yaml_parser_initialize(&p)) {
-    free(text);
-    return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
-  }
-  yaml_parser_set_input_string(&p, (const unsigned char *)text, len);
-  if (!yaml_parser_load(&p, &d)) {
-    st = lv_error_at(err, LV_ERR_INPUT, path, (int)p.problem_mark.line + 1, "", "YAML: %s",
-                     p.problem ? p.problem : "parse error");
-    yaml_parser_delete(&p);
-    free(text);
-    return st;
-  }
-  if (yaml_document_get_root_node(&d)) {
-    yaml_document_t extra;
-    if (!yaml_parser_load(&p, &extra)) {
-      st = lv_error_at(err, LV_ERR_INPUT, path, (int)p.problem_mark.line + 1, "", "YAML: %s",
-                       p.problem ? p.problem : "parse error");
-    } else {
-      yaml_node_t *x = yaml_document_get_root_node(&extra);
-      if (x)
-        st = lv_error_at(err, LV_ERR_INPUT, path, lv_yr_line(x), "",
-                         "a second YAML document starts here; a mapping file holds one");
-      yaml_document_delete(&extra);
-    }
   }
   static const char *const top_keys[] = {"file", "time_column", "time_unit", "sampling_rate",
                                          "columns", NULL};
@@ -275,7 +250,6 @@ lv_status lv_identify_map_load(const char *path, lv_identify_map *m, lv_error *e
   if (st == LV_OK && m->time_column[0] && m->fs > 0)
     st = lv_error_at(err, LV_ERR_INPUT, path, 0, "", "give time_column or sampling_rate, not both");
   yaml_document_delete(&d);
-  yaml_parser_delete(&p);
   free(text);
   return st;
 }

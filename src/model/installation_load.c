@@ -466,58 +466,14 @@ static lv_status load_root(lv_yr *r, const yaml_node_t *root, lv_installation *i
   return LV_OK;
 }
 
-/* Line of a byte offset, for reader errors (bad encoding) that carry no mark. */
-static int line_of_offset(const char *text, size_t len, size_t off) {
-  int line = 1;
-  for (size_t i = 0; i < off && i < len; i++)
-    if (text[i] == '\n') line++;
-  return line;
-}
-
-static lv_status parser_error(const yaml_parser_t *p, const char *yaml, size_t len,
-                              const char *file, lv_error *err) {
-  const char *problem = p->problem ? p->problem : "cannot parse";
-  if (p->error == YAML_READER_ERROR)
-    return lv_error_at(err, LV_ERR_INPUT, file, line_of_offset(yaml, len, p->problem_offset), "",
-                       "not valid YAML text: %s", problem);
-  int line = (int)p->problem_mark.line + 1;
-  if (p->context)
-    return lv_error_at(err, LV_ERR_INPUT, file, line, "",
-                       "YAML syntax error: %s (%s, line %d)", problem, p->context,
-                       (int)p->context_mark.line + 1);
-  return lv_error_at(err, LV_ERR_INPUT, file, line, "", "YAML syntax error: %s", problem);
-}
-
 lv_status lv_installation_load_string(const char *yaml, size_t len, const char *name,
                                       lv_installation *inst, lv_error *err) {
   lv_error_clear(err);
   const char *file = name ? name : "<string>";
   if (!yaml || !inst) return lv_error_set(err, LV_ERR_INPUT, "no installation text given");
-  lv_status lim = lv_yr_check_limits(yaml, len, file, err);
-  if (lim != LV_OK) return lim;
-  yaml_parser_t parser;
-  if (!yaml_parser_initialize(&parser)) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
-  yaml_parser_set_input_string(&parser, (const unsigned char *)yaml, len);
   yaml_document_t doc;
-  if (!yaml_parser_load(&parser, &doc)) {
-    lv_status st = parser_error(&parser, yaml, len, file, err);
-    yaml_parser_delete(&parser);
-    return st;
-  }
-  /* A second document would be silently ignored; say so instead. */
-  lv_status st = LV_OK;
-  if (yaml_document_get_root_node(&doc)) {
-    yaml_document_t extra;
-    if (!yaml_parser_load(&parser, &extra)) {
-      st = parser_error(&parser, yaml, len, file, err);
-    } else {
-      yaml_node_t *x = yaml_document_get_root_node(&extra);
-      if (x)
-        st = lv_error_at(err, LV_ERR_INPUT, file, lv_yr_line(x), "",
-                         "a second YAML document starts here; an installation file holds one");
-      yaml_document_delete(&extra);
-    }
-  }
+  lv_status st = lv_yr_load_single(yaml, len, file, "an installation file", &doc, err);
+  if (st != LV_OK) return st;
   if (st == LV_OK) {
     /* Parse into a scratch copy so that *inst is untouched on failure. */
     lv_installation *tmp = calloc(1, sizeof *tmp);
@@ -531,7 +487,6 @@ lv_status lv_installation_load_string(const char *yaml, size_t len, const char *
     }
   }
   yaml_document_delete(&doc);
-  yaml_parser_delete(&parser);
   return st;
 }
 

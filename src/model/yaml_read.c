@@ -91,6 +91,58 @@ lv_status lv_yr_check_limits(const char *text, size_t len, const char *file, lv_
   return st;
 }
 
+/* Line of a byte offset, for reader errors (bad encoding) that carry no mark. */
+static int line_of_offset(const char *text, size_t len, size_t off) {
+  int line = 1;
+  for (size_t i = 0; i < off && i < len; i++)
+    if (text[i] == '\n') line++;
+  return line;
+}
+
+static lv_status parser_error(const yaml_parser_t *p, const char *yaml, size_t len,
+                              const char *file, lv_error *err) {
+  const char *problem = p->problem ? p->problem : "cannot parse";
+  if (p->error == YAML_READER_ERROR)
+    return lv_error_at(err, LV_ERR_INPUT, file, line_of_offset(yaml, len, p->problem_offset), "",
+                       "not valid YAML text: %s", problem);
+  int line = (int)p->problem_mark.line + 1;
+  if (p->context)
+    return lv_error_at(err, LV_ERR_INPUT, file, line, "",
+                       "YAML syntax error: %s (%s, line %d)", problem, p->context,
+                       (int)p->context_mark.line + 1);
+  return lv_error_at(err, LV_ERR_INPUT, file, line, "", "YAML syntax error: %s", problem);
+}
+
+lv_status lv_yr_load_single(const char *text, size_t len, const char *file, const char *what,
+                            yaml_document_t *doc, lv_error *err) {
+  lv_status st = lv_yr_check_limits(text, len, file, err);
+  if (st != LV_OK) return st;
+  yaml_parser_t parser;
+  if (!yaml_parser_initialize(&parser)) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+  if (!yaml_parser_load(&parser, doc)) {
+    st = parser_error(&parser, text, len, file, err);
+    yaml_parser_delete(&parser);
+    return st;
+  }
+  /* A second document would be silently ignored; say so instead. */
+  if (yaml_document_get_root_node(doc)) {
+    yaml_document_t extra;
+    if (!yaml_parser_load(&parser, &extra)) {
+      st = parser_error(&parser, text, len, file, err);
+    } else {
+      yaml_node_t *x = yaml_document_get_root_node(&extra);
+      if (x)
+        st = lv_error_at(err, LV_ERR_INPUT, file, lv_yr_line(x), "",
+                         "a second YAML document starts here; %s holds one", what);
+      yaml_document_delete(&extra);
+    }
+  }
+  yaml_parser_delete(&parser);
+  if (st != LV_OK) yaml_document_delete(doc);
+  return st;
+}
+
 int lv_yr_line(const yaml_node_t *n) { return n ? (int)n->start_mark.line + 1 : 0; }
 
 static const char *scalar_text(const yaml_node_t *n) { return (const char *)n->data.scalar.value; }

@@ -44,6 +44,12 @@ lv_status lv_yr_read_file(const char *path, const char *what, char **buf, size_t
  * with the square of the depth). Syntax errors are left to the loader. */
 lv_status lv_yr_check_limits(const char *text, size_t len, const char *file, lv_error *err);
 
+/* Checks the limits, loads the one document of text into *doc (delete it with
+ * yaml_document_delete when LV_OK), and refuses a second document; `what` names the kind of
+ * file ("an installation file"). Syntax errors give "FILE:LINE: YAML syntax error: ...". */
+lv_status lv_yr_load_single(const char *text, size_t len, const char *file, const char *what,
+                            yaml_document_t *doc, lv_error *err);
+
 /* 1-based line of a node (libyaml marks are 0-based). */
 int lv_yr_line(const yaml_node_t *n);
 
