@@ -18,6 +18,10 @@ option(LIFTVIB_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang; see do
 # between size_t, int and double constantly and the noise would hide real warnings.
 set(LIFTVIB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
     -Wmissing-prototypes -Wundef -Wdouble-promotion -Werror)
+if(CMAKE_C_COMPILER_ID STREQUAL "Clang")
+  # glibc's NAN is a float constant; clang (unlike gcc) flags its promotion to double.
+  list(APPEND LIFTVIB_WARNINGS -Wno-double-promotion)
+endif()
 if(LIFTVIB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

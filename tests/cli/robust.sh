@@ -132,6 +132,16 @@ expect 1 "numerical failure" "$bin" filter "$scratch/huge.csv" --column x --lowp
 expect 2 "the time series of 2.05e\+07 samples needs about 2.9 GiB" \
   "$bin" simulate --duration 1e4 --csv "$scratch/o/s.csv"
 
+expect 1 "block 1 is nan at 0 Hz .the block.s values overflow" "$bin" spectrogram "$scratch/huge.csv" --column x --csv "$scratch/o/s.csv"
+awk 'BEGIN { print "t,x"; for (i = 0; i < 8192; i++) printf "%.6g,%.6g\n", i / 1024, sin(i / 5) }' >"$scratch/norm.csv"
+awk 'BEGIN { print "t,x"; for (i = 0; i < 8192; i++) printf "%.6g,%s\n", i / 1024, (i % 2 ? "1e308" : "-1e308") }' \
+  >"$scratch/huge2.csv"
+expect 1 "huge2.csv: value 1 of the high-passed signal is nan \(numerical failure" \
+  "$bin" compare "$scratch/huge2.csv" "$scratch/norm.csv" --column x --align none --json --plot "$scratch/o/c.png"
+sed 's/^\([0-9.]*\),\([0-9.]*\),[0-9.]*,/\1,\2,1e300,/' "$src/examples/suspended-mass-tests.csv" >"$scratch/ea.csv"
+expect 1 "is inf \(numerical failure; nothing written\)" \
+  "$bin" identify ea "$scratch/ea.csv" --json --csv "$scratch/o/ea.csv"
+
 # --- item 5: a failing later output rolls back the earlier ones
 expect 1 "nonexistent" "$bin" simulate --csv "$scratch/o/s.csv" --json "$scratch/nonexistent/j.json"
 
