@@ -21,6 +21,8 @@ set(LIFTVIB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
 if(CMAKE_C_COMPILER_ID STREQUAL "Clang")
   # glibc's NAN is a float constant; clang (unlike gcc) flags its promotion to double.
   list(APPEND LIFTVIB_WARNINGS -Wno-double-promotion)
+  # glibc defines C11's CMPLX only for gcc >= 4.7; clang has the same builtin.
+  add_compile_options("-DCMPLX(x,y)=__builtin_complex((double)(x),(double)(y))")
 endif()
 if(LIFTVIB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
