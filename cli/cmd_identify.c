@@ -304,9 +304,10 @@ static int identify_ea(int argc, char **argv) {
       if (res.has_termination) printf(" %11.4g", res.ea_corrected[i]);
       printf("\n");
     }
-    printf("mean EA %.4g N (std %.3g N)\n", res.ea_mean, res.ea_std);
-    printf("EA = %.4g N + %.4g x T (rms %.3g N, frequencies %.2f %% rms)\n", res.linear.a,
-           res.linear.b, res.linear.rms, 100 * res.rigid_rms_rel);
+    /* values the JSON writes as null print as n/a */
+    printf("mean EA %.4g N (std %s N)\n", res.ea_mean, cli_num(res.ea_std));
+    printf("EA = %.4g N + %.4g x T (rms %.3g N, frequencies %s %% rms)\n", res.linear.a,
+           res.linear.b, res.linear.rms, cli_num(100 * res.rigid_rms_rel));
     printf("EA = %.4g x T^%.3f\n", exp(res.power.a), res.power.b);
     if (res.has_termination) {
       printf("constant EA %.4g +- %.2g N with termination %.4g +- %.2g N/m (frequencies %.2f %% "
@@ -413,8 +414,8 @@ static int identify_decay(int argc, char **argv) {
       printf("window %g .. %g s, %zu peaks\n", r.t_from + in.t0, r.t_to + in.t0, r.n_peaks);
       printf("frequency %.5g Hz damped, %.5g Hz natural (Burg peak %.5g Hz, peaks %.5g Hz)\n",
              r.frequency_hz, r.natural_frequency_hz, r.burg_frequency_hz, r.peak_frequency_hz);
-      printf("damping ratio %.4g (log decrement %.4g, per cycle std %.2g; envelope %.4g +- "
-             "%.2g; spread %.2g)\n", r.damping_ratio, r.zeta_logdec, r.zeta_logdec_std,
+      printf("damping ratio %.4g (log decrement %.4g, per cycle std %s; envelope %.4g +- "
+             "%.2g; spread %.2g)\n", r.damping_ratio, r.zeta_logdec, cli_num(r.zeta_logdec_std),
              r.zeta_envelope, r.zeta_envelope_se, r.spread);
       if (isfinite(mass)) printf("guide damper c = 2 zeta omega m = %.4g kg/s (m = %g kg)\n",
                                  damper, mass);

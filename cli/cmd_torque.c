@@ -405,8 +405,8 @@ int cmd_torque(int argc, char **argv) {
             tt[i0], tt[i1 - 1], wm, fmech, fel, tm, rms);
     fprintf(o, "%12s %12s %12s %12s\n", "freq Hz", "amp N m", "order el", "order mech");
     for (size_t k = 0; k < nh; k++)
-      fprintf(o, "%12.4f %12.4g %12.3f %12.3f\n", h[k].frequency_hz, h[k].amplitude,
-              h[k].order_electrical, h[k].order_mechanical);
+      fprintf(o, "%12.4f %12.4g %12s %12s\n", h[k].frequency_hz, h[k].amplitude,
+              cli_num(h[k].order_electrical), cli_num(h[k].order_mechanical));
   }
   free(h);
   free(sf);
