@@ -20,25 +20,43 @@ lv_status lv_yr_read_file(const char *path, const char *what, char **buf, size_t
   *len = 0;
   FILE *fp = fopen(path, "rb");
   if (!fp) return lv_error_at(err, LV_ERR_IO, path, 0, "", "cannot open the %s: %s", what, strerror(errno));
-  char *b = malloc(LV_YAML_MAX_BYTES + 2);
-  if (!b) {
-    fclose(fp);
-    return lv_error_set(err, LV_ERR_NOMEM, "out of memory reading %s", path);
-  }
-  /* one byte more than allowed tells a file that is too large */
-  size_t n = fread(b, 1, LV_YAML_MAX_BYTES + 1, fp);
-  int bad = ferror(fp);
-  fclose(fp);
+  char *b = NULL;
+  size_t n = 0, cap = 0;
   lv_status st = LV_OK;
-  if (bad)
-    st = lv_error_at(err, LV_ERR_IO, path, 0, "", "cannot read the %s: %s", what, strerror(errno));
-  else if (n > LV_YAML_MAX_BYTES)
-    st = lv_error_at(err, LV_ERR_INPUT, path, 0, "", "larger than %zu bytes, the limit for a %s",
+  for (;;) {
+    if (n == cap) {
+      /* one byte more than allowed tells a file that is too large */
+      if (cap > LV_YAML_MAX_BYTES) {
+        st = lv_error_at(err, LV_ERR_INPUT, path, 0, "", "larger than %zu bytes, the limit for %ss",
+                         (size_t)LV_YAML_MAX_BYTES, what);
+        break;
+      }
+      cap = cap ? 2 * cap : 8192;
+      if (cap > LV_YAML_MAX_BYTES + 1) cap = LV_YAML_MAX_BYTES + 1;
+      char *nb = realloc(b, cap + 1);
+      if (!nb) {
+        st = lv_error_set(err, LV_ERR_NOMEM, "out of memory reading %s", path);
+        break;
+      }
+      b = nb;
+    }
+    size_t got = fread(b + n, 1, cap - n, fp);
+    n += got;
+    if (got == 0) {
+      if (ferror(fp))
+        st = lv_error_at(err, LV_ERR_IO, path, 0, "", "cannot read the %s: %s", what, strerror(errno));
+      break;
+    }
+  }
+  fclose(fp);
+  if (st == LV_OK && n > LV_YAML_MAX_BYTES)
+    st = lv_error_at(err, LV_ERR_INPUT, path, 0, "", "larger than %zu bytes, the limit for %ss",
                      (size_t)LV_YAML_MAX_BYTES, what);
   if (st != LV_OK) {
     free(b);
     return st;
   }
+  if (!b && !(b = malloc(1))) return lv_error_set(err, LV_ERR_NOMEM, "out of memory reading %s", path);
   b[n] = '\0';
   *buf = b;
   *len = n;

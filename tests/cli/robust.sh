@@ -63,7 +63,7 @@ awk 'BEGIN { for (i = 0; i < 100000; i++) printf "{a: "; for (i = 0; i < 100000;
 expect 2 "nested more than 32 deep" "$bin" check "$scratch/deep2.yaml"
 awk 'BEGIN { for (i = 0; i < 70000; i++) print "# padding line of a file far too large....." }' \
   >"$scratch/big.yaml"
-expect 2 "larger than 1048576 bytes, the limit for a installation file|larger than 1048576 bytes" \
+expect 2 "larger than 1048576 bytes, the limit for installation files" \
   "$bin" check "$scratch/big.yaml"
 awk 'BEGIN { for (i = 0; i < 80000; i++) printf "%sc%d", (i ? "," : ""), i; print "" }' >"$scratch/wide.csv"
 expect 2 "header: more than 10000 columns" "$bin" psd "$scratch/wide.csv" --column c1
