@@ -9,8 +9,13 @@
 
 #include "liftvib/liftvib.h"
 
-/* Exit codes: 0 success, 1 numerical failure or output error, 2 bad input. */
+/* Exit codes: 0 success, 1 numerical failure or output error, 2 bad input (128 + signal
+ * when interrupted, set by main). */
 enum { CLI_OK = 0, CLI_FAIL = 1, CLI_BAD_INPUT = 2 };
+
+/* Memory budget of large computations (--max-memory, taken out of argv by main before the
+ * command parses its options; LV_MAX_MEMORY_DEFAULT otherwise). */
+extern size_t cli_max_memory;
 
 typedef struct {
   const char *name;
@@ -35,6 +40,10 @@ bool cli_parse_int(const char *cmd, const char *opt, const char *text, long lo, 
 /* Loads FILE, or the built-in default when path is NULL, printing warnings.
  * Returns CLI_OK or the exit code to use. */
 int cli_load_installation(const char *cmd, const char *path, lv_installation *inst);
+
+/* "%.4g" of v, or "n/a" when v is NaN or infinite (text summaries then say what the JSON
+ * says with null). Returns one of 8 rotating buffers: up to 8 per printf. */
+const char *cli_num(double v);
 
 /* True when argv[i] asks for help. */
 bool cli_wants_help(int argc, char **argv);

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "liftvib/limits.h"
 #include "liftvib/csv.h"
 #include "liftvib/json.h"
 #include "liftvib/plot.h"
@@ -197,6 +198,13 @@ int cmd_compare(int argc, char **argv) {
       lv_error_set(&err, st, "--%s", msg);
     }
   }
+  /* values near 1e308 overflow in the filter or the PSD: a numerical failure, before any
+   * output */
+  for (int k = 0; k < 2 && st == LV_OK; k++) {
+    st = lv_check_finite(r.y[k], both[k]->n, both[k]->file,
+                         hp > 0.0 ? "the high-passed signal" : "the signal", &err);
+    if (st == LV_OK) st = lv_check_finite(r.psd[k], r.nf[k], both[k]->file, "the PSD", &err);
+  }
   fhi = r.fmax;
   if (st == LV_OK && plot) {
     lv_figure *fig = lv_figure_create(2, 2, 1600, 1000, &err);
@@ -286,8 +294,12 @@ int cmd_compare(int argc, char **argv) {
         lv_json_number_or_null(&j, b->ratio);
         lv_json_end_object(&j);
       } else {
-        fprintf(o, "%10g %10g %14.4g %14.4g %10.3g\n", b->low_hz, b->high_hz, b->rms_measured,
-                b->rms_simulated, b->ratio);
+        if (isfinite(b->ratio)) /* as the JSON's null: no ratio when the measured band is empty */
+          fprintf(o, "%10g %10g %14.4g %14.4g %10.3g\n", b->low_hz, b->high_hz, b->rms_measured,
+                  b->rms_simulated, b->ratio);
+        else
+          fprintf(o, "%10g %10g %14.4g %14.4g %10s\n", b->low_hz, b->high_hz, b->rms_measured,
+                  b->rms_simulated, "-");
       }
     }
     if (json) {

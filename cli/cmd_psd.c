@@ -4,6 +4,7 @@
  * several series (every column of every file), by Welch or by Burg's AR
  * method, on one common frequency grid and overlaid in one plot.
  * CSV columns: one series f, psd, psd_db; several f, psd_<label>, psd_db_<label>. */
+#include <float.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -18,6 +19,7 @@
 #include "liftvib/plots.h"
 #include "liftvib/signal.h"
 #include "liftvib/uff.h"
+#include "liftvib/limits.h"
 #include "signal_cli.h"
 
 static const char *CMD = "psd";
@@ -91,6 +93,15 @@ static lv_status one_psd(const double *x_in, size_t n_in, double fs_in, const ps
       size_t grid = ps->nfft ? (size_t)ps->nfft : 4096;
       if (grid < (size_t)ps->order + 1) grid = (size_t)ps->order + 1;
       nf = grid / 2 + 1;
+      char what[64];
+      snprintf(what, sizeof what, "burg (nfft %zu)", grid);
+      /* the plan's FFT input and output, and f and psd */
+      st = lv_mem_check(8.0 * (double)grid + 32.0 * (double)nf + 16.0 * (double)n, cli_max_memory,
+                        what, err);
+    }
+    if (st == LV_OK && ps->burg && (size_t)ps->order < n) {
+      size_t grid = ps->nfft ? (size_t)ps->nfft : 4096;
+      if (grid < (size_t)ps->order + 1) grid = (size_t)ps->order + 1;
       double *a_ = malloc(((size_t)ps->order + 1) * sizeof *a_), *xc = malloc(n * sizeof *xc), v;
       f = malloc(nf * sizeof *f);
       psd = malloc(nf * sizeof *psd);
@@ -118,6 +129,7 @@ static lv_status one_psd(const double *x_in, size_t n_in, double fs_in, const ps
     o.overlap = ps->overlap;
     o.window = ps->win;
     o.nfft = ps->nfft ? (size_t)ps->nfft : 0;
+    o.max_bytes = cli_max_memory;
     st = lv_signal_welch(x, n, fs, &o, &f, &psd, &nf, err);
     if (st == LV_OK)
       fprintf(info,
@@ -128,6 +140,13 @@ static lv_status one_psd(const double *x_in, size_t n_in, double fs_in, const ps
   }
   if (st == LV_OK && ps->fmax > 0.0)
     while (nf > 1 && f[nf - 1] > ps->fmax * (1.0 + 1e-12)) nf--;
+  /* A constant series has a PSD of exactly zero, which has no dB value: say why. */
+  int nonzero = 0;
+  for (size_t j = 0; st == LV_OK && j < nf && !nonzero; j++) nonzero = psd[j] != 0.0;
+  if (st == LV_OK && !nonzero)
+    st = lv_error_set(err, LV_ERR_INPUT,
+                      "%s is constant (after removing its mean): its PSD is zero everywhere",
+                      label);
   free(xd);
   if (st != LV_OK) {
     free(f);
@@ -331,6 +350,10 @@ int cmd_psd(int argc, char **argv) {
     int q = ps.fmax > 0.0 ? lv_signal_decimation_factor(sr[0].in.fs, ps.fmax) : 1;
     size_t nd = q > 1 ? nmin / (size_t)q : nmin;
     size_t segment = (size_t)ps.segment;
+    if (!segment && nd < 8) /* a 2-sample Hann window is all zero: say what is short */
+      st = lv_error_set(&err, LV_ERR_INPUT,
+                        "%zu samples%s are too few for a spectrum (at least 8)", nd,
+                        q > 1 ? " after decimation" : "");
     if (!segment) {
       size_t s2 = 2;
       while (s2 * 2 <= nd / 4 && s2 * 2 <= 65536) s2 *= 2;
@@ -345,7 +368,7 @@ int cmd_psd(int argc, char **argv) {
       if (st == LV_OK) {
         sr[i].db = malloc(sr[i].nf * sizeof *sr[i].db);
         if (!sr[i].db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
-        for (size_t j = 0; sr[i].db && j < sr[i].nf; j++) sr[i].db[j] = lv_signal_db(sr[i].psd[j]);
+        for (size_t j = 0; sr[i].db && j < sr[i].nf; j++) sr[i].db[j] = lv_signal_db(fmax(sr[i].psd[j], DBL_MIN)); /* 0: -3077 dB, not -inf */
       }
     }
     psd_columns pc;

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "liftvib/limits.h"
 #include "commands.h"
 #include "exchange_cli.h"
 #include "liftvib/io.h"
@@ -302,7 +303,11 @@ int cmd_simulate(int argc, char **argv) {
   lv_travel_result res;
   lv_error err = {0};
   if (compare) return simulate_compare(&inst, &opt, compare);
-  lv_status st = lv_travel_simulate(&inst, &opt, &res, &err);
+  char what[96];
+  snprintf(what, sizeof what, "the time series of %.3g samples", lv_travel_result_samples(&inst, &opt));
+  lv_status st = lv_mem_check(lv_travel_result_bytes(&inst, &opt), cli_max_memory, what, &err);
+  if (st != LV_OK) return cli_report("simulate", st, &err);
+  st = lv_travel_simulate(&inst, &opt, &res, &err);
   if (st != LV_OK) {
     lv_travel_result_free(&res);
     return cli_report("simulate", st, &err);

@@ -3,6 +3,7 @@
  * [--plot OUT.png] [--installation FILE]: time-frequency PSD of one column.
  * Defaults are the reference thesis's: Burg, blocks of 200 samples, 90 %
  * overlap, AR order 150. CSV in long form: t, f, psd, psd_db. */
+#include <float.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -18,6 +19,7 @@
 #include "liftvib/columns.h"
 #include "liftvib/mat.h"
 #include "liftvib/uff.h"
+#include "liftvib/limits.h"
 #include "signal_cli.h"
 
 static const char *CMD = "spectrogram";
@@ -187,6 +189,7 @@ int cmd_spectrogram(int argc, char **argv) {
   o.order = (int)order;
   o.fmax = fmax;
   o.nfft = (size_t)nfft;
+  o.max_bytes = cli_max_memory;
   lv_signal_spectrogram s;
   lv_status st = lv_signal_spectrogram_compute(in.x, in.n, in.fs, &o, &s, &err);
   double *tt = NULL, *ff = NULL, *db = NULL;
@@ -198,9 +201,21 @@ int cmd_spectrogram(int argc, char **argv) {
             method, s.decimation, s.fs_analysis, s.nt, o.block, (double)o.block / s.fs_analysis,
             s.step, s.nf, s.fs_analysis / (double)s.nfft, s.f[s.nf - 1]);
     size_t m = s.nt * s.nf;
-    db = malloc(m * sizeof *db);
-    if (!db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
-    for (size_t k = 0; db && k < m; k++) db[k] = lv_signal_db(s.psd[k]);
+    /* the dB grid, and for the CSV the t and f of every cell */
+    st = lv_mem_check(8.0 * (double)m * (csv ? 4.0 : 2.0), cli_max_memory, "spectrogram output",
+                      &err);
+    db = st == LV_OK ? malloc(m * sizeof *db) : NULL;
+    if (st == LV_OK && !db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
+    /* An exactly zero density (a block of exact zeros, simulated data before the start) has
+     * no dB value: it is written as the dB of the smallest normal double, -3077 dB. */
+    for (size_t k = 0; db && k < m; k++) db[k] = lv_signal_db(s.psd[k] > DBL_MIN ? s.psd[k] : DBL_MIN);
+    int nonzero = 0;
+    for (size_t k = 0; st == LV_OK && k < m && !nonzero; k++) nonzero = s.psd[k] != 0.0;
+    if (st == LV_OK && !nonzero)
+      st = lv_error_set(&err, LV_ERR_INPUT,
+                        "%s: column '%s' is constant (after removing the mean of each block): "
+                        "its spectrogram is zero everywhere",
+                        a.file, a.column);
     if (st == LV_OK && (csv || xch.mat)) {
       tt = malloc(m * sizeof *tt);
       ff = malloc(m * sizeof *ff);

@@ -73,6 +73,13 @@ typedef struct {
   size_t nsections; /* rows of coef */
   int order;        /* number of poles of the whole filter */
   double *coef;     /* nsections x 6, row-major: b0 b1 b2 1 a1 a2 */
+  /* NULL, or nsections x 5: the same sections in delta-operator form (delta = z - 1),
+   * [d c1 c0 alpha1 alpha0] for H = d + (c1 delta + c0) / (delta^2 + alpha1 delta + alpha0),
+   * with alpha computed from the poles (alpha0 = |1 - p|^2). Set by lv_signal_butter; the
+   * filters use it when present. Far below fs the poles crowd z = 1 and a1, a2 no longer
+   * resolve them (at 1e-6 fs, Im(p)^2 = 4e-17 is below the rounding of a2), while the delta
+   * form keeps full relative precision and sums only small increments. */
+  double *delta;
 } lv_signal_sos;
 
 /* Digital Butterworth filter by the bilinear transform with pre-warping, so
@@ -100,7 +107,8 @@ lv_status lv_signal_butter_zpk(int order, lv_signal_band type, double f1, double
 /* Complex frequency response H(exp(j 2 pi f / fs)) of the cascade. */
 void lv_signal_sos_freqz(const lv_signal_sos *sos, double f, double fs, double *re, double *im);
 
-/* Causal filtering, transposed direct form II per section. y may equal x.
+/* Causal filtering, transposed direct form II per section (the delta-operator
+ * form when sos->delta is set). y may equal x.
  * state: NULL (zero initial state), or 2 * nsections values used as initial
  * conditions and replaced by the final ones (so a long signal can be fed in
  * pieces). */
@@ -141,7 +149,12 @@ typedef struct {
   int periodic;             /* 0: symmetric window (default, as Octave hann(n)) */
   lv_signal_detrend detrend;/* per segment; default MEAN */
   size_t nfft;              /* FFT length >= segment (zero padding); 0 means segment */
+  size_t max_bytes;         /* memory budget of the plan and result; 0: LV_MAX_MEMORY_DEFAULT */
 } lv_signal_welch_opts;
+
+/* Bytes a Welch plan and its result take (window, FFT buffers, f and psd), checked against
+ * opts->max_bytes before anything is allocated. */
+double lv_signal_welch_bytes(const lv_signal_welch_opts *opts);
 
 /* segment 256, overlap 0.5, Hann symmetric, detrend mean, nfft = segment. */
 void lv_signal_welch_opts_default(lv_signal_welch_opts *opts);
@@ -213,6 +226,7 @@ typedef struct {
   size_t nfft;             /* frequency grid: bins k fs_a / nfft; 0: automatic (see below) */
   lv_signal_window window; /* STFT window (default Hann); Burg uses none */
   lv_signal_detrend detrend; /* per block before analysis (default MEAN) */
+  size_t max_bytes;        /* memory budget of the result; 0: LV_MAX_MEMORY_DEFAULT */
 } lv_signal_spec_opts;
 
 /* Burg, block 200, overlap 0.9, order 150 (the reference thesis's settings),

@@ -5,12 +5,161 @@
  * booleans, `.nan`/`.inf` are numbers but not finite ones. */
 #include "model/yaml_read.h"
 
+#include "liftvib/limits.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+lv_status lv_yr_read_file(const char *path, const char *what, char **buf, size_t *len,
+                          lv_error *err) {
+  *buf = NULL;
+  *len = 0;
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return lv_error_at(err, LV_ERR_IO, path, 0, "", "cannot open the %s: %s", what, strerror(errno));
+  char *b = NULL;
+  size_t n = 0, cap = 0;
+  lv_status st = LV_OK;
+  for (;;) {
+    if (n == cap) {
+      /* one byte more than allowed tells a file that is too large */
+      if (cap > LV_YAML_MAX_BYTES) {
+        st = lv_error_at(err, LV_ERR_INPUT, path, 0, "", "larger than %zu bytes, the limit for %ss",
+                         (size_t)LV_YAML_MAX_BYTES, what);
+        break;
+      }
+      cap = cap ? 2 * cap : 8192;
+      if (cap > LV_YAML_MAX_BYTES + 1) cap = LV_YAML_MAX_BYTES + 1;
+      char *nb = realloc(b, cap + 1);
+      if (!nb) {
+        st = lv_error_set(err, LV_ERR_NOMEM, "out of memory reading %s", path);
+        break;
+      }
+      b = nb;
+    }
+    size_t got = fread(b + n, 1, cap - n, fp);
+    n += got;
+    if (got == 0) {
+      if (ferror(fp))
+        st = lv_error_at(err, LV_ERR_IO, path, 0, "", "cannot read the %s: %s", what, strerror(errno));
+      break;
+    }
+  }
+  fclose(fp);
+  if (st == LV_OK && n > LV_YAML_MAX_BYTES)
+    st = lv_error_at(err, LV_ERR_INPUT, path, 0, "", "larger than %zu bytes, the limit for %ss",
+                     (size_t)LV_YAML_MAX_BYTES, what);
+  if (st != LV_OK) {
+    free(b);
+    return st;
+  }
+  if (!b && !(b = malloc(1))) return lv_error_set(err, LV_ERR_NOMEM, "out of memory reading %s", path);
+  b[n] = '\0';
+  *buf = b;
+  *len = n;
+  return LV_OK;
+}
+
+lv_status lv_yr_check_limits(const char *text, size_t len, const char *file, lv_error *err) {
+  if (len > LV_YAML_MAX_BYTES)
+    return lv_error_at(err, LV_ERR_INPUT, file, 0, "", "larger than %zu bytes: not accepted",
+                       (size_t)LV_YAML_MAX_BYTES);
+  yaml_parser_t p;
+  if (!yaml_parser_initialize(&p)) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  yaml_parser_set_input_string(&p, (const unsigned char *)text, len);
+  lv_status st = LV_OK;
+  int depth = 0;
+  for (;;) {
+    yaml_event_t ev;
+    if (!yaml_parser_parse(&p, &ev)) break; /* the loader reports syntax errors */
+    yaml_event_type_t type = ev.type;
+    int line = (int)ev.start_mark.line + 1;
+    /* An explicit tag (mass: !!str 70.5) would be lost by the document API, which tags every
+     * plain scalar as a string: refused rather than misread. */
+    const yaml_char_t *tag = type == YAML_SCALAR_EVENT ? ev.data.scalar.tag
+                             : type == YAML_MAPPING_START_EVENT ? ev.data.mapping_start.tag
+                             : type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.tag
+                                                                  : NULL;
+    if (tag) {
+      st = lv_error_at(err, LV_ERR_INPUT, file, line, "",
+                       "explicit YAML tags such as '%.40s' are not accepted; write the value "
+                       "plainly",
+                       (const char *)tag);
+      yaml_event_delete(&ev);
+      break;
+    }
+    yaml_event_delete(&ev);
+    if (type == YAML_MAPPING_START_EVENT || type == YAML_SEQUENCE_START_EVENT) {
+      if (++depth > LV_YAML_MAX_DEPTH) {
+        st = lv_error_at(err, LV_ERR_INPUT, file, line, "",
+                         "maps and lists nested more than %d deep: not accepted",
+                         LV_YAML_MAX_DEPTH);
+        break;
+      }
+    } else if (type == YAML_MAPPING_END_EVENT || type == YAML_SEQUENCE_END_EVENT) {
+      depth--;
+    } else if (type == YAML_STREAM_END_EVENT) {
+      break;
+    }
+  }
+  yaml_parser_delete(&p);
+  return st;
+}
+
+/* Line of a byte offset, for reader errors (bad encoding) that carry no mark. */
+static int line_of_offset(const char *text, size_t len, size_t off) {
+  int line = 1;
+  for (size_t i = 0; i < off && i < len; i++)
+    if (text[i] == '\n') line++;
+  return line;
+}
+
+static lv_status parser_error(const yaml_parser_t *p, const char *yaml, size_t len,
+                              const char *file, lv_error *err) {
+  const char *problem = p->problem ? p->problem : "cannot parse";
+  if (p->error == YAML_READER_ERROR)
+    return lv_error_at(err, LV_ERR_INPUT, file, line_of_offset(yaml, len, p->problem_offset), "",
+                       "not valid YAML text: %s", problem);
+  int line = (int)p->problem_mark.line + 1;
+  if (p->context)
+    return lv_error_at(err, LV_ERR_INPUT, file, line, "",
+                       "YAML syntax error: %s (%s, line %d)", problem, p->context,
+                       (int)p->context_mark.line + 1);
+  return lv_error_at(err, LV_ERR_INPUT, file, line, "", "YAML syntax error: %s", problem);
+}
+
+lv_status lv_yr_load_single(const char *text, size_t len, const char *file, const char *what,
+                            yaml_document_t *doc, lv_error *err) {
+  lv_status st = lv_yr_check_limits(text, len, file, err);
+  if (st != LV_OK) return st;
+  yaml_parser_t parser;
+  if (!yaml_parser_initialize(&parser)) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+  if (!yaml_parser_load(&parser, doc)) {
+    st = parser_error(&parser, text, len, file, err);
+    yaml_parser_delete(&parser);
+    return st;
+  }
+  /* A second document would be silently ignored; say so instead. */
+  if (yaml_document_get_root_node(doc)) {
+    yaml_document_t extra;
+    if (!yaml_parser_load(&parser, &extra)) {
+      st = parser_error(&parser, text, len, file, err);
+    } else {
+      yaml_node_t *x = yaml_document_get_root_node(&extra);
+      if (x)
+        st = lv_error_at(err, LV_ERR_INPUT, file, lv_yr_line(x), "",
+                         "a second YAML document starts here; %s holds one", what);
+      yaml_document_delete(&extra);
+    }
+  }
+  yaml_parser_delete(&parser);
+  if (st != LV_OK) yaml_document_delete(doc);
+  return st;
+}
 
 int lv_yr_line(const yaml_node_t *n) { return n ? (int)n->start_mark.line + 1 : 0; }
 
@@ -216,6 +365,12 @@ static lv_status read_number(lv_yr *r, const yaml_node_t *node, const char *path
   if (!isfinite(v))
     return lv_error_at(r->err, LV_ERR_INPUT, r->file, line, path,
                        "must be a finite number, '%s' overflows", s);
+  /* No parameter of a lift is anywhere near these in SI units; beyond them products of a few
+   * parameters overflow (flux_linkage_rms: 1e308 gave a torque constant of inf). */
+  if (v != 0.0 && !(fabs(v) >= LV_YR_MIN_MAGNITUDE && fabs(v) <= LV_YR_MAX_MAGNITUDE))
+    return lv_error_at(r->err, LV_ERR_INPUT, r->file, line, path,
+                       "%g is out of the range of physical values (0 or a magnitude in [%g, %g])",
+                       v, LV_YR_MIN_MAGNITUDE, LV_YR_MAX_MAGNITUDE);
   *out = v;
   return LV_OK;
 }

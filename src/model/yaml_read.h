@@ -20,6 +20,10 @@ typedef struct {
   lv_error *err;
 } lv_yr;
 
+/* Every nonzero number of an installation file has a magnitude in this range. */
+#define LV_YR_MIN_MAGNITUDE 1e-12
+#define LV_YR_MAX_MAGNITUDE 1e12
+
 /* Valid ranges of numeric values; the message names the range. */
 typedef enum {
   LV_YR_ANY,      /* any finite value */
@@ -28,6 +32,23 @@ typedef enum {
   LV_YR_UNIT,     /* [0, 1) */
   LV_YR_GRAVITY   /* (0, 100] */
 } lv_yr_range;
+
+/* Reads a whole YAML file of at most LV_YAML_MAX_BYTES into *buf (malloc'ed, NUL-terminated,
+ * free it); `what` names the kind of file in messages ("installation file"). */
+lv_status lv_yr_read_file(const char *path, const char *what, char **buf, size_t *len,
+                          lv_error *err);
+
+/* Bounds that keep libyaml linear in its input, checked before a document is loaded: at most
+ * LV_YAML_MAX_BYTES, and maps and lists nested at most LV_YAML_MAX_DEPTH deep (found with
+ * libyaml's event parser, which stops at the first level too deep; libyaml's own cost grows
+ * with the square of the depth). Syntax errors are left to the loader. */
+lv_status lv_yr_check_limits(const char *text, size_t len, const char *file, lv_error *err);
+
+/* Checks the limits, loads the one document of text into *doc (delete it with
+ * yaml_document_delete when LV_OK), and refuses a second document; `what` names the kind of
+ * file ("an installation file"). Syntax errors give "FILE:LINE: YAML syntax error: ...". */
+lv_status lv_yr_load_single(const char *text, size_t len, const char *file, const char *what,
+                            yaml_document_t *doc, lv_error *err);
 
 /* 1-based line of a node (libyaml marks are 0-based). */
 int lv_yr_line(const yaml_node_t *n);

@@ -61,12 +61,16 @@ static lv_status make_dir(const char *dir, lv_error *err) {
   for (char *p = path + 1; *p; p++) {
     if (*p != '/') continue;
     *p = '\0';
-    if (mkdir(path, 0777) != 0 && errno != EEXIST)
+    int made = mkdir(path, 0777) == 0;
+    if (made) lv_outtx_note_dir(path); /* removed again (when empty) by a rollback */
+    if (!made && errno != EEXIST)
       return lv_error_set(err, LV_ERR_IO, "cannot create the report directory %s: %s", path,
                           strerror(errno));
     *p = '/';
   }
-  if (mkdir(path, 0777) == 0 || errno == EEXIST) {
+  int made = mkdir(path, 0777) == 0;
+  if (made) lv_outtx_note_dir(path);
+  if (made || errno == EEXIST) {
     struct stat sb;
     if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) return LV_OK;
   }
@@ -385,14 +389,19 @@ lv_status lv_report_write(const lv_installation *inst, const char *out_dir,
   lv_status st = make_dir(out_dir, err);
   if (st == LV_OK) progress(&r, 1, "natural frequencies over the travel (DPM and LPM)");
   if (st == LV_OK) st = step_sweep(&r, err);
+  if (st == LV_OK) st = lv_interrupt_check("the report", err);
   if (st == LV_OK) progress(&r, 2, "mode shapes at the start, middle and end");
   if (st == LV_OK) st = step_shapes(&r, err);
+  if (st == LV_OK) st = lv_interrupt_check("the report", err);
   if (st == LV_OK) progress(&r, 3, "resonance map");
   if (st == LV_OK) st = step_resonance(&r, err);
+  if (st == LV_OK) st = lv_interrupt_check("the report", err);
   if (st == LV_OK) progress(&r, 4, "travel simulation, spectrograms and ride quality");
   if (st == LV_OK) st = lv_report_travel(&r, err);
+  if (st == LV_OK) st = lv_interrupt_check("the report", err);
   if (st == LV_OK) progress(&r, 5, "summary.json");
   if (st == LV_OK) st = write_summary(&r, err);
+  if (st == LV_OK) st = lv_interrupt_check("the report", err);
   if (st == LV_OK) progress(&r, 6, "index.html");
   if (st == LV_OK) st = write_index(&r, err);
   free_report(&r);
