@@ -29,6 +29,10 @@ lv_status lv_outfile_open(lv_outfile *out, const char *path, lv_error *err);
 lv_status lv_outfile_commit(lv_outfile *out, lv_error *err);
 /* Closes and removes the temporary file. Safe on an unopened or committed file. */
 void lv_outfile_abort(lv_outfile *out);
+/* As lv_outfile_commit, but renamed into place at once even inside an output
+ * transaction: for a durable journal such as a study's per-case files, which
+ * must survive a kill and are read back by the same command. */
+lv_status lv_outfile_commit_now(lv_outfile *out, lv_error *err);
 
 /* A temporary path beside `path` for writers that need a name rather than a
  * FILE* (PLplot, for instance); rename it with lv_file_commit_tmp. */

@@ -4,6 +4,7 @@
 
 #include <errno.h>
 #include <pthread.h>
+#include <stdbool.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -102,13 +103,15 @@ void lv_file_abort_tmp(const char *tmp) {
   reg_drop(tmp);
 }
 
-lv_status lv_file_commit_tmp(const char *tmp, const char *path, lv_error *err) {
+/* Renames tmp to path, or defers it to the transaction's commit when one is
+ * open and may_defer. */
+static lv_status commit_tmp(const char *tmp, const char *path, bool may_defer, lv_error *err) {
   lv_status st = lv_interrupt_check(path, err);
   if (st != LV_OK) {
     lv_file_abort_tmp(tmp);
     return st;
   }
-  if (reg_defer(tmp, path)) return LV_OK;
+  if (may_defer && reg_defer(tmp, path)) return LV_OK;
   if (rename(tmp, path) != 0) {
     int e = errno;
     lv_file_abort_tmp(tmp);
@@ -116,6 +119,10 @@ lv_status lv_file_commit_tmp(const char *tmp, const char *path, lv_error *err) {
   }
   reg_drop(tmp);
   return LV_OK;
+}
+
+lv_status lv_file_commit_tmp(const char *tmp, const char *path, lv_error *err) {
+  return commit_tmp(tmp, path, true, err);
 }
 
 void lv_outtx_begin(void) {
@@ -217,7 +224,7 @@ lv_status lv_outfile_open(lv_outfile *out, const char *path, lv_error *err) {
   return LV_OK;
 }
 
-lv_status lv_outfile_commit(lv_outfile *out, lv_error *err) {
+static lv_status outfile_close(lv_outfile *out, bool may_defer, lv_error *err) {
   if (!out->fp) return lv_error_set(err, LV_ERR_IO, "output %s is not open", out->path);
   if (out->fp == stdout) {
     out->fp = NULL;
@@ -232,9 +239,15 @@ lv_status lv_outfile_commit(lv_outfile *out, lv_error *err) {
     out->tmp_path[0] = '\0';
     return lv_error_set(err, LV_ERR_IO, "cannot write %s (disk full?)", out->path);
   }
-  lv_status st = lv_file_commit_tmp(out->tmp_path, out->path, err);
+  lv_status st = commit_tmp(out->tmp_path, out->path, may_defer, err);
   out->tmp_path[0] = '\0';
   return st;
+}
+
+lv_status lv_outfile_commit(lv_outfile *out, lv_error *err) { return outfile_close(out, true, err); }
+
+lv_status lv_outfile_commit_now(lv_outfile *out, lv_error *err) {
+  return outfile_close(out, false, err);
 }
 
 void lv_outfile_abort(lv_outfile *out) {

@@ -56,7 +56,9 @@ lv_status st_case_write(const char *dir, size_t c, const char *line, lv_error *e
   lv_status st = lv_outfile_open(&out, path, err);
   if (st != LV_OK) return st;
   fputs(line, out.fp);
-  return lv_outfile_commit(&out, err);
+  /* the journal of finished cases: on disk at once (--resume, --merge), not held back
+   * by the command's output transaction */
+  return lv_outfile_commit_now(&out, err);
 }
 
 lv_status st_case_read(const lv_study *s, const char *dir, size_t c, char **line, lv_error *err) {
