@@ -51,6 +51,9 @@ lv_status lv_outtx_commit(lv_error *err);
 void lv_outtx_rollback(void);
 /* A directory created for this command's outputs (report --out DIR). */
 void lv_outtx_note_dir(const char *path);
+/* mkdir(path, 0777) and, when it created the directory, lv_outtx_note_dir, with SIGINT and
+ * SIGTERM blocked in between; returns mkdir's result (errno set). */
+int lv_outtx_mkdir(const char *path);
 /* Number of temporaries on disk (opened, not yet renamed or removed) plus directories noted
  * in the current transaction: what a rollback would clean up. */
 int lv_outtx_pending(void);

@@ -4,6 +4,7 @@
 
 #include <errno.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -197,6 +198,22 @@ void lv_outtx_note_dir(const char *path) {
 }
 
 int lv_outtx_pending(void) { return atomic_load(&open_tmps); }
+
+int lv_outtx_mkdir(const char *path) {
+  /* SIGINT/SIGTERM blocked between creating and noting the directory: an interrupt in that
+   * gap would find nothing pending and leave the directory behind. */
+  sigset_t block, old;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &block, &old);
+  int r = mkdir(path, 0777);
+  int e = errno;
+  if (r == 0) lv_outtx_note_dir(path);
+  pthread_sigmask(SIG_SETMASK, &old, NULL);
+  errno = e;
+  return r;
+}
 
 lv_status lv_outfile_open(lv_outfile *out, const char *path, lv_error *err) {
   memset(out, 0, sizeof *out);

@@ -61,15 +61,13 @@ static lv_status make_dir(const char *dir, lv_error *err) {
   for (char *p = path + 1; *p; p++) {
     if (*p != '/') continue;
     *p = '\0';
-    int made = mkdir(path, 0777) == 0;
-    if (made) lv_outtx_note_dir(path); /* removed again (when empty) by a rollback */
+    int made = lv_outtx_mkdir(path) == 0; /* removed again (when empty) by a rollback */
     if (!made && errno != EEXIST)
       return lv_error_set(err, LV_ERR_IO, "cannot create the report directory %s: %s", path,
                           strerror(errno));
     *p = '/';
   }
-  int made = mkdir(path, 0777) == 0;
-  if (made) lv_outtx_note_dir(path);
+  int made = lv_outtx_mkdir(path) == 0;
   if (made || errno == EEXIST) {
     struct stat sb;
     if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) return LV_OK;
