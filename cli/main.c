@@ -1,5 +1,4 @@
 /* liftvib command line: dispatches to one subcommand per file (cli/cmd_*.c). */
-#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
@@ -83,21 +82,15 @@ static int run_command(const cli_command *c, int argc, char **argv) {
   int rc = c->run(argc, argv);
   lv_error err;
   lv_error_clear(&err);
-  /* From here on the command is done: a signal during the commit would kill the process with
-   * the outputs half renamed, or after it report an interrupt for outputs that are complete.
-   * Blocked until the exit, where a pending one is discarded; one received before is seen
-   * by the commit (which then rolls back). */
-  sigset_t block;
-  sigemptyset(&block);
-  sigaddset(&block, SIGINT);
-  sigaddset(&block, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &block, NULL);
+  /* From here on the command is done: a signal now would otherwise kill the process with
+   * its outputs half renamed, or report an interrupt for outputs that are complete. One
+   * received before counts (rollback, 128 + signal); later ones are ignored. */
+  int sig = lv_interrupt_hold();
+  if (sig) rc = CLI_FAIL;
   if (rc == CLI_OK && lv_outtx_commit(&err) != LV_OK) {
-    rc = lv_interrupted() ? rc : cli_report(c->name, err.status, &err);
-    if (rc == CLI_OK) rc = CLI_FAIL;
+    rc = cli_report(c->name, err.status, &err);
   }
   if (rc != CLI_OK) lv_outtx_rollback();
-  int sig = lv_interrupted();
   if (sig) {
     cli_error(c->name, "interrupted (%s); no output file written",
               sig == SIGINT ? "SIGINT" : "SIGTERM");

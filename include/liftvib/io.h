@@ -51,8 +51,9 @@ lv_status lv_outtx_commit(lv_error *err);
 void lv_outtx_rollback(void);
 /* A directory created for this command's outputs (report --out DIR). */
 void lv_outtx_note_dir(const char *path);
-/* mkdir(path, 0777) and, when it created the directory, lv_outtx_note_dir, with SIGINT and
- * SIGTERM blocked in between; returns mkdir's result (errno set). */
+/* mkdir(path, 0777) and, when it created the directory, lv_outtx_note_dir, counted as
+ * pending from before the mkdir, so that an interrupt in between is rolled back, not left;
+ * returns mkdir's result (errno set). */
 int lv_outtx_mkdir(const char *path);
 /* Number of temporaries on disk (opened, not yet renamed or removed) plus directories noted
  * in the current transaction: what a rollback would clean up. */
@@ -66,8 +67,11 @@ int lv_outtx_pending(void);
 void lv_interrupt_install(void);
 /* The signal received (SIGINT, SIGTERM), 0 when none. */
 int lv_interrupted(void);
-/* Forgets a recorded signal (tests). */
+/* Forgets a recorded signal and ends a hold (tests). */
 void lv_interrupt_clear(void);
+/* The command is done: signals from now on are ignored (its outputs are committed or rolled
+ * back as the command ended). Returns the signal received before, 0 when none. */
+int lv_interrupt_hold(void);
 /* LV_ERR_IO "interrupted (SIGINT): WHAT not written" when a signal has been received. */
 lv_status lv_interrupt_check(const char *what, lv_error *err);
 

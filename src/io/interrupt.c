@@ -5,12 +5,14 @@
 
 #include "liftvib/io.h"
 
-static volatile sig_atomic_t received;
+static volatile sig_atomic_t received, holding;
 
 static void on_signal(int sig) {
+  if (holding) return; /* the command is finished: its outputs are being committed */
   received = sig;
   /* Nothing on disk to clean up: stop now rather than at the next write. signal() and
-   * raise() are async-signal-safe. */
+   * raise() are async-signal-safe. (A flag, not a signal mask: the signal may be delivered
+   * to any thread, e.g. one of OpenBLAS's.) */
   if (lv_outtx_pending() == 0) {
     signal(sig, SIG_DFL);
     raise(sig);
@@ -29,7 +31,15 @@ void lv_interrupt_install(void) {
 
 int lv_interrupted(void) { return (int)received; }
 
-void lv_interrupt_clear(void) { received = 0; }
+void lv_interrupt_clear(void) {
+  received = 0;
+  holding = 0;
+}
+
+int lv_interrupt_hold(void) {
+  holding = 1;
+  return (int)received;
+}
 
 lv_status lv_interrupt_check(const char *what, lv_error *err) {
   int sig = (int)received;

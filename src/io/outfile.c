@@ -4,7 +4,6 @@
 
 #include <errno.h>
 #include <pthread.h>
-#include <signal.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -149,11 +148,7 @@ void lv_outtx_rollback(void) {
 }
 
 lv_status lv_outtx_commit(lv_error *err) {
-  lv_status st = lv_interrupt_check("the outputs", err);
-  if (st != LV_OK) {
-    lv_outtx_rollback();
-    return st;
-  }
+  lv_status st = LV_OK;
   pthread_mutex_lock(&reg.lock);
   /* A target that is a directory would fail half-way through the renames: refuse first. */
   for (size_t i = 0; i < reg.n && st == LV_OK; i++) {
@@ -200,17 +195,24 @@ void lv_outtx_note_dir(const char *path) {
 int lv_outtx_pending(void) { return atomic_load(&open_tmps); }
 
 int lv_outtx_mkdir(const char *path) {
-  /* SIGINT/SIGTERM blocked between creating and noting the directory: an interrupt in that
-   * gap would find nothing pending and leave the directory behind. */
-  sigset_t block, old;
-  sigemptyset(&block);
-  sigaddset(&block, SIGINT);
-  sigaddset(&block, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &block, &old);
+  /* counted before the directory exists: an interrupt in between finds something pending */
+  atomic_fetch_add(&open_tmps, 1);
   int r = mkdir(path, 0777);
   int e = errno;
-  if (r == 0) lv_outtx_note_dir(path);
-  pthread_sigmask(SIG_SETMASK, &old, NULL);
+  int noted = 0;
+  if (r == 0) {
+    pthread_mutex_lock(&reg.lock);
+    char **d = reg.active ? realloc(reg.dirs, (reg.ndirs + 1) * sizeof *d) : NULL;
+    if (d) {
+      reg.dirs = d;
+      if ((d[reg.ndirs] = strdup(path)) != NULL) {
+        reg.ndirs++;
+        noted = 1;
+      }
+    }
+    pthread_mutex_unlock(&reg.lock);
+  }
+  if (!noted) atomic_fetch_sub(&open_tmps, 1);
   errno = e;
   return r;
 }
