@@ -286,13 +286,11 @@ static void span_terms(nm_span *s, const span_kin *k, double g, bool forces, nm_
   }
 }
 
-/* Thomas on the interior block (nodes 1..ne-1) for the right-hand side r
- * (overwritten with the solution); cp is scratch. */
-void nm_span_solve(nm_span *s, double *r) {
-  const size_t n = s->ne - 1;
+/* Thomas for the symmetric tridiagonal system (d diagonal, o off-diagonal,
+ * n unknowns) with right-hand side x, overwritten with the solution; cp is
+ * scratch (n values). */
+void nm_thomas(const double *d, const double *o, double *cp, size_t n, double *x) {
   if (n == 0) return;
-  double *cp = s->cp + 1, *x = r + 1;
-  const double *d = s->td + 1, *o = s->to + 1;
   double piv = d[0];
   cp[0] = n > 1 ? o[0] / piv : 0.0;
   x[0] /= piv;
@@ -302,6 +300,12 @@ void nm_span_solve(nm_span *s, double *r) {
     x[j] = (x[j] - o[j - 1] * x[j - 1]) / piv;
   }
   for (size_t j = n - 1; j-- > 0;) x[j] -= cp[j] * x[j + 1];
+}
+
+/* Thomas on the interior block (nodes 1..ne-1) for the right-hand side r
+ * (overwritten with the solution). */
+void nm_span_solve(nm_span *s, double *r) {
+  nm_thomas(s->td + 1, s->to + 1, s->cp + 1, s->ne - 1, r + 1);
 }
 
 static double dot_interior(const nm_span *s, const double *a, const double *b) {

@@ -94,19 +94,6 @@ static double mapv(const nm_map *mp, const double *q) {
   return s;
 }
 
-static void thomas(const double *d, const double *o, double *cp, size_t n, double *x) {
-  if (n == 0) return;
-  double piv = d[0];
-  cp[0] = n > 1 ? o[0] / piv : 0.0;
-  x[0] /= piv;
-  for (size_t j = 1; j < n; j++) {
-    piv = d[j] - o[j - 1] * cp[j - 1];
-    cp[j] = j + 1 < n ? o[j] / piv : 0.0;
-    x[j] = (x[j] - o[j - 1] * x[j - 1]) / piv;
-  }
-  for (size_t j = n - 1; j-- > 0;) x[j] -= cp[j] * x[j + 1];
-}
-
 /* Span k's part of S and of the right-hand side M r_v - gamma K r_q, condensed
  * onto the coordinates (A, b). */
 static void span_system(nm_newton *nw, size_t k, double gamma, const double *rq,
@@ -149,11 +136,11 @@ static void span_system(nm_newton *nw, size_t k, double gamma, const double *rq,
   }
   /* condense: x = S_ii^-1 rw, y_B = S_ii^-1 sb_B */
   memcpy(w->x, w->rw, (ne + 1) * sizeof *w->x);
-  thomas(w->sd + 1, w->so + 1, w->cp + 1, ne - 1, w->x + 1);
+  nm_thomas(w->sd + 1, w->so + 1, w->cp + 1, ne - 1, w->x + 1);
   for (int i = 0; i < s->nb; i++) {
     const int B = s->act[i];
     memcpy(w->y[B], w->sb[B], (ne + 1) * sizeof *w->y[B]);
-    thomas(w->sd + 1, w->so + 1, w->cp + 1, ne - 1, w->y[B] + 1);
+    nm_thomas(w->sd + 1, w->so + 1, w->cp + 1, ne - 1, w->y[B] + 1);
   }
   for (int i = 0; i < s->nb; i++) {
     const int B = s->act[i];
