@@ -166,6 +166,7 @@ int nm_newton_solve(nm_newton *nw, double gamma, const double *rq, const double 
  * small symmetric positive definite n x n system (a overwritten; -1 when not
  * positive definite). */
 void nm_span_solve(nm_span *s, double *r);
+/* Thomas for any symmetric tridiagonal system (d, o; n unknowns; x in place). */
 void nm_thomas(const double *d, const double *o, double *cp, size_t n, double *x);
 int nm_chol_solve(double *a, size_t n, double *b);
 
