@@ -920,6 +920,4 @@ lv_status lv_galerkin_table_frequencies(const lv_galerkin_table *t, double rho,
   return st;
 }
 
-bool lv_galerkin_supports(const lv_installation *inst) {
-  return inst->roping == LV_ROPING_1TO1 && !inst->has_diverting_pulley && !inst->has_compensation;
-}
+bool lv_galerkin_supports(const lv_installation *inst) { return lv_installation_is_plain_1to1(inst); }

@@ -91,3 +91,7 @@ const char *lv_installation_roping_str(lv_roping roping) {
 const char *lv_installation_ripple_reference_str(lv_ripple_reference ref) {
   return ref == LV_RIPPLE_MECHANICAL ? "mechanical" : "electrical";
 }
+
+bool lv_installation_is_plain_1to1(const lv_installation *inst) {
+  return inst->roping == LV_ROPING_1TO1 && !inst->has_diverting_pulley && !inst->has_compensation;
+}

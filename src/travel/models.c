@@ -26,7 +26,7 @@ const trv_model_ops *trv_model_ops_of(lv_travel_model m) {
  * 1.6-2.4x faster than the general network's today (docs/benchmarks.md).
  * Every other reeving runs on the network model. */
 const trv_model_ops *trv_model_ops_for(const lv_installation *inst, lv_travel_model m) {
-  if (m == LV_TRAVEL_MODEL_LPM && trv_network_is_plain_1to1(inst)) return &trv_lpm_ops;
+  if (m == LV_TRAVEL_MODEL_LPM && lv_installation_is_plain_1to1(inst)) return &trv_lpm_ops;
   return trv_model_ops_of(m);
 }
 

@@ -131,10 +131,6 @@ lv_status trv_network_at_rest(const lv_installation *inst, int masses, double ca
   return st;
 }
 
-bool trv_network_is_plain_1to1(const lv_installation *inst) {
-  return inst->roping == LV_ROPING_1TO1 && !inst->has_diverting_pulley && !inst->has_compensation;
-}
-
 /* ---- the table of operations ---------------------------------------- */
 
 static void net_free(void *mv) { trv_network_free(mv); }

@@ -41,10 +41,6 @@ void trv_network_travel_range(const trv_network *m, double *rho_min, double *rho
 lv_status trv_network_at_rest(const lv_installation *inst, int masses, double car_rope,
                               double *torque, double *freq_hz, size_t *ndof, lv_error *err);
 
-/* 1:1 roping with nothing but the hoist rope (no diverting pulley, no
- * compensation). */
-bool trv_network_is_plain_1to1(const lv_installation *inst);
-
 /* Its table of operations (runner.h). */
 extern const trv_model_ops trv_network_ops;
 
