@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "galerkin_internal.h"
+#include "travel/runner.h"
 
 lv_status gk_mech_init(gk_mech *mc, const lv_installation *inst, const lv_galerkin_table *tab,
                        double car_rope0, bool modal_damping, lv_error *err) {
@@ -234,32 +235,6 @@ static int assemble(gk_mech *mc, const double *q, const double *qd, double tau, 
   return 0;
 }
 
-/* Solves the symmetric positive definite system M x = b in place (Cholesky). */
-static int chol_solve(double *M, double *b, size_t n) {
-  for (size_t j = 0; j < n; j++) {
-    double s = M[j * n + j];
-    for (size_t k = 0; k < j; k++) s -= M[j * n + k] * M[j * n + k];
-    if (!(s > 0.0)) return -1;
-    const double ljj = sqrt(s);
-    M[j * n + j] = ljj;
-    for (size_t i = j + 1; i < n; i++) {
-      double t = M[i * n + j];
-      for (size_t k = 0; k < j; k++) t -= M[i * n + k] * M[j * n + k];
-      M[i * n + j] = t / ljj;
-    }
-  }
-  for (size_t i = 0; i < n; i++) {
-    double t = b[i];
-    for (size_t k = 0; k < i; k++) t -= M[i * n + k] * b[k];
-    b[i] = t / M[i * n + i];
-  }
-  for (size_t i = n; i-- > 0;) {
-    double t = b[i];
-    for (size_t k = i + 1; k < n; k++) t -= M[k * n + i] * b[k];
-    b[i] = t / M[i * n + i];
-  }
-  return 0;
-}
 
 int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, double *qdd,
                   gk_energy *en) {
@@ -282,7 +257,7 @@ int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, do
   }
   /* M is destroyed by the factorisation: copy it to Md */
   memcpy(Md, mc->M, nd * nd * sizeof *Md);
-  if (chol_solve(Md, rhs, nd) != 0) return -1;
+  if (trv_chol_solve(Md, nd, rhs) != 0) return -1;
   if (en) {
     const gk_layout *L = &mc->L;
     for (int s = 0; s < 2; s++) {
@@ -318,7 +293,7 @@ int gk_mech_static(gk_mech *mc, double rho, double *q, double *torque) {
       for (size_t k = 0; k < m; k++) Kt[j * m + k] += mc->ea / l * v.K[j * m + k];
     }
   }
-  if (chol_solve(Kt, b, m) != 0) return -1;
+  if (trv_chol_solve(Kt, m, b) != 0) return -1;
   q[0] = rho;
   memcpy(q + 1, b, m * sizeof *q);
   /* holding torque: tau / r = dV/drho at rest */

@@ -314,33 +314,6 @@ static double dot_interior(const nm_span *s, const double *a, const double *b) {
   return d;
 }
 
-/* Cholesky solve of the n x n symmetric positive definite a (row-major,
- * overwritten) for b. Returns -1 when not positive definite. */
-int nm_chol_solve(double *a, size_t n, double *b) {
-  for (size_t j = 0; j < n; j++) {
-    double d = a[j * n + j];
-    for (size_t k = 0; k < j; k++) d -= a[j * n + k] * a[j * n + k];
-    if (!(d > 0.0)) return -1;
-    d = sqrt(d);
-    a[j * n + j] = d;
-    for (size_t i = j + 1; i < n; i++) {
-      double v = a[i * n + j];
-      for (size_t k = 0; k < j; k++) v -= a[i * n + k] * a[j * n + k];
-      a[i * n + j] = v / d;
-    }
-  }
-  for (size_t i = 0; i < n; i++) {
-    double v = b[i];
-    for (size_t k = 0; k < i; k++) v -= a[i * n + k] * b[k];
-    b[i] = v / a[i * n + i];
-  }
-  for (size_t i = n; i-- > 0;) {
-    double v = b[i];
-    for (size_t k = i + 1; k < n; k++) v -= a[k * n + i] * b[k];
-    b[i] = v / a[i * n + i];
-  }
-  return 0;
-}
 
 /* Adds span s's condensed border block and right-hand side (after
  * span_terms) to the coordinates' system S, r: x = T^-1 fi, y_B = T^-1 mb_B,
@@ -443,7 +416,7 @@ int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, do
       for (size_t j = 1; j < s->ne; j++) s->fi[j] += m->fz[k * s->ne + j - 1];
     span_condense(s, nc, S, r);
   }
-  if (nm_chol_solve(S, nc, r) != 0) return -1;
+  if (trv_chol_solve(S, nc, r) != 0) return -1;
   memcpy(qdd, r, nc * sizeof *qdd);
   for (size_t k = 0; k < m->ns; k++) span_recover(&m->span[k], r, qdd);
   return 0;

@@ -31,6 +31,7 @@
 #include "liftvib/status.h"
 #include "liftvib/travel.h"
 #include "modal_table.h"
+#include "runner.h"
 
 #define NM_MAXC LV_NETWORK_MAX_COORDS
 
@@ -162,12 +163,10 @@ int nm_newton_solve(nm_newton *nw, double gamma, const double *rq, const double 
                     double sheave_diag, double sheave_rhs, double *zv);
 
 /* Helpers shared by the files of the model: Thomas on span s's interior
- * block (td, to; nodes 1..ne-1) for r in place, and the Cholesky solve of a
- * small symmetric positive definite n x n system (a overwritten; -1 when not
- * positive definite). */
+ * block (td, to; nodes 1..ne-1) for r in place (the Cholesky solve of the
+ * border system is runner.h's trv_chol_solve). */
 void nm_span_solve(nm_span *s, double *r);
 /* Thomas for any symmetric tridiagonal system (d, o; n unknowns; x in place). */
 void nm_thomas(const double *d, const double *o, double *cp, size_t n, double *x);
-int nm_chol_solve(double *a, size_t n, double *b);
 
 #endif

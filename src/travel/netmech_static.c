@@ -77,7 +77,7 @@ static int solve_held(nm_mech *m, double *q, double *f) {
       for (size_t e = 0; e < nc; e++) S[c * nc + e] += d[c] * d[e] * sbb;
     }
   }
-  if (nm_chol_solve(S, nc, r) != 0) return -1;
+  if (trv_chol_solve(S, nc, r) != 0) return -1;
   for (size_t c = 0; c < nc; c++)
     if (m->translation[c]) q[c] += r[c];
   for (size_t k = 0; k < m->ns; k++) {

@@ -144,6 +144,11 @@ const trv_model_ops *trv_model_ops_for(const lv_installation *inst, lv_travel_mo
 
 /* ---- pieces of the runner a model may use too ------------------------ */
 
+/* Cholesky solve of the small symmetric positive definite n x n system a x = b
+ * (row-major, a overwritten by its factor, b by x); -1 when a is not positive
+ * definite. For the few-coordinate border systems of the right-hand sides. */
+int trv_chol_solve(double *a, size_t n, double *b);
+
 /* The inextensible 1:1 system (sheave, car, counterweight, the whole rope)
  * referred to the shaft, kg m^2: shaft_inertia of the 1:1 models. */
 double trv_shaft_inertia_1to1(const lv_installation *inst);
