@@ -23,7 +23,8 @@ const trv_model_ops *trv_model_ops_of(lv_travel_model m) {
 /* The LPM on a plain 1:1 installation runs on the 1:1 moving-rope model
  * (mechanics.c): the same equations as the network model's (tested to 1e-10
  * at random states, tests/test_travel_network.c) in an O(N) form that is
- * 1.6-2.4x faster than the general network's today (docs/benchmarks.md).
+ * still 1.14-1.52x faster than the general network's in instructions
+ * (docs/benchmarks.md, travel_network): above issue 13's 20 % for N = 1.
  * Every other reeving runs on the network model. */
 const trv_model_ops *trv_model_ops_for(const lv_installation *inst, lv_travel_model m) {
   if (m == LV_TRAVEL_MODEL_LPM && lv_installation_is_plain_1to1(inst)) return &trv_lpm_ops;

@@ -1,17 +1,7 @@
-/* Non-stationary rope-network mechanics: the span terms of Lagrange's
- * equations and the bordered solve (netmech.h; derivation:
- * docs/model-travel-network.md, sections 2-5).
- *
- * Per span, with local dofs p = [X0, X1, F0, F1 | W_1..W_{n-1}], the velocity
- * of the rope along the span's axis is
- *     v(xi) = X0' + F0' + sum_j W_j' phi_j + g c,
- *     g = E' / l (strain, constant per element), c = (1 - xi) F0' + xi F1',
- * i.e. v = sum_b Phi_b p_b' with Phi_b = A_b + g C_b. T = (mu l / 2) int v^2,
- * and Lagrange's equations give M p'' + h = -dV/dp with M = mu l int Phi Phi and
- *     h_b = mu l' int v Phi_b + mu l g' int (c Phi_b + v C_b)
- *           - (mu / 2) dl/dp_b int v^2 - mu l G_b int v c,     G_b = dg/dp_b.
- * Every integrand is a product of at most three functions linear on the
- * element: the integrals below are exact. */
+/* Non-stationary rope-network mechanics: the coordinates' terms, the
+ * bordered solve of the accelerations and the energies (netmech.h;
+ * derivation: docs/model-travel-network.md, sections 2-5). The span terms of
+ * Lagrange's equations are in netmech_span.c. */
 #include "netmech.h"
 
 #include <math.h>
@@ -19,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define SPAN_ARRAYS (7 + 2 * NM_NB)
+#define SPAN_ARRAYS (10 + 2 * NM_NB)
 
 static void wn_force(const nm_span *s, double fw, double *f);
 
@@ -87,6 +77,17 @@ static lv_status init_coords(nm_mech *m, const lv_network *net, lv_error *err) {
   return LV_OK;
 }
 
+/* The interior mass block is T = mu l T1 with T1 = tridiag(h/6, 2h/3, h/6)
+ * whatever the state (netmech_span.c): its Thomas factors are computed once. */
+static void factor_unit_mass(nm_span *s) {
+  const size_t n = s->ne - 1;
+  for (size_t j = 1; j <= n; j++) {
+    s->td[j] = 2.0 * s->h / 3.0;
+    s->to[j] = s->h / 6.0;
+  }
+  nm_thomas_factor(s->td + 1, s->to + 1, s->tcp + 1, s->tip + 1, n);
+}
+
 lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity, lv_error *err) {
   memset(m, 0, sizeof *m);
   lv_status st = lv_network_check(net, err);
@@ -120,12 +121,14 @@ lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity,
     s->off = off;
     off += ne - 1;
     double *p = m->mem + k * SPAN_ARRAYS * (ne + 1);
-    double **arr[7] = {&s->W, &s->Wd, &s->td, &s->to, &s->fi, &s->cp, &s->x};
-    for (int a = 0; a < 7; a++) *arr[a] = p + (size_t)a * (ne + 1);
+    double **arr[10] = {&s->W,  &s->Wd, &s->td, &s->to,  &s->fi,
+                        &s->cp, &s->ip, &s->x,  &s->tcp, &s->tip};
+    for (int a = 0; a < 10; a++) *arr[a] = p + (size_t)a * (ne + 1);
     for (int b = 0; b < NM_NB; b++) {
-      s->mb[b] = p + (size_t)(7 + b) * (ne + 1);
-      s->y[b] = p + (size_t)(7 + NM_NB + b) * (ne + 1);
+      s->mb[b] = p + (size_t)(10 + b) * (ne + 1);
+      s->y[b] = p + (size_t)(10 + NM_NB + b) * (ne + 1);
     }
+    factor_unit_mass(s);
   }
   m->ndof = off;
   m->zd = m->mem + m->ns * SPAN_ARRAYS * (ne + 1);
@@ -146,15 +149,9 @@ double nm_span_length(const nm_mech *m, size_t k, const double *q) {
   return s->l0 + map_value(&s->map[NM_F0], q) - map_value(&s->map[NM_F1], q);
 }
 
-/* The span's kinematic state at (q, qd): nodal values W, Wd (0..ne), and the
- * border rates. Returns the length l. */
-typedef struct {
-  double x0, x1, f0, f1;     /* X0, X1, F0, F1 */
-  double x0d, x1d, f0d, f1d; /* their rates */
-  double l, ld;
-} span_kin;
-
-static void span_state(nm_span *s, const double *q, const double *qd, span_kin *k) {
+/* The span's kinematic state at (q, qd): nodal values W, Wd (0..ne) in the
+ * span's scratch, the border values and rates in k. */
+static void span_state(nm_span *s, const double *q, const double *qd, nm_kin *k) {
   k->x0 = map_value(&s->map[NM_X0], q);
   k->x1 = map_value(&s->map[NM_X1], q);
   k->f0 = map_value(&s->map[NM_F0], q);
@@ -176,200 +173,102 @@ static void span_state(nm_span *s, const double *q, const double *qd, span_kin *
   s->Wd[ne] = k->x1d - k->x0d - k->f0d + k->f1d;
 }
 
-/* Two-point Gauss rule on an element: exact for the cubic integrands of
- * the kinetic terms (products of at most three linear functions). */
-static const double GAUSS_T[2] = {0.21132486540518711775, 0.78867513459481288225};
-
-/* The span's mass blocks (td, to interior tridiagonal; mb border columns;
- * mbb), and, when `forces`, its generalised forces -dV/dp - h (fi interior,
- * fb border) at the state left by span_state. en accumulates energies. */
-static void span_terms(nm_span *s, const span_kin *k, double g, bool forces, nm_energy *en) {
-  const size_t ne = s->ne;
-  const int nb = s->nb;
-  const double h = s->h, l = k->l, ld = k->ld, mu = s->mu, ea = s->ea;
-  const double mul = mu * l, base = k->x0d + k->f0d, w = 0.5 * h;
-  const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0}; /* dW_n / dp_B */
-  memset(s->fi, 0, (ne + 1) * sizeof *s->fi);
-  double mbb[NM_NB][NM_NB] = {{0}}, fb[NM_NB] = {0};
-  double aw = 0.0, ekin = 0.0, estrain = 0.0;
-  for (size_t e = 0; e < ne; e++) {
-    const size_t a = e, b = e + 1;
-    const int last = b == ne;
-    const double xa = h * (double)a;
-    const double gs = (s->W[b] - s->W[a]) / (h * l);
-    const double gd = (s->Wd[b] - s->Wd[a]) / (h * l) - gs * ld / l;
-    const double en_b = last ? 1.0 : 0.0; /* phi_n at the element's node b */
-    /* the interior-interior mass: mu l h/6 [2 1; 1 2] */
-    if (a >= 1) s->td[a] += mul * h / 3.0;
-    if (!last) s->td[b] = mul * h / 3.0;
-    if (a >= 1) s->to[a] = last ? 0.0 : mul * h / 6.0;
-    double mba[NM_NB] = {0}, mbbv[NM_NB] = {0};          /* mb at nodes a and b */
-    double i1[NM_NB] = {0}, i2[NM_NB] = {0};              /* border h-term integrals */
-    double i1a = 0.0, i1b = 0.0, i2a = 0.0, i2b = 0.0, i3 = 0.0, i4 = 0.0;
-    for (int gp = 0; gp < 2; gp++) {
-      const double t = GAUSS_T[gp], pa = 1.0 - t, pb = t, xi = xa + h * t;
-      const double c = (1.0 - xi) * k->f0d + xi * k->f1d;
-      const double v = base + s->Wd[a] * pa + s->Wd[b] * pb + gs * c;
-      const double phin = en_b * pb;
-      /* Phi_B and C_B at the point */
-      const double phi[NM_NB] = {1.0 - phin, phin, 1.0 - phin + gs * (1.0 - xi), phin + gs * xi};
-      const double cc[NM_NB] = {0.0, 0.0, 1.0 - xi, xi};
-      i3 += w * v * v;
-      i4 += w * v * c;
-      i1a += w * v * pa;
-      i1b += w * v * pb;
-      i2a += w * c * pa;
-      i2b += w * c * pb;
-      for (int ii = 0; ii < nb; ii++) {
-        const int B = s->act[ii];
-        mba[B] += w * phi[B] * pa;
-        mbbv[B] += w * phi[B] * pb;
-        i1[B] += w * v * phi[B];
-        i2[B] += w * (c * phi[B] + v * cc[B]);
-        for (int jj = ii; jj < nb; jj++) mbb[B][s->act[jj]] += w * phi[B] * phi[s->act[jj]];
-      }
-    }
-    const double tension = ea * gs;
-    ekin += 0.5 * mul * i3;
-    estrain += 0.5 * ea * gs * gs * h * l;
-    aw += (last ? 0.5 * h : h) * s->W[b];
-    for (int ii = 0; ii < nb; ii++) {
-      const int B = s->act[ii];
-      if (a >= 1) s->mb[B][a] += mul * mba[B];
-      if (!last) s->mb[B][b] = mul * mbbv[B];
-    }
-    if (!forces) continue;
-    /* interior nodes: Phi = phi, C = 0, G = -+1/(h l), dDeltaW = -+1; the
-     * term -mu l G int v c is +- mu l i4 / (h l) */
-    const double g_hl = 1.0 / (h * l);
-    if (a >= 1) s->fi[a] -= mu * ld * i1a + mul * gd * i2a + mul * g_hl * i4 - tension;
-    if (!last) s->fi[b] -= mu * ld * i1b + mul * gd * i2b - mul * g_hl * i4 + tension;
-    for (int ii = 0; ii < nb; ii++) {
-      const int B = s->act[ii];
-      const double dw = last ? sign[B] : 0.0;
-      const double dl = B == NM_F0 ? 1.0 : (B == NM_F1 ? -1.0 : 0.0);
-      const double G = dw / (h * l) - dl * gs / l;
-      const double hb = mu * ld * i1[B] + mul * gd * i2[B] - 0.5 * mu * dl * i3 - mul * G * i4;
-      /* strain: N dDeltaW/dp, and through l: -(EA/2) g^2 h dl/dp */
-      fb[B] -= hb + tension * dw - 0.5 * ea * gs * gs * h * dl;
-    }
-  }
-  for (int ii = 0; ii < nb; ii++) {
-    const int B = s->act[ii];
-    s->fb[B] = fb[B];
-    for (int jj = ii; jj < nb; jj++) {
-      const int C = s->act[jj];
-      s->mbb[B][C] = s->mbb[C][B] = mul * mbb[B][C];
-    }
-  }
-  /* gravity: V_g = mu g l [z0 + up (X0 + l/2 + sum_j A_j W_j)] */
-  const double mg = mu * g, an = 0.5 * h;
-  const double zbar = s->z0 + s->up * (k->x0 + l + aw);
-  if (forces) {
-    for (size_t j = 1; j < ne; j++) s->fi[j] -= mg * s->up * l * h;
-    for (int i = 0; i < nb; i++) {
-      const int B = s->act[i];
-      double dv = 0.0;
-      switch (B) {
-      case NM_X0: dv = mg * s->up * l * (1.0 - an); break;
-      case NM_X1: dv = mg * s->up * l * an; break;
-      case NM_F0: dv = mg * zbar - mg * s->up * l * an; break;
-      default: dv = -mg * zbar + mg * s->up * l * an; break;
-      }
-      s->fb[B] -= dv;
-    }
-  }
-  if (en) {
-    en->kinetic += ekin;
-    en->strain += estrain;
-    en->gravity += mg * l * (s->z0 + s->up * (k->x0 + 0.5 * l + aw));
+/* Thomas for the symmetric tridiagonal system (d diagonal, o off-diagonal,
+ * n unknowns), in two parts: the factors (cp, ip: the eliminated
+ * off-diagonal and the inverse pivots, n values each), then solves for any
+ * right-hand side x, overwritten with the solution. A singular pivot gives
+ * inf or NaN, which the integrator's error test rejects. */
+void nm_thomas_factor(const double *d, const double *o, double *cp, double *ip, size_t n) {
+  if (n == 0) return;
+  ip[0] = 1.0 / d[0];
+  cp[0] = n > 1 ? o[0] * ip[0] : 0.0;
+  for (size_t j = 1; j < n; j++) {
+    ip[j] = 1.0 / (d[j] - o[j - 1] * cp[j - 1]);
+    cp[j] = j + 1 < n ? o[j] * ip[j] : 0.0;
   }
 }
 
-/* Thomas for the symmetric tridiagonal system (d diagonal, o off-diagonal,
- * n unknowns) with right-hand side x, overwritten with the solution; cp is
- * scratch (n values). */
-void nm_thomas(const double *d, const double *o, double *cp, size_t n, double *x) {
+void nm_thomas_solve(const double *o, const double *cp, const double *ip, size_t n, double *x) {
   if (n == 0) return;
-  double piv = d[0];
-  cp[0] = n > 1 ? o[0] / piv : 0.0;
-  x[0] /= piv;
-  for (size_t j = 1; j < n; j++) {
-    piv = d[j] - o[j - 1] * cp[j - 1];
-    cp[j] = j + 1 < n ? o[j] / piv : 0.0;
-    x[j] = (x[j] - o[j - 1] * x[j - 1]) / piv;
-  }
+  x[0] *= ip[0];
+  for (size_t j = 1; j < n; j++) x[j] = (x[j] - o[j - 1] * x[j - 1]) * ip[j];
   for (size_t j = n - 1; j-- > 0;) x[j] -= cp[j] * x[j + 1];
 }
 
 /* Thomas on the interior block (nodes 1..ne-1) for the right-hand side r
  * (overwritten with the solution). */
 void nm_span_solve(nm_span *s, double *r) {
-  nm_thomas(s->td + 1, s->to + 1, s->cp + 1, s->ne - 1, r + 1);
+  nm_thomas_factor(s->td + 1, s->to + 1, s->cp + 1, s->ip + 1, s->ne - 1);
+  nm_thomas_solve(s->to + 1, s->cp + 1, s->ip + 1, s->ne - 1, r + 1);
 }
 
-static double dot_interior(const nm_span *s, const double *a, const double *b) {
-  double d = 0.0;
-  for (size_t j = 1; j < s->ne; j++) d += a[j] * b[j];
-  return d;
+/* x = T1^-1 x on the interior nodes 1..ne-1 (T1's off-diagonal is h/6). */
+static void unit_mass_solve(const nm_span *s, double *x) {
+  const size_t n = s->ne - 1;
+  if (n == 0) return;
+  const double o = s->h / 6.0, *ip = s->tip + 1, *cp = s->tcp + 1;
+  double *v = x + 1;
+  v[0] *= ip[0];
+  for (size_t j = 1; j < n; j++) v[j] = (v[j] - o * v[j - 1]) * ip[j];
+  for (size_t j = n - 1; j-- > 0;) v[j] -= cp[j] * v[j + 1];
 }
-
 
 /* Adds span s's condensed border block and right-hand side (after
- * span_terms) to the coordinates' system S, r: x = T^-1 fi, y_B = T^-1 mb_B,
- * S += A' (mbb - mb' y) A, r += A' (fb - mb' x). */
+ * nm_span_terms) to the coordinates' system S, r: x = T^-1 fi,
+ * y_B = T^-1 mb_B, S += A' (mbb - mb' y) A, r += A' (fb - mb' x). With
+ * T = mu l T1 (factor_unit_mass), x and y are kept as mu l times these. */
 static void span_condense(nm_span *s, size_t nc, double *S, double *r) {
-  const size_t nn = s->ne + 1, n = s->ne - 1;
+  const size_t nn = s->ne + 1;
   const int nb = s->nb;
-  /* one Thomas factorisation for the right-hand side and the border columns */
-  double *rhs[1 + NM_NB];
-  rhs[0] = s->x;
+  const double inv = 1.0 / s->mul;
   memcpy(s->x, s->fi, nn * sizeof *s->x);
+  unit_mass_solve(s, s->x);
   for (int i = 0; i < nb; i++) {
-    rhs[1 + i] = s->y[s->act[i]];
-    memcpy(rhs[1 + i], s->mb[s->act[i]], nn * sizeof *s->x);
+    double *y = s->y[s->act[i]];
+    memcpy(y, s->mb[s->act[i]], nn * sizeof *y);
+    unit_mass_solve(s, y);
   }
-  if (n > 0) {
-    double *cp = s->cp + 1;
-    const double *d = s->td + 1, *o = s->to + 1;
-    double piv = d[0];
-    cp[0] = n > 1 ? o[0] / piv : 0.0;
-    for (int v = 0; v <= nb; v++) rhs[v][1] /= piv;
-    for (size_t j = 1; j < n; j++) {
-      piv = d[j] - o[j - 1] * cp[j - 1];
-      cp[j] = j + 1 < n ? o[j] / piv : 0.0;
-      const double ip = 1.0 / piv;
-      for (int v = 0; v <= nb; v++) rhs[v][j + 1] = (rhs[v][j + 1] - o[j - 1] * rhs[v][j]) * ip;
-    }
-    for (size_t j = n - 1; j-- > 0;)
-      for (int v = 0; v <= nb; v++) rhs[v][j + 1] -= cp[j] * rhs[v][j + 2];
-  }
-  for (int i = 0; i < s->nb; i++) {
+  /* the products mb_B . x and mb_B . y_C (C >= B: the block is symmetric) in
+   * one pass per column */
+  double sbc[NM_NB][NM_NB];
+  for (int i = 0; i < nb; i++) {
     const int B = s->act[i];
+    const double *mb = s->mb[B];
+    double dx = 0.0, dy[NM_NB] = {0};
+    for (size_t j = 1; j < s->ne; j++) dx += mb[j] * s->x[j];
+    for (int jj = i; jj < nb; jj++) {
+      const double *y = s->y[s->act[jj]];
+      for (size_t j = 1; j < s->ne; j++) dy[jj] += mb[j] * y[j];
+    }
+    const double rb = s->fb[B] - inv * dx;
     const nm_map *mB = &s->map[B];
-    const double rb = s->fb[B] - dot_interior(s, s->mb[B], s->x);
     for (int t = 0; t < mB->n; t++) r[mB->coord[t]] += mB->coef[t] * rb;
-    for (int j = 0; j < s->nb; j++) {
-      const int C = s->act[j];
-      const nm_map *mC = &s->map[C];
-      const double sbc = s->mbb[B][C] - dot_interior(s, s->mb[B], s->y[C]);
+    for (int jj = i; jj < nb; jj++)
+      sbc[i][jj] = sbc[jj][i] = s->mbb[B][s->act[jj]] - inv * dy[jj];
+  }
+  for (int i = 0; i < nb; i++) {
+    const nm_map *mB = &s->map[s->act[i]];
+    for (int j = 0; j < nb; j++) {
+      const nm_map *mC = &s->map[s->act[j]];
       for (int t = 0; t < mB->n; t++)
         for (int u = 0; u < mC->n; u++)
-          S[(size_t)mB->coord[t] * nc + (size_t)mC->coord[u]] += mB->coef[t] * mC->coef[u] * sbc;
+          S[(size_t)mB->coord[t] * nc + (size_t)mC->coord[u]] += mB->coef[t] * mC->coef[u] * sbc[i][j];
     }
   }
 }
 
 /* Interior accelerations of span s from the coordinates' accelerations:
- * a = x - sum_B y_B pdd_B. */
+ * a = (x - sum_B y_B pdd_B) / (mu l). */
 static void span_recover(const nm_span *s, const double *qdd_c, double *qdd) {
-  double pdd[NM_NB] = {0};
-  for (int i = 0; i < s->nb; i++) pdd[s->act[i]] = map_value(&s->map[s->act[i]], qdd_c);
-  for (size_t j = 1; j < s->ne; j++) {
-    double a = s->x[j];
-    for (int i = 0; i < s->nb; i++) a -= s->y[s->act[i]][j] * pdd[s->act[i]];
-    qdd[s->off + j - 1] = a;
+  const double inv = 1.0 / s->mul;
+  double *a = qdd + s->off - 1; /* interior node j at a[j] */
+  for (size_t j = 1; j < s->ne; j++) a[j] = s->x[j];
+  for (int i = 0; i < s->nb; i++) {
+    const int B = s->act[i];
+    const double p = map_value(&s->map[B], qdd_c), *y = s->y[B];
+    for (size_t j = 1; j < s->ne; j++) a[j] -= y[j] * p;
   }
+  for (size_t j = 1; j < s->ne; j++) a[j] *= inv;
 }
 
 /* The coordinates' own terms: masses, dampers, gravity, applied forces. */
@@ -408,10 +307,10 @@ int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, do
   }
   for (size_t k = 0; k < m->ns; k++) {
     nm_span *s = &m->span[k];
-    span_kin kin;
+    nm_kin kin;
     span_state(s, q, qd, &kin);
     if (!(kin.l > 0.0)) return -1;
-    span_terms(s, &kin, m->g, true, en);
+    nm_span_terms(s, &kin, m->g, true, en);
     if (m->modal)
       for (size_t j = 1; j < s->ne; j++) s->fi[j] += m->fz[k * s->ne + j - 1];
     span_condense(s, nc, S, r);
@@ -424,7 +323,7 @@ int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, do
 
 /* The span's energies alone, one pass over the elements: T = (mu l / 2)
  * int v^2 with v linear on an element (exact: h/3 (va^2 + va vb + vb^2)). */
-static void span_energy(const nm_span *s, const span_kin *k, double g, nm_energy *en) {
+static void span_energy(const nm_span *s, const nm_kin *k, double g, nm_energy *en) {
   const size_t ne = s->ne;
   const double h = s->h, l = k->l, base = k->x0d + k->f0d;
   double i3 = 0.0, s2 = 0.0, aw = 0.0;
@@ -448,7 +347,7 @@ void nm_energy_at(nm_mech *m, const double *q, const double *qd, nm_energy *en) 
   coord_terms(m, q, qd, NULL, S, r, en);
   for (size_t k = 0; k < m->ns; k++) {
     nm_span *s = &m->span[k];
-    span_kin kin;
+    nm_kin kin;
     span_state(s, q, qd, &kin);
     span_energy(s, &kin, m->g, en);
   }
@@ -486,31 +385,44 @@ void nm_deformation_force(const nm_mech *m, const double *fz, double *f) {
 void nm_mass_at(nm_mech *m, const double *q) {
   for (size_t k = 0; k < m->ns; k++) {
     nm_span *s = &m->span[k];
-    span_kin kin;
+    nm_kin kin;
     span_state(s, q, NULL, &kin);
-    span_terms(s, &kin, m->g, false, NULL);
+    nm_span_terms(s, &kin, m->g, false, NULL);
   }
+}
+
+/* y = T x on span s's interior nodes (xs, ys indexed 1..ne-1). */
+static void tridiag_apply(const nm_span *s, const double *xs, double *ys) {
+  const size_t n = s->ne - 1;
+  if (n == 0) return;
+  if (n == 1) {
+    ys[1] = s->td[1] * xs[1];
+    return;
+  }
+  ys[1] = s->td[1] * xs[1] + s->to[1] * xs[2];
+  for (size_t j = 2; j < n; j++) ys[j] = s->to[j - 1] * xs[j - 1] + s->td[j] * xs[j] + s->to[j] * xs[j + 1];
+  ys[n] = s->to[n - 1] * xs[n - 1] + s->td[n] * xs[n];
 }
 
 void nm_mass_apply(const nm_mech *m, const double *x, double *y) {
   for (size_t c = 0; c < m->nc; c++) y[c] = m->mass[c] * x[c];
   for (size_t k = 0; k < m->ns; k++) {
     const nm_span *s = &m->span[k];
-    const size_t o = s->off - 1; /* interior node j at q[o + j] */
+    const double *xs = x + s->off - 1; /* interior node j at xs[j] */
+    double *ys = y + s->off - 1;
+    const size_t ne = s->ne;
     double p[NM_NB] = {0};
     for (int i = 0; i < s->nb; i++) p[s->act[i]] = map_value(&s->map[s->act[i]], x);
-    for (size_t j = 1; j < s->ne; j++) {
-      double v = s->td[j] * x[o + j];
-      if (j > 1) v += s->to[j - 1] * x[o + j - 1];
-      if (j + 1 < s->ne) v += s->to[j] * x[o + j + 1];
-      for (int i = 0; i < s->nb; i++) v += s->mb[s->act[i]][j] * p[s->act[i]];
-      y[o + j] = v;
-    }
+    tridiag_apply(s, xs, ys);
     for (int i = 0; i < s->nb; i++) {
       const int B = s->act[i];
+      const double *mb = s->mb[B], pb = p[B];
       double v = 0.0;
-      for (int j = 0; j < s->nb; j++) v += s->mbb[B][s->act[j]] * p[s->act[j]];
-      for (size_t j = 1; j < s->ne; j++) v += s->mb[B][j] * x[o + j];
+      for (size_t j = 1; j < ne; j++) {
+        ys[j] += mb[j] * pb;
+        v += mb[j] * xs[j];
+      }
+      for (int jj = 0; jj < s->nb; jj++) v += s->mbb[B][s->act[jj]] * p[s->act[jj]];
       for (int t = 0; t < s->map[B].n; t++) y[s->map[B].coord[t]] += s->map[B].coef[t] * v;
     }
   }
@@ -522,9 +434,9 @@ void nm_force_at_rest(nm_mech *m, const double *q, const double *qf, double *f) 
   coord_terms(m, q, NULL, qf, S, f, NULL);
   for (size_t k = 0; k < m->ns; k++) {
     nm_span *s = &m->span[k];
-    span_kin kin;
+    nm_kin kin;
     span_state(s, q, NULL, &kin);
-    span_terms(s, &kin, m->g, true, NULL);
+    nm_span_terms(s, &kin, m->g, true, NULL);
     for (int i = 0; i < s->nb; i++) {
       const nm_map *mB = &s->map[s->act[i]];
       for (int t = 0; t < mB->n; t++) f[mB->coord[t]] += mB->coef[t] * s->fb[s->act[i]];
@@ -542,9 +454,9 @@ void nm_mass_matrix(nm_mech *m, const double *q, double *mass) {
   for (size_t i = 0; i < nc; i++) mass[i * nd + i] = S[i * nc + i];
   for (size_t k = 0; k < m->ns; k++) {
     nm_span *s = &m->span[k];
-    span_kin kin;
+    nm_kin kin;
     span_state(s, q, NULL, &kin);
-    span_terms(s, &kin, m->g, false, NULL);
+    nm_span_terms(s, &kin, m->g, false, NULL);
     for (size_t j = 1; j < s->ne; j++) {
       const size_t i = s->off + j - 1;
       mass[i * nd + i] = s->td[j];

@@ -54,7 +54,9 @@ typedef struct {
   size_t off;          /* index of its first interior node in q */
   double h;            /* 1 / ne */
   /* scratch, ne + 1 each (node 0..ne), and the border columns */
-  double *W, *Wd, *td, *to, *fi, *cp, *x;
+  double *W, *Wd, *td, *to, *fi, *cp, *ip, *x;
+  double *tcp, *tip;   /* Thomas factors of T1 = T / (mu l) (netmech.c) */
+  double mul;          /* mu l at the last nm_span_terms */
   double *mb[NM_NB];   /* M(interior, border dof) */
   double *y[NM_NB];    /* T^-1 mb */
   double fb[NM_NB];    /* border forces (local) */
@@ -162,11 +164,27 @@ const double *nm_newton_sheave_row(const nm_newton *nw);
 int nm_newton_solve(nm_newton *nw, double gamma, const double *rq, const double *rv,
                     double sheave_diag, double sheave_rhs, double *zv);
 
+/* A span's kinematic state: its border values and rates, the unstretched
+ * length and its rate. */
+typedef struct {
+  double x0, x1, f0, f1;     /* X0, X1, F0, F1 */
+  double x0d, x1d, f0d, f1d; /* their rates */
+  double l, ld;
+} nm_kin;
+
+/* Span s's mass blocks (td, to interior tridiagonal; mb border columns; mbb)
+ * and, when `forces`, its generalised forces -dV/dp - h (fi interior, fb
+ * border) at the state k, with W, Wd in the span's scratch (netmech_span.c).
+ * en (may be NULL) accumulates its energies. */
+void nm_span_terms(nm_span *s, const nm_kin *k, double g, bool forces, nm_energy *en);
+
 /* Helpers shared by the files of the model: Thomas on span s's interior
  * block (td, to; nodes 1..ne-1) for r in place (the Cholesky solve of the
  * border system is runner.h's trv_chol_solve). */
 void nm_span_solve(nm_span *s, double *r);
-/* Thomas for any symmetric tridiagonal system (d, o; n unknowns; x in place). */
-void nm_thomas(const double *d, const double *o, double *cp, size_t n, double *x);
+/* Thomas for any symmetric tridiagonal system (d, o; n unknowns): its
+ * factors (cp, ip; n values each), then a solve for x in place. */
+void nm_thomas_factor(const double *d, const double *o, double *cp, double *ip, size_t n);
+void nm_thomas_solve(const double *o, const double *cp, const double *ip, size_t n, double *x);
 
 #endif

@@ -8,7 +8,10 @@
  * tridiagonal), O(nodes). The caller adds the drive's coupling on the sheave
  * coordinate (a diagonal term and a right-hand side) and forms z_q. The mass
  * blocks are copied at set-up: the right-hand sides in between overwrite the
- * spans' scratch. */
+ * spans' scratch. CVODE solves many right-hand sides with one gamma between
+ * set-ups, so the factorisation (the spans' Thomas pivots, their condensed
+ * border blocks, the coordinates' LU) is kept and redone only when gamma or
+ * the drive's diagonal term changes: a solve is then two sweeps per span. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -19,7 +22,7 @@
 typedef struct {
   double *td, *to, *mb[NM_NB];   /* mass blocks at set-up */
   double *sd, *so, *sb[NM_NB];   /* the blocks of S for the current gamma */
-  double *rw, *cp, *x, *y[NM_NB];
+  double *rw, *cp, *ip, *x, *y[NM_NB]; /* cp, ip: S_ii's Thomas factors */
   double mbb[NM_NB][NM_NB], k;   /* k = EA / (l h) */
 } nw_span;
 
@@ -28,9 +31,14 @@ struct nm_newton {
   nw_span sp[LV_NETWORK_MAX_SPANS];
   double *sheave_int;            /* ndof: M e_sheave, the sheave's row of M */
   double *mem;
+  /* the factorisation, valid while `factored` and gamma, sheave_diag agree */
+  bool factored;
+  double gamma, sheave_diag;
+  double lu[NM_MAXC * NM_MAXC];
+  lapack_int piv[NM_MAXC];
 };
 
-#define NW_ARRAYS (7 + 3 * NM_NB)
+#define NW_ARRAYS (8 + 3 * NM_NB)
 
 nm_newton *nm_newton_create(const nm_mech *m) {
   nm_newton *nw = calloc(1, sizeof *nw);
@@ -45,8 +53,8 @@ nm_newton *nm_newton_create(const nm_mech *m) {
   double *p = nw->mem;
   for (size_t k = 0; k < m->ns; k++) {
     nw_span *s = &nw->sp[k];
-    double **arr[7] = {&s->td, &s->to, &s->sd, &s->so, &s->rw, &s->cp, &s->x};
-    for (int a = 0; a < 7; a++, p += nn) *arr[a] = p;
+    double **arr[8] = {&s->td, &s->to, &s->sd, &s->so, &s->rw, &s->cp, &s->ip, &s->x};
+    for (int a = 0; a < 8; a++, p += nn) *arr[a] = p;
     for (int b = 0; b < NM_NB; b++) {
       s->mb[b] = p; p += nn;
       s->sb[b] = p; p += nn;
@@ -65,6 +73,7 @@ void nm_newton_free(nm_newton *nw) {
 
 void nm_newton_setup(nm_newton *nw, nm_mech *m, const double *q) {
   nm_mass_at(m, q);
+  nw->factored = false;
   const size_t nn = m->span[0].ne + 1;
   for (size_t k = 0; k < m->ns; k++) {
     const nm_span *s = &m->span[k];
@@ -94,60 +103,31 @@ static double mapv(const nm_map *mp, const double *q) {
   return s;
 }
 
-/* Span k's part of S and of the right-hand side M r_v - gamma K r_q, condensed
- * onto the coordinates (A, b). */
-static void span_system(nm_newton *nw, size_t k, double gamma, const double *rq,
-                        const double *rv, double *A, double *b) {
+/* Span k's part of S for gamma: its interior blocks factored (Thomas), the
+ * border columns y_B = S_ii^-1 sb_B, and the condensed border block added to
+ * the coordinates' matrix A. */
+static void span_factor(nm_newton *nw, size_t k, double gamma, double *A) {
   const nm_mech *m = nw->m;
   const nm_span *s = &m->span[k];
   nw_span *w = &nw->sp[k];
-  const size_t ne = s->ne, nc = m->nc, o = s->off - 1;
+  const size_t ne = s->ne, nc = m->nc;
   const double g2 = gamma * gamma, kk = w->k;
   const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0}; /* dW_n / dp_B */
-  double pq[NM_NB] = {0}, pv[NM_NB] = {0}, fb[NM_NB] = {0};
-  for (int i = 0; i < s->nb; i++) {
-    pq[s->act[i]] = mapv(&s->map[s->act[i]], rq);
-    pv[s->act[i]] = mapv(&s->map[s->act[i]], rv);
-  }
-  double wn_q = 0.0;
-  for (int B = 0; B < NM_NB; B++) wn_q += sign[B] * pq[B];
-  /* interior rows: S blocks and the right-hand side */
   for (size_t j = 1; j < ne; j++) {
     w->sd[j] = w->td[j] + 2.0 * g2 * kk;
     w->so[j] = w->to[j] - g2 * kk; /* (j, j+1); the last is unused */
-    double mv = w->td[j] * rv[o + j];
-    if (j > 1) mv += w->to[j - 1] * rv[o + j - 1];
-    if (j + 1 < ne) mv += w->to[j] * rv[o + j + 1];
-    for (int i = 0; i < s->nb; i++) mv += w->mb[s->act[i]][j] * pv[s->act[i]];
-    const double wl = j > 1 ? rq[o + j - 1] : 0.0, wr = j + 1 < ne ? rq[o + j + 1] : wn_q;
-    w->rw[j] = mv - gamma * kk * (2.0 * rq[o + j] - wl - wr);
   }
-  /* border: M part, and K through W_n (the last element: k (W_n - W_{ne-1})) */
-  const double wlast = ne > 1 ? rq[o + ne - 1] : 0.0;
+  nm_thomas_factor(w->sd + 1, w->so + 1, w->cp + 1, w->ip + 1, ne - 1);
   for (int i = 0; i < s->nb; i++) {
     const int B = s->act[i];
-    double mv = 0.0;
-    for (int j = 0; j < s->nb; j++) mv += w->mbb[B][s->act[j]] * pv[s->act[j]];
-    for (size_t j = 1; j < ne; j++) {
-      mv += w->mb[B][j] * rv[o + j];
+    for (size_t j = 1; j < ne; j++)
       w->sb[B][j] = w->mb[B][j] + (j + 1 == ne ? -g2 * kk * sign[B] : 0.0);
-    }
-    fb[B] = mv - gamma * kk * sign[B] * (wn_q - wlast);
-  }
-  /* condense: x = S_ii^-1 rw, y_B = S_ii^-1 sb_B */
-  memcpy(w->x, w->rw, (ne + 1) * sizeof *w->x);
-  nm_thomas(w->sd + 1, w->so + 1, w->cp + 1, ne - 1, w->x + 1);
-  for (int i = 0; i < s->nb; i++) {
-    const int B = s->act[i];
     memcpy(w->y[B], w->sb[B], (ne + 1) * sizeof *w->y[B]);
-    nm_thomas(w->sd + 1, w->so + 1, w->cp + 1, ne - 1, w->y[B] + 1);
+    nm_thomas_solve(w->so + 1, w->cp + 1, w->ip + 1, ne - 1, w->y[B] + 1);
   }
   for (int i = 0; i < s->nb; i++) {
     const int B = s->act[i];
     const nm_map *mB = &s->map[B];
-    double rb = fb[B];
-    for (size_t j = 1; j < ne; j++) rb -= w->sb[B][j] * w->x[j];
-    for (int t = 0; t < mB->n; t++) b[mB->coord[t]] += mB->coef[t] * rb;
     for (int jj = 0; jj < s->nb; jj++) {
       const int C = s->act[jj];
       const nm_map *mC = &s->map[C];
@@ -160,20 +140,83 @@ static void span_system(nm_newton *nw, size_t k, double gamma, const double *rq,
   }
 }
 
+/* Span k's part of the right-hand side M r_v - gamma K r_q, condensed onto
+ * the coordinates (b) with the factors of span_factor. */
+static void span_rhs(nm_newton *nw, size_t k, double gamma, const double *rq, const double *rv,
+                     double *b) {
+  const nm_mech *m = nw->m;
+  const nm_span *s = &m->span[k];
+  nw_span *w = &nw->sp[k];
+  const size_t ne = s->ne, o = s->off - 1;
+  const double kk = w->k;
+  const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0}; /* dW_n / dp_B */
+  double pq[NM_NB] = {0}, pv[NM_NB] = {0};
+  for (int i = 0; i < s->nb; i++) {
+    pq[s->act[i]] = mapv(&s->map[s->act[i]], rq);
+    pv[s->act[i]] = mapv(&s->map[s->act[i]], rv);
+  }
+  double wn_q = 0.0;
+  for (int B = 0; B < NM_NB; B++) wn_q += sign[B] * pq[B];
+  /* interior rows */
+  const double *v = rv + o, *u = rq + o, gk = gamma * kk;
+  double *x = w->x;
+  for (size_t j = 1; j < ne; j++) {
+    double mv = w->td[j] * v[j];
+    if (j > 1) mv += w->to[j - 1] * v[j - 1];
+    if (j + 1 < ne) mv += w->to[j] * v[j + 1];
+    const double wl = j > 1 ? u[j - 1] : 0.0, wr = j + 1 < ne ? u[j + 1] : wn_q;
+    x[j] = mv - gk * (2.0 * u[j] - wl - wr);
+  }
+  for (int i = 0; i < s->nb; i++) {
+    const double *mb = w->mb[s->act[i]], p = pv[s->act[i]];
+    for (size_t j = 1; j < ne; j++) x[j] += mb[j] * p;
+  }
+  nm_thomas_solve(w->so + 1, w->cp + 1, w->ip + 1, ne - 1, w->x + 1);
+  /* border: M part, and K through W_n (the last element: k (W_n - W_{ne-1})) */
+  const double wlast = ne > 1 ? rq[o + ne - 1] : 0.0;
+  for (int i = 0; i < s->nb; i++) {
+    const int B = s->act[i];
+    const nm_map *mB = &s->map[B];
+    double mv = 0.0;
+    for (int j = 0; j < s->nb; j++) mv += w->mbb[B][s->act[j]] * pv[s->act[j]];
+    for (size_t j = 1; j < ne; j++) mv += w->mb[B][j] * rv[o + j] - w->sb[B][j] * w->x[j];
+    const double rb = mv - gamma * kk * sign[B] * (wn_q - wlast);
+    for (int t = 0; t < mB->n; t++) b[mB->coord[t]] += mB->coef[t] * rb;
+  }
+}
+
+/* The coordinates' matrix for gamma and its LU. */
+static int factor(nm_newton *nw, double gamma, double sheave_diag) {
+  const nm_mech *m = nw->m;
+  const size_t nc = m->nc;
+  memset(nw->lu, 0, sizeof nw->lu);
+  for (size_t c = 0; c < nc; c++) nw->lu[c * nc + c] = m->mass[c] + gamma * m->damper[c];
+  nw->lu[(size_t)m->sheave * nc + (size_t)m->sheave] += sheave_diag;
+  for (size_t k = 0; k < m->ns; k++) span_factor(nw, k, gamma, nw->lu);
+  nw->factored = false;
+  /* column-major on the row-major array: the LU of A' (LAPACKE's row-major
+   * interface would copy and transpose at every call), solved with 'T' */
+  if (LAPACKE_dgetrf(LAPACK_COL_MAJOR, (lapack_int)nc, (lapack_int)nc, nw->lu, (lapack_int)nc,
+                     nw->piv) != 0)
+    return -1;
+  nw->factored = true;
+  nw->gamma = gamma;
+  nw->sheave_diag = sheave_diag;
+  return 0;
+}
+
 int nm_newton_solve(nm_newton *nw, double gamma, const double *rq, const double *rv,
                     double sheave_diag, double sheave_rhs, double *zv) {
   const nm_mech *m = nw->m;
   const size_t nc = m->nc;
-  double A[NM_MAXC * NM_MAXC] = {0}, b[NM_MAXC];
-  lapack_int piv[NM_MAXC];
-  for (size_t c = 0; c < nc; c++) {
-    A[c * nc + c] = m->mass[c] + gamma * m->damper[c];
-    b[c] = m->mass[c] * rv[c];
-  }
-  A[(size_t)m->sheave * nc + (size_t)m->sheave] += sheave_diag;
+  if (!nw->factored || gamma != nw->gamma || sheave_diag != nw->sheave_diag)
+    if (factor(nw, gamma, sheave_diag) != 0) return -1;
+  double b[NM_MAXC];
+  for (size_t c = 0; c < nc; c++) b[c] = m->mass[c] * rv[c];
   b[m->sheave] += sheave_rhs;
-  for (size_t k = 0; k < m->ns; k++) span_system(nw, k, gamma, rq, rv, A, b);
-  if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)nc, 1, A, (lapack_int)nc, piv, b, 1) != 0)
+  for (size_t k = 0; k < m->ns; k++) span_rhs(nw, k, gamma, rq, rv, b);
+  if (LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'T', (lapack_int)nc, 1, nw->lu, (lapack_int)nc, nw->piv, b,
+                     (lapack_int)nc) != 0)
     return -1;
   memcpy(zv, b, nc * sizeof *zv);
   for (size_t k = 0; k < m->ns; k++) {
@@ -181,10 +224,11 @@ int nm_newton_solve(nm_newton *nw, double gamma, const double *rq, const double 
     const nw_span *w = &nw->sp[k];
     double pz[NM_NB] = {0};
     for (int i = 0; i < s->nb; i++) pz[s->act[i]] = mapv(&s->map[s->act[i]], b);
-    for (size_t j = 1; j < s->ne; j++) {
-      double v = w->x[j];
-      for (int i = 0; i < s->nb; i++) v -= w->y[s->act[i]][j] * pz[s->act[i]];
-      zv[s->off + j - 1] = v;
+    double *z = zv + s->off - 1; /* interior node j at z[j] */
+    for (size_t j = 1; j < s->ne; j++) z[j] = w->x[j];
+    for (int i = 0; i < s->nb; i++) {
+      const double *y = w->y[s->act[i]], p = pz[s->act[i]];
+      for (size_t j = 1; j < s->ne; j++) z[j] -= y[j] * p;
     }
   }
   return 0;
