@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "liftvib/api.h"
 #include "liftvib/json.h"
 #include "modal_cli.h"
 
@@ -51,39 +52,7 @@ static int print_json(const lv_installation *inst, const lv_position *pos, const
                       const lv_modes *m) {
   lv_json j;
   lv_json_init(&j, stdout, 2);
-  lv_json_begin_object(&j);
-  lv_json_kv_string(&j, "roping", inst->roping == LV_ROPING_1TO1 ? "1:1" : "2:1");
-  lv_json_kv_string(&j, "model", lv_modal_model_name(m->model));
-  if (m->model != LV_MODAL_DPM) lv_json_kv_int(&j, "elements_per_span", m->elements);
-  lv_json_kv_number(&j, "car_rope", pos->car_rope);
-  lv_json_kv_number(&j, "counterweight_rope", pos->counterweight_rope);
-  lv_json_key(&j, "modes");
-  lv_json_begin_array(&j);
-  for (size_t i = 0; i < m->n_modes; i++) {
-    lv_json_begin_object(&j);
-    lv_json_kv_int(&j, "index", (long long)(i + 1));
-    lv_json_kv_number(&j, "frequency_hz", m->frequency_hz[i]);
-    lv_json_kv_bool(&j, "rigid_body", i < m->n_rigid);
-    lv_json_kv_number(&j, "modal_mass_kg", m->modal_mass[i]);
-    lv_json_key(&j, "shape");
-    lv_json_begin_object(&j);
-    for (size_t k = 0; k < net->n_coords; k++)
-      lv_json_kv_number(&j, net->coords[k].name, m->coord_shape[i * net->n_coords + k]);
-    lv_json_end_object(&j);
-    lv_json_end_object(&j);
-  }
-  lv_json_end_array(&j);
-  lv_json_key(&j, "coordinates");
-  lv_json_begin_array(&j);
-  for (size_t k = 0; k < net->n_coords; k++) {
-    lv_json_begin_object(&j);
-    lv_json_kv_string(&j, "name", net->coords[k].name);
-    lv_json_kv_string(&j, "kind", net->coords[k].kind == LV_COORD_ROTATION ? "rotation" : "translation");
-    lv_json_kv_string(&j, "unit", net->coords[k].kind == LV_COORD_ROTATION ? "rad" : "m");
-    lv_json_end_object(&j);
-  }
-  lv_json_end_array(&j);
-  lv_json_end_object(&j);
+  lv_api_modes_json(&j, inst, pos, net, m);
   lv_error err;
   lv_status st = lv_json_finish(&j, &err);
   return cli_report("modes", st, &err);

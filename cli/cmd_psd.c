@@ -4,7 +4,6 @@
  * several series (every column of every file), by Welch or by Burg's AR
  * method, on one common frequency grid and overlaid in one plot.
  * CSV columns: one series f, psd, psd_db; several f, psd_<label>, psd_db_<label>. */
-#include <float.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -66,106 +65,12 @@ typedef struct {
   const char *window;
 } psd_settings;
 
-/* PSD of one series on the grid the settings give; f and psd are allocated. */
-static lv_status one_psd(const double *x_in, size_t n_in, double fs_in, const psd_settings *ps,
-                         size_t segment, double **f_out, double **psd_out, size_t *nf_out,
-                         FILE *info, const char *label, lv_error *err) {
-  const double *x = x_in;
-  size_t n = n_in;
-  double fs = fs_in, *xd = NULL;
-  int q = 1;
-  lv_status st = LV_OK;
-  if (ps->fmax > 0.0) {
-    q = lv_signal_decimation_factor(fs_in, ps->fmax);
-    if (q > 1) {
-      st = lv_signal_decimate(x_in, n_in, q, &xd, &n, err);
-      x = xd;
-      fs = fs_in / q;
-    }
-  }
-  double *f = NULL, *psd = NULL;
-  size_t nf = 0;
-  if (st == LV_OK && ps->burg) {
-    if ((size_t)ps->order >= n) {
-      st = lv_error_set(err, LV_ERR_INPUT, "--order %ld must be below the %zu samples analysed",
-                        ps->order, n);
-    } else {
-      size_t grid = ps->nfft ? (size_t)ps->nfft : 4096;
-      if (grid < (size_t)ps->order + 1) grid = (size_t)ps->order + 1;
-      nf = grid / 2 + 1;
-      char what[64];
-      snprintf(what, sizeof what, "burg (nfft %zu)", grid);
-      /* the plan's FFT input and output, and f and psd */
-      st = lv_mem_check(8.0 * (double)grid + 32.0 * (double)nf + 16.0 * (double)n, cli_max_memory,
-                        what, err);
-    }
-    if (st == LV_OK && ps->burg && (size_t)ps->order < n) {
-      size_t grid = ps->nfft ? (size_t)ps->nfft : 4096;
-      if (grid < (size_t)ps->order + 1) grid = (size_t)ps->order + 1;
-      double *a_ = malloc(((size_t)ps->order + 1) * sizeof *a_), *xc = malloc(n * sizeof *xc), v;
-      f = malloc(nf * sizeof *f);
-      psd = malloc(nf * sizeof *psd);
-      lv_signal_arpsd_plan *plan = NULL;
-      if (!a_ || !xc || !f || !psd) st = lv_error_set(err, LV_ERR_NOMEM, "out of memory");
-      if (st == LV_OK) {
-        memcpy(xc, x, n * sizeof *xc);
-        lv_signal_detrend_apply(LV_SIGNAL_DETREND_MEAN, xc, n);
-        st = lv_signal_burg(xc, n, (int)ps->order, a_, &v, NULL, NULL, err);
-      }
-      if (st == LV_OK) st = lv_signal_arpsd_plan_create(grid, (int)ps->order, &plan, err);
-      if (st == LV_OK) st = lv_signal_arpsd_execute(plan, a_, (int)ps->order, v, fs, nf, psd, err);
-      for (size_t j = 0; f && j < nf; j++) f[j] = (double)j * fs / (double)grid;
-      lv_signal_arpsd_plan_free(plan);
-      free(a_);
-      free(xc);
-      if (st == LV_OK)
-        fprintf(info, "psd %s: Burg AR(%ld) of %zu samples at %g Hz (decimation %d), %zu bins of %g Hz\n",
-                label, ps->order, n, fs, q, nf, fs / (double)grid);
-    }
-  } else if (st == LV_OK) {
-    lv_signal_welch_opts o;
-    lv_signal_welch_opts_default(&o);
-    o.segment = segment;
-    o.overlap = ps->overlap;
-    o.window = ps->win;
-    o.nfft = ps->nfft ? (size_t)ps->nfft : 0;
-    o.max_bytes = cli_max_memory;
-    st = lv_signal_welch(x, n, fs, &o, &f, &psd, &nf, err);
-    if (st == LV_OK)
-      fprintf(info,
-              "psd %s: Welch, %zu samples at %g Hz (decimation %d), segment %zu, overlap %g, "
-              "window %s, %zu bins of %g Hz\n",
-              label, n, fs, q, o.segment, ps->overlap, ps->window, nf,
-              fs / (double)(o.nfft ? o.nfft : o.segment));
-  }
-  if (st == LV_OK && ps->fmax > 0.0)
-    while (nf > 1 && f[nf - 1] > ps->fmax * (1.0 + 1e-12)) nf--;
-  /* A constant series has a PSD of exactly zero, which has no dB value: say why. */
-  int nonzero = 0;
-  for (size_t j = 0; st == LV_OK && j < nf && !nonzero; j++) nonzero = psd[j] != 0.0;
-  if (st == LV_OK && !nonzero)
-    st = lv_error_set(err, LV_ERR_INPUT,
-                      "%s is constant (after removing its mean): its PSD is zero everywhere",
-                      label);
-  free(xd);
-  if (st != LV_OK) {
-    free(f);
-    free(psd);
-    return st;
-  }
-  *f_out = f;
-  *psd_out = psd;
-  *nf_out = nf;
-  return LV_OK;
-}
-
 #define PSD_MAX_SERIES 32
 
 typedef struct {
   signal_cli_input in;
   char label[192];
-  double *f, *psd, *db;
-  size_t nf;
+  lv_signal_psd p;
 } psd_series;
 
 /* Splits --column into names (modifies the copy in buf). */
@@ -187,7 +92,7 @@ typedef struct {
 
 static void series_columns(psd_series *sr, size_t ns, psd_columns *pc) {
   pc->names[0] = "f";
-  pc->cols[0] = sr[0].f;
+  pc->cols[0] = sr[0].p.f;
   pc->units[0] = "Hz";
   for (size_t i = 0; i < ns; i++) {
     if (ns == 1) {
@@ -201,8 +106,8 @@ static void series_columns(psd_series *sr, size_t ns, psd_columns *pc) {
     lv_io_psd_unit(lv_io_column_unit(col ? col + 1 : sr[i].label), pc->ubuf[i], sizeof pc->ubuf[i]);
     pc->names[1 + 2 * i] = pc->buf[2 * i];
     pc->names[2 + 2 * i] = pc->buf[2 * i + 1];
-    pc->cols[1 + 2 * i] = sr[i].psd;
-    pc->cols[2 + 2 * i] = sr[i].db;
+    pc->cols[1 + 2 * i] = sr[i].p.psd;
+    pc->cols[2 + 2 * i] = sr[i].p.db;
     pc->units[1 + 2 * i] = pc->ubuf[i];
     pc->units[2 + 2 * i] = "dB";
   }
@@ -231,7 +136,8 @@ static lv_status plot_series(const char *path, psd_series *sr, size_t ns, const 
   }
   lv_panel *p = lv_figure_panel(fig, 0);
   lv_panel_set_labels(p, "frequency (Hz)", ylab, title);
-  for (size_t i = 0; i < ns; i++) lv_panel_plot(p, sr[i].f, sr[i].db, sr[i].nf, ns > 1 ? sr[i].label : NULL);
+  for (size_t i = 0; i < ns; i++)
+    lv_panel_plot(p, sr[i].p.f, sr[i].p.db, sr[i].p.nf, ns > 1 ? sr[i].label : NULL);
   lv_status st = lv_figure_save_png(fig, path, err);
   lv_figure_free(fig);
   return st;
@@ -347,44 +253,46 @@ int cmd_psd(int argc, char **argv) {
      * so that they share the frequency grid. */
     size_t nmin = (size_t)-1;
     for (size_t i = 0; i < ns; i++) nmin = sr[i].in.n < nmin ? sr[i].in.n : nmin;
-    int q = ps.fmax > 0.0 ? lv_signal_decimation_factor(sr[0].in.fs, ps.fmax) : 1;
-    size_t nd = q > 1 ? nmin / (size_t)q : nmin;
     size_t segment = (size_t)ps.segment;
-    if (!segment && nd < 8) /* a 2-sample Hann window is all zero: say what is short */
-      st = lv_error_set(&err, LV_ERR_INPUT,
-                        "%zu samples%s are too few for a spectrum (at least 8)", nd,
-                        q > 1 ? " after decimation" : "");
-    if (!segment) {
-      size_t s2 = 2;
-      while (s2 * 2 <= nd / 4 && s2 * 2 <= 65536) s2 *= 2;
-      segment = nd / 4 >= 2 ? s2 : nd;
-    }
+    if (!segment) st = lv_signal_psd_segment(nmin, sr[0].in.fs, ps.fmax, &segment, &err);
+    lv_signal_psd_opts po;
+    lv_signal_psd_opts_default(&po);
+    po.burg = ps.burg;
+    po.order = (int)ps.order;
+    po.overlap = ps.overlap;
+    po.window = ps.win;
+    po.nfft = (size_t)ps.nfft;
+    po.fmax = ps.fmax;
+    po.max_bytes = cli_max_memory;
     for (size_t i = 0; st == LV_OK && i < ns; i++) {
-      st = one_psd(sr[i].in.x, sr[i].in.n, sr[i].in.fs, &ps, segment, &sr[i].f, &sr[i].psd,
-                   &sr[i].nf, info, sr[i].label, &err);
-      if (st == LV_OK && sr[i].nf != sr[0].nf)
+      const lv_signal_psd *p = &sr[i].p;
+      st = lv_signal_psd_compute(sr[i].in.x, sr[i].in.n, sr[i].in.fs, &po, segment, sr[i].label,
+                                 &sr[i].p, &err);
+      if (st == LV_OK && ps.burg)
+        fprintf(info, "psd %s: Burg AR(%ld) of %zu samples at %g Hz (decimation %d), %zu bins of %g Hz\n",
+                sr[i].label, ps.order, p->n, p->fs, p->decimation, p->bins, p->resolution);
+      else if (st == LV_OK)
+        fprintf(info,
+                "psd %s: Welch, %zu samples at %g Hz (decimation %d), segment %zu, overlap %g, "
+                "window %s, %zu bins of %g Hz\n",
+                sr[i].label, p->n, p->fs, p->decimation, p->segment, ps.overlap, ps.window, p->bins,
+                p->resolution);
+      if (st == LV_OK && p->nf != sr[0].p.nf)
         st = lv_error_set(&err, LV_ERR_INPUT, "%s: %zu frequency bins, %s has %zu", sr[i].label,
-                          sr[i].nf, sr[0].label, sr[0].nf);
-      if (st == LV_OK) {
-        sr[i].db = malloc(sr[i].nf * sizeof *sr[i].db);
-        if (!sr[i].db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
-        for (size_t j = 0; sr[i].db && j < sr[i].nf; j++) sr[i].db[j] = lv_signal_db(fmax(sr[i].psd[j], DBL_MIN)); /* 0: -3077 dB, not -inf */
-      }
+                          p->nf, sr[0].label, sr[0].p.nf);
     }
     psd_columns pc;
     if (st == LV_OK) series_columns(sr, ns, &pc);
-    if (st == LV_OK && csv) st = lv_csv_write(csv, pc.names, pc.cols, pc.n, sr[0].nf, &err);
+    if (st == LV_OK && csv) st = lv_csv_write(csv, pc.names, pc.cols, pc.n, sr[0].p.nf, &err);
     if (st == LV_OK && cli_exchange_wanted(&xch))
-      rc = cli_exchange_write(CMD, &xch, pc.names, pc.cols, pc.units, pc.n, sr[0].nf, LV_UFF_PSD,
+      rc = cli_exchange_write(CMD, &xch, pc.names, pc.cols, pc.units, pc.n, sr[0].p.nf, LV_UFF_PSD,
                               NULL);
     if (st == LV_OK && plot) st = plot_series(plot, sr, ns, ps.burg ? "Burg" : "Welch", &err);
     if (st == LV_ERR_INPUT) rc = (cli_report(CMD, st, &err), CLI_BAD_INPUT);
     else if (st != LV_OK) rc = (cli_report(CMD, st, &err), CLI_FAIL);
   }
   for (size_t i = 0; i < ns; i++) {
-    free(sr[i].f);
-    free(sr[i].psd);
-    free(sr[i].db);
+    lv_signal_psd_free(&sr[i].p);
     signal_cli_input_free(&sr[i].in);
   }
   free(sr);

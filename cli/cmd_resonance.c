@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "liftvib/api.h"
 #include "liftvib/json.h"
 
 static const char *HELP =
@@ -30,29 +31,11 @@ static const char *HELP =
     "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
 
 static int print_json(const lv_installation *inst, const lv_resonance_map *m, long closest) {
-  lv_resonance_closest *c = NULL;
-  size_t n = m->freq.n_orders * (size_t)closest;
-  lv_error err;
-  if (closest > 0) { /* the whole travel, then the constant-speed stage */
-    c = calloc(2 * n + 1, sizeof *c);
-    if (!c) return cli_report("resonance", lv_error_set(&err, LV_ERR_NOMEM, "out of memory"), &err);
-    lv_status st = lv_resonance_closest_compute(inst, m, (size_t)closest, false, c, &err);
-    if (st == LV_OK) st = lv_resonance_closest_compute(inst, m, (size_t)closest, true, c + n, &err);
-    if (st != LV_OK) {
-      free(c);
-      return cli_report("resonance", st, &err);
-    }
-  }
   lv_json j;
+  lv_error err;
   lv_json_init(&j, stdout, 2);
-  lv_json_begin_object(&j);
-  lv_resonance_map_json(&j, m);
-  if (c) {
-    lv_resonance_closest_json(&j, c, m->freq.n_orders, (size_t)closest, "");
-    lv_resonance_closest_json(&j, c + n, m->freq.n_orders, (size_t)closest, "_cruise");
-  }
-  lv_json_end_object(&j);
-  free(c);
+  lv_status st = lv_api_resonance_json(&j, inst, m, (size_t)closest, &err);
+  if (st != LV_OK) return cli_report("resonance", st, &err);
   return cli_report("resonance", lv_json_finish(&j, &err), &err);
 }
 

@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "liftvib/api.h"
 #include "liftvib/csv.h"
 #include "liftvib/json.h"
 #include "liftvib/plot.h"
@@ -53,40 +54,7 @@ static void write_json(FILE *fp, const lv_ride_result *r, const lv_ride_options 
                        const char *column, int resampled, lv_error *err_out, lv_status *st) {
   lv_json j;
   lv_json_init(&j, fp, 2);
-  lv_json_begin_object(&j);
-  lv_ride_result_json(&j, r);
-  lv_json_key(&j, "settings");
-  lv_json_begin_object(&j);
-  lv_json_kv_string(&j, "file", file);
-  lv_json_kv_string(&j, "column", column);
-  lv_json_kv_string(&j, "axis", lv_ride_axis_name(o->axis));
-  lv_json_kv_string(&j, "weighting", lv_weighting_name(r->weighting));
-  lv_json_kv_string(&j, "units", o->units_g ? "g" : "m/s2");
-  lv_json_kv_number(&j, "sampling_rate_hz", r->fs);
-  lv_json_kv_bool(&j, "resampled", resampled);
-  lv_json_kv_bool(&j, "offset_removed", o->remove_offset);
-  lv_json_kv_number(&j, "offset", r->offset);
-  lv_json_kv_number(&j, "offset_vibration", r->offset_vibration);
-  lv_json_kv_number(&j, "lowpass_hz", o->lowpass_hz);
-  lv_json_kv_int(&j, "lowpass_poles_per_pass", o->lowpass_poles);
-  lv_json_kv_number(&j, "lowpass_design_hz", r->lowpass_design_hz);
-  lv_json_kv_string(&j, "lowpass", "Butterworth, forward-backward (zero phase), -3 dB at lowpass_hz");
-  lv_json_kv_string(&j, "jerk", "central difference of the low-passed acceleration");
-  lv_json_kv_string(&j, "speed", "trapezoidal integral of the low-passed acceleration from start, "
-                                 "linear drift correction to zero at stop");
-  lv_json_kv_number(&j, "speed_drift_corrected", r->speed_drift);
-  lv_json_kv_number(&j, "motion_fraction", o->motion_fraction);
-  lv_json_kv_number(&j, "constant_fraction", o->constant_fraction);
-  lv_json_kv_number(&j, "hysteresis", o->hysteresis);
-  lv_json_kv_number(&j, "percentile", o->percentile);
-  lv_json_kv_string(&j, "pk_pk", "half-period: consecutive extremes between zero crossings");
-  lv_json_end_object(&j);
-  lv_json_key(&j, "warnings");
-  lv_json_begin_array(&j);
-  for (int i = 0; i < input_warnings->n; i++) lv_json_string(&j, input_warnings->msg[i]);
-  for (int i = 0; i < r->warnings.n; i++) lv_json_string(&j, r->warnings.msg[i]);
-  lv_json_end_array(&j);
-  lv_json_end_object(&j);
+  lv_api_ride_json(&j, r, o, input_warnings, file, column, resampled);
   *st = lv_json_finish(&j, err_out);
 }
 

@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "liftvib/limits.h"
 #include "commands.h"
+#include "liftvib/api.h"
 #include "exchange_cli.h"
 #include "liftvib/io.h"
 #include "liftvib/json.h"
@@ -84,13 +85,6 @@ static void print_text(const lv_travel_result *r) {
          s->energy_residual, s->energy_residual_rel);
   printf("solver: %ld steps, %ld RHS, %ld Jacobians, %zu states\n", s->steps, s->rhs_evals,
          s->jac_evals, s->n_states);
-}
-
-/* ISO 18738-1 values of the simulated car acceleration; NULL when the run
- * holds no whole travel. */
-static lv_ride_result *evaluate_ride(const lv_travel_result *r, lv_ride_result *ride,
-                                     lv_error *err) {
-  return lv_travel_ride(r, ride, err) == LV_OK ? ride : NULL;
 }
 
 /* The summary object (--json, and the summary field of --mat). */
@@ -320,14 +314,9 @@ int cmd_simulate(int argc, char **argv) {
   lv_error ride_err = {0};
   /* A run cut short by --duration holds no whole travel: no ride values then, and no
    * warning either (the JSON says why). */
-  lv_ride_result *ride = NULL;
-  if (opt.t_end > 0.0 && opt.t_end < res.profile.total_time) {
-    lv_error_set(&ride_err, LV_ERR_INPUT, "the run stops at %g s, before the travel ends (--duration)",
-                 opt.t_end);
-  } else {
-    ride = evaluate_ride(&res, &ride_store, &ride_err);
-    if (!ride) cli_warn("simulate", "no ride-quality values: %s", ride_err.message);
-  }
+  int evaluated = 0;
+  lv_ride_result *ride = lv_api_simulate_ride(&res, &opt, &ride_store, &ride_err, &evaluated);
+  if (!ride && evaluated) cli_warn("simulate", "no ride-quality values: %s", ride_err.message);
   if (rc == CLI_OK && json) rc = write_json(&res, ride, &ride_err, json);
   if (rc == CLI_OK && cli_exchange_wanted(&xch)) rc = write_exchange(&res, ride, &ride_err, &xch);
   if (rc == CLI_OK && plot) {

@@ -3,7 +3,6 @@
  * [--plot OUT.png] [--installation FILE]: time-frequency PSD of one column.
  * Defaults are the reference thesis's: Burg, blocks of 200 samples, 90 %
  * overlap, AR order 150. CSV in long form: t, f, psd, psd_db. */
-#include <float.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -11,6 +10,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "liftvib/api.h"
 #include "liftvib/csv.h"
 #include "liftvib/plots.h"
 #include "liftvib/resonance.h"
@@ -192,7 +192,6 @@ int cmd_spectrogram(int argc, char **argv) {
   o.max_bytes = cli_max_memory;
   lv_signal_spectrogram s;
   lv_status st = lv_signal_spectrogram_compute(in.x, in.n, in.fs, &o, &s, &err);
-  double *tt = NULL, *ff = NULL, *db = NULL;
   if (st == LV_OK) {
     for (size_t i = 0; i < s.nt; i++) s.t[i] += in.t0; /* times on the file's clock */
     fprintf(info,
@@ -200,37 +199,27 @@ int cmd_spectrogram(int argc, char **argv) {
             "(%g s), step %zu, %zu bins of %g Hz up to %g Hz\n",
             method, s.decimation, s.fs_analysis, s.nt, o.block, (double)o.block / s.fs_analysis,
             s.step, s.nf, s.fs_analysis / (double)s.nfft, s.f[s.nf - 1]);
-    size_t m = s.nt * s.nf;
-    /* the dB grid, and for the CSV the t and f of every cell */
-    st = lv_mem_check(8.0 * (double)m * (csv ? 4.0 : 2.0), cli_max_memory, "spectrogram output",
-                      &err);
-    db = st == LV_OK ? malloc(m * sizeof *db) : NULL;
-    if (st == LV_OK && !db) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
-    /* An exactly zero density (a block of exact zeros, simulated data before the start) has
-     * no dB value: it is written as the dB of the smallest normal double, -3077 dB. */
-    for (size_t k = 0; db && k < m; k++) db[k] = lv_signal_db(s.psd[k] > DBL_MIN ? s.psd[k] : DBL_MIN);
-    int nonzero = 0;
-    for (size_t k = 0; st == LV_OK && k < m && !nonzero; k++) nonzero = s.psd[k] != 0.0;
-    if (st == LV_OK && !nonzero)
-      st = lv_error_set(&err, LV_ERR_INPUT,
-                        "%s: column '%s' is constant (after removing the mean of each block): "
-                        "its spectrogram is zero everywhere",
-                        a.file, a.column);
+    /* the long-form columns for the CSV and MAT; the check of a zero spectrogram always */
+    char what[400];
+    snprintf(what, sizeof what, "%s: column '%s'", a.file, a.column);
+    lv_api_result *cols = NULL;
+    st = lv_api_spectrogram_columns(&s, what, cli_max_memory, csv || xch.mat ? &cols : NULL, &err);
     if (st == LV_OK && (csv || xch.mat)) {
-      tt = malloc(m * sizeof *tt);
-      ff = malloc(m * sizeof *ff);
-      if (!tt || !ff) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory (%zu cells)", m);
-      for (size_t i = 0; st == LV_OK && i < s.nt; i++)
-        for (size_t j = 0; j < s.nf; j++) tt[i * s.nf + j] = s.t[i], ff[i * s.nf + j] = s.f[j];
-      const char *names[4] = {"t", "f", "psd", "psd_db"};
-      const double *cols[4] = {tt, ff, s.psd, db};
-      if (st == LV_OK && csv) st = lv_csv_write(csv, names, cols, 4, m, &err);
+      const char *names[4];
+      const double *colv[4];
+      for (size_t k = 0; k < 4; k++) {
+        names[k] = lv_api_result_name(cols, k);
+        colv[k] = lv_api_result_column(cols, k);
+      }
+      size_t m = lv_api_result_rows(cols);
+      if (csv) st = lv_csv_write(csv, names, colv, 4, m, &err);
       char pu[64];
       lv_io_psd_unit(lv_io_column_unit(a.column), pu, sizeof pu);
       const char *units[4] = {"s", "Hz", pu, "dB"};
-      lv_mat_struct ms = {"spectrogram", names, cols, units, 4, m, NULL, LV_MAT_AUTO};
+      lv_mat_struct ms = {"spectrogram", names, colv, units, 4, m, NULL, LV_MAT_AUTO};
       if (st == LV_OK && xch.mat) st = lv_mat_write(xch.mat, &ms, &err);
     }
+    lv_api_result_free(cols);
     if (st == LV_OK && xch.uff) {
       char pu[64];
       lv_io_psd_unit(lv_io_column_unit(a.column), pu, sizeof pu);
@@ -259,9 +248,6 @@ int cmd_spectrogram(int argc, char **argv) {
     rc = (cli_report(CMD, st, &err), CLI_BAD_INPUT);
   else
     rc = (cli_report(CMD, st, &err), CLI_FAIL);
-  free(tt);
-  free(ff);
-  free(db);
   signal_cli_input_free(&in);
   return rc;
 }

@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "liftvib/api.h"
 #include "modal_cli.h"
 
 static const char *HELP =
@@ -36,43 +37,10 @@ static const char *HELP =
 #define MAX_MODELS 3
 
 static int parse_models(const char *list, lv_modal_model *models, size_t *n) {
-  char buf[128];
-  snprintf(buf, sizeof buf, "%s", list);
-  *n = 0;
-  for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
-    if (*n == MAX_MODELS || !lv_modal_model_parse(tok, &models[*n])) {
-      cli_error("sweep", "--model: expected a comma-separated list of dpm, lpm, fe; got '%s'", list);
-      return CLI_BAD_INPUT;
-    }
-    for (size_t i = 0; i < *n; i++)
-      if (models[i] == models[*n]) {
-        cli_error("sweep", "--model: '%s' is listed twice", tok);
-        return CLI_BAD_INPUT;
-      }
-    (*n)++;
-  }
-  if (*n == 0) {
-    cli_error("sweep", "--model: empty list");
-    return CLI_BAD_INPUT;
-  }
-  return CLI_OK;
-}
-
-static void default_range(const lv_installation *inst, lv_sweep_axis by, double *from, double *to) {
-  double sum = lv_installation_hoist_sum(inst);
-  if (inst->has_travel) {
-    double a = inst->travel.from_car_rope, b = inst->travel.to_car_rope;
-    *from = by == LV_SWEEP_BY_CAR_ROPE ? a : sum - a;
-    *to = by == LV_SWEEP_BY_CAR_ROPE ? b : sum - b;
-  } else {
-    /* 2 % .. 98 % of the valid positions: (0, hoist sum), narrowed by the
-     * compensation ropes (lv_installation_position_range; symmetric about
-     * half the hoist sum, so the same for either rope) */
-    double lo, hi;
-    lv_installation_position_range(inst, &lo, &hi);
-    *from = lo + 0.02 * (hi - lo);
-    *to = lo + 0.98 * (hi - lo);
-  }
+  lv_error err;
+  if (lv_api_modal_models(list, models, MAX_MODELS, n, &err) == LV_OK) return CLI_OK;
+  cli_error("sweep", "--model: %s", err.message);
+  return CLI_BAD_INPUT;
 }
 
 int cmd_sweep(int argc, char **argv) {
@@ -137,7 +105,7 @@ int cmd_sweep(int argc, char **argv) {
   rc = cli_load_installation("sweep", optind < argc ? argv[optind] : NULL, &inst);
   if (rc != CLI_OK) return rc;
   double d_from, d_to;
-  default_range(&inst, by, &d_from, &d_to);
+  lv_api_sweep_range(&inst, by, &d_from, &d_to);
   if (!isnan(from) && !isnan(to) && from > to)
     cli_warn("sweep", "--from %g is above --to %g: the sweep runs downwards, from %g to %g", from,
              to, from, to);

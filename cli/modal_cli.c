@@ -4,6 +4,8 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "liftvib/api.h"
+
 void modal_cli_args_init(modal_cli_args *a) {
   a->model = LV_MODAL_DPM;
   a->model_set = false;
@@ -34,16 +36,7 @@ bool modal_cli_option(const char *cmd, int c, const char *arg, modal_cli_args *a
 }
 
 lv_modal_options modal_cli_options(const modal_cli_args *a, lv_modal_model model) {
-  lv_modal_options o = lv_modal_options_default();
-  o.model = model;
-  o.elements = (int)(a->elements >= 0 ? a->elements : (model == LV_MODAL_FE ? 20 : 1));
-  if (a->fmax_hz > 0.0 && a->count < 0) {
-    o.count = 0;
-    o.fmax_hz = a->fmax_hz;
-  } else {
-    o.count = (size_t)(a->count > 0 ? a->count : 6);
-  }
-  return o;
+  return lv_api_modal_options(model, a->elements, a->count, a->fmax_hz);
 }
 
 int modal_cli_position(const char *cmd, const lv_installation *inst, const modal_cli_args *a,

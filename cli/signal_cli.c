@@ -6,6 +6,7 @@
 
 #include "liftvib/csv.h"
 #include "liftvib/recording.h"
+#include "liftvib/signal.h"
 #include "signal_cli.h"
 
 void signal_cli_args_init(signal_cli_args *a) {
@@ -88,38 +89,13 @@ int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input 
     return CLI_BAD_INPUT;
   }
   in->n = in->table->n_rows;
-  const char *file = lv_csv_display_name(a->file);
-  if (in->n < 2) {
-    cli_error(cmd, "%s: %zu data rows; a time series needs at least 2", file, in->n);
+  st = lv_signal_sampling(in->t, in->n, a->fs, lv_csv_display_name(a->file), a->time_column,
+                          &in->fs, &in->t0, &err);
+  if (st != LV_OK) {
+    cli_report(cmd, st, &err);
     signal_cli_input_free(in);
     return CLI_BAD_INPUT;
   }
-  if (a->fs > 0.0) {
-    in->fs = a->fs;
-    return CLI_OK;
-  }
-  /* The methods assume uniform sampling: the mean step gives fs, and every
-   * step must agree with it to 1 % (time stamps printed with few digits
-   * jitter a little; a missing sample is a 100 % deviation). */
-  const double *t = in->t;
-  double dt = (t[in->n - 1] - t[0]) / (double)(in->n - 1);
-  if (!(dt > 0.0)) {
-    cli_error(cmd, "%s: time column '%s' does not increase (%g to %g)", file, a->time_column,
-              t[0], t[in->n - 1]);
-    signal_cli_input_free(in);
-    return CLI_BAD_INPUT;
-  }
-  for (size_t i = 1; i < in->n; i++)
-    if (fabs((t[i] - t[i - 1]) - dt) > 0.01 * dt) {
-      cli_error(cmd,
-                "%s: time column '%s' is not uniformly sampled: step %g s at data row %zu "
-                "(t = %g s), mean step %g s; resample the data or give --fs HZ",
-                file, a->time_column, t[i] - t[i - 1], i + 1, t[i], dt);
-      signal_cli_input_free(in);
-      return CLI_BAD_INPUT;
-    }
-  in->fs = 1.0 / dt;
-  in->t0 = t[0];
   return CLI_OK;
 }
 

@@ -22,5 +22,6 @@
 #include "liftvib/weighting.h"
 #include "liftvib/ride.h"
 #include "liftvib/study.h"
+#include "liftvib/api.h"
 
 #endif

@@ -14,6 +14,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "liftvib/csv.h"
 #include "liftvib/network.h"
 #include "liftvib/status.h"
 
@@ -113,6 +114,9 @@ void lv_sweep_free(lv_sweep *sweep);
  * order and each mode i from 1. All sweeps must share the positions. */
 lv_status lv_sweep_write_csv(const char *path, const lv_sweep *sweeps, const lv_modal_model *models,
                              size_t n, lv_error *err);
+/* The columns of that CSV as a table (lv_table_free). */
+lv_status lv_sweep_table(const lv_sweep *sweeps, const lv_modal_model *models, size_t n,
+                         lv_table **out, lv_error *err);
 /* The same columns as MAT struct `sweep` with units (m, Hz) (docs/file-formats.md). */
 lv_status lv_sweep_write_mat(const char *path, const lv_sweep *sweeps, const lv_modal_model *models,
                              size_t n, lv_error *err);

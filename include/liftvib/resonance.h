@@ -8,6 +8,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "liftvib/csv.h"
 #include "liftvib/json.h"
 #include "liftvib/model.h"
 #include "liftvib/status.h"
@@ -73,6 +74,8 @@ void lv_resonance_map_free(lv_resonance_map *map);
  * order refers to the electrical frequency, 0: mechanical), mode, time, car_rope, car_speed,
  * excitation_hz, natural_hz, crossing (1/0), separation, and their units. */
 lv_status lv_resonance_write_mat(const char *path, const lv_resonance_map *map, lv_error *err);
+/* The same columns as a table (lv_table_free). */
+lv_status lv_resonance_table(const lv_resonance_map *map, lv_table **out, lv_error *err);
 /* The members of `resonance --json`: margin, fmax_hz and the list `resonances`. */
 void lv_resonance_map_json(lv_json *j, const lv_resonance_map *map);
 

@@ -266,6 +266,48 @@ lv_status lv_signal_spectrogram_stft(const double *x, size_t n, double fs, size_
                                      double overlap, lv_signal_window window, double fmax,
                                      lv_signal_spectrogram *out, lv_error *err);
 
+/* ---- the PSD of one series as `liftvib psd` computes it ------------------------------- */
+
+typedef struct {
+  int burg;                 /* nonzero: Burg AR spectrum; 0: Welch (default) */
+  int order;                /* Burg AR order (150) */
+  double overlap;           /* Welch overlap fraction (0.5) */
+  lv_signal_window window;  /* Welch window (hann) */
+  size_t nfft;              /* frequency grid k fs/nfft; 0: Welch the segment, Burg 4096 */
+  double fmax;              /* > 0: decimate to the band 0..fmax first and cut there */
+  size_t max_bytes;         /* memory budget; 0: LV_MAX_MEMORY_DEFAULT */
+} lv_signal_psd_opts;
+
+typedef struct {
+  double *f, *psd, *db;     /* nf frequencies (Hz), densities, dB re 1 (unit)^2/Hz */
+  size_t nf;
+  size_t bins;              /* bins of the grid before the cut at fmax */
+  size_t n;                 /* samples analysed (after decimation) */
+  double fs;                /* their rate */
+  int decimation;           /* the factor applied (1: none) */
+  size_t segment;           /* Welch segment used (0 for Burg) */
+  double resolution;        /* bin width, Hz */
+} lv_signal_psd;
+
+void lv_signal_psd_opts_default(lv_signal_psd_opts *o);
+/* The default Welch segment for series of at least n_min samples at fs: the largest power of
+ * two <= n/4 (at most 65536) of the samples left after the decimation fmax implies. */
+lv_status lv_signal_psd_segment(size_t n_min, double fs, double fmax, size_t *segment,
+                                lv_error *err);
+/* PSD of x[0..n-1] at fs with the Welch segment `segment`; `label` names the series in
+ * messages (a constant series is LV_ERR_INPUT: its PSD is zero). Free with lv_signal_psd_free
+ * (also after a failure). */
+lv_status lv_signal_psd_compute(const double *x, size_t n, double fs, const lv_signal_psd_opts *o,
+                                size_t segment, const char *label, lv_signal_psd *out,
+                                lv_error *err);
+void lv_signal_psd_free(lv_signal_psd *p);
+
+/* The sampling rate of n samples (at least 2) stamped t[0..n-1] (s): fs_given when > 0 (t0
+ * then 0, t unused), else 1 / the mean step, each step within 1 % of it (uniform sampling);
+ * t0 the first stamp. `file` and `time_column` name the input in messages. */
+lv_status lv_signal_sampling(const double *t, size_t n, double fs_given, const char *file,
+                             const char *time_column, double *fs, double *t0, lv_error *err);
+
 #ifdef __cplusplus
 }
 #endif
