@@ -78,6 +78,24 @@ else()
 endif()
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/liftvib_version.h @ONLY)
 
+# The shared library libliftvib.so (the same objects, position-independent) for language
+# bindings: the Python package in python/ loads it with ctypes. Not with the sanitizers or
+# the fuzzer (an instrumented .so does not load into an uninstrumented interpreter).
+if(LIFTVIB_SANITIZE OR LIFTVIB_FUZZ)
+  set(LIFTVIB_SHARED_DEFAULT OFF)
+else()
+  set(LIFTVIB_SHARED_DEFAULT ON)
+endif()
+option(LIFTVIB_SHARED "Also build the shared library libliftvib.so (needed by the Python package)"
+  ${LIFTVIB_SHARED_DEFAULT})
+if(LIFTVIB_SHARED)
+  set_target_properties(liftvib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_library(liftvib_shared SHARED ${PROJECT_SOURCE_DIR}/cmake/shared.c)
+  target_link_libraries(liftvib_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,liftvib>")
+  set_target_properties(liftvib_shared PROPERTIES OUTPUT_NAME liftvib
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+
 file(GLOB LIFTVIB_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)
 add_executable(liftvib_cli ${LIFTVIB_CLI_SOURCES})
 set_target_properties(liftvib_cli PROPERTIES OUTPUT_NAME liftvib)
@@ -90,11 +108,17 @@ include(GNUInstallDirs)
 install(TARGETS liftvib liftvib_cli
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(LIFTVIB_SHARED)
+  install(TARGETS liftvib_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 install(DIRECTORY include/liftvib DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 configure_file(cmake/liftvib.pc.in ${PROJECT_BINARY_DIR}/liftvib.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/liftvib.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/liftvib/examples)
 
+if(LIFTVIB_SHARED)
+  add_subdirectory(python)
+endif()
 if(LIFTVIB_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -28,3 +28,12 @@ if(LIFTVIB_SANITIZE)
   set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
+
+# The Python binding (python/, docs/python.md) against the CLI, with Debian's interpreter;
+# skipped when it or numpy is missing, and in builds without the shared library.
+if(LIFTVIB_SHARED)
+  add_test(NAME python_binding COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh
+    ${LIFTVIB_PYTHON_EXECUTABLE} ${LIFTVIB_PYTHON_BUILD_DIR} $<TARGET_FILE:liftvib_cli>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch/python)
+  set_tests_properties(python_binding PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# `make install` gives a usable library: headers, static library, liftvib.pc and the
-# liftvib command; a program built with `pkg-config --cflags --libs liftvib` runs.
+# `make install` gives a usable library: headers, static and shared library, liftvib.pc, the
+# liftvib command and the Python package; a program built with `pkg-config --cflags --libs
+# liftvib` runs, and so does `import liftvib` from the installed dist-packages.
 # Usage: install.sh LIFTVIB_BINARY SOURCE_DIR SCRATCH_DIR
 set -u
 bin=$1 scratch=$3
@@ -39,7 +40,23 @@ flags=$(PKG_CONFIG_PATH=$(dirname "$pc") pkg-config --cflags --libs --static lif
 grep -q "^LIFTVIB_SANITIZE:BOOL=ON" "$build/CMakeCache.txt" && flags="$flags -fsanitize=address,undefined"
 cc -std=c11 "$scratch/consumer.c" -o "$scratch/consumer" $flags 2>"$scratch/cc.log" ||
   { echo "FAIL: consumer does not build: $(head -5 "$scratch/cc.log")"; exit 1; }
-out=$("$scratch/consumer") || { echo "FAIL: consumer failed"; exit 1; }
+libdir=$(dirname "$(find "$prefix" -name 'libliftvib.a' | head -1)")
+# -lliftvib links the shared library when it is installed beside the static one
+out=$(LD_LIBRARY_PATH="$libdir" "$scratch/consumer") || { echo "FAIL: consumer failed"; exit 1; }
 [ "$out" = "9.2499" ] || { echo "FAIL: consumer printed '$out', expected 9.2499"; exit 1; }
 "$prefix/bin/liftvib" --version >/dev/null || { echo "FAIL: installed liftvib"; exit 1; }
+# The Python package (when the shared library is built): installed into dist-packages, it
+# loads the installed library (not the build tree's).
+if [ -e "$libdir/libliftvib.so" ] && /usr/bin/python3 -c "import numpy" 2>/dev/null; then
+  pkg=$(find "$prefix" -path '*dist-packages/liftvib/__init__.py' | head -1)
+  [ -n "$pkg" ] || { echo "FAIL: Python package not installed"; exit 1; }
+  grep -q "LIBRARY = \"$libdir/libliftvib.so.0\"" "$(dirname "$pkg")/_paths.py" ||
+    { echo "FAIL: installed package loads $(cat "$(dirname "$pkg")/_paths.py")"; exit 1; }
+  out=$(cd "$scratch" && PYTHONPATH=$(dirname "$(dirname "$pkg")") /usr/bin/python3 -c "
+import liftvib
+assert liftvib._lib.lib._name.startswith('$prefix'), liftvib._lib.lib._name
+print('%.4f' % liftvib.modes(liftvib.default(), car_rope=6.6)[1]['frequency_hz'])") ||
+    { echo "FAIL: installed Python package: $out"; exit 1; }
+  [ "$out" = "9.2499" ] || { echo "FAIL: Python printed '$out', expected 9.2499"; exit 1; }
+fi
 echo "install: all checks passed"
