@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Installs the Debian packages liftvib needs to build, run and test (as root).
-#   scripts/install-deps.sh          build and run
+#   scripts/install-deps.sh          build and run (with Debian's python3, numpy and matplotlib
+#                                    for the Python package and its tour, docs/python.md)
 #   scripts/install-deps.sh --test   also the test references (GNU Octave + signal, Chromium)
 #                                    and Open MPI (studies across ranks, tests/cli/study.sh)
 #                                    and clang for the libFuzzer harnesses
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config
       libyaml-dev liblapacke-dev libopenblas-dev libsundials-dev libfftw3-dev libgsl-dev
-      libplplot-dev plplot-driver-cairo fonts-dejavu-core libmatio-dev)
+      libplplot-dev plplot-driver-cairo fonts-dejavu-core libmatio-dev
+      python3 python3-numpy python3-matplotlib)
 if [ "${1:-}" = "--test" ]; then
   pkgs+=(libcmocka-dev octave octave-signal chromium libopenmpi-dev openmpi-bin clang)
 fi

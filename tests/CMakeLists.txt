@@ -35,5 +35,8 @@ if(LIFTVIB_SHARED)
   add_test(NAME python_binding COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh
     ${LIFTVIB_PYTHON_EXECUTABLE} ${LIFTVIB_PYTHON_BUILD_DIR} $<TARGET_FILE:liftvib_cli>
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch/python)
-  set_tests_properties(python_binding PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME python_tour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/tour.sh
+    ${LIFTVIB_PYTHON_EXECUTABLE} ${LIFTVIB_PYTHON_BUILD_DIR} ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/scratch/python_tour)
+  set_tests_properties(python_binding python_tour PROPERTIES SKIP_RETURN_CODE 77)
 endif()
