@@ -308,6 +308,12 @@ void lv_signal_psd_free(lv_signal_psd *p);
 lv_status lv_signal_sampling(const double *t, size_t n, double fs_given, const char *file,
                              const char *time_column, double *fs, double *t0, lv_error *err);
 
+/* FFTW's planner is not thread-safe: liftvib creates and destroys every FFTW plan between
+ * these two calls (one process-wide lock); code that plans its own FFTs beside liftvib's
+ * threads should do the same. */
+void lv_signal_fft_planner_lock(void);
+void lv_signal_fft_planner_unlock(void);
+
 #ifdef __cplusplus
 }
 #endif

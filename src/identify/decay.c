@@ -61,8 +61,10 @@ static lv_status envelope(const double *x, size_t n, double *env, double *phase,
     return lv_error_set(err, LV_ERR_NOMEM, "decay: out of memory");
   }
   memcpy(in, x, n * sizeof *in);
+  lv_signal_fft_planner_lock();
   fftw_plan p1 = fftw_plan_dft_r2c_1d((int)n, in, X, FFTW_ESTIMATE);
   fftw_plan p2 = fftw_plan_dft_1d((int)n, X, X, FFTW_BACKWARD, FFTW_ESTIMATE);
+  lv_signal_fft_planner_unlock();
   fftw_execute(p1);
   for (size_t k = 1; k < nh; k++)
     if (!(n % 2 == 0 && k == n / 2)) X[k] *= 2.0;
@@ -74,8 +76,10 @@ static lv_status envelope(const double *x, size_t n, double *env, double *phase,
     if (i > 0) ph += 2.0 * M_PI * round((phase[i - 1] - ph) / (2.0 * M_PI));
     phase[i] = ph;
   }
+  lv_signal_fft_planner_lock();
   fftw_destroy_plan(p1);
   fftw_destroy_plan(p2);
+  lv_signal_fft_planner_unlock();
   fftw_free(X);
   fftw_free(in);
   return LV_OK;

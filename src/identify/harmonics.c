@@ -66,9 +66,13 @@ lv_status lv_identify_harmonics(const double *x, size_t n, double fs,
     /* periodic Hann: its DFT kernel is exactly three bins wide, which the interpolation
      * below relies on; coherent gain sum(w) = n / 2 */
     for (size_t i = 0; i < n; i++) w[i] *= 0.5 - 0.5 * cos(2.0 * M_PI * (double)i / (double)n);
+    lv_signal_fft_planner_lock();
     fftw_plan p = fftw_plan_dft_r2c_1d((int)n, w, X, FFTW_ESTIMATE);
+    lv_signal_fft_planner_unlock();
     fftw_execute(p);
+    lv_signal_fft_planner_lock();
     fftw_destroy_plan(p);
+    lv_signal_fft_planner_unlock();
     for (size_t k = 0; k < nf; k++) A[k] = 2.0 * cabs(X[k]) / (0.5 * (double)n);
   }
   double df = fs / (double)n;

@@ -101,7 +101,11 @@ struct lv_signal_arpsd_plan {
 
 void lv_signal_arpsd_plan_free(lv_signal_arpsd_plan *p) {
   if (!p) return;
-  if (p->plan) fftw_destroy_plan(p->plan);
+  if (p->plan) {
+    lv_signal_fft_planner_lock();
+    fftw_destroy_plan(p->plan);
+    lv_signal_fft_planner_unlock();
+  }
   fftw_free(p->in);
   fftw_free(p->out);
   free(p);
@@ -120,7 +124,11 @@ lv_status lv_signal_arpsd_plan_create(size_t nfft, int max_order, lv_signal_arps
   p->max_order = max_order;
   p->in = fftw_malloc(nfft * sizeof *p->in);
   p->out = fftw_malloc((nfft / 2 + 1) * sizeof *p->out);
-  if (p->in && p->out) p->plan = fftw_plan_dft_r2c_1d((int)nfft, p->in, p->out, FFTW_ESTIMATE);
+  if (p->in && p->out) {
+    lv_signal_fft_planner_lock();
+    p->plan = fftw_plan_dft_r2c_1d((int)nfft, p->in, p->out, FFTW_ESTIMATE);
+    lv_signal_fft_planner_unlock();
+  }
   if (!p->plan) {
     lv_signal_arpsd_plan_free(p);
     return lv_error_set(err, LV_ERR_NOMEM, "arpsd: could not allocate or plan an FFT of %zu",

@@ -37,7 +37,11 @@ double lv_signal_welch_bytes(const lv_signal_welch_opts *opts) {
 
 void lv_signal_welch_plan_free(lv_signal_welch_plan *p) {
   if (!p) return;
-  if (p->plan) fftw_destroy_plan(p->plan);
+  if (p->plan) {
+    lv_signal_fft_planner_lock();
+    fftw_destroy_plan(p->plan);
+    lv_signal_fft_planner_unlock();
+  }
   fftw_free(p->in);
   fftw_free(p->out);
   free(p->win);
@@ -96,7 +100,9 @@ lv_status lv_signal_welch_plan_create(const lv_signal_welch_opts *opts,
   }
   /* FFTW_ESTIMATE: planning in microseconds; MEASURE would cost more than a
    * typical analysis saves. */
+  lv_signal_fft_planner_lock();
   p->plan = fftw_plan_dft_r2c_1d((int)p->nfft, p->in, p->out, FFTW_ESTIMATE);
+  lv_signal_fft_planner_unlock();
   if (!p->plan) {
     size_t nfft = p->nfft;
     lv_signal_welch_plan_free(p);

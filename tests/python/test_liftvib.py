@@ -316,6 +316,30 @@ class Threads(Common):
             t.join()
         self.assertEqual(got, want)
 
+    def test_concurrent_spectra(self):
+        """FFT planning from several threads at once (the library serialises FFTW's planner)."""
+        rng = np.random.default_rng(7)
+        data = {"t": np.arange(20000) / 1000.0, "x": rng.standard_normal(20000)}
+        jobs = [lambda k=k: liftvib.psd(data, "x", segment=256 + 64 * k, method="welch")
+                for k in range(6)]
+        jobs += [lambda k=k: liftvib.spectrogram(data, "x", block=100 + 20 * k, order=40,
+                                                 nfft=512 + 128 * k) for k in range(6)]
+        want = [j() for j in jobs]
+        got = [None] * len(jobs)
+
+        def work(k):
+            for _ in range(3):
+                got[k] = jobs[k]()
+        th = [threading.Thread(target=work, args=(k,)) for k in range(len(jobs))]
+        for t in th:
+            t.start()
+        for t in th:
+            t.join()
+        for (wc, ws), (gc, gs) in zip(want, got):
+            self.assertEqual(ws, gs)
+            for name in wc:
+                self.assertTrue(np.array_equal(wc[name], gc[name]), name)
+
 
 if __name__ == "__main__":
     warnings.simplefilter("default")
