@@ -32,11 +32,10 @@ endif()
 # The Python binding (python/, docs/python.md) against the CLI, with Debian's interpreter;
 # skipped when it or numpy is missing, and in builds without the shared library.
 if(LIFTVIB_SHARED)
-  add_test(NAME python_binding COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh
-    ${LIFTVIB_PYTHON_EXECUTABLE} ${LIFTVIB_PYTHON_BUILD_DIR} $<TARGET_FILE:liftvib_cli>
-    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch/python)
-  add_test(NAME python_tour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/tour.sh
-    ${LIFTVIB_PYTHON_EXECUTABLE} ${LIFTVIB_PYTHON_BUILD_DIR} ${PROJECT_SOURCE_DIR}
-    ${CMAKE_CURRENT_BINARY_DIR}/scratch/python_tour)
-  set_tests_properties(python_binding python_tour PROPERTIES SKIP_RETURN_CODE 77)
+  foreach(mode test tour)
+    add_test(NAME python_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh ${mode}
+      ${LIFTVIB_PYTHON_EXECUTABLE} ${LIFTVIB_PYTHON_BUILD_DIR} $<TARGET_FILE:liftvib_cli>
+      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch/python_${mode})
+    set_tests_properties(python_${mode} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
 endif()

@@ -93,12 +93,7 @@ lv_status lv_api_modes(const lv_installation *inst, double car_rope, double coun
     st = api_json_end(&a, r, err);
   }
   lv_modes_free(&m);
-  if (st != LV_OK) {
-    lv_api_result_free(r);
-    return st;
-  }
-  *out = r;
-  return LV_OK;
+  return api_result_return(r, st, out);
 }
 
 void lv_api_sweep_range(const lv_installation *inst, lv_sweep_axis by, double *from, double *to) {

@@ -58,10 +58,5 @@ lv_status lv_api_resonance(const lv_installation *inst, double margin, double fm
     else api_json_abort(&a);
   }
   lv_resonance_map_free(&map);
-  if (st != LV_OK) {
-    lv_api_result_free(r);
-    return st;
-  }
-  *out = r;
-  return LV_OK;
+  return api_result_return(r, st, out);
 }

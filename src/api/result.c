@@ -146,6 +146,15 @@ lv_status lv_api_read(const char *path, const char *time_column, const char *tim
   return LV_OK;
 }
 
+lv_status api_result_return(lv_api_result *r, lv_status st, lv_api_result **out) {
+  if (st != LV_OK) {
+    lv_api_result_free(r);
+    return st;
+  }
+  *out = r;
+  return LV_OK;
+}
+
 lv_status api_result_adopt(lv_table *t, lv_api_result **out, lv_error *err) {
   lv_api_result *r = api_result_new(0, 0, err);
   if (!r) {

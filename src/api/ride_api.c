@@ -55,12 +55,7 @@ static lv_status ride_columns(const lv_ride_result *rr, lv_api_result **out, lv_
   const double *cols[5] = {t, rr->weighted, rr->acc_lp, rr->jerk, rr->speed};
   if (st == LV_OK) st = api_result_columns(r, names, cols, 5, err);
   free(t);
-  if (st != LV_OK) {
-    lv_api_result_free(r);
-    return st;
-  }
-  *out = r;
-  return LV_OK;
+  return api_result_return(r, st, out);
 }
 
 lv_status lv_api_ride(const lv_api_result *in, const char *file, const char *column,
@@ -109,12 +104,7 @@ lv_status lv_api_ride(const lv_api_result *in, const char *file, const char *col
   if (evaluated) lv_ride_result_free(&rr);
   free(y);
   free(yv);
-  if (st != LV_OK) {
-    lv_api_result_free(r);
-    return st;
-  }
-  *out = r;
-  return LV_OK;
+  return api_result_return(r, st, out);
 }
 
 lv_status lv_api_ride_with(const lv_api_result *in, const char *file, const char *column,

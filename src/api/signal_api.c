@@ -9,8 +9,8 @@
 #include "liftvib/limits.h"
 
 lv_status api_series(const lv_api_result *in, const char *file, const char *column,
-                     const char *time_column, double fs_given, const double **x, size_t *n,
-                     double *fs, double *t0, lv_error *err) {
+                     const char *time_column, double fs_given, double fmax, const double **x,
+                     size_t *n, double *fs, double *t0, lv_error *err) {
   const char *name = lv_csv_display_name(file);
   if (!column) return lv_error_at(err, LV_ERR_INPUT, NULL, 0, "column", "a column is required");
   const double *t = NULL;
@@ -19,6 +19,9 @@ lv_status api_series(const lv_api_result *in, const char *file, const char *colu
     st = lv_table_require(in->table, time_column, file ? name : NULL, &t, err);
   *n = in->table->n_rows;
   if (st == LV_OK) st = lv_signal_sampling(t, *n, fs_given, name, time_column, fs, t0, err);
+  if (st == LV_OK && fmax > 0.5 * *fs)
+    return lv_error_at(err, LV_ERR_INPUT, NULL, 0, "fmax", "%g Hz is above fs/2 = %g Hz", fmax,
+                       0.5 * *fs);
   return st;
 }
 
@@ -54,11 +57,8 @@ lv_status lv_api_psd(const lv_api_result *in, const char *file, const char *colu
   const double *x;
   size_t n;
   double rate, t0;
-  st = api_series(in, file, column, time_column, fs, &x, &n, &rate, &t0, err);
+  st = api_series(in, file, column, time_column, fs, o.fmax, &x, &n, &rate, &t0, err);
   if (st != LV_OK) return st;
-  if (o.fmax > 0.5 * rate)
-    return lv_error_at(err, LV_ERR_INPUT, NULL, 0, "fmax", "%g Hz is above fs/2 = %g Hz", o.fmax,
-                       0.5 * rate);
   size_t seg = (size_t)segment;
   if (!seg) st = lv_signal_psd_segment(n, rate, o.fmax, &seg, err);
   lv_signal_psd p = {0};
@@ -90,12 +90,7 @@ lv_status lv_api_psd(const lv_api_result *in, const char *file, const char *colu
     st = api_json_end(&a, r, err);
   }
   lv_signal_psd_free(&p);
-  if (st != LV_OK) {
-    lv_api_result_free(r);
-    return st;
-  }
-  *out = r;
-  return LV_OK;
+  return api_result_return(r, st, out);
 }
 
 lv_status lv_api_spectrogram_columns(const lv_signal_spectrogram *s, const char *what,
@@ -135,12 +130,7 @@ lv_status lv_api_spectrogram_columns(const lv_signal_spectrogram *s, const char 
     r->table->cols[c] = v;
     r->table->n_cols++;
   }
-  if (st != LV_OK) {
-    lv_api_result_free(r);
-    return st;
-  }
-  *out = r;
-  return LV_OK;
+  return api_result_return(r, st, out);
 }
 
 lv_status lv_api_spectrogram(const lv_api_result *in, const char *file, const char *column,
@@ -170,11 +160,8 @@ lv_status lv_api_spectrogram(const lv_api_result *in, const char *file, const ch
   const double *x;
   size_t n;
   double rate, t0;
-  st = api_series(in, file, column, time_column, fs, &x, &n, &rate, &t0, err);
+  st = api_series(in, file, column, time_column, fs, o.fmax, &x, &n, &rate, &t0, err);
   if (st != LV_OK) return st;
-  if (o.fmax > 0.5 * rate)
-    return lv_error_at(err, LV_ERR_INPUT, NULL, 0, "fmax", "%g Hz is above fs/2 = %g Hz", o.fmax,
-                       0.5 * rate);
   lv_signal_spectrogram s;
   st = lv_signal_spectrogram_compute(x, n, rate, &o, &s, err);
   if (st != LV_OK) return st;
@@ -204,10 +191,5 @@ lv_status lv_api_spectrogram(const lv_api_result *in, const char *file, const ch
     st = api_json_end(&a, r, err);
   }
   lv_signal_spectrogram_free(&s);
-  if (st != LV_OK) {
-    lv_api_result_free(r);
-    return st;
-  }
-  *out = r;
-  return LV_OK;
+  return api_result_return(r, st, out);
 }

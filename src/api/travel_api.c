@@ -56,12 +56,7 @@ lv_status lv_api_simulate(const lv_installation *inst, const lv_travel_options *
   }
   if (ride) lv_ride_result_free(ride);
   lv_travel_result_free(&res);
-  if (st != LV_OK) {
-    lv_api_result_free(r);
-    return st;
-  }
-  *out = r;
-  return LV_OK;
+  return api_result_return(r, st, out);
 }
 
 lv_status lv_api_simulate_with(const lv_installation *inst, const char *model, long masses,
