@@ -120,7 +120,7 @@ class Installation:
 
     def __del__(self):
         h = getattr(self, "_h", None)
-        if h:
+        if h and lib is not None:  # at interpreter exit the module may be gone already
             lib.lv_api_installation_free(h)
             self._h = None
 
@@ -143,7 +143,11 @@ def load(source):
     """An installation from a YAML file (a path) or from a dict with the file's keys."""
     err = LvError()
     if isinstance(source, dict):
-        text = json.dumps(source, allow_nan=False)  # YAML reads JSON
+        try:  # YAML reads JSON; numpy scalars as Python numbers
+            text = json.dumps(source, allow_nan=False,
+                              default=lambda o: o.item() if hasattr(o, "item") else str(o))
+        except ValueError as e:
+            raise Error("the dict cannot be written as JSON: %s" % e, file="<dict>") from None
         h = lib.lv_api_installation_parse(text.encode("utf-8"), b"<dict>", ctypes.byref(err))
         name = "<dict>"
     else:
@@ -161,7 +165,8 @@ def default():
 
 def _inst(inst):
     if not isinstance(inst, Installation):
-        raise TypeError("expected a liftvib.Installation (liftvib.load or liftvib.default)")
+        raise Error("expected a liftvib.Installation (liftvib.load or liftvib.default), got %s"
+                    % type(inst).__name__, key="inst")
     return inst._h
 
 
@@ -242,7 +247,11 @@ class _Table:
         err = LvError()
         if isinstance(source, dict):
             self.file = None
-            arrays = {str(k): np.ascontiguousarray(v, dtype=np.float64) for k, v in source.items()}
+            try:
+                arrays = {str(k): np.ascontiguousarray(v, dtype=np.float64)
+                          for k, v in source.items()}
+            except (TypeError, ValueError) as e:
+                raise Error("the columns must be numeric arrays: %s" % e, key="columns") from None
             lengths = {a.shape for a in arrays.values()}
             if len(lengths) > 1 or any(len(s) != 1 for s in lengths):
                 raise Error("the columns must be 1-d arrays of one length", key="columns")

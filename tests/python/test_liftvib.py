@@ -226,6 +226,12 @@ class Load(Common):
         self.assertEqual(liftvib.modes(a, car_rope=4.0, full=True),
                          liftvib.modes(b, car_rope=4.0, full=True))
 
+    def test_numpy_scalars(self):
+        d = json.loads(json.dumps(LAB))
+        d["car"]["mass"] = np.float64(70.5)
+        d["motor"]["pole_pairs"] = np.int64(6)
+        self.assertEqual(liftvib.load(d).yaml(), liftvib.default().yaml())
+
     def test_pathlike(self):
         import pathlib
         inst = liftvib.load(pathlib.Path(EX) / "mrl-2to1.yaml")
@@ -291,6 +297,15 @@ class Errors(Common):
         self.assertIn("constant", cm.exception.message)
         with self.assertRaises(liftvib.Error):
             liftvib.psd({"t": np.arange(10.0), "x": np.ones(9)}, "x")
+        with self.assertRaises(liftvib.Error) as cm:
+            liftvib.psd({"t": np.arange(10.0), "x": ["a"] * 10}, "x")
+        self.assertEqual(cm.exception.key, "columns")
+        with self.assertRaises(liftvib.Error) as cm:
+            liftvib.modes("lab.yaml", car_rope=3)  # a path, not an installation
+        self.assertEqual(cm.exception.key, "inst")
+        with self.assertRaises(liftvib.Error) as cm:
+            liftvib.load({"car": {"mass": float("nan")}})
+        self.assertEqual(cm.exception.file, "<dict>")
         t = np.arange(100.0)
         t[50] += 0.5
         with self.assertRaises(liftvib.Error) as cm:
