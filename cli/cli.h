@@ -45,6 +45,10 @@ int cli_load_installation(const char *cmd, const char *path, lv_installation *in
  * says with null). Returns one of 8 rotating buffers: up to 8 per printf. */
 const char *cli_num(double v);
 
+/* True when path ends in a figure extension (.png, .svg, .pdf); else prints an error naming
+ * option opt and the valid extensions and returns false (the command exits 2). */
+bool cli_check_plot(const char *cmd, const char *opt, const char *path);
+
 /* True when argv[i] asks for help. */
 bool cli_wants_help(int argc, char **argv);
 

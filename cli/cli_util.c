@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "liftvib/plot.h"
 
 void cli_error(const char *cmd, const char *fmt, ...) {
   va_list ap;
@@ -89,6 +90,14 @@ int cli_load_installation(const char *cmd, const char *path, lv_installation *in
   }
   for (size_t i = 0; i < inst->n_warnings; i++) cli_warn(cmd, "%s", inst->warnings[i]);
   return CLI_OK;
+}
+
+bool cli_check_plot(const char *cmd, const char *opt, const char *path) {
+  lv_error err;
+  lv_error_clear(&err);
+  if (lv_plot_check_path(opt, path, &err) == LV_OK) return true;
+  cli_error(cmd, "%s", err.message);
+  return false;
 }
 
 bool cli_wants_help(int argc, char **argv) {

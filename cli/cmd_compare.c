@@ -117,7 +117,7 @@ int cmd_compare(int argc, char **argv) {
     case 'f': ok = cli_parse_double(CMD, "--fmax", optarg, 1e-6, 1e9, &fhi); break;
     case 'b': bands_arg = optarg; break;
     case 'j': json = 1; break;
-    case 'P': plot = optarg; break;
+    case 'P': plot = optarg; if (!cli_check_plot("compare", "--plot", optarg)) return CLI_BAD_INPUT; break;
     default:
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib compare --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;

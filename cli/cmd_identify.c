@@ -187,7 +187,7 @@ static int identify_ea(int argc, char **argv) {
     case 'g': ok = cli_parse_double(cmd, "--gravity", optarg, 1e-6, 1e3, &g); break;
     case 't': term = 1; break;
     case 'j': json = 1; break;
-    case 'p': plot = optarg; break;
+    case 'p': plot = optarg; if (!cli_check_plot("identify", "--plot", optarg)) return CLI_BAD_INPUT; break;
     case 'o': csv = optarg; break;
     default:
       cli_error(cmd, "unknown or incomplete option '%s' (liftvib identify --help)",

@@ -110,7 +110,7 @@ int cmd_modes(int argc, char **argv) {
   while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
     switch (c) {
     case 'j': json = true; break;
-    case 'p': plot = optarg; break;
+    case 'p': plot = optarg; if (!cli_check_plot("modes", "--plot", optarg)) return CLI_BAD_INPUT; break;
     case 'C': compare = optarg; break;
     case '?':
       cli_error("modes", "unknown or incomplete option '%s' (liftvib modes --help)", argv[optind - 1]);

@@ -273,7 +273,7 @@ int cmd_psd(int argc, char **argv) {
     case 'N': ok = cli_parse_int(CMD, "--nfft", optarg, 2, 1L << 30, &ps.nfft); break;
     case 'f': ok = cli_parse_double(CMD, "--fmax", optarg, 1e-12, 1e12, &ps.fmax); break;
     case 'o': csv = optarg; break;
-    case 'P': plot = optarg; break;
+    case 'P': plot = optarg; if (!cli_check_plot("psd", "--plot", optarg)) return CLI_BAD_INPUT; break;
     case '?':
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib psd --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;

@@ -100,7 +100,7 @@ int cmd_resonance(int argc, char **argv) {
     case 'n': ok = cli_parse_int("resonance", "--points", optarg, 3, 1000000, &points); break;
     case 'j': json = true; break;
     case 'k': ok = cli_parse_int("resonance", "--closest", optarg, 1, 1000, &closest); break;
-    case 'p': plot = optarg; break;
+    case 'p': plot = optarg; if (!cli_check_plot("resonance", "--plot", optarg)) return CLI_BAD_INPUT; break;
     case 'M': mat = optarg; break;
     default:
       cli_error("resonance", "unknown or incomplete option '%s' (liftvib resonance --help)",

@@ -229,7 +229,7 @@ int cmd_ride(int argc, char **argv) {
         return CLI_BAD_INPUT;
       break;
     case 'j': json = 1; break;
-    case 'p': plot = optarg; break;
+    case 'p': plot = optarg; if (!cli_check_plot("ride", "--plot", optarg)) return CLI_BAD_INPUT; break;
     default:
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib ride --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;

@@ -42,6 +42,8 @@ static const char *HELP =
     "                          summary (JSON text); MATLAB/Octave: load('OUT.mat')\n"
     "  --uff OUT.uff           the CSV's columns as UFF datasets 58b (--uff-ascii: ASCII 58)\n"
     "  --plot PREFIX           PREFIX-speed.png, PREFIX-accel.png, PREFIX-torque.png\n"
+    "                          (PREFIX ending in .svg or .pdf: those formats, e.g.\n"
+    "                          out/s.svg -> out/s-speed.svg)\n"
     "  --rtol TOL              integrator relative tolerance, 1e-13..1e-2 (default 1e-8)\n"
     "  --bdf-order K           highest BDF order 1..5 (default: 5 for N <= 2, else 2)\n"
     "  --integrator M          CVODE BDF with: bdf (dense Newton; the default for N <= 2\n"

@@ -124,7 +124,7 @@ int cmd_spectrogram(int argc, char **argv) {
     case 'N': ok = cli_parse_int(CMD, "--nfft", optarg, 4, 1L << 24, &nfft); break;
     case 'f': ok = cli_parse_double(CMD, "--fmax", optarg, 1e-12, 1e12, &fmax); break;
     case 'o': csv = optarg; break;
-    case 'P': plot = optarg; break;
+    case 'P': plot = optarg; if (!cli_check_plot("spectrogram", "--plot", optarg)) return CLI_BAD_INPUT; break;
     case 'I': inst = optarg; break;
     case '?':
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib spectrogram --help)",

@@ -116,8 +116,8 @@ int cmd_sweep(int argc, char **argv) {
     case 'M': model_list = optarg; break;
     case 'o': csv = optarg; break;
     case 'm': mat = optarg; break;
-    case 'p': plot = optarg; break;
-    case 's': shapes_plot = optarg; break;
+    case 'p': plot = optarg; if (!cli_check_plot("sweep", "--plot", optarg)) return CLI_BAD_INPUT; break;
+    case 's': shapes_plot = optarg; if (!cli_check_plot("sweep", "--shapes-plot", optarg)) return CLI_BAD_INPUT; break;
     case '?':
       cli_error("sweep", "unknown or incomplete option '%s' (liftvib sweep --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;

@@ -179,7 +179,7 @@ int cmd_torque(int argc, char **argv) {
     case 'H': ok = cli_parse_int(CMD, "--harmonics", optarg, 1, 100000, &nharm); break;
     case 'j': json = 1; break;
     case 'o': csv = optarg; break;
-    case 'P': plot = optarg; break;
+    case 'P': plot = optarg; if (!cli_check_plot("torque", "--plot", optarg)) return CLI_BAD_INPUT; break;
     case 'M':
       if (mapped || lv_identify_map_load(optarg, &map, &merr) != LV_OK) {
         if (mapped) cli_error(CMD, "--map must come before --map-column, once");

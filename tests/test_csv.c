@@ -296,7 +296,7 @@ static void test_write_errors(void **state) {
   const char *names[1] = {"x"};
   const double *cols[1] = {x};
   lv_error err;
-  assert_int_equal(lv_csv_write("/nonexistent-dir/o.csv", names, cols, 1, 2, &err), LV_ERR_IO);
+  assert_int_equal(lv_csv_write("/dev/null/o.csv", names, cols, 1, 2, &err), LV_ERR_IO);
   assert_int_equal(lv_csv_write_digits(test_scratch_path("o.csv"), names, cols, 1, 2, 0, &err),
                    LV_ERR_INPUT);
   struct stat sb;

@@ -206,8 +206,8 @@ static void test_save_unwritable(void **state) {
   lv_error err;
   lv_figure *fig = lv_figure_create(1, 1, 400, 300, &err);
   lv_panel_plot(lv_figure_panel(fig, 0), x, y, 2, NULL);
-  assert_int_equal(lv_figure_save_png(fig, "/nonexistent-dir/plot.png", &err), LV_ERR_IO);
-  assert_non_null(strstr(err.message, "/nonexistent-dir/plot.png"));
+  assert_int_equal(lv_figure_save_png(fig, "/dev/null/plot.png", &err), LV_ERR_IO);
+  assert_non_null(strstr(err.message, "/dev/null/plot.png"));
 
   const char *dir = test_scratch_path("plot_readonly");
   mkdir(dir, 0755);
@@ -303,6 +303,79 @@ static void test_psd_units(void **state) {
   assert_string_equal(buf, "dB re 1 unit²/Hz");
 }
 
+/* The format follows the extension (case-insensitive); anything else is unknown. */
+static void test_format_of_extension(void **state) {
+  (void)state;
+  assert_int_equal(lv_plot_format_of("a.png"), LV_PLOT_PNG);
+  assert_int_equal(lv_plot_format_of("dir/a.SVG"), LV_PLOT_SVG);
+  assert_int_equal(lv_plot_format_of("x.y/a.pdf"), LV_PLOT_PDF);
+  assert_int_equal(lv_plot_format_of("a.svgz"), LV_PLOT_FORMAT_UNKNOWN);
+  assert_int_equal(lv_plot_format_of("a.jpg"), LV_PLOT_FORMAT_UNKNOWN);
+  assert_int_equal(lv_plot_format_of("out"), LV_PLOT_FORMAT_UNKNOWN);
+  assert_int_equal(lv_plot_format_of("x.png/out"), LV_PLOT_FORMAT_UNKNOWN);
+  assert_int_equal(lv_plot_format_of("dir/.png"), LV_PLOT_FORMAT_UNKNOWN);
+  lv_error err;
+  assert_int_equal(lv_plot_check_path("--plot", "s.png", &err), LV_OK);
+  assert_int_equal(lv_plot_check_path("--plot", "s.eps", &err), LV_ERR_INPUT);
+  assert_non_null(strstr(err.message, "--plot s.eps"));
+  assert_non_null(strstr(err.message, ".png, .svg or .pdf"));
+  char buf[64];
+  assert_int_equal(lv_plot_prefix_path("out/s.svg", "speed", buf, sizeof buf, &err), LV_OK);
+  assert_string_equal(buf, "out/s-speed.svg");
+  assert_int_equal(lv_plot_prefix_path("out/s", "speed", buf, sizeof buf, &err), LV_OK);
+  assert_string_equal(buf, "out/s-speed.png");
+  assert_int_equal(lv_plot_prefix_path("out/s.PDF", "accel", buf, sizeof buf, &err), LV_OK);
+  assert_string_equal(buf, "out/s-accel.pdf");
+  /* saving refuses an unknown extension without writing anything */
+  double x[2] = {0, 1};
+  lv_figure *fig = lv_figure_create(1, 1, 400, 300, &err);
+  lv_panel_plot(lv_figure_panel(fig, 0), x, x, 2, NULL);
+  const char *bad = test_scratch_path("plot_bad.jpg");
+  remove(bad);
+  assert_int_equal(lv_figure_save_png(fig, bad, &err), LV_ERR_INPUT);
+  FILE *f = fopen(bad, "rb");
+  assert_null(f);
+  lv_figure_free(fig);
+}
+
+/* The file starts with the magic bytes of its format. */
+static void assert_magic(const char *path, const char *magic) {
+  FILE *f = fopen(path, "rb");
+  assert_non_null(f);
+  char b[16] = {0};
+  assert_true(fread(b, 1, strlen(magic), f) == strlen(magic));
+  fclose(f);
+  assert_memory_equal(b, magic, strlen(magic));
+}
+
+/* SVG and PDF through PLplot's cairo devices, into folders that did not exist yet. */
+static void test_save_svg_pdf_new_folder(void **state) {
+  (void)state;
+  double x[3] = {0, 1, 2}, y[3] = {0, 1, 0.5};
+  lv_error err;
+  lv_figure *fig = lv_figure_create(1, 1, 600, 400, &err);
+  lv_panel_set_labels(lv_figure_panel(fig, 0), "time (s)", "acceleration (m/s²)", "t");
+  lv_panel_plot(lv_figure_panel(fig, 0), x, y, 3, "line");
+  char svg[4200], pdf[4200], png[4200];
+  const char *root = test_scratch_path("plot_newdir");
+  snprintf(svg, sizeof svg, "%s/a/b/f.svg", root);
+  snprintf(pdf, sizeof pdf, "%s/c/f.pdf", root);
+  snprintf(png, sizeof png, "%s/c/f.png", root);
+  remove(svg), remove(pdf), remove(png);
+  assert_int_equal(lv_figure_save(fig, svg, &err), LV_OK);
+  assert_int_equal(lv_figure_save(fig, pdf, &err), LV_OK);
+  assert_int_equal(lv_figure_save(fig, png, &err), LV_OK);
+  lv_figure_free(fig);
+  FILE *f = fopen(svg, "rb");
+  char head[6] = {0};
+  assert_non_null(f);
+  assert_int_equal(fread(head, 1, 5, f), 5);
+  fclose(f);
+  assert_true(strncmp(head, "<?xml", 5) == 0 || strncmp(head, "<svg", 4) == 0);
+  assert_magic(pdf, "%PDF-");
+  assert_png(png, 600, 400, 3000);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_psd_units),
@@ -310,6 +383,7 @@ int main(void) {
       cmocka_unit_test(test_heatmap),         cmocka_unit_test(test_grid_layout),
       cmocka_unit_test(test_save_unwritable), cmocka_unit_test(test_building_errors),
       cmocka_unit_test(test_degenerate_data),
+      cmocka_unit_test(test_format_of_extension), cmocka_unit_test(test_save_svg_pdf_new_folder),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -52,7 +52,7 @@ static void test_outfile_atomic(void **state) {
   assert_non_null(fgets(line, sizeof line, probe));
   fclose(probe);
   assert_string_equal(line, "hello\n");
-  assert_int_not_equal(lv_outfile_open(&out, "/nonexistent-dir/x.csv", &e), LV_OK);
+  assert_int_not_equal(lv_outfile_open(&out, "/dev/null/x.csv", &e), LV_OK);
 }
 
 /* Binary input quoted in a message is escaped, valid UTF-8 kept (issue 18). */

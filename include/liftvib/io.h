@@ -37,6 +37,10 @@ lv_status lv_outfile_commit_now(lv_outfile *out, lv_error *err);
 /* A temporary path beside `path` for writers that need a name rather than a
  * FILE* (PLplot, for instance); rename it with lv_file_commit_tmp. */
 lv_status lv_tmp_path_for(const char *path, char *tmp, size_t tmp_size, lv_error *err);
+/* Creates the missing folders above `path` (like mkdir -p; noted in an open output
+ * transaction, so a rollback removes them again when empty). lv_tmp_path_for calls it, so
+ * every writer built on it creates its output folder. LV_ERR_IO when that is impossible. */
+lv_status lv_make_parent_dirs(const char *path, lv_error *err);
 lv_status lv_file_commit_tmp(const char *tmp, const char *path, lv_error *err);
 /* Removes a temporary from lv_tmp_path_for that is not to be committed. */
 void lv_file_abort_tmp(const char *tmp);

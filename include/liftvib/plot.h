@@ -1,4 +1,4 @@
-/* Figures written as PNG files: panels of line plots and heat maps, drawn with PLplot.
+/* Figures written as PNG, SVG or PDF files (by the extension): panels of line plots and heat maps, drawn with PLplot.
  *
  *   lv_error err;
  *   lv_figure *fig = lv_figure_create(2, 1, 0, 0, &err);      // 2 rows, 1 column, 1200x800 px
@@ -108,6 +108,20 @@ typedef enum {
 
 typedef enum { LV_CMAP_VIRIDIS = 0, LV_CMAP_JET, LV_CMAP_GREY } lv_colormap;
 
+/* File formats, chosen by the output's extension (case-insensitive). */
+typedef enum { LV_PLOT_FORMAT_UNKNOWN = -1, LV_PLOT_PNG = 0, LV_PLOT_SVG, LV_PLOT_PDF } lv_plot_format;
+/* The format of `path` by its extension: .png, .svg, .pdf; anything else (or none): UNKNOWN. */
+lv_plot_format lv_plot_format_of(const char *path);
+const char *lv_plot_format_ext(lv_plot_format f); /* ".png", ".svg", ".pdf" */
+/* LV_OK when path has a figure extension, else LV_ERR_INPUT naming the option (e.g. "--plot"),
+ * the path and the valid extensions: what a command checks before computing anything. */
+lv_status lv_plot_check_path(const char *option, const char *path, lv_error *err);
+/* "PREFIX-WHAT.EXT" for commands writing several figures from one --plot PREFIX: a prefix
+ * ending in .png/.svg/.pdf gives that format (out/s.svg -> out/s-speed.svg), any other
+ * prefix PNG (out/s -> out/s-speed.png). */
+lv_status lv_plot_prefix_path(const char *prefix, const char *what, char *buf, size_t size,
+                              lv_error *err);
+
 /* A figure of rows x cols panels (1 <= rows*cols <= LV_FIGURE_MAX_PANELS); width/height in
  * pixels, <= 0 for LV_FIGURE_DEFAULT_*. NULL on failure (err filled). */
 lv_figure *lv_figure_create(int rows, int cols, int width_px, int height_px, lv_error *err);
@@ -117,9 +131,13 @@ lv_status lv_figure_set_title(lv_figure *fig, const char *title);
 lv_panel *lv_figure_panel(lv_figure *fig, int index);
 /* Scales every font (default 1). */
 lv_status lv_figure_set_font_scale(lv_figure *fig, double scale);
-/* Draws the figure into a PNG file of exactly width x height pixels. LV_ERR_IO when the file
- * cannot be written (nothing is left behind), or the first error recorded while building. */
+/* Draws the figure into `path` in the format of its extension: PNG of exactly width x height
+ * pixels, SVG or PDF of the same layout (vector, width x height points at 90 per inch).
+ * LV_ERR_INPUT for any other extension, LV_ERR_IO when the file cannot be written (nothing is
+ * left behind; missing folders are created), or the first error recorded while building.
+ * (The name is historical: every format goes through it; lv_figure_save is the same.) */
 lv_status lv_figure_save_png(lv_figure *fig, const char *path, lv_error *err);
+lv_status lv_figure_save(lv_figure *fig, const char *path, lv_error *err);
 
 /* Labels (copied; NULL keeps the current one). Include the unit: "time (s)". */
 lv_status lv_panel_set_labels(lv_panel *p, const char *xlabel, const char *ylabel,

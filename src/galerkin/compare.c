@@ -36,8 +36,8 @@ lv_status lv_galerkin_compare_plot(const lv_travel_result *const *res, const cha
                                    size_t n, const char *prefix, lv_error *err) {
   static const lv_color colors[] = {LV_COLOR_BLACK, LV_COLOR_RED, LV_COLOR_BLUE, LV_COLOR_GREEN};
   char path[4096];
-  if ((size_t)snprintf(path, sizeof path, "%s-compare.png", prefix) >= sizeof path)
-    return lv_error_set(err, LV_ERR_INPUT, "plot prefix too long");
+  lv_status pst = lv_plot_prefix_path(prefix, "compare", path, sizeof path, err);
+  if (pst != LV_OK) return pst;
   lv_figure *fig = lv_figure_create(2, 1, 1200, 900, err);
   if (!fig) return LV_ERR_NOMEM;
   /* both models carry the same damping (docs/model-damping.md) */

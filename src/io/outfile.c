@@ -83,8 +83,42 @@ static int reg_defer(const char *tmp, const char *path) {
   return deferred;
 }
 
+lv_status lv_make_parent_dirs(const char *path, lv_error *err) {
+  const char *slash = strrchr(path, '/');
+  if (!slash || slash == path) return LV_OK;
+  char dir[4096];
+  int n = snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+  if (n <= 0 || (size_t)n >= sizeof dir)
+    return lv_error_set(err, LV_ERR_IO, "output path too long: %s", path);
+  struct stat sb;
+  if (stat(dir, &sb) == 0) {
+    if (S_ISDIR(sb.st_mode)) return LV_OK;
+    return lv_error_set(err, LV_ERR_IO, "cannot write %s: %s is not a directory", path, dir);
+  }
+  /* Create each missing level in turn, from the top (mkdir -p). */
+  for (char *p = dir + 1;; p++) {
+    if (*p != '/' && *p != '\0') continue;
+    char c = *p;
+    *p = '\0';
+    if (lv_outtx_mkdir(dir) != 0 && errno != EEXIST) {
+      int e = errno;
+      return lv_error_set(err, LV_ERR_IO, "cannot write %s: cannot create the folder %s: %s",
+                          path, dir, strerror(e));
+    }
+    *p = c;
+    if (!c) break;
+  }
+  if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode))
+    return lv_error_set(err, LV_ERR_IO, "cannot write %s: %s is not a directory", path, dir);
+  return LV_OK;
+}
+
 lv_status lv_tmp_path_for(const char *path, char *tmp, size_t tmp_size, lv_error *err) {
   lv_status st = lv_interrupt_check(path, err);
+  if (st != LV_OK) return st;
+  /* Every output option (--csv, --json, --plot, --mat, --uff ...) writes through here: a
+   * missing output folder is created rather than refused. */
+  st = lv_make_parent_dirs(path, err);
   if (st != LV_OK) return st;
   const char *slash = strrchr(path, '/');
   int dir_len = slash ? (int)(slash - path + 1) : 0;

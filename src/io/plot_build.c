@@ -386,9 +386,26 @@ lv_status lv_panel_heatmap(lv_panel *p, const double *x, size_t nx, const double
   return LV_OK;
 }
 
+/* The first bytes each format starts with, to check that PLplot wrote the file. */
+static int has_magic(const char *file, lv_plot_format f) {
+  FILE *fp = fopen(file, "rb");
+  unsigned char sig[8] = {0};
+  size_t got = fp ? fread(sig, 1, sizeof sig, fp) : 0;
+  if (fp) fclose(fp);
+  static const unsigned char png_sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  switch (f) {
+  case LV_PLOT_PNG: return got == 8 && memcmp(sig, png_sig, 8) == 0;
+  case LV_PLOT_PDF: return got >= 5 && memcmp(sig, "%PDF-", 5) == 0;
+  case LV_PLOT_SVG: return got >= 4 && (memcmp(sig, "<?xm", 4) == 0 || memcmp(sig, "<svg", 4) == 0);
+  default: return 0;
+  }
+}
+
 lv_status lv_figure_save_png(lv_figure *fig, const char *path, lv_error *err) {
   if (!fig || !path) return lv_error_set(err, LV_ERR_INPUT, "plot: no figure or no path");
   if (fig->status != LV_OK) return lv_error_set(err, fig->status, "%s", fig->message);
+  lv_plot_format format = lv_plot_format_of(path);
+  if (format == LV_PLOT_FORMAT_UNKNOWN) return lv_plot_check_path("plot", path, err);
   char tmp[4096];
   lv_status st = lv_tmp_path_for(path, tmp, sizeof tmp, err);
   if (st != LV_OK) return st;
@@ -400,21 +417,20 @@ lv_status lv_figure_save_png(lv_figure *fig, const char *path, lv_error *err) {
     return lv_error_set(err, LV_ERR_IO, "cannot write %s: %s", path, strerror(e));
   }
   fclose(probe);
-  st = lv_plot_render(fig, tmp, err);
+  st = lv_plot_render(fig, tmp, format, err);
   if (st != LV_OK) {
     lv_file_abort_tmp(tmp);
     return st;
   }
-  /* Check that PLplot really wrote a PNG before putting it in place. */
-  FILE *f = fopen(tmp, "rb");
-  unsigned char sig[8] = {0};
-  size_t got = f ? fread(sig, 1, sizeof sig, f) : 0;
-  if (f) fclose(f);
-  static const unsigned char png_sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (got != sizeof sig || memcmp(sig, png_sig, sizeof sig) != 0) {
+  /* Check that PLplot really wrote the format before putting it in place. */
+  if (!has_magic(tmp, format)) {
     lv_file_abort_tmp(tmp);
-    return lv_error_set(err, LV_ERR_IO, "cannot write %s: the plotting library wrote no PNG",
-                        path);
+    return lv_error_set(err, LV_ERR_IO, "cannot write %s: the plotting library wrote no %s",
+                        path, lv_plot_format_ext(format) + 1);
   }
   return lv_file_commit_tmp(tmp, path, err);
+}
+
+lv_status lv_figure_save(lv_figure *fig, const char *path, lv_error *err) {
+  return lv_figure_save_png(fig, path, err);
 }

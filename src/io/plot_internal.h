@@ -61,6 +61,7 @@ lv_status lv_plot_record_error(lv_figure *fig, lv_status st, const char *fmt, ..
     __attribute__((format(printf, 3, 4)));
 
 /* Draws the figure with PLplot into the file `file` (already known to be writable). */
-lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_error *err);
+lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_plot_format format,
+                         lv_error *err);
 
 #endif

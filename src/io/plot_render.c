@@ -1,4 +1,4 @@
-/* Drawing a recorded figure with PLplot (device "pngcairo"): the only file that calls PLplot.
+/* Drawing a recorded figure with PLplot (devices "pngcairo", "svgcairo", "pdfcairo"): the only file that calls PLplot.
  *
  * Layout is computed in pixels (fonts have a fixed pixel height, so a figure stays legible at
  * any size) and converted to PLplot's normalised coordinates. Each save makes a private plot
@@ -640,12 +640,13 @@ const char *__lsan_default_suppressions(void) {
 }
 #endif
 
-lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_error *err) {
+lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_plot_format format,
+                         lv_error *err) {
   PLINT prev = 0, strm = -1;
   plgstrm(&prev);
   plmkstrm(&strm);
   if (strm < 0) return lv_error_set(err, LV_ERR_IO, "plot: PLplot cannot create a stream");
-  plsdev("pngcairo");
+  plsdev(format == LV_PLOT_SVG ? "svgcairo" : format == LV_PLOT_PDF ? "pdfcairo" : "pngcairo");
   plsfnam(file);
   plspage(DPI, DPI, fig->width, fig->height, 0, 0);
   plspause(0);

@@ -55,9 +55,8 @@ static void stages(lv_panel *p, const lv_travel_result *r) {
 
 static lv_status save(lv_figure *fig, const char *prefix, const char *what, lv_error *err) {
   char path[4096];
-  if ((size_t)snprintf(path, sizeof path, "%s-%s.png", prefix, what) >= sizeof path)
-    return lv_error_set(err, LV_ERR_INPUT, "plot prefix too long");
-  return lv_figure_save_png(fig, path, err);
+  lv_status st = lv_plot_prefix_path(prefix, what, path, sizeof path, err);
+  return st == LV_OK ? lv_figure_save(fig, path, err) : st;
 }
 
 /* One series per panel, two panels stacked: PREFIX-WHAT.png. */

@@ -143,7 +143,7 @@ expect 1 "is inf \(numerical failure; nothing written\)" \
   "$bin" identify ea "$scratch/ea.csv" --json --csv "$scratch/o/ea.csv"
 
 # --- item 5: a failing later output rolls back the earlier ones
-expect 1 "nonexistent" "$bin" simulate --csv "$scratch/o/s.csv" --json "$scratch/nonexistent/j.json"
+expect 1 "/dev/null is not a directory" "$bin" simulate --csv "$scratch/o/s.csv" --json /dev/null/j.json
 
 # --- item 5: SIGINT or SIGTERM at any moment leaves either the complete output or nothing, and
 # never a temporary (the moment the signal lands varies: both outcomes are checked)

@@ -105,7 +105,7 @@ expect_bad "--order" filter "$rec" --column a --lowpass 10 --order 0 --csv "$scr
 sed '100d' "$rec" >"$scratch/gap.csv"
 expect_bad "not uniformly sampled" psd "$scratch/gap.csv" --column a --csv "$scratch/bad.csv"
 # an unwritable output is an output failure: exit 1
-"$bin" psd "$rec" --column a --csv /nonexistent-dir/p.csv >/dev/null 2>&1
+"$bin" psd "$rec" --column a --csv /dev/null/p.csv >/dev/null 2>&1
 [ $? = 1 ] || fail "unwritable --csv did not exit 1"
 "$bin" psd --help | grep -q "usage: liftvib psd" || fail "psd --help"
 "$bin" spectrogram --help | grep -q "decimated" || fail "spectrogram --help"
