@@ -36,15 +36,29 @@ static void print_text(const lv_installation *inst, const lv_position *pos, cons
   if (m->model != LV_MODAL_DPM) printf(" (%d per span)", m->elements);
   printf("\ncar rope %.4f m, counterweight rope %.4f m\n\n", pos->car_rope, pos->counterweight_rope);
   printf("%5s %16s %14s", "mode", "frequency (Hz)", "modal mass(kg)");
-  for (size_t k = 0; k < net->n_coords; k++) printf(" %14s", net->coords[k].name);
+  /* a rotation as the displacement of its rim (radius x rotation): metres like the
+   * translations beside it, so the columns compare */
+  for (size_t k = 0; k < net->n_coords; k++) {
+    char head[64];
+    const char *nm = net->coords[k].name;
+    size_t n = strlen(nm);
+    if (net->coords[k].kind == LV_COORD_ROTATION && n > 9 && strcmp(nm + n - 9, " rotation") == 0)
+      n -= 9;
+    snprintf(head, sizeof head, "%.*s%s", (int)n, nm,
+             net->coords[k].kind == LV_COORD_ROTATION ? " rim" : "");
+    printf(" %14s", head);
+  }
   printf("\n");
   for (size_t i = 0; i < m->n_modes; i++) {
     printf("%5zu %16.10g %14.6g", i + 1, m->frequency_hz[i], m->modal_mass[i]);
-    for (size_t k = 0; k < net->n_coords; k++) printf(" %14.6g", m->coord_shape[i * net->n_coords + k]);
+    for (size_t k = 0; k < net->n_coords; k++)
+      printf(" %14.6g", lv_modal_rim_radius(net, k) * m->coord_shape[i * net->n_coords + k]);
     printf("\n");
   }
-  printf("\nShapes are mass-normalised (m/sqrt(kg); rotations rad/sqrt(kg m^2)); modal mass\n"
-         "is that of the shape scaled to a unit maximum rope displacement.\n");
+  printf("\nShapes are mass-normalised displacements (m/sqrt(kg)); a rotation is shown as the\n"
+         "displacement of its rim, radius x rotation (--json: the rotation in rad/sqrt(kg m²)\n"
+         "and the radius). Modal mass is that of the shape scaled to a unit maximum rope\n"
+         "displacement.\n");
 }
 
 static int print_json(const lv_installation *inst, const lv_position *pos, const lv_network *net,
@@ -80,6 +94,8 @@ static int print_json(const lv_installation *inst, const lv_position *pos, const
     lv_json_kv_string(&j, "name", net->coords[k].name);
     lv_json_kv_string(&j, "kind", net->coords[k].kind == LV_COORD_ROTATION ? "rotation" : "translation");
     lv_json_kv_string(&j, "unit", net->coords[k].kind == LV_COORD_ROTATION ? "rad" : "m");
+    if (net->coords[k].kind == LV_COORD_ROTATION)
+      lv_json_kv_number(&j, "rim_radius", lv_modal_rim_radius(net, k)); /* m: rim = r x shape */
     lv_json_end_object(&j);
   }
   lv_json_end_array(&j);

@@ -83,6 +83,18 @@ lv_status lv_dpm_count_below(const lv_network *net, double omega, size_t *count,
  * whose zeros are the natural frequencies (scaled to be O(1)). */
 double lv_dpm_characteristic(const lv_network *net, double omega);
 
+/* Modal assurance criterion of two shapes sampled at the same n points:
+ * (a.b)^2 / ((a.a)(b.b)), 1 for proportional shapes, 0 for orthogonal ones (or a zero one). */
+double lv_modal_mac(const double *a, const double *b, size_t n);
+/* Pairs the na shapes a[i * len ..] with the nb shapes b[j * len ..] by MAC: the best remaining
+ * pair first, each b used once. pair[i] = j (SIZE_MAX when b ran out), mac[i] its MAC. */
+void lv_modal_mac_pair(const double *a, size_t na, const double *b, size_t nb, size_t len,
+                       size_t *pair, double *mac);
+/* Radius (m) at which the rope leaves the body of rotation coordinate `coord` (the largest
+ * |coefficient| of the span ends on it), so that radius x rotation is the rim displacement in
+ * metres; 1 for a translation. */
+double lv_modal_rim_radius(const lv_network *net, size_t coord);
+
 /* Axial displacement of mode `mode` on span `span` at x (m), DPM only. */
 double lv_modes_dpm_displacement(const lv_modes *modes, const lv_network *net, size_t mode,
                                  size_t span, double x);

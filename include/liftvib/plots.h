@@ -30,8 +30,10 @@ lv_status lv_plot_sweep_lowest(const lv_sweep *const sweeps[], const char *const
 /* Mode shapes along the rope path (material coordinate s from the start of the
  * first span), modes first..first+count-1 (0-based) in a grid of panels, the
  * exact model as lines and an optional discrete model as markers (thesis Fig
- * 4.9). Shapes are scaled to a unit maximum and the discrete ones are given
- * the sign of the exact ones. `discrete` may be NULL. */
+ * 4.9). Each exact mode is drawn with the discrete mode of the most similar
+ * shape (MAC on the discrete sample points, lv_modal_mac_pair), whose number,
+ * frequency and MAC are in the legend. Shapes are scaled to a unit maximum and
+ * the discrete ones are given the sign of the exact ones. `discrete` may be NULL. */
 lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
                               const lv_modes *discrete, const char *discrete_label, size_t first,
                               size_t count, const char *title, const char *path, lv_error *err);

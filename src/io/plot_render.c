@@ -514,24 +514,74 @@ static void draw_colorbar(const lv_panel *p, const px_box *vp, double zlo, doubl
              values);
 }
 
+/* Titles wrapped at spaces into lines that fit `width_px` (a long installation name must not
+ * run off both edges of a centred title). Widths are estimated at 0.6 font size per character
+ * (DejaVu Sans averages about 0.55); PLplot escapes count as characters, which errs on the safe
+ * side. At most WRAP_MAX lines; a word longer than a line is kept whole. */
+#define WRAP_MAX 4
+#define WRAP_LEN 512
+typedef struct {
+  int n;
+  char line[WRAP_MAX][WRAP_LEN];
+} wrapped;
+
+static size_t utf8_len(const char *s, size_t bytes) {
+  size_t n = 0;
+  for (size_t i = 0; i < bytes && s[i]; i++) n += ((unsigned char)s[i] & 0xC0) != 0x80;
+  return n;
+}
+
+static void wrap_text(const char *text, double width_px, double font_px, wrapped *w) {
+  w->n = 0;
+  if (!text) return;
+  size_t max_chars = (size_t)fmax(8.0, width_px / (0.6 * font_px));
+  const char *p = text;
+  while (*p && w->n < WRAP_MAX) {
+    while (*p == ' ') p++;
+    size_t len = strlen(p);
+    size_t take = len;
+    if (utf8_len(p, len) > max_chars && w->n < WRAP_MAX - 1) {
+      /* the last space before the limit; else the first after it */
+      size_t best = 0;
+      for (size_t i = 1; i < len; i++)
+        if (p[i] == ' ') {
+          if (utf8_len(p, i) <= max_chars || best == 0) best = i;
+          if (utf8_len(p, i) > max_chars) break;
+        }
+      if (best) take = best;
+    }
+    if (take >= WRAP_LEN) take = WRAP_LEN - 1;
+    memcpy(w->line[w->n], p, take);
+    w->line[w->n][take] = '\0';
+    w->n++;
+    p += take;
+  }
+}
+
 /* Space around a panel's plot area, in pixels. */
 typedef struct {
   double left, right, top, bottom, tick_w;
 } margins;
 
+/* Panel titles are drawn at 1.08 font size; one PLplot displacement unit is DISP_EM of it. */
+#define PANEL_TITLE_SCALE 1.08
+#define PANEL_TITLE_STEP 1.35 /* line spacing in displacement units */
+
 static margins panel_margins(const lv_panel *p, const limits *L, const tick_ctx *tc,
-                             double ch_px) {
+                             double ch_px, int title_lines) {
   margins m;
   m.tick_w = (p->logy ? 4.0 : tick_chars(&tc->y, L->y0, L->y1)) * 0.64 * ch_px;
   m.left = 0.6 * ch_px + (p->ylabel ? 1.6 * ch_px : 0) + m.tick_w + 0.8 * ch_px;
   m.right = p->has_heatmap ? 6.5 * ch_px + (p->cblabel ? 2.0 * ch_px : 0) : 1.5 * ch_px;
-  m.top = p->title ? 2.4 * ch_px : 1.0 * ch_px;
+  m.top = p->title ? 2.4 * ch_px + (title_lines > 1 ? title_lines - 1 : 0) * PANEL_TITLE_STEP *
+                                       DISP_EM * PANEL_TITLE_SCALE * ch_px
+                   : 1.0 * ch_px;
   m.bottom = 1.9 * ch_px + (p->xlabel ? 2.0 * ch_px : 0) + 0.5 * ch_px;
   return m;
 }
 
 static void draw_panel(const lv_figure *fig, const lv_panel *p, px_box vp, const limits *Lp,
-                       tick_ctx *tc, double tick_w, double ch_px) {
+                       tick_ctx *tc, double tick_w, double ch_px, const wrapped *title) {
   double ch_mm = ch_px * MM_PER_PX;
   double W = fig->width, H = fig->height;
   limits L = *Lp;
@@ -619,9 +669,10 @@ static void draw_panel(const lv_figure *fig, const lv_panel *p, px_box vp, const
   /* Centre of the y label: past the tick labels (which PLplot sets ~0.5 em off the axis) by a
    * gap and half a text height. */
   if (p->ylabel) plmtex("l", (tick_w + 1.5 * ch_px) / (DISP_EM * ch_px), 0.5, 0.5, p->ylabel);
-  if (p->title) {
-    plschr(ch_mm * 1.08, 1.0);
-    plmtex("t", 0.9, 0.5, 0.5, p->title);
+  if (title->n) {
+    plschr(ch_mm * PANEL_TITLE_SCALE, 1.0);
+    for (int k = 0; k < title->n; k++)
+      plmtex("t", 0.9 + (title->n - 1 - k) * PANEL_TITLE_STEP, 0.5, 0.5, title->line[k]);
     plschr(ch_mm, 1.0);
   }
   if (heat_ok) draw_colorbar(p, &vp, zlo, zhi, ch_px);
@@ -667,25 +718,30 @@ lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_plot_format 
   double ch_px = BASE_FONT_PX * fig->font_scale * fmin(1.0, fmax(0.75, shrink));
   double top = 0;
   if (fig->title) {
+    wrapped tw;
+    wrap_text(fig->title, 0.94 * fig->width, 1.25 * ch_px, &tw);
     plcol0(C_BLACK);
     plschr(ch_px * 1.25 * MM_PER_PX, 1.0);
-    plmtex("t", -1.4, 0.5, 0.5, fig->title);
-    top = 2.4 * ch_px;
+    /* one displacement unit is DISP_EM * 1.25 = 1 font size here: 1.6 per line */
+    for (int k = 0; k < tw.n; k++) plmtex("t", -1.4 - 1.6 * k, 0.5, 0.5, tw.line[k]);
+    top = 2.4 * ch_px + 1.6 * ch_px * (tw.n > 1 ? tw.n - 1 : 0);
   }
   double cw = (double)fig->width / fig->cols, chh = ((double)fig->height - top) / fig->rows;
   /* Common margins per column and per row, so that stacked panels share their axes' edges. */
   limits L[LV_FIGURE_MAX_PANELS];
   margins M[LV_FIGURE_MAX_PANELS];
   tick_ctx T[LV_FIGURE_MAX_PANELS];
+  wrapped W[LV_FIGURE_MAX_PANELS]; /* 24 kB */
   int np = fig->rows * fig->cols;
   for (int i = 0; i < np; i++) {
+    wrap_text(fig->panels[i].title, 0.85 * cw, PANEL_TITLE_SCALE * ch_px, &W[i]);
     L[i] = panel_limits(&fig->panels[i]);
     /* About one x tick per 7 characters of width, one y tick per 3.5 lines of height. */
     double xt = fmin(10, fmax(3, 0.8 * cw / (7 * ch_px)));
     double yt = fmin(8, fmax(2, 0.7 * chh / (3.5 * ch_px)));
     T[i].x = make_ticks(L[i].x0, L[i].x1, xt);
     T[i].y = make_ticks(L[i].y0, L[i].y1, yt);
-    M[i] = panel_margins(&fig->panels[i], &L[i], &T[i], ch_px);
+    M[i] = panel_margins(&fig->panels[i], &L[i], &T[i], ch_px, W[i].n);
   }
   for (int r = 0; r < fig->rows; r++)
     for (int c = 0; c < fig->cols; c++) {
@@ -704,7 +760,7 @@ lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_plot_format 
       px_box vp = {c * cw + m.left, (c + 1) * cw - m.right, top + r * chh + m.top,
                    top + (r + 1) * chh - m.bottom};
       draw_panel(fig, &fig->panels[r * fig->cols + c], vp, &L[r * fig->cols + c],
-                 &T[r * fig->cols + c], m.tick_w, ch_px);
+                 &T[r * fig->cols + c], m.tick_w, ch_px, &W[r * fig->cols + c]);
     }
   plend1();
   plsstrm(prev);

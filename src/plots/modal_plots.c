@@ -121,6 +121,45 @@ static const char *boundary_body(const lv_network *net, size_t sp) {
   return net->coords[e->coord[0]].name;
 }
 
+static size_t discrete_count(const lv_modes *d) { return d ? d->n_modes : 0; }
+
+/* Samples exact modes first..first+count-1 and every discrete mode at the discrete model's
+ * path points and pairs them by MAC (lv_modal_mac_pair). */
+static lv_status pair_shapes(const lv_network *net, const lv_modes *exact,
+                             const lv_modes *discrete, size_t first, size_t count, size_t *pair,
+                             double *mac, lv_error *err) {
+  size_t len = 0;
+  for (size_t sp = 0; sp < discrete->n_spans; sp++) len += discrete->spans[sp].n_points;
+  size_t nd = discrete->n_modes;
+  double *a = malloc((count * len + 1) * sizeof *a), *b = malloc((nd * len + 1) * sizeof *b);
+  if (!a || !b) {
+    free(a), free(b);
+    return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  }
+  int finite = 1;
+  for (size_t i = 0; i < count; i++)
+    for (size_t sp = 0, k = 0; sp < discrete->n_spans; sp++)
+      for (size_t j = 0; j < discrete->spans[sp].n_points; j++, k++) {
+        double v = lv_modes_dpm_displacement(exact, net, first + i, sp, discrete->spans[sp].x[j]);
+        finite = finite && isfinite(v);
+        a[i * len + k] = v;
+      }
+  for (size_t m = 0; m < nd; m++)
+    for (size_t sp = 0, k = 0; sp < discrete->n_spans; sp++)
+      for (size_t j = 0; j < discrete->spans[sp].n_points; j++, k++)
+        b[m * len + k] = discrete->spans[sp].u[m * discrete->spans[sp].n_points + j];
+  if (finite) {
+    lv_modal_mac_pair(a, count, b, nd, len, pair, mac);
+  } else { /* the exact model cannot be evaluated there: by index */
+    for (size_t i = 0; i < count; i++) {
+      pair[i] = first + i < nd ? first + i : (size_t)-1;
+      mac[i] = (double)NAN;
+    }
+  }
+  free(a), free(b);
+  return LV_OK;
+}
+
 lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
                               const lv_modes *discrete, const char *discrete_label, size_t first,
                               size_t count, const char *title, const char *path, lv_error *err) {
@@ -164,6 +203,13 @@ lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
                             named ? ", " : "; dotted: ", cw ? "cw" : "", (int)n, name);
     named = true;
   }
+  /* The discrete mode drawn with each exact one is the one of the same shape (MAC on the
+   * discrete model's sample points), not the one of the same index: a coarse model orders its
+   * modes differently where the exact model's frequencies cross. */
+  size_t pair[LV_FIGURE_MAX_PANELS];
+  double mac[LV_FIGURE_MAX_PANELS];
+  if (count > LV_FIGURE_MAX_PANELS) count = LV_FIGURE_MAX_PANELS;
+  if (st == LV_OK && discrete) st = pair_shapes(net, exact, discrete, first, count, pair, mac, err);
   for (size_t i = 0; st == LV_OK && i < count; i++) {
     size_t mode = first + i;
     lv_panel *p = lv_figure_panel(fig, (int)i);
@@ -174,9 +220,10 @@ lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
     path_samples(net, exact, mode, mx > 0 ? 1.0 / mx : 1.0, s, u);
     lv_line_style ex = {LV_COLOR_BLUE, LV_LINE_SOLID, 2.0, LV_MARKER_NONE, 0.0, "DPM (exact)"};
     span_lines(p, exact, s, u, &ex);
-    if (discrete && mode < discrete->n_modes) {
-      double md = max_abs(discrete, mode);
-      size_t n2 = path_samples(net, discrete, mode, md > 0 ? 1.0 / md : 1.0, s2, u2);
+    size_t dm = discrete ? pair[i] : (size_t)-1;
+    if (dm < discrete_count(discrete)) {
+      double md = max_abs(discrete, dm);
+      size_t n2 = path_samples(net, discrete, dm, md > 0 ? 1.0 / md : 1.0, s2, u2);
       /* sign: agree with the exact shape on the path */
       double dot = 0.0;
       for (size_t sp = 0, k = 0; sp < discrete->n_spans; sp++)
@@ -186,9 +233,10 @@ lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
         }
       if (dot < 0.0)
         for (size_t k = 0; k < n2; k++) u2[k] = -u2[k];
-      char lbl[96];
-      snprintf(lbl, sizeof lbl, "%s: %.2f Hz", discrete_label ? discrete_label : "discrete",
-               discrete->frequency_hz[mode]);
+      char lbl[128];
+      snprintf(lbl, sizeof lbl, "%s mode %zu: %.2f Hz, MAC %.2f",
+               discrete_label ? discrete_label : "discrete", dm + 1, discrete->frequency_hz[dm],
+               mac[i]);
       lv_line_style ds = {LV_COLOR_ORANGE, LV_LINE_DASHED, 1.5, LV_MARKER_CIRCLE, 1.0, lbl};
       span_lines(p, discrete, s2, u2, &ds);
     }
