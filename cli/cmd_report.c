@@ -8,7 +8,7 @@
 #include "liftvib/report.h"
 
 static const char *HELP =
-    "usage: liftvib report [FILE] --out DIR [--margin F]\n"
+    "usage: liftvib report [FILE] --out DIR [--margin F] [--fmax HZ]\n"
     "\n"
     "Writes the analysis of the installation FILE (default: the thesis's 1:1 laboratory\n"
     "rig) into DIR: natural frequencies over the travel (DPM and LPM), mode shapes at the\n"
@@ -17,6 +17,8 @@ static const char *HELP =
     "\n"
     "  --out DIR    output directory (created if needed)\n"
     "  --margin F   relative margin of near approaches in the resonance map (default 0.1)\n"
+    "  --fmax HZ    upper frequency of the spectrograms (default: 15 % above the machine's\n"
+    "               orders at cruise speed and the lowest natural frequencies)\n"
     "\n"
     "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n";
 
@@ -35,6 +37,7 @@ int cmd_report(int argc, char **argv) {
   lv_report_options_default(&opt);
   static const struct option longopts[] = {{"out", required_argument, 0, 'o'},
                                            {"margin", required_argument, 0, 'm'},
+                                           {"fmax", required_argument, 0, 'f'},
                                            {0, 0, 0, 0}};
   opterr = 0;
   optind = 1;
@@ -43,6 +46,9 @@ int cmd_report(int argc, char **argv) {
     if (c == 'o') out = optarg;
     else if (c == 'm') {
       if (!cli_parse_double("report", "--margin", optarg, 0.0, 0.99, &opt.margin)) return CLI_BAD_INPUT;
+    } else if (c == 'f') {
+      if (!cli_parse_double("report", "--fmax", optarg, 1.0, 1e5, &opt.spectrogram_fmax))
+        return CLI_BAD_INPUT;
     } else {
       cli_error("report", "unknown or incomplete option '%s' (liftvib report --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;

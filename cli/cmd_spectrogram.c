@@ -248,7 +248,7 @@ int cmd_spectrogram(int argc, char **argv) {
                                  s.f[s.nf - 1], &fr, &err);
         have_fr = st == LV_OK;
       }
-      if (st == LV_OK) st = lv_plot_spectrogram(&s, title, a.column, have_fr ? &fr : NULL, 80.0, plot, &err);
+      if (st == LV_OK) st = lv_plot_spectrogram(&s, title, a.column, have_fr ? &fr : NULL, 0.0, plot, &err);
       if (have_fr) lv_travel_frequencies_free(&fr);
     }
     lv_signal_spectrogram_free(&s);

@@ -52,12 +52,28 @@ const char *lv_plot_column_unit(const char *column);
 /* "dB re 1 (U)²/Hz" for that unit U ("dB re 1 unit²/Hz" when unknown). */
 void lv_plot_psd_db_label(const char *column, char *buf, size_t size);
 
+/* Upper frequency of a spectrogram figure: user_fmax when > 0, else 15 % above the highest
+ * finite value of excitation_hz[] (the machine's orders at the cruise speed) and
+ * natural_hz[] (the natural frequencies to show), rounded up to 10 Hz (25 Hz above 200 Hz,
+ * 50 Hz above 500 Hz), at least 10 Hz, 128 Hz when both lists are empty; never above nyquist
+ * (when > 0). */
+double lv_plot_spectrogram_fmax(const double *excitation_hz, size_t n_exc,
+                                const double *natural_hz, size_t n_nat, double user_fmax,
+                                double nyquist);
+/* Colour limits for the n values z (NaN and infinities ignored): *hi the 99.9th percentile
+ * (a handful of peak cells saturate rather than one transient darkening every ridge), *lo `range`
+ * below it (<= 0: 60) but not below the 5th percentile of the data. -1 when no value is
+ * finite (or no memory), else 0. */
+int lv_plot_color_range(const double *z, size_t n, double range, double *lo, double *hi);
+
 /* Spectrogram heat map in dB re 1 U²/Hz, U the unit of `column` (NULL or
- * unknown: "unit"; colour range: the top
- * dynamic_range_db below the maximum; <= 0: 80 dB), optionally with the
- * natural frequencies (solid white) and ripple excitation frequencies (dashed,
- * one colour per order) of `overlay`, whose instants are the spectrogram's
- * block times. The spectrogram's times are used as they are. */
+ * unknown: "unit"; colour range lv_plot_color_range with dynamic_range_db,
+ * <= 0: 60 dB), optionally with the overlay's natural frequencies (thin dotted
+ * white lines, so the ridge under them stays visible) and each ripple order
+ * marked by short ticks at the left and right frame at its highest frequency
+ * (the cruise speed), one colour per order, so the order's ridge is not
+ * covered; the overlay's instants are the spectrogram's block times. The
+ * spectrogram's times are used as they are. */
 lv_status lv_plot_spectrogram(const lv_signal_spectrogram *s, const char *title,
                               const char *column, const lv_travel_frequencies *overlay,
                               double dynamic_range_db, const char *path, lv_error *err);

@@ -14,6 +14,8 @@ typedef struct {
   const char *source;   /* installation file name shown in the report ("built-in default") */
   double margin;        /* resonance near-approach margin, default 0.1 */
   size_t sweep_points;  /* default 300 */
+  double spectrogram_fmax; /* Hz, upper frequency of the spectrograms; 0 (default): chosen
+                              above the machine's orders and the lowest natural frequencies */
   /* Called before each longer step with its number, the total and a title
    * (e.g. to print progress on a terminal); may be NULL. */
   void (*progress)(int step, int total, const char *what, void *ctx);

@@ -14,7 +14,21 @@
 #include "liftvib/signal.h"
 #include "report_internal.h"
 
-#define SPEC_FMAX 128.0 /* Hz, the thesis's band */
+/* Upper frequency of the spectrograms: the report's --fmax, else above the machine's orders at
+ * the cruise speed and the lowest elastic natural frequencies over the travel (those of the
+ * sweep figure's lower panel), within the simulation's Nyquist frequency. */
+static double spectrogram_fmax(const report *r) {
+  const report_travel *tr = &r->travel;
+  const lv_sweep *sw = &r->sweep[0];
+  size_t n_low = r->inst->roping == LV_ROPING_2TO1 ? 5 : 2;
+  double nat[8] = {0};
+  size_t nn = 0;
+  for (size_t m = 1; m <= n_low && m < sw->n_modes && nn < 8; m++, nn++)
+    for (size_t k = 0; k < sw->n_points; k++)
+      nat[nn] = fmax(nat[nn], sw->frequency_hz[k * sw->n_modes + m]);
+  return lv_plot_spectrogram_fmax(tr->ripple_hz, tr->n_ripple_lines, nat, nn,
+                                  r->opt->spectrogram_fmax, 0.5 * tr->res.rate);
+}
 
 /* Value of a uniformly sampled series at time t (linear interpolation). */
 static double series_at(const lv_travel_result *res, const double *x, double t) {
@@ -94,7 +108,8 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
   const lv_travel_result *res = &r->travel.res;
   lv_signal_spec_opts o;
   lv_signal_spec_opts_default(&o); /* Burg, block 200, 90 %, order 150 */
-  o.fmax = SPEC_FMAX < 0.5 * res->rate ? SPEC_FMAX : 0.0;
+  double f_top = spectrogram_fmax(r);
+  o.fmax = f_top < 0.5 * res->rate ? f_top : 0.0;
   lv_signal_spectrogram s;
   lv_status st = lv_signal_spectrogram_compute(x, res->n, res->rate, &o, &s, err);
   if (st != LV_OK) return st;
@@ -109,10 +124,10 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
   }
   if (st == LV_OK) st = lv_travel_frequencies_compute(r->inst, s.t, rope, v, s.nt, s.f[s.nf - 1], &fr, err);
   have = st == LV_OK;
-  char title[256];
-  snprintf(title, sizeof title, "%s acceleration, simulated travel (Burg, block %zu, overlap %g, order %d)",
-           what, o.block, o.overlap, o.order);
-  if (st == LV_OK) st = lv_plot_spectrogram(&s, title, column, &fr, 80.0, lv_report_path(r, file), err);
+  char title[512];
+  snprintf(title, sizeof title, "%s: %s acceleration, simulated travel (Burg, block %zu, overlap %g, order %d)",
+           r->inst->name, what, o.block, o.overlap, o.order);
+  if (st == LV_OK) st = lv_plot_spectrogram(&s, title, column, &fr, 60.0, lv_report_path(r, file), err);
   if (have) lv_travel_frequencies_free(&fr);
   free(rope), free(v);
   lv_signal_spectrogram_free(&s);
