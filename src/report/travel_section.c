@@ -9,6 +9,7 @@
 
 #include "html.h"
 #include "liftvib/galerkin.h"
+#include "liftvib/identify.h"
 #include "liftvib/plot.h"
 #include "liftvib/plots.h"
 #include "liftvib/signal.h"
@@ -62,6 +63,10 @@ static double local_amplitude(const lv_travel_result *res, const double *x, doub
   return best;
 }
 
+/* The torque ripple in the constant-speed stage as an amplitude spectrum in N m (what ripple
+ * data sheets and FEA give: the amplitude of each order), Hann window over the whole stage
+ * (lv_identify_harmonics), with the harmonics it finds marked at their scalloping-corrected
+ * amplitude and the configured orders at the cruise speed as reference lines. */
 static lv_status ripple_spectrum(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
   const lv_travel_result *res = &tr->res;
@@ -69,36 +74,67 @@ static lv_status ripple_spectrum(report *r, lv_error *err) {
   size_t i0 = (size_t)ceil((s->t_cruise0 - res->t[0]) * res->rate);
   size_t i1 = (size_t)floor((s->t_cruise1 - res->t[0]) * res->rate);
   if (!(s->t_cruise1 > s->t_cruise0) || i1 <= i0 + 64) return LV_OK; /* no cruise: no spectrum */
-  lv_signal_welch_opts o;
-  lv_signal_welch_opts_default(&o);
-  size_t seg = 64;
-  while (seg * 2 <= (i1 - i0) / 2) seg *= 2;
-  o.segment = seg;
-  double *f = NULL, *psd = NULL;
-  size_t nf = 0;
-  lv_status st = lv_signal_welch(res->torque_ripple + i0, i1 - i0, res->rate, &o, &f, &psd, &nf, err);
+  double f_top = 0.0;
+  for (size_t k = 0; k < tr->n_ripple_lines; k++) f_top = f_top > tr->ripple_hz[k] ? f_top : tr->ripple_hz[k];
+  f_top = f_top > 0.0 ? 1.3 * f_top : 100.0;
+  lv_identify_harmonic_opts ho;
+  lv_identify_harmonic_opts_default(&ho);
+  ho.fmax = f_top < 0.5 * res->rate ? f_top : (double)NAN;
+  ho.max_harmonics = 12;
+  lv_identify_harmonic *h = NULL;
+  size_t nh = 0, nf = 0;
+  double *f = NULL, *amp = NULL;
+  lv_status st = lv_identify_harmonics(res->torque_ripple + i0, i1 - i0, res->rate, &ho,
+                                       (double)NAN, (double)NAN, &h, &nh, &f, &amp, &nf, err);
   if (st != LV_OK) return st;
-  double fmax = 0.0;
-  for (size_t k = 0; k < tr->n_ripple_lines; k++) fmax = fmax > tr->ripple_hz[k] ? fmax : tr->ripple_hz[k];
-  fmax = fmax > 0.0 ? 1.3 * fmax : 100.0;
   size_t nshow = 0;
-  while (nshow < nf && f[nshow] <= fmax) nshow++;
-  for (size_t k = 0; k < nf; k++) psd[k] = lv_signal_db(psd[k]);
-  lv_figure *fig = lv_figure_create(1, 1, 1200, 600, err);
+  while (nshow < nf && f[nshow] <= f_top) nshow++;
+  lv_figure *fig = lv_figure_create(1, 1, 1200, 700, err);
   if (!fig) st = err ? err->status : LV_ERR_NOMEM;
   if (fig) {
-    lv_figure_set_title(fig, "Torque ripple in the constant-speed stage (Welch PSD)");
+    char title[512];
+    snprintf(title, sizeof title, "%s: torque ripple in the constant-speed stage (amplitude "
+             "spectrum, Hann, %.2f s)", r->inst->name, (double)(i1 - i0) / res->rate);
+    lv_figure_set_title(fig, title);
     lv_panel *p = lv_figure_panel(fig, 0);
-    lv_panel_set_labels(p, "frequency (Hz)", "PSD (dB re 1 (N m)²/Hz)", NULL);
-    lv_panel_plot(p, f, psd, nshow > 1 ? nshow : nf, "torque ripple");
+    lv_panel_set_labels(p, "frequency (Hz)", "amplitude (N m)", NULL);
+    lv_panel_set_logy(p, 1);
+    lv_panel_plot(p, f, amp, nshow > 1 ? nshow : nf, "torque ripple");
     for (size_t k = 0; k < tr->n_ripple_lines; k++) {
       lv_line_style ls = {LV_PALETTE(k + 1), LV_LINE_DASHED, 1.0, LV_MARKER_NONE, 0.0, tr->ripple_label[k]};
       lv_panel_vline(p, tr->ripple_hz[k], &ls);
     }
+    /* 80 dB below the largest harmonic: the numerical floor below is no ripple */
+    double amax = 0.0;
+    for (size_t k = 0; k < nshow; k++) amax = fmax(amax, amp[k]);
+    /* headroom above for the legend, which then covers no peak */
+    if (amax > 0.0) lv_panel_set_ylim(p, 1e-4 * amax, 1e3 * amax);
+    /* the harmonics found, largest first (h is sorted by frequency): labels on the largest
+     * few that are apart from each other */
+    double labelled[6];
+    size_t nl = 0;
+    for (size_t pass = 0; pass < nh && nl < 6; pass++) {
+      size_t best = nh;
+      for (size_t k = 0; k < nh; k++) {
+        int done = 0;
+        for (size_t q = 0; q < nl; q++) done |= fabs(h[k].frequency_hz - labelled[q]) < 0.06 * f_top;
+        if (!done && (best == nh || h[k].amplitude > h[best].amplitude)) best = k;
+      }
+      if (best == nh || h[best].amplitude < 1e-3 * amax) break;
+      char lbl[96];
+      snprintf(lbl, sizeof lbl, "%.3g N m at %.1f Hz", h[best].amplitude, h[best].frequency_hz);
+      lv_panel_text(p, h[best].frequency_hz + 0.01 * f_top, h[best].amplitude, 0.0, lbl);
+      labelled[nl++] = h[best].frequency_hz;
+    }
+    for (size_t k = 0; k < nh; k++) {
+      lv_line_style ps = {LV_COLOR_BLACK, LV_LINE_NONE, 1.0, LV_MARKER_CROSS, 1.0,
+                          k == 0 ? "harmonics found (window-corrected)" : NULL};
+      lv_panel_point(p, h[k].frequency_hz, h[k].amplitude, &ps);
+    }
     st = lv_figure_save_png(fig, lv_report_path(r, "ripple-psd.png"), err);
     lv_figure_free(fig);
   }
-  free(f), free(psd);
+  free(f), free(amp), free(h);
   return st;
 }
 
@@ -304,8 +340,10 @@ void lv_report_travel_html(FILE *fp, const report *r) {
     fputs("</p>\n", fp);
   }
   fputs("<h2>Torque ripple spectrum</h2>\n", fp);
-  lv_html_figure(fp, "ripple-psd.png", "PSD of the torque ripple in the constant-speed stage with the "
-                                       "configured orders at the cruise speed (thesis Fig 5.9)");
+  lv_html_figure(fp, "ripple-psd.png", "Amplitude spectrum (N m) of the torque ripple in the "
+                                       "constant-speed stage with the configured orders at the "
+                                       "cruise speed (dashed) and the harmonics found (crosses, "
+                                       "amplitude corrected for the window; cf. thesis Fig 5.9)");
   fputs("<h2>Spectrograms</h2>\n", fp);
   lv_html_figure(fp, "spectrogram-car.png", "Car acceleration: Burg spectrogram with the natural "
                                             "frequencies (white) and machine excitation frequencies (dashed)");
