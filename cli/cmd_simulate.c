@@ -184,7 +184,7 @@ static int simulate_compare(const lv_installation *inst, const lv_travel_options
   if (st == LV_OK) {
     const lv_travel_result *rp[3] = {&r[0], &r[1], &r[2]};
     const char *labels[3] = {labels_buf[0], labels_buf[1], labels_buf[2]};
-    st = lv_galerkin_compare_plot(rp, labels, 3, prefix, &err);
+    st = lv_galerkin_compare_plot_named(rp, labels, 3, inst->name, prefix, &err);
   }
   if (st == LV_OK)
     for (int k = 0; k < 3; k++)
@@ -333,7 +333,7 @@ int cmd_simulate(int argc, char **argv) {
   if (rc == CLI_OK && json) rc = write_json(&res, ride, &ride_err, json);
   if (rc == CLI_OK && cli_exchange_wanted(&xch)) rc = write_exchange(&res, ride, &ride_err, &xch);
   if (rc == CLI_OK && plot) {
-    st = lv_travel_plot(&res, plot, &err);
+    st = lv_travel_plot_named(&res, inst.name, plot, &err);
     if (st != LV_OK) rc = cli_report("simulate", st, &err);
   }
   const bool stdout_used = (csv && strcmp(csv, "-") == 0) || (json && strcmp(json, "-") == 0);

@@ -65,10 +65,16 @@ lv_status lv_galerkin_table_frequencies(const lv_galerkin_table *table, double r
 lv_status lv_galerkin_static(const lv_installation *inst, int modes, double *torque,
                              double *amp, lv_error *err);
 
-/* Overlay figure PREFIX-compare.png: car and counterweight acceleration of
- * several results (labels[i]), thesis Figs 5.10-5.11. */
+/* Overlay figure PREFIX-compare.png (format by PREFIX's extension): car and
+ * counterweight vibration (travel profile removed) of several results
+ * (labels[i]) overlaid, thesis Figs 5.10-5.11, and beside them each result
+ * minus the first with the rms of that difference. _named: the installation's
+ * name in the title. */
 lv_status lv_galerkin_compare_plot(const lv_travel_result *const *res, const char *const *labels,
                                    size_t n, const char *prefix, lv_error *err);
+lv_status lv_galerkin_compare_plot_named(const lv_travel_result *const *res,
+                                         const char *const *labels, size_t n, const char *name,
+                                         const char *prefix, lv_error *err);
 
 #ifdef __cplusplus
 }

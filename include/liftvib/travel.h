@@ -204,8 +204,16 @@ void lv_travel_result_json(lv_json *j, const lv_travel_result *r,
                            const lv_ride_result *ride, const char *ride_error);
 
 /* Figures: PREFIX-speed.png (reference and actual speed, rope lengths),
- * PREFIX-accel.png (car and counterweight acceleration), PREFIX-torque.png. */
+ * PREFIX-accel.png (car and counterweight acceleration, raw and with the travel profile
+ * removed), PREFIX-torque.png; the format by PREFIX's extension (lv_plot_prefix_path). The
+ * _named form puts the installation's name in the titles. */
 lv_status lv_travel_plot(const lv_travel_result *res, const char *prefix, lv_error *err);
+lv_status lv_travel_plot_named(const lv_travel_result *res, const char *name, const char *prefix,
+                               lv_error *err);
+/* out[0..n-1]: the car's (counterweight = 0) or the counterweight's (1) acceleration minus the
+ * reference profile's (car a_ref, counterweight -a_ref): the vibration. LV_ERR_INPUT without
+ * those series. */
+lv_status lv_travel_vibration(const lv_travel_result *res, int counterweight, double *out);
 
 /* ---- the mechanical model alone (tests, analysis) ------------------- */
 

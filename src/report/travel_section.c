@@ -192,7 +192,7 @@ static lv_status lpm_fine_travel(report *r, lv_error *err) {
   snprintf(l0, sizeof l0, "LPM N = %d", tr->res.masses);
   snprintf(l1, sizeof l1, "LPM N = %d", o.masses);
   const char *labels[2] = {l0, l1};
-  return lv_galerkin_compare_plot(res, labels, 2, lv_report_path(r, "travel"), err);
+  return lv_galerkin_compare_plot_named(res, labels, 2, r->inst->name, lv_report_path(r, "travel"), err);
 }
 
 /* The same travel with the distributed-parameter (Galerkin) rope model on three
@@ -222,7 +222,7 @@ static lv_status dpm_travel(report *r, lv_error *err) {
   snprintf(l0, sizeof l0, "LPM N = %d", tr->res.masses);
   snprintf(l1, sizeof l1, "DPM n = %d", tr->dpm_modes);
   const char *labels[2] = {l0, l1};
-  return lv_galerkin_compare_plot(res, labels, 2, lv_report_path(r, "travel"), err);
+  return lv_galerkin_compare_plot_named(res, labels, 2, r->inst->name, lv_report_path(r, "travel"), err);
 }
 
 lv_status lv_report_travel(report *r, lv_error *err) {
@@ -244,7 +244,7 @@ lv_status lv_report_travel(report *r, lv_error *err) {
              lv_installation_ripple_reference_str(in->ripple[k].reference), tr->ripple_hz[k]);
     tr->n_ripple_lines = k + 1;
   }
-  st = lv_travel_plot(&tr->res, lv_report_path(r, "travel"), err);
+  st = lv_travel_plot_named(&tr->res, in->name, lv_report_path(r, "travel"), err);
   if (st == LV_OK) st = dpm_travel(r, err);
   if (st == LV_OK) st = ripple_spectrum(r, err);
   if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "Car", "a_car", "spectrogram-car.png", err);

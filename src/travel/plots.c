@@ -83,17 +83,70 @@ static lv_status two_panels(const lv_travel_result *r, const char *title, const 
   return st;
 }
 
+/* The vibration: the acceleration minus what the reference profile asks for (car: a_ref;
+ * counterweight: -a_ref, it moves opposite at the same speed in every reeving), so that a
+ * 0.05 m/s² vibration is not drawn under the 0.8 m/s² of the profile. */
+lv_status lv_travel_vibration(const lv_travel_result *r, int counterweight, double *out) {
+  if (!r || !r->a_ref || !(counterweight ? r->a_cw : r->a_car)) return LV_ERR_INPUT;
+  for (size_t i = 0; i < r->n; i++)
+    out[i] = counterweight ? r->a_cw[i] + r->a_ref[i] : r->a_car[i] - r->a_ref[i];
+  return LV_OK;
+}
+
 lv_status lv_travel_plot(const lv_travel_result *r, const char *prefix, lv_error *err) {
+  return lv_travel_plot_named(r, NULL, prefix, err);
+}
+
+/* Accelerations: raw (left) and with the travel profile removed (right). */
+static lv_status accel_figure(const lv_travel_result *r, const char *title, const char *prefix,
+                              double *tx, double *yx, lv_error *err) {
+  double *vib = malloc(r->n * sizeof *vib);
+  lv_figure *fig = vib ? lv_figure_create(2, 2, 1500, 900, err) : NULL;
+  if (!fig) {
+    free(vib);
+    return vib ? (err ? err->status : LV_ERR_NOMEM)
+               : lv_error_set(err, LV_ERR_NOMEM, "travel plot: out of memory");
+  }
+  lv_figure_set_title(fig, title);
+  static const char *const who[2] = {"counterweight", "car"};
+  const double *raw[2] = {r->a_cw, r->a_car};
+  const lv_color col[2] = {LV_COLOR_GREEN, LV_COLOR_BLUE};
+  for (int k = 0; k < 2; k++) {
+    char t1[96], t2[96];
+    snprintf(t1, sizeof t1, "%c) %s acceleration", k ? 'c' : 'a', who[k]);
+    snprintf(t2, sizeof t2, "%c) %s vibration (travel profile removed)", k ? 'd' : 'b', who[k]);
+    lv_panel *p = lv_figure_panel(fig, 2 * k);
+    stages(p, r);
+    lv_panel_set_labels(p, "time (s)", "acceleration (m/s²)", t1);
+    add_line(p, r, raw[k], tx, yx, col[k], LV_LINE_SOLID, NULL);
+    p = lv_figure_panel(fig, 2 * k + 1);
+    stages(p, r);
+    lv_panel_set_labels(p, "time (s)",
+                        k ? "a_car − a_ref (m/s²)" : "a_cw + a_ref (m/s²)", t2);
+    if (lv_travel_vibration(r, k == 0, vib) == LV_OK)
+      add_line(p, r, vib, tx, yx, col[k], LV_LINE_SOLID, NULL);
+  }
+  free(vib);
+  lv_status st = save(fig, prefix, "accel", err);
+  lv_figure_free(fig);
+  return st;
+}
+
+lv_status lv_travel_plot_named(const lv_travel_result *r, const char *name, const char *prefix,
+                               lv_error *err) {
   if (!r || !r->t || !prefix) return lv_error_set(err, LV_ERR_INPUT, "travel plot: no data");
   double *tx = malloc(2 * (r->n > MAX_PLOT_POINTS ? MAX_PLOT_POINTS : r->n) * sizeof *tx);
   if (!tx) return lv_error_set(err, LV_ERR_NOMEM, "travel plot: out of memory");
   double *yx = tx + (r->n > MAX_PLOT_POINTS ? MAX_PLOT_POINTS : r->n);
   lv_status st = LV_OK;
-  char title[128];
+  char title[512];
+  const char *sep = name && name[0] ? ": " : "";
+  if (!name) name = "";
   if (r->model == LV_TRAVEL_MODEL_DPM)
-    snprintf(title, sizeof title, "Travel simulation, DPM n = %d modes", r->modes);
+    snprintf(title, sizeof title, "%s%stravel simulation, DPM n = %d modes", name, sep, r->modes);
   else
-    snprintf(title, sizeof title, "Travel simulation, LPM N = %d", r->masses);
+    snprintf(title, sizeof title, "%s%stravel simulation, LPM N = %d", name, sep, r->masses);
+  if (!sep[0]) title[0] = 'T';
 
   /* speed and rope lengths */
   lv_figure *fig = lv_figure_create(2, 1, 1200, 900, err);
@@ -117,13 +170,10 @@ lv_status lv_travel_plot(const lv_travel_result *r, const char *prefix, lv_error
   lv_figure_free(fig);
 
   /* accelerations (thesis Figs 5.10-5.11), torque */
-  const panel_spec accel[2] = {
-      {"acceleration (m/s²)", "a) counterweight", r->a_cw, LV_COLOR_GREEN},
-      {"acceleration (m/s²)", "b) car", r->a_car, LV_COLOR_BLUE}};
   const panel_spec torque[2] = {
       {"torque (N m)", "a) machine air-gap torque", r->torque, LV_COLOR_RED},
       {"torque (N m)", "b) ripple part", r->torque_ripple, LV_COLOR_PURPLE}};
-  if (st == LV_OK) st = two_panels(r, title, accel, prefix, "accel", tx, yx, err);
+  if (st == LV_OK) st = accel_figure(r, title, prefix, tx, yx, err);
   if (st == LV_OK) st = two_panels(r, title, torque, prefix, "torque", tx, yx, err);
   free(tx);
   return st;
