@@ -33,19 +33,23 @@ lv_status lv_plot_resonance_map(const lv_resonance_map *map, const char *title, 
       shown += f <= map->fmax_hz;
     }
     if (!shown) continue;
-    lv_line_style ls = {LV_PALETTE(k), LV_LINE_DASHED, 1.5, LV_MARKER_NONE, 0.0, F->order_label[k]};
+    /* order k in the colour it has in the spectrograms and the ripple spectrum */
+    lv_line_style ls = {LV_PALETTE(k + 1), LV_LINE_DASHED, 1.5, LV_MARKER_NONE, 0.0, F->order_label[k]};
     lv_panel_line(p, F->car_rope, y, F->n_times, &ls);
   }
   int first_cross = 1, first_near = 1;
   for (size_t r = 0; r < map->n_resonances; r++) {
     const lv_resonance *res = &map->resonances[r];
-    lv_line_style ms = {res->crossing ? LV_COLOR_RED : LV_COLOR_ORANGE, LV_LINE_NONE, 0.0,
+    lv_line_style ms = {res->crossing ? LV_COLOR_BLUE : LV_COLOR_GREY, LV_LINE_NONE, 0.0,
                         res->crossing ? LV_MARKER_CIRCLE : LV_MARKER_TRIANGLE, 1.4, NULL};
     if (res->crossing && first_cross) ms.label = "crossing", first_cross = 0;
     if (!res->crossing && first_near) ms.label = "near approach", first_near = 0;
     lv_panel_point(p, res->car_rope, res->excitation_hz, &ms);
   }
-  lv_panel_set_ylim(p, 0.0, map->fmax_hz);
+  /* a band above the highest frequency for the legend, so that it hides no crossing */
+  double band = fmin(0.4, 0.03 + 0.045 * (double)(3 + F->n_orders));
+  lv_panel_set_ylim(p, 0.0, map->fmax_hz / (1.0 - band));
+  lv_panel_set_legend(p, LV_LEGEND_TOP_RIGHT);
   free(y);
   lv_status st = lv_figure_save_png(fig, path, err);
   lv_figure_free(fig);
