@@ -130,7 +130,10 @@ static lv_status pair_shapes(const lv_network *net, const lv_modes *exact,
                              double *mac, lv_error *err) {
   size_t len = 0;
   for (size_t sp = 0; sp < discrete->n_spans; sp++) len += discrete->spans[sp].n_points;
-  size_t nd = discrete->n_modes;
+  /* elastic exact modes are matched with elastic discrete modes only: a rigid-body mode has
+   * no shape to compare with */
+  size_t d0 = first >= exact->n_rigid ? discrete->n_rigid : 0;
+  size_t nd = discrete->n_modes > d0 ? discrete->n_modes - d0 : 0;
   double *a = malloc((count * len + 1) * sizeof *a), *b = malloc((nd * len + 1) * sizeof *b);
   if (!a || !b) {
     free(a), free(b);
@@ -147,9 +150,11 @@ static lv_status pair_shapes(const lv_network *net, const lv_modes *exact,
   for (size_t m = 0; m < nd; m++)
     for (size_t sp = 0, k = 0; sp < discrete->n_spans; sp++)
       for (size_t j = 0; j < discrete->spans[sp].n_points; j++, k++)
-        b[m * len + k] = discrete->spans[sp].u[m * discrete->spans[sp].n_points + j];
+        b[m * len + k] = discrete->spans[sp].u[(d0 + m) * discrete->spans[sp].n_points + j];
   if (finite) {
     lv_modal_mac_pair(a, count, b, nd, len, pair, mac);
+    for (size_t i = 0; i < count; i++)
+      if (pair[i] != (size_t)-1) pair[i] += d0;
   } else { /* the exact model cannot be evaluated there: by index */
     for (size_t i = 0; i < count; i++) {
       pair[i] = first + i < nd ? first + i : (size_t)-1;
@@ -234,9 +239,10 @@ lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
       if (dot < 0.0)
         for (size_t k = 0; k < n2; k++) u2[k] = -u2[k];
       char lbl[128];
-      snprintf(lbl, sizeof lbl, "%s mode %zu: %.2f Hz, MAC %.2f",
+      /* below 0.5 the "pair" is only the least unlike shape left: said so */
+      snprintf(lbl, sizeof lbl, "%s mode %zu: %.2f Hz, MAC %.2f%s",
                discrete_label ? discrete_label : "discrete", dm + 1, discrete->frequency_hz[dm],
-               mac[i]);
+               mac[i], mac[i] < 0.5 ? " (no match)" : "");
       lv_line_style ds = {LV_COLOR_ORANGE, LV_LINE_DASHED, 1.5, LV_MARKER_CIRCLE, 1.0, lbl};
       span_lines(p, discrete, s2, u2, &ds);
     }
