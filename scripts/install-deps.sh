@@ -5,6 +5,7 @@
 #                                    and Open MPI (studies across ranks, tests/cli/study.sh)
 #                                    and clang for the libFuzzer harnesses
 set -euo pipefail
+# plplot-driver-cairo: PLplot's pngcairo, svgcairo and pdfcairo devices (figures by extension)
 pkgs=(build-essential cmake pkg-config
       libyaml-dev liblapacke-dev libopenblas-dev libsundials-dev libfftw3-dev libgsl-dev
       libplplot-dev plplot-driver-cairo fonts-dejavu-core libmatio-dev)

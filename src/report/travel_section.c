@@ -247,8 +247,8 @@ lv_status lv_report_travel(report *r, lv_error *err) {
   st = lv_travel_plot_named(&tr->res, in->name, lv_report_path(r, "travel"), err);
   if (st == LV_OK) st = dpm_travel(r, err);
   if (st == LV_OK) st = ripple_spectrum(r, err);
-  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "Car", "a_car", "spectrogram-car.png", err);
-  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_cw, "Counterweight", "a_cw", "spectrogram-cw.png", err);
+  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "car", "a_car", "spectrogram-car.png", err);
+  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_cw, "counterweight", "a_cw", "spectrogram-cw.png", err);
   if (st != LV_OK) return st;
   lv_ride_options ro;
   lv_ride_options_default(&ro);
@@ -305,7 +305,8 @@ void lv_report_travel_html(FILE *fp, const report *r) {
   lv_html_row(fp, "counterweight acceleration (cruise)", "%.4g m/s² max, %.4g m/s² rms", s->a_cw_max, s->a_cw_rms);
   fputs("</table>\n", fp);
   lv_html_figure(fp, "travel-speed.png", "Reference and simulated speed with the rope lengths (thesis Fig 5.8)");
-  lv_html_figure(fp, "travel-accel.png", "Car and counterweight accelerations (thesis Figs 5.10-5.11)");
+  lv_html_figure(fp, "travel-accel.png", "Car and counterweight accelerations (thesis Figs 5.10-5.11) and, beside them, "
+                                         "the vibration: the acceleration minus the travel profile's");
   lv_html_figure(fp, "travel-torque.png", "Machine torque");
   if (tr->dpm_done && tr->fine_lpm) {
     const lv_travel_summary *d = &tr->dpm.summary;
@@ -314,8 +315,9 @@ void lv_report_travel_html(FILE *fp, const report *r) {
                 "car acceleration at constant speed %.4g m/s² rms (N = %d: %.4g), counterweight "
                 "%.4g m/s² rms (%.4g).</p>\n",
             tr->fine_lpm, d->a_car_rms, tr->res.masses, s->a_car_rms, d->a_cw_rms, s->a_cw_rms);
-    lv_html_figure(fp, "travel-compare.png", "Car and counterweight accelerations of the LPM at "
-                                             "two resolutions");
+    lv_html_figure(fp, "travel-compare.png", "Car and counterweight vibration (travel profile "
+                                             "removed) of the LPM at two resolutions, and their "
+                                             "difference with its rms");
   } else if (tr->dpm_done) {
     const lv_travel_summary *d = &tr->dpm.summary;
     fprintf(fp, "<p>The same travel with the distributed-parameter rope model (Galerkin on %d "
@@ -332,8 +334,9 @@ void lv_report_travel_html(FILE *fp, const report *r) {
                 "current rope lengths, the installation's modal ratio %g in total (the excess over "
                 "the point dampers' modal share is added, so no loss is counted twice).</p>\n",
             lv_travel_modal_count(r->inst, (size_t)-1), r->inst->damping.modal_ratio);
-    lv_html_figure(fp, "travel-compare.png", "Car and counterweight accelerations of the LPM and "
-                                             "the DPM overlaid (thesis Figs 5.10-5.11)");
+    lv_html_figure(fp, "travel-compare.png", "Car and counterweight vibration (travel profile "
+                                             "removed) of the LPM and the DPM overlaid (thesis Figs "
+                                             "5.10-5.11), and their difference with its rms");
   } else {
     fputs("<p class=gap>No DPM travel: ", fp);
     lv_html_text(fp, tr->dpm_note);
@@ -346,7 +349,8 @@ void lv_report_travel_html(FILE *fp, const report *r) {
                                        "amplitude corrected for the window; cf. thesis Fig 5.9)");
   fputs("<h2>Spectrograms</h2>\n", fp);
   lv_html_figure(fp, "spectrogram-car.png", "Car acceleration: Burg spectrogram with the natural "
-                                            "frequencies (white) and machine excitation frequencies (dashed)");
+                                            "frequencies (dotted white) and the machine orders at "
+                                            "cruise speed (ticks at the frame)");
   lv_html_figure(fp, "spectrogram-cw.png", "Counterweight acceleration, as above (thesis Figs 5.12-5.13)");
   fputs("<h2>Ride quality (ISO 18738-1)</h2>\n", fp);
   if (!tr->have_ride) {

@@ -58,7 +58,7 @@ fi
 
 # modes: the coordinates of each network, a mode-shape plot along both ropes
 expect_rc 0 "modes highrise" "$bin" modes "$hr" --car-rope 60 --plot "$scratch/hr.png" --compare fe
-grep -q "tension pulley rotation" "$scratch/out" || fail "modes: tension pulley coordinates"
+grep -q "tension pulley rim" "$scratch/out" || fail "modes: tension pulley coordinates"
 is_png "$scratch/hr.png" || fail "modes: shapes png"
 expect_rc 0 "modes mr" "$bin" modes "$mr" --counterweight-rope 3.5
 grep -q "diverting pulley" "$scratch/out" || fail "modes: diverter coordinate"
