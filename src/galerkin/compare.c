@@ -111,7 +111,7 @@ lv_status lv_galerkin_compare_plot_named(const lv_travel_result *const *res,
       }
       double rms = cnt ? sqrt(sum / (double)cnt) : (double)NAN;
       char lbl[160];
-      snprintf(lbl, sizeof lbl, "%s − %s: rms %.3g m/s² (%.0f %% of %.3g)", labels[k], labels[0],
+      snprintf(lbl, sizeof lbl, "%s − %s: rms %.3g m/s² (%.2g %% of %.3g)", labels[k], labels[0],
                rms, rms0 > 0 ? 100.0 * rms / rms0 : (double)NAN, rms0);
       m = envelope(r0->t, d, r0->n, tx, yx);
       lv_line_style ds = {0};
