@@ -124,7 +124,7 @@ int cmd_spectrogram(int argc, char **argv) {
     case 'N': ok = cli_parse_int(CMD, "--nfft", optarg, 4, 1L << 24, &nfft); break;
     case 'f': ok = cli_parse_double(CMD, "--fmax", optarg, 1e-12, 1e12, &fmax); break;
     case 'o': csv = optarg; break;
-    case 'P': plot = optarg; break;
+    case 'P': plot = optarg; if (!cli_check_plot("spectrogram", "--plot", optarg)) return CLI_BAD_INPUT; break;
     case 'I': inst = optarg; break;
     case '?':
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib spectrogram --help)",
@@ -237,7 +237,7 @@ int cmd_spectrogram(int argc, char **argv) {
                                  s.f[s.nf - 1], &fr, &err);
         have_fr = st == LV_OK;
       }
-      if (st == LV_OK) st = lv_plot_spectrogram(&s, title, a.column, have_fr ? &fr : NULL, 80.0, plot, &err);
+      if (st == LV_OK) st = lv_plot_spectrogram(&s, title, a.column, have_fr ? &fr : NULL, 0.0, plot, &err);
       if (have_fr) lv_travel_frequencies_free(&fr);
     }
     lv_signal_spectrogram_free(&s);

@@ -54,6 +54,8 @@ void lv_api_modes_json(lv_json *j, const lv_installation *inst, const lv_positio
     lv_json_kv_string(j, "name", net->coords[k].name);
     lv_json_kv_string(j, "kind", net->coords[k].kind == LV_COORD_ROTATION ? "rotation" : "translation");
     lv_json_kv_string(j, "unit", net->coords[k].kind == LV_COORD_ROTATION ? "rad" : "m");
+    if (net->coords[k].kind == LV_COORD_ROTATION)
+      lv_json_kv_number(j, "rim_radius", lv_modal_rim_radius(net, k)); /* m: rim = r x shape */
     lv_json_end_object(j);
   }
   lv_json_end_array(j);

@@ -9,12 +9,27 @@
 
 #include "html.h"
 #include "liftvib/galerkin.h"
+#include "liftvib/identify.h"
 #include "liftvib/plot.h"
 #include "liftvib/plots.h"
 #include "liftvib/signal.h"
 #include "report_internal.h"
 
-#define SPEC_FMAX 128.0 /* Hz, the thesis's band */
+/* Upper frequency of the spectrograms: the report's --fmax, else above the machine's orders at
+ * the cruise speed and the lowest elastic natural frequencies over the travel (those of the
+ * sweep figure's lower panel), within the simulation's Nyquist frequency. */
+static double spectrogram_fmax(const report *r) {
+  const report_travel *tr = &r->travel;
+  const lv_sweep *sw = &r->sweep[0];
+  size_t n_low = r->inst->roping == LV_ROPING_2TO1 ? 5 : 2;
+  double nat[8] = {0};
+  size_t nn = 0;
+  for (size_t m = 1; m <= n_low && m < sw->n_modes && nn < 8; m++, nn++)
+    for (size_t k = 0; k < sw->n_points; k++)
+      nat[nn] = fmax(nat[nn], sw->frequency_hz[k * sw->n_modes + m]);
+  return lv_plot_spectrogram_fmax(tr->ripple_hz, tr->n_ripple_lines, nat, nn,
+                                  r->opt->spectrogram_fmax, 0.5 * tr->res.rate);
+}
 
 /* Value of a uniformly sampled series at time t (linear interpolation). */
 static double series_at(const lv_travel_result *res, const double *x, double t) {
@@ -48,6 +63,10 @@ static double local_amplitude(const lv_travel_result *res, const double *x, doub
   return best;
 }
 
+/* The torque ripple in the constant-speed stage as an amplitude spectrum in N m (what ripple
+ * data sheets and FEA give: the amplitude of each order), Hann window over the whole stage
+ * (lv_identify_harmonics), with the harmonics it finds marked at their scalloping-corrected
+ * amplitude and the configured orders at the cruise speed as reference lines. */
 static lv_status ripple_spectrum(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
   const lv_travel_result *res = &tr->res;
@@ -55,36 +74,67 @@ static lv_status ripple_spectrum(report *r, lv_error *err) {
   size_t i0 = (size_t)ceil((s->t_cruise0 - res->t[0]) * res->rate);
   size_t i1 = (size_t)floor((s->t_cruise1 - res->t[0]) * res->rate);
   if (!(s->t_cruise1 > s->t_cruise0) || i1 <= i0 + 64) return LV_OK; /* no cruise: no spectrum */
-  lv_signal_welch_opts o;
-  lv_signal_welch_opts_default(&o);
-  size_t seg = 64;
-  while (seg * 2 <= (i1 - i0) / 2) seg *= 2;
-  o.segment = seg;
-  double *f = NULL, *psd = NULL;
-  size_t nf = 0;
-  lv_status st = lv_signal_welch(res->torque_ripple + i0, i1 - i0, res->rate, &o, &f, &psd, &nf, err);
+  double f_top = 0.0;
+  for (size_t k = 0; k < tr->n_ripple_lines; k++) f_top = f_top > tr->ripple_hz[k] ? f_top : tr->ripple_hz[k];
+  f_top = f_top > 0.0 ? 1.3 * f_top : 100.0;
+  lv_identify_harmonic_opts ho;
+  lv_identify_harmonic_opts_default(&ho);
+  ho.fmax = f_top < 0.5 * res->rate ? f_top : (double)NAN;
+  ho.max_harmonics = 12;
+  lv_identify_harmonic *h = NULL;
+  size_t nh = 0, nf = 0;
+  double *f = NULL, *amp = NULL;
+  lv_status st = lv_identify_harmonics(res->torque_ripple + i0, i1 - i0, res->rate, &ho,
+                                       (double)NAN, (double)NAN, &h, &nh, &f, &amp, &nf, err);
   if (st != LV_OK) return st;
-  double fmax = 0.0;
-  for (size_t k = 0; k < tr->n_ripple_lines; k++) fmax = fmax > tr->ripple_hz[k] ? fmax : tr->ripple_hz[k];
-  fmax = fmax > 0.0 ? 1.3 * fmax : 100.0;
   size_t nshow = 0;
-  while (nshow < nf && f[nshow] <= fmax) nshow++;
-  for (size_t k = 0; k < nf; k++) psd[k] = lv_signal_db(psd[k]);
-  lv_figure *fig = lv_figure_create(1, 1, 1200, 600, err);
+  while (nshow < nf && f[nshow] <= f_top) nshow++;
+  lv_figure *fig = lv_figure_create(1, 1, 1200, 700, err);
   if (!fig) st = err ? err->status : LV_ERR_NOMEM;
   if (fig) {
-    lv_figure_set_title(fig, "Torque ripple in the constant-speed stage (Welch PSD)");
+    char title[512];
+    snprintf(title, sizeof title, "%s: torque ripple in the constant-speed stage (amplitude "
+             "spectrum, Hann, %.2f s)", r->inst->name, (double)(i1 - i0) / res->rate);
+    lv_figure_set_title(fig, title);
     lv_panel *p = lv_figure_panel(fig, 0);
-    lv_panel_set_labels(p, "frequency (Hz)", "PSD (dB re 1 (N m)²/Hz)", NULL);
-    lv_panel_plot(p, f, psd, nshow > 1 ? nshow : nf, "torque ripple");
+    lv_panel_set_labels(p, "frequency (Hz)", "amplitude (N m)", NULL);
+    lv_panel_set_logy(p, 1);
+    lv_panel_plot(p, f, amp, nshow > 1 ? nshow : nf, "torque ripple");
     for (size_t k = 0; k < tr->n_ripple_lines; k++) {
       lv_line_style ls = {LV_PALETTE(k + 1), LV_LINE_DASHED, 1.0, LV_MARKER_NONE, 0.0, tr->ripple_label[k]};
       lv_panel_vline(p, tr->ripple_hz[k], &ls);
     }
+    /* 80 dB below the largest harmonic: the numerical floor below is no ripple */
+    double amax = 0.0;
+    for (size_t k = 0; k < nshow; k++) amax = fmax(amax, amp[k]);
+    /* headroom above for the legend, which then covers no peak */
+    if (amax > 0.0) lv_panel_set_ylim(p, 1e-4 * amax, 1e3 * amax);
+    /* the harmonics found, largest first (h is sorted by frequency): labels on the largest
+     * few that are apart from each other */
+    double labelled[6];
+    size_t nl = 0;
+    for (size_t pass = 0; pass < nh && nl < 6; pass++) {
+      size_t best = nh;
+      for (size_t k = 0; k < nh; k++) {
+        int done = 0;
+        for (size_t q = 0; q < nl; q++) done |= fabs(h[k].frequency_hz - labelled[q]) < 0.06 * f_top;
+        if (!done && (best == nh || h[k].amplitude > h[best].amplitude)) best = k;
+      }
+      if (best == nh || h[best].amplitude < 1e-3 * amax) break;
+      char lbl[96];
+      snprintf(lbl, sizeof lbl, "%.3g N m at %.1f Hz", h[best].amplitude, h[best].frequency_hz);
+      lv_panel_text(p, h[best].frequency_hz + 0.01 * f_top, h[best].amplitude, 0.0, lbl);
+      labelled[nl++] = h[best].frequency_hz;
+    }
+    for (size_t k = 0; k < nh; k++) {
+      lv_line_style ps = {LV_COLOR_BLACK, LV_LINE_NONE, 1.0, LV_MARKER_CROSS, 1.0,
+                          k == 0 ? "harmonics found (window-corrected)" : NULL};
+      lv_panel_point(p, h[k].frequency_hz, h[k].amplitude, &ps);
+    }
     st = lv_figure_save_png(fig, lv_report_path(r, "ripple-psd.png"), err);
     lv_figure_free(fig);
   }
-  free(f), free(psd);
+  free(f), free(amp), free(h);
   return st;
 }
 
@@ -94,7 +144,8 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
   const lv_travel_result *res = &r->travel.res;
   lv_signal_spec_opts o;
   lv_signal_spec_opts_default(&o); /* Burg, block 200, 90 %, order 150 */
-  o.fmax = SPEC_FMAX < 0.5 * res->rate ? SPEC_FMAX : 0.0;
+  double f_top = spectrogram_fmax(r);
+  o.fmax = f_top < 0.5 * res->rate ? f_top : 0.0;
   lv_signal_spectrogram s;
   lv_status st = lv_signal_spectrogram_compute(x, res->n, res->rate, &o, &s, err);
   if (st != LV_OK) return st;
@@ -109,10 +160,10 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
   }
   if (st == LV_OK) st = lv_travel_frequencies_compute(r->inst, s.t, rope, v, s.nt, s.f[s.nf - 1], &fr, err);
   have = st == LV_OK;
-  char title[256];
-  snprintf(title, sizeof title, "%s acceleration, simulated travel (Burg, block %zu, overlap %g, order %d)",
-           what, o.block, o.overlap, o.order);
-  if (st == LV_OK) st = lv_plot_spectrogram(&s, title, column, &fr, 80.0, lv_report_path(r, file), err);
+  char title[512];
+  snprintf(title, sizeof title, "%s: %s acceleration, simulated travel (Burg, block %zu, overlap %g, order %d)",
+           r->inst->name, what, o.block, o.overlap, o.order);
+  if (st == LV_OK) st = lv_plot_spectrogram(&s, title, column, &fr, 60.0, lv_report_path(r, file), err);
   if (have) lv_travel_frequencies_free(&fr);
   free(rope), free(v);
   lv_signal_spectrogram_free(&s);
@@ -141,7 +192,7 @@ static lv_status lpm_fine_travel(report *r, lv_error *err) {
   snprintf(l0, sizeof l0, "LPM N = %d", tr->res.masses);
   snprintf(l1, sizeof l1, "LPM N = %d", o.masses);
   const char *labels[2] = {l0, l1};
-  return lv_galerkin_compare_plot(res, labels, 2, lv_report_path(r, "travel"), err);
+  return lv_galerkin_compare_plot_named(res, labels, 2, r->inst->name, lv_report_path(r, "travel"), err);
 }
 
 /* The same travel with the distributed-parameter (Galerkin) rope model on three
@@ -171,7 +222,7 @@ static lv_status dpm_travel(report *r, lv_error *err) {
   snprintf(l0, sizeof l0, "LPM N = %d", tr->res.masses);
   snprintf(l1, sizeof l1, "DPM n = %d", tr->dpm_modes);
   const char *labels[2] = {l0, l1};
-  return lv_galerkin_compare_plot(res, labels, 2, lv_report_path(r, "travel"), err);
+  return lv_galerkin_compare_plot_named(res, labels, 2, r->inst->name, lv_report_path(r, "travel"), err);
 }
 
 lv_status lv_report_travel(report *r, lv_error *err) {
@@ -193,11 +244,11 @@ lv_status lv_report_travel(report *r, lv_error *err) {
              lv_installation_ripple_reference_str(in->ripple[k].reference), tr->ripple_hz[k]);
     tr->n_ripple_lines = k + 1;
   }
-  st = lv_travel_plot(&tr->res, lv_report_path(r, "travel"), err);
+  st = lv_travel_plot_named(&tr->res, in->name, lv_report_path(r, "travel"), err);
   if (st == LV_OK) st = dpm_travel(r, err);
   if (st == LV_OK) st = ripple_spectrum(r, err);
-  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "Car", "a_car", "spectrogram-car.png", err);
-  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_cw, "Counterweight", "a_cw", "spectrogram-cw.png", err);
+  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "car", "a_car", "spectrogram-car.png", err);
+  if (st == LV_OK) st = spectrogram_of(r, tr->res.a_cw, "counterweight", "a_cw", "spectrogram-cw.png", err);
   if (st != LV_OK) return st;
   lv_ride_options ro;
   lv_ride_options_default(&ro);
@@ -254,7 +305,8 @@ void lv_report_travel_html(FILE *fp, const report *r) {
   lv_html_row(fp, "counterweight acceleration (cruise)", "%.4g m/s² max, %.4g m/s² rms", s->a_cw_max, s->a_cw_rms);
   fputs("</table>\n", fp);
   lv_html_figure(fp, "travel-speed.png", "Reference and simulated speed with the rope lengths (thesis Fig 5.8)");
-  lv_html_figure(fp, "travel-accel.png", "Car and counterweight accelerations (thesis Figs 5.10-5.11)");
+  lv_html_figure(fp, "travel-accel.png", "Car and counterweight accelerations (thesis Figs 5.10-5.11) and, beside them, "
+                                         "the vibration: the acceleration minus the travel profile's");
   lv_html_figure(fp, "travel-torque.png", "Machine torque");
   if (tr->dpm_done && tr->fine_lpm) {
     const lv_travel_summary *d = &tr->dpm.summary;
@@ -263,8 +315,9 @@ void lv_report_travel_html(FILE *fp, const report *r) {
                 "car acceleration at constant speed %.4g m/s² rms (N = %d: %.4g), counterweight "
                 "%.4g m/s² rms (%.4g).</p>\n",
             tr->fine_lpm, d->a_car_rms, tr->res.masses, s->a_car_rms, d->a_cw_rms, s->a_cw_rms);
-    lv_html_figure(fp, "travel-compare.png", "Car and counterweight accelerations of the LPM at "
-                                             "two resolutions");
+    lv_html_figure(fp, "travel-compare.png", "Car and counterweight vibration (travel profile "
+                                             "removed) of the LPM at two resolutions, and their "
+                                             "difference with its rms");
   } else if (tr->dpm_done) {
     const lv_travel_summary *d = &tr->dpm.summary;
     fprintf(fp, "<p>The same travel with the distributed-parameter rope model (Galerkin on %d "
@@ -281,19 +334,23 @@ void lv_report_travel_html(FILE *fp, const report *r) {
                 "current rope lengths, the installation's modal ratio %g in total (the excess over "
                 "the point dampers' modal share is added, so no loss is counted twice).</p>\n",
             lv_travel_modal_count(r->inst, (size_t)-1), r->inst->damping.modal_ratio);
-    lv_html_figure(fp, "travel-compare.png", "Car and counterweight accelerations of the LPM and "
-                                             "the DPM overlaid (thesis Figs 5.10-5.11)");
+    lv_html_figure(fp, "travel-compare.png", "Car and counterweight vibration (travel profile "
+                                             "removed) of the LPM and the DPM overlaid (thesis Figs "
+                                             "5.10-5.11), and their difference with its rms");
   } else {
     fputs("<p class=gap>No DPM travel: ", fp);
     lv_html_text(fp, tr->dpm_note);
     fputs("</p>\n", fp);
   }
   fputs("<h2>Torque ripple spectrum</h2>\n", fp);
-  lv_html_figure(fp, "ripple-psd.png", "PSD of the torque ripple in the constant-speed stage with the "
-                                       "configured orders at the cruise speed (thesis Fig 5.9)");
+  lv_html_figure(fp, "ripple-psd.png", "Amplitude spectrum (N m) of the torque ripple in the "
+                                       "constant-speed stage with the configured orders at the "
+                                       "cruise speed (dashed) and the harmonics found (crosses, "
+                                       "amplitude corrected for the window; cf. thesis Fig 5.9)");
   fputs("<h2>Spectrograms</h2>\n", fp);
   lv_html_figure(fp, "spectrogram-car.png", "Car acceleration: Burg spectrogram with the natural "
-                                            "frequencies (white) and machine excitation frequencies (dashed)");
+                                            "frequencies (dotted white) and the machine orders at "
+                                            "cruise speed (ticks at the frame)");
   lv_html_figure(fp, "spectrogram-cw.png", "Counterweight acceleration, as above (thesis Figs 5.12-5.13)");
   fputs("<h2>Ride quality (ISO 18738-1)</h2>\n", fp);
   if (!tr->have_ride) {
