@@ -77,8 +77,8 @@ static void one(const lv_installation *in, const char *name, int modes) {
 void bench_galerkin(void) {
   lv_installation in;
   lv_installation_default(&in);
+  one(&in, "lab", 1);
   one(&in, "lab", 2);
-  one(&in, "lab", 3);
   one(&in, "lab", 5);
   lv_error e = {0};
   if (lv_installation_load("examples/passenger-1to1.yaml", &in, &e) == LV_OK) {

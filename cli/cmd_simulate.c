@@ -28,7 +28,8 @@ static const char *HELP =
     "\n"
     "  --model lpm|dpm         discrete moving-rope model (default) or the distributed model\n"
     "                          by Galerkin on the tracked stationary modes (docs/model-travel-dpm.md)\n"
-    "  --modes n               dpm: modes, rigid-body mode included (default 2)\n"
+    "  --modes n               dpm: elastic modes (Galerkin terms as the thesis counts them),\n"
+    "                          1..12; the rigid-body coordinate is always in (default 2)\n"
     "  --compare PREFIX        LPM (N = 1), DPM n = 2 and DPM n = 5 of the same travel overlaid:\n"
     "                          PREFIX-compare.png (car and counterweight acceleration)\n"
     "  --lpm-masses N          interior rope nodes per side, 0..1000 (default 1: the 5 degrees\n"
@@ -64,7 +65,7 @@ static const char *HELP =
 static void print_text(const lv_travel_result *r) {
   const lv_travel_summary *s = &r->summary;
   if (r->model == LV_TRAVEL_MODEL_DPM)
-    printf("travel simulation, 1:1, DPM with %d modes (rigid-body mode included), %zu samples "
+    printf("travel simulation, 1:1, DPM with %d elastic modes (and the rigid-body one), %zu samples "
            "at %g Hz\n",
            r->modes, r->n, r->rate);
   else
@@ -165,8 +166,7 @@ static int simulate_compare(const lv_installation *inst, const lv_travel_options
     if (st == LV_OK) st = lv_travel_simulate(inst, &o, &r[k], &err);
     else memset(&r[k], 0, sizeof r[k]);
     if (dpm && k == 2 && st == LV_ERR_NUMERIC) {
-      /* n = 5 can fail where a tracked mode meets a close approach the table
-       * cannot resolve (docs/model-travel-dpm.md, "Limits"): fall back to 3 */
+      /* should the n = 5 table fail on some installation, compare with 3 */
       cli_warn("simulate", "DPM n = 5: %s; comparing with n = 3 instead", err.message);
       lv_travel_result_free(&r[k]);
       o.modes = 3;
@@ -228,7 +228,7 @@ int cmd_simulate(int argc, char **argv) {
       break;
     case 'M':
       modes_given = true;
-      if (!cli_parse_int("simulate", "--modes", optarg, 2, LV_GALERKIN_MAX_MODES, &lval))
+      if (!cli_parse_int("simulate", "--modes", optarg, 1, LV_GALERKIN_MAX_MODES, &lval))
         return CLI_BAD_INPUT;
       opt.modes = (int)lval;
       break;

@@ -35,7 +35,7 @@ static double max_diff(const double *x, const double *y, size_t n) {
  * LPM's ERK-vs-BDF bound). */
 static void check_discrete(const char *label, const lv_installation *in, double t_end) {
   lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
-  o.modes = 2;
+  o.modes = 1;
   o.t_end = t_end;
   lv_travel_result ref, bdf, aut;
   o.integrator = LV_TRAVEL_INTEGRATOR_BDF;

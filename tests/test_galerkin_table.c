@@ -102,7 +102,7 @@ static void test_lab_five(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  lv_galerkin_table *t = build(&in, 5);
+  lv_galerkin_table *t = build(&in, 4);
   lv_galerkin_table_info info;
   lv_galerkin_table_get_info(t, &info);
   double hmin, hmax, agree;
@@ -129,7 +129,7 @@ static void test_lab_three(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  lv_galerkin_table *t = build(&in, 3);
+  lv_galerkin_table *t = build(&in, 2);
   lv_galerkin_table_info info;
   lv_galerkin_table_get_info(t, &info);
   double hmin, hmax, agree;
@@ -157,7 +157,7 @@ static void test_passenger_five(void **state) {
   lv_error e = {0};
   if (lv_installation_load(test_source_path("examples/passenger-1to1.yaml"), &in, &e) != LV_OK)
     fail_msg("load: %s", e.message);
-  lv_galerkin_table *t = build(&in, 5);
+  lv_galerkin_table *t = build(&in, 4);
   lv_galerkin_table_info info;
   lv_galerkin_table_get_info(t, &info);
   const double l0 = in.travel.from_car_rope, lo = -0.2, hi = l0 - in.travel.to_car_rope + 0.2;
@@ -188,7 +188,7 @@ static void test_derivative(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  lv_galerkin_table *t = build(&in, 3);
+  lv_galerkin_table *t = build(&in, 2);
   const gk_layout *L = gk_table_layout(t);
   const size_t len = L->len;
   double *v = malloc(len * sizeof *v), *d = malloc(len * sizeof *d);

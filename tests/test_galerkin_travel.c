@@ -39,7 +39,7 @@ static void test_rest(void **state) {
   lv_installation in;
   lv_installation_default(&in);
   for (int variant = 0; variant < 4; variant++) {
-    const int n = 2 + variant / 2, erk = variant % 2;
+    const int n = 1 + variant / 2, erk = variant % 2;
     lv_travel_options o = no_ripple_variant(n, erk);
     o.t_end = 0.45; /* inside the first dwell */
     lv_travel_result r;
@@ -66,7 +66,7 @@ static void test_cruise(void **state) {
   lv_installation in;
   lv_installation_default(&in);
   for (int variant = 0; variant < 4; variant++) {
-    const int n = 2 + variant / 2, erk = variant % 2;
+    const int n = 1 + variant / 2, erk = variant % 2;
     lv_travel_options o = no_ripple_variant(n, erk);
     lv_travel_result r;
     run(&in, &o, &r);
@@ -126,7 +126,7 @@ static void test_against_lpm(void **state) {
     lv_error e = {0};
     if (lv_travel_simulate(&in, &lo, &rl, &e) != LV_OK) fail_msg("lpm: %s", e.message);
     lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
-    o.modes = 3;
+    o.modes = 2;
     o.t_end = 3.0;
     o.modal_damping = modal;
     run(&in, &o, &rd);
@@ -172,7 +172,7 @@ static void test_veering_window(void **state) {
   lv_error e = {0};
   if (lv_travel_simulate(&in, &lo, &rl, &e) != LV_OK) fail_msg("lpm: %s", e.message);
   lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
-  o.modes = 3;
+  o.modes = 2;
   o.t_end = 11.5;
   assert_true(o.modal_damping && lo.modal_damping);
   run(&in, &o, &rd);
@@ -209,7 +209,7 @@ static void test_veering_table(void **state) {
   lv_galerkin_table *t = NULL;
   lv_error e = {0};
   const double l0 = in.travel.from_car_rope;
-  if (lv_galerkin_table_build(&in, 3, l0, -0.2, l0 - in.travel.to_car_rope + 0.2, 1e-6, &t, &e) !=
+  if (lv_galerkin_table_build(&in, 2, l0, -0.2, l0 - in.travel.to_car_rope + 0.2, 1e-6, &t, &e) !=
       LV_OK)
     fail_msg("table: %s", e.message);
   lv_galerkin_table_info info;
@@ -255,7 +255,7 @@ static void test_near_crossing_table(void **state) {
   lv_galerkin_table *t = NULL;
   lv_error e = {0};
   const double l0 = in.travel.from_car_rope;
-  if (lv_galerkin_table_build(&in, 5, l0, -0.2, l0 - in.travel.to_car_rope + 0.2, 1e-6, &t, &e) !=
+  if (lv_galerkin_table_build(&in, 4, l0, -0.2, l0 - in.travel.to_car_rope + 0.2, 1e-6, &t, &e) !=
       LV_OK)
     fail_msg("table: %s", e.message);
   lv_galerkin_table_info info;
@@ -304,7 +304,7 @@ static void test_lab_five(void **state) {
   lv_travel_result r[2];
   for (int k = 0; k < 2; k++) {
     lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
-    o.modes = k ? 5 : 3;
+    o.modes = k ? 4 : 2;
     run(&in, &o, &r[k]);
     printf("lab n = %d: energy %.3g\n", o.modes, r[k].summary.energy_residual_rel);
     assert_true(r[k].summary.energy_residual_rel < 1e-6);
@@ -338,7 +338,7 @@ static void test_two_vs_five(void **state) {
   lv_travel_result r[2];
   for (int k = 0; k < 2; k++) {
     lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
-    o.modes = k ? 5 : 2;
+    o.modes = k ? 4 : 1;
     o.t_end = 4.0;
     run(&in, &o, &r[k]);
     printf("passenger n = %d: energy %.3g\n", o.modes, r[k].summary.energy_residual_rel);

@@ -5,7 +5,7 @@
  * Same autonomous Lagrangian framework as the LPM travel model
  * (include/liftvib/travel.h, docs/model-travel.md): generalised coordinates
  * rho = r theta (sheave rim displacement, the rigid-body mode, lengths follow
- * the ACTUAL rotation) and the amplitudes a_1..a_m (m = modes - 1) of the
+ * the ACTUAL rotation) and the amplitudes a_1..a_m (m = modes) of the
  * elastic stationary 1:1 modes, computed at the current side lengths, in
  * the elongation field e_s(xi) = sum_k a_k psi_sk(xi; rho) of each side.
  * The modal quantities (integrals of the shapes and of their rho-derivatives)
@@ -30,7 +30,8 @@
 extern "C" {
 #endif
 
-#define LV_GALERKIN_MAX_MODES 12 /* modes including the rigid-body mode */
+#define LV_GALERKIN_MAX_MODES 12 /* elastic modes (Galerkin terms, as the thesis counts them);
+                                    the rigid-body coordinate is always in */
 
 /* The tabulated modal quantities over a range of rho (opaque). */
 /* Whether the DPM travel covers the installation's reeving: 1:1 roping
@@ -48,7 +49,7 @@ typedef struct {
   size_t swaps;            /* grid intervals where tracking differs from frequency order */
 } lv_galerkin_table_info;
 
-/* Builds the table of m = modes - 1 elastic modes for rho in [rho_min,
+/* Builds the table of m = modes elastic modes for rho in [rho_min,
  * rho_max] (car rope l_c = car_rope0 - rho). */
 lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double car_rope0,
                                   double rho_min, double rho_max, double tol,
@@ -61,7 +62,7 @@ lv_status lv_galerkin_table_frequencies(const lv_galerkin_table *table, double r
                                         double *interp_hz, double *direct_hz, lv_error *err);
 
 /* Static equilibrium at rho = 0: holding torque (N m) and modal amplitudes
- * (modes - 1 values, may be NULL). */
+ * (modes values, may be NULL). */
 lv_status lv_galerkin_static(const lv_installation *inst, int modes, double *torque,
                              double *amp, lv_error *err);
 

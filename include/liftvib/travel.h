@@ -75,8 +75,8 @@ typedef enum {
 typedef struct {
   lv_travel_model model; /* default LPM */
   int masses;    /* LPM: N >= 0 interior rope nodes per side (N + 1 elements); default 1 */
-  int modes;     /* DPM: modes n >= 2, the rigid-body mode included (<= LV_GALERKIN_MAX_MODES);
-                    default 2 */
+  int modes;     /* DPM: elastic modes n in 1..LV_GALERKIN_MAX_MODES (the thesis's Galerkin
+                    terms; the rigid-body coordinate is always in); default 2 */
   double table_tol; /* DPM: relative interpolation error bound of the modal table; 1e-6 */
   double rate;   /* Hz, output sampling rate (dense output); default 2048 */
   double rtol;   /* relative tolerance; default LV_TRAVEL_DEFAULT_RTOL */

@@ -12,7 +12,7 @@
 typedef struct {
   gk_mech mech;
   lv_galerkin_table *tab;
-  double qdd[LV_GALERKIN_MAX_MODES]; /* scratch of sample */
+  double qdd[LV_GALERKIN_MAX_MODES + 1]; /* scratch of sample */
 } dpm;
 
 /* The table range: the travel plus a margin for overshoot and vibration. */
@@ -160,11 +160,11 @@ lv_status lv_galerkin_static(const lv_installation *inst, int modes, double *tor
   if (st != LV_OK) return st;
   gk_mech mc;
   st = gk_mech_init(&mc, inst, tab, inst->travel.from_car_rope, true, err);
-  double q[LV_GALERKIN_MAX_MODES];
+  double q[LV_GALERKIN_MAX_MODES + 1];
   if (st == LV_OK && gk_mech_static(&mc, 0.0, q, torque) != 0)
     st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: no static equilibrium");
   if (st == LV_OK && amp)
-    for (int k = 1; k < modes; k++) amp[k - 1] = q[k];
+    for (int k = 1; k <= modes; k++) amp[k - 1] = q[k];
   gk_mech_free(&mc);
   lv_galerkin_table_free(tab);
   return st;

@@ -720,10 +720,10 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "roping",
                        "the DPM travel simulation supports plain 1:1 roping only (the LPM "
                        "covers every reeving: --model lpm)");
-  if (modes < 2 || modes > LV_GALERKIN_MAX_MODES)
+  if (modes < 1 || modes > LV_GALERKIN_MAX_MODES)
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "modes",
-                       "%d must be in 2..%d (rigid-body mode included)", modes,
-                       LV_GALERKIN_MAX_MODES);
+                       "%d must be in 1..%d (elastic modes; the rigid-body coordinate is always "
+                       "in)", modes, LV_GALERKIN_MAX_MODES);
   const double lt = inst->rope.length;
   if (!(rho_max > rho_min) || !(car_rope0 - rho_max > 0.0) || !(car_rope0 - rho_min < lt))
     return lv_error_set(err, LV_ERR_INPUT, "galerkin: table range [%g, %g] m outside the rope",
@@ -735,7 +735,7 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
   t->inst = *inst;
   t->car_rope0 = car_rope0;
   gk_layout *L = &t->L;
-  L->m = (size_t)modes - 1;
+  L->m = (size_t)modes;
   L->side_len = GK_NVEC * L->m + GK_NMAT * L->m * L->m;
   L->len = 2 * L->side_len + 2 * L->m;
   gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GQ);

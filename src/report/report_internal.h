@@ -23,11 +23,13 @@ typedef struct {
   char skipped[256];        /* why not, when !done */
   lv_travel_result res;
   int dpm_done;             /* the DPM (Galerkin) travel ran */
-  int dpm_modes;            /* its number of modes */
+  int dpm_modes;            /* its number of elastic modes (2) */
+  int dpm5_done;            /* the DPM travel with the thesis's five terms ran (in dpm5) */
   int fine_lpm;             /* instead of the DPM (reevings it does not cover): the N of a
                                finer LPM in tr->dpm, 0 when the DPM ran */
   char dpm_note[LV_ERROR_MSG_MAX + 64]; /* why fewer modes or none */
   lv_travel_result dpm;
+  lv_travel_result dpm5;
   int have_ride;
   lv_ride_result ride;
   char ride_error[LV_ERROR_MSG_MAX];

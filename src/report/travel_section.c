@@ -144,34 +144,37 @@ static lv_status lpm_fine_travel(report *r, lv_error *err) {
   return lv_galerkin_compare_plot(res, labels, 2, lv_report_path(r, "travel"), err);
 }
 
-/* The same travel with the distributed-parameter (Galerkin) rope model on three
- * tracked modes (the rigid-body mode and both body modes), or two if three cannot
- * be set up, overlaid on the LPM (thesis Figs 5.10-5.11). Five modes would need
- * about 15 s of modal table on the lab rig (docs/model-travel-dpm.md), beyond the
- * report's time budget. A DPM that cannot run is stated, not an error. */
+/* The same travel with the distributed-parameter (Galerkin) rope model with
+ * the thesis's two and five terms (elastic modes; the rigid-body coordinate
+ * is always in), overlaid on the LPM (thesis Figs 5.10-5.11). A DPM that
+ * cannot run is stated, not an error; n = 2 first, as it is the cheaper. */
 static lv_status dpm_travel(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
   if (!lv_galerkin_supports(r->inst)) return lpm_fine_travel(r, err);
-  for (int modes = 3; modes >= 2 && !tr->dpm_done; modes--) {
+  static const int n[2] = {2, 5};
+  for (int k = 0; k < 2; k++) {
+    lv_travel_result *res = k ? &tr->dpm5 : &tr->dpm;
     lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
-    o.modes = modes;
+    o.modes = n[k];
     lv_error e;
     lv_error_clear(&e);
-    if (lv_travel_simulate(r->inst, &o, &tr->dpm, &e) == LV_OK) {
-      tr->dpm_done = 1;
-      tr->dpm_modes = modes;
+    if (lv_travel_simulate(r->inst, &o, res, &e) == LV_OK) {
+      if (k) tr->dpm5_done = 1;
+      else tr->dpm_done = 1, tr->dpm_modes = n[k];
     } else {
-      lv_travel_result_free(&tr->dpm);
-      snprintf(tr->dpm_note, sizeof tr->dpm_note, "DPM with %d modes: %s", modes, e.message);
+      lv_travel_result_free(res);
+      snprintf(tr->dpm_note, sizeof tr->dpm_note, "DPM with %d modes: %s", n[k], e.message);
     }
   }
   if (!tr->dpm_done) return LV_OK;
-  const lv_travel_result *res[2] = {&tr->res, &tr->dpm};
-  char l0[64], l1[64];
+  const lv_travel_result *res[3] = {&tr->res, &tr->dpm, &tr->dpm5};
+  char l0[64], l1[64], l2[64];
   snprintf(l0, sizeof l0, "LPM N = %d", tr->res.masses);
   snprintf(l1, sizeof l1, "DPM n = %d", tr->dpm_modes);
-  const char *labels[2] = {l0, l1};
-  return lv_galerkin_compare_plot(res, labels, 2, lv_report_path(r, "travel"), err);
+  snprintf(l2, sizeof l2, "DPM n = %d", n[1]);
+  const char *labels[3] = {l0, l1, l2};
+  return lv_galerkin_compare_plot(res, labels, tr->dpm5_done ? 3 : 2, lv_report_path(r, "travel"),
+                                  err);
 }
 
 lv_status lv_report_travel(report *r, lv_error *err) {
@@ -222,6 +225,7 @@ void lv_report_travel_free(report *r) {
   report_travel *tr = &r->travel;
   if (tr->done) lv_travel_result_free(&tr->res);
   if (tr->dpm_done) lv_travel_result_free(&tr->dpm);
+  if (tr->dpm5_done) lv_travel_result_free(&tr->dpm5);
   if (tr->have_ride) lv_ride_result_free(&tr->ride);
   free(tr->resonance_accel);
   memset(tr, 0, sizeof *tr);
@@ -268,11 +272,16 @@ void lv_report_travel_html(FILE *fp, const report *r) {
   } else if (tr->dpm_done) {
     const lv_travel_summary *d = &tr->dpm.summary;
     fprintf(fp, "<p>The same travel with the distributed-parameter rope model (Galerkin on %d "
-                "tracked stationary modes, rigid-body mode included): car acceleration at constant "
-                "speed %.4g m/s² rms (LPM %.4g), counterweight %.4g m/s² rms (LPM %.4g).",
+                "tracked elastic stationary modes and the rigid-body coordinate): car acceleration "
+                "at constant speed %.4g m/s² rms (LPM %.4g), counterweight %.4g m/s² rms (LPM "
+                "%.4g).",
             tr->dpm_modes, d->a_car_rms, s->a_car_rms, d->a_cw_rms, s->a_cw_rms);
+    if (tr->dpm5_done)
+      fprintf(fp, " With the thesis's five terms (n = 5): car %.4g m/s² rms, counterweight %.4g "
+                  "m/s² rms.",
+              tr->dpm5.summary.a_car_rms, tr->dpm5.summary.a_cw_rms);
     if (tr->dpm_note[0]) {
-      fputs(" Fewer modes than asked: ", fp);
+      fputs(" Not drawn: ", fp);
       lv_html_text(fp, tr->dpm_note);
     }
     fputs("</p>\n", fp);
@@ -336,6 +345,14 @@ void lv_report_travel_json(lv_json *j, const report *r) {
   } else {
     lv_json_begin_object(j);
     lv_travel_summary_json(j, &tr->dpm);
+    lv_json_end_object(j);
+  }
+  lv_json_key(j, "simulation_dpm5");
+  if (!tr->dpm5_done) {
+    lv_json_null(j);
+  } else {
+    lv_json_begin_object(j);
+    lv_travel_summary_json(j, &tr->dpm5);
     lv_json_end_object(j);
   }
   lv_json_key(j, "ride");

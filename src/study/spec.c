@@ -308,7 +308,7 @@ static lv_status load_simulate(lv_yr *r, const yaml_node_t *root, lv_study *s) {
   long masses = 1, modes = 2;
   TRY(lv_yr_field_integer(r, m, "simulate", "lpm_masses", false, 0, LV_TRAVEL_MAX_MASSES, &masses,
                           NULL, NULL));
-  TRY(lv_yr_field_integer(r, m, "simulate", "modes", false, 2, LV_GALERKIN_MAX_MODES, &modes, NULL,
+  TRY(lv_yr_field_integer(r, m, "simulate", "modes", false, 1, LV_GALERKIN_MAX_MODES, &modes, NULL,
                           NULL));
   TRY(lv_yr_field_number(r, m, "simulate", "rate", false, LV_YR_POSITIVE, "Hz",
                          &s->simulate.rate, NULL, NULL));

@@ -13,7 +13,7 @@ grep -q '"dpm_modes": 2' "$OUT/dpm.json"
 head -1 "$OUT/dpm.csv" | grep -q 'a_car'
 [ "$(wc -l < "$OUT/dpm.csv")" -gt 4000 ]
 set +e
-"$BIN" simulate --model dpm --modes 1 > /dev/null 2>&1; rc=$?
+"$BIN" simulate --model dpm --modes 0 > /dev/null 2>&1; rc=$?
 set -e
 [ "$rc" -eq 2 ]
 set +e
