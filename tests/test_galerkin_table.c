@@ -178,6 +178,47 @@ static void test_passenger_five(void **state) {
   lv_galerkin_table_free(t);
 }
 
+/* Every mode count n = 1..12 (elastic modes) on both plain 1:1 examples,
+ * lab rig and passenger lift: the table builds with its error control
+ * converged (midpoint error below the tolerance, every inserted node tracked
+ * alike from both neighbours), and at random positions the interpolant
+ * equals the direct modal solves within 2 x the tolerance (as above). To
+ * keep the test short each table spans a window of the travel where the
+ * tracking is hardest: lab rho 0.75..1.0 m (car-side rope modes crossing
+ * counterweight-side ones, passed diabatically), passenger 9.8..10.4 m (a
+ * strongly coupled veering of its modes 5-6 at 124 Hz, 25 cm wide, followed
+ * by the eigenvector through bisected tracking steps); the whole travel for
+ * every n is built by tests/cli/simulate_dpm.sh (n = 12) and
+ * tests/test_galerkin_travel.c (n = 2, 5). */
+static void test_all_counts(void **state) {
+  (void)state;
+  lv_installation lab, pas;
+  lv_error e = {0};
+  lv_installation_default(&lab);
+  if (lv_installation_load(test_source_path("examples/passenger-1to1.yaml"), &pas, &e) != LV_OK)
+    fail_msg("load: %s", e.message);
+  const lv_installation *ins[2] = {&lab, &pas};
+  const double win[2][2] = {{0.75, 1.0}, {9.8, 10.4}};
+  for (int c = 0; c < 2; c++)
+    for (int n = 1; n <= LV_GALERKIN_MAX_MODES; n++) {
+      lv_galerkin_table *t = NULL;
+      if (lv_galerkin_table_build(ins[c], n, ins[c]->travel.from_car_rope, win[c][0], win[c][1],
+                                  TOL, &t, &e) != LV_OK)
+        fail_msg("%s n = %d: %s", c ? "passenger" : "lab", n, e.message);
+      lv_galerkin_table_info info;
+      lv_galerkin_table_get_info(t, &info);
+      double agree;
+      gk_table_grid(t, NULL, NULL, &agree);
+      const double err = random_error(t, win[c][0], win[c][1], 12);
+      printf("%s n = %2d: %4zu nodes, midpoint error %.3g, random-position error %.3g, agree "
+             "%.9f\n", c ? "passenger" : "lab", n, info.nodes, info.max_interp_error, err, agree);
+      assert_true(info.max_interp_error <= TOL);
+      assert_true(agree > 0.999);
+      assert_true(err <= 2.0 * TOL);
+      lv_galerkin_table_free(t);
+    }
+}
+
 /* The mechanics use the interpolant's rho-derivative as the exact
  * derivative of its values (energy identity). Central differences of the
  * interpolated values with step h = 1e-6 m agree with it to their rounding,
@@ -224,6 +265,7 @@ int main(void) {
       cmocka_unit_test(test_lab_three),
       cmocka_unit_test(test_passenger_five),
       cmocka_unit_test(test_derivative),
+      cmocka_unit_test(test_all_counts),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

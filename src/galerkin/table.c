@@ -25,7 +25,7 @@
 
 #define GQ 64          /* Gauss points per side */
 #define EXTRA_CAND 4   /* least number of candidate modes beyond the tracked ones */
-#define MAX_CAND 96    /* most candidates: a tracked mode climbs in frequency rank
+#define MAX_CAND 192   /* most candidates: a tracked mode climbs in frequency rank
                           along the travel (a car-side rope mode rises while the
                           counterweight-side ones fall and cross it), so the pool
                           grows until it reaches 1.3 x the highest tracked frequency */
@@ -67,6 +67,9 @@ typedef struct {
   size_t solves;
   size_t swaps;
   double min_overlap;
+  double agree_rho;         /* where the two trackings of an inserted point agreed least */
+  double last_min;          /* least overlap of a tracked mode with its reference, last track */
+  bool soft;                /* a lost mode is not an error (follow() bisects the step) */
   lv_modes modes;
 } builder;
 
@@ -193,9 +196,14 @@ static void scale_shape(shape *s, double f) {
 
 /* Smooth step, 0 for x <= 0, 1 for x >= 1, C4 (degree-9 smoothstep): the
  * table's interpolant needs bounded high derivatives (a C1 ramp leaves kinks
- * in the shape derivatives chi; an exp(-1/x) step has huge ones near its
- * ends). chi, which carries the step's derivative, is only C3 at its ends:
- * there the table refines to h^4 accuracy whatever its order. */
+ * in the shape derivatives chi). chi, which carries the step's derivative,
+ * is only C3 at the window's ends, where the sixth-order interpolant
+ * converges at h^4: slower there, but it converges. Measured against the
+ * step smooth to all orders, e(x) / (e(x) + e(1 - x)) with e(x) =
+ * exp(-1/x): that one needs 20 % more nodes at the default tolerance (lab
+ * rig n = 4: 1030 against 854, n = 5: 1618 against 1315), its higher
+ * derivatives in the middle being the larger (docs/model-travel-dpm.md,
+ * section 5). */
 static double smooth_step(double x) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
@@ -203,17 +211,34 @@ static double smooth_step(double x) {
   return x5 * (126.0 + x * (-420.0 + x * (540.0 + x * (-315.0 + x * 70.0))));
 }
 
-/* Relative frequency window of a near-crossing: the nearest candidate in
- * frequency within GAP_FULL of the followed one is fully mixed in, none
- * beyond GAP_NONE (smooth in between). Wide veerings (the lab rig's modes
- * 1-2, 5.4 Hz at 14 Hz = 38 %) stay outside: there the eigenvector itself is
- * followed (it changes smoothly with rho and the grid resolves it). */
+/* Relative frequency window of a near-crossing partner: a candidate within
+ * GAP_FULL_SHARE of the window of the followed one is fully mixed in, none
+ * beyond the window (smooth in between). The window is GAP_NONE (5 %), or
+ * less where the rope harmonics crowd: GAP_SPACING of the relative spacing
+ * c / (2 l) of the harmonics of the longer side (c the axial wave speed),
+ * a smooth function of rho. So at a crossing's centre, where the followed
+ * eigenvector k1 changes, no third candidate is in the window (it is a whole
+ * spacing away), and the tracked state does not depend on which of the pair
+ * is k1. Wide veerings (the lab rig's modes 1-2, 5.4 Hz at 14 Hz = 38 %)
+ * stay outside: there the eigenvector itself is followed (it changes
+ * smoothly with rho and the grid resolves it). */
 #define GAP_NONE 0.05
-#define GAP_FULL 0.015
+#define GAP_SPACING 0.4
+#define GAP_FULL_SHARE 0.3
 /* Relative coupling (closest-approach gap) below which a near-crossing is
- * passed diabatically (lab rig: 2.6e-4 to 1.2e-3), above which not. */
-#define CPL_FULL 2e-3
-#define CPL_NONE 4e-3
+ * passed diabatically (lab rig: 2.6e-4 to 1.2e-3), above which the
+ * eigenvector is followed (passenger lift: 3.0e-3 to 1.2e-2; the threshold
+ * sits between the two). A decision, not a blend: with a partial weight
+ * (the former smooth step from 2e-3 to 4e-3) the tracked state through a
+ * crossing is a mixture of the eigenvector and the side state nearest the
+ * reference, and where the eigenvector passes 45 degrees that choice flips
+ * (passenger n = 9, a pair at 244/249 Hz with coupling 3.0e-3: the two
+ * neighbours of a node tracked the mode to states with overlap 0.73). The
+ * coupling is nearly constant through a crossing (that pair: 3.02e-3 all
+ * through its window), so the decision is the same across it; should it
+ * change inside a window, the table's error control reports the jump (no
+ * refinement resolves it) and the build fails with a message. */
+#define CPL_CRIT 2e-3
 
 /* Kinetic share of the car-side rope of two shapes (the side-localisation
  * operator of a near-crossing pair). */
@@ -223,23 +248,73 @@ static double car_side(const builder *b, const shape *x, const shape *y, double 
   return b->inst->rope.linear_density * lc * acc;
 }
 
+/* Weight and diabatic state of the pair (k1, k2) for the reference of
+ * overlaps o: *w = 0 outside the window gnone (relative gap); else (*dc, *ds) is the rotated
+ * (side-localised) state nearest to the reference in the sign-fixed frame
+ * (sg1 phi_k1, phi_k2). */
+static void pair_state(const builder *b, const shape *c1, const shape *c2, double o1, double o2,
+                       double lc, double gnone, double *w, double *dc, double *ds) {
+  const double gap = fabs(c2->omega - c1->omega) / c1->omega;
+  *w = smooth_step((gnone - gap) / ((1.0 - GAP_FULL_SHARE) * gnone));
+  *dc = 1.0;
+  *ds = 0.0;
+  if (*w == 0.0) return;
+  const double s11 = car_side(b, c1, c1, lc), s22 = car_side(b, c2, c2, lc);
+  const double s12 = car_side(b, c1, c2, lc);
+  const double ph0 = 0.5 * atan2(2.0 * s12, s11 - s22);
+  /* coupling of the two side states, V = (w1^2 - w2^2) sin(2 phi) / 2,
+   * relative to w1 w2: the relative gap at the closest approach, nearly
+   * constant through it. Only weak couplings are passed diabatically (as
+   * the travel passes them); a strong one (a wide veering) is followed by
+   * the eigenvector. */
+  const double cpl = fabs(0.5 * (c1->omega * c1->omega - c2->omega * c2->omega) * sin(2.0 * ph0)) /
+                     (c1->omega * c2->omega);
+  if (!(cpl < CPL_CRIT)) *w = 0.0;
+  if (*w == 0.0) return;
+  const double sg1 = o1 < 0.0 ? -1.0 : 1.0;
+  /* reference direction in the plane of (sg1 phi_k1, phi_k2) */
+  const double pr = atan2(o2, fabs(o1));
+  double best = -2.0, ph = 0.0;
+  for (int r = -2; r <= 2; r++) {
+    const double cand_ph = ph0 + 0.5 * M_PI * r;
+    /* state (cos, sin) in the (phi_k1, phi_k2) frame; in the sign-fixed frame
+     * (sg1 phi_k1, phi_k2) its direction is (sg1 cos, sin) */
+    const double c = cos(cand_ph - (sg1 > 0 ? pr : M_PI - pr));
+    if (c > best) {
+      best = c;
+      ph = cand_ph;
+    }
+  }
+  *dc = sg1 * cos(ph);
+  *ds = sin(ph);
+  if (*dc < 0.0) {
+    *dc = -*dc;
+    *ds = -*ds;
+  }
+}
+
 /* Tracks the reference modes ref[0..m-1] among the candidates at rho. Each
  * reference follows its candidate k1 of largest |overlap| (sign: positive
  * overlap). Near-crossings of a car-side and a counterweight-side rope mode
  * (lab rig: pairs 0.2-0.4 Hz apart at 250-1500 Hz) are passed diabatically,
- * as the travel passes them: with k2 the candidate nearest in frequency, the
- * pair is rotated within its span to the states that diagonalise the
- * car-side kinetic share (one car-side, one counterweight-side state: smooth
- * in rho, whereas the eigenvectors turn by 90 degrees within millimetres),
- * and the reference follows the rotated state nearest to it. The rotation is
- * blended in smoothly by the frequency gap, so the tracked shape is a smooth
- * function of rho that does not depend on the grid (the reference only
- * chooses between two orthogonal states and the sign). Its frequency is the
- * Rayleigh quotient. */
+ * as the travel passes them: for every candidate k2 within the frequency
+ * window, the pair is rotated within its span to the states that
+ * diagonalise the car-side kinetic share (one car-side, one
+ * counterweight-side state: smooth in rho, whereas the eigenvectors turn by
+ * 90 degrees within millimetres); the rotation towards the state nearest to
+ * the reference is blended in smoothly by the gap, and the contributions of
+ * all partners add, so that no switch of the nearest partner (a mode midway
+ * between two harmonics of the other side) makes a jump. The tracked shape
+ * is a smooth function of rho that does not depend on the grid (the
+ * reference only chooses between orthogonal states and the sign). Its
+ * frequency is the Rayleigh quotient. */
 static lv_status track(builder *b, const shape *ref, shape *cand, double rho, shape *out,
                        bool count_swaps, lv_error *err) {
   const double lc = b->car_rope0 - rho, lw = b->lt - lc;
-  double o[MAX_CAND];
+  double o[MAX_CAND], be[MAX_CAND];
+  /* spacing (rad/s) of the harmonics of the longer side */
+  const double spacing = M_PI * sqrt(b->inst->rope.axial_stiffness / b->inst->rope.linear_density) /
+                         fmax(lc, lw);
   b->kused = 0;
   for (size_t j = 0; j < b->m; j++) {
     size_t k1 = 0;
@@ -247,64 +322,35 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
       o[k] = overlap(b, &ref[j], &cand[k], lc, lw);
       if (fabs(o[k]) > fabs(o[k1])) k1 = k;
     }
-    /* nearest candidate in frequency */
-    size_t k2 = k1;
-    double gap = INFINITY;
-    for (size_t k = 0; k < b->ncand; k++) {
-      const double g = fabs(cand[k].omega - cand[k1].omega) / cand[k1].omega;
-      if (k != k1 && g < gap) {
-        gap = g;
-        k2 = k;
-      }
-    }
-    if (k1 > b->kused) b->kused = k1;
-    if (k2 > b->kused) b->kused = k2;
-    double w = k2 == k1 ? 0.0 : smooth_step((GAP_NONE - gap) / (GAP_NONE - GAP_FULL));
     const double sg1 = o[k1] < 0.0 ? -1.0 : 1.0;
-    double al = 1.0, be = 0.0; /* s = al (sg1 phi_k1) + be phi_k2 */
-    double ph0 = 0.0;
-    if (w > 0.0) {
-      const shape *c1 = &cand[k1], *c2 = &cand[k2];
-      const double s11 = car_side(b, c1, c1, lc), s22 = car_side(b, c2, c2, lc);
-      const double s12 = car_side(b, c1, c2, lc);
-      ph0 = 0.5 * atan2(2.0 * s12, s11 - s22);
-      /* coupling of the two side states, V = (w1^2 - w2^2) sin(2 phi) / 2,
-       * relative to w1 w2: the relative gap at the closest approach, nearly
-       * constant through it. Only weak couplings are passed diabatically
-       * (as the travel passes them); a strong one (a wide veering) is
-       * followed by the eigenvector. */
-      const double cpl = fabs(0.5 * (c1->omega * c1->omega - c2->omega * c2->omega) * sin(2.0 * ph0)) /
-                         (c1->omega * c2->omega);
-      w *= smooth_step((CPL_NONE - cpl) / (CPL_NONE - CPL_FULL));
+    const double gnone = fmin(GAP_NONE, GAP_SPACING * spacing / cand[k1].omega);
+    double al = 1.0, nrm2 = 0.0, proj = 0.0; /* s = al (sg1 phi_k1) + sum be_k phi_k */
+    if (k1 > b->kused) b->kused = k1;
+    for (size_t k = 0; k < b->ncand; k++) {
+      be[k] = 0.0;
+      if (k == k1) continue;
+      double w, dc, ds;
+      pair_state(b, &cand[k1], &cand[k], o[k1], o[k], lc, gnone, &w, &dc, &ds);
+      if (fabs(cand[k].omega - cand[k1].omega) < gnone * cand[k1].omega && k > b->kused)
+        b->kused = k;
+      if (w == 0.0) continue;
+      al += w * (dc - 1.0);
+      be[k] = w * ds;
     }
-    if (w > 0.0) {
-      /* reference direction in the plane of (sg1 phi_k1, phi_k2) */
-      const double pr = atan2(o[k2], fabs(o[k1]));
-      double best = -2.0, ph = 0.0;
-      for (int r = -2; r <= 2; r++) {
-        const double cand_ph = ph0 + 0.5 * M_PI * r;
-        /* state (cos, sin) in the (phi_k1, phi_k2) frame; in the sign-fixed frame
-         * (sg1 phi_k1, phi_k2) its direction is (sg1 cos, sin) */
-        const double c = cos(cand_ph - (sg1 > 0 ? pr : M_PI - pr));
-        if (c > best) {
-          best = c;
-          ph = cand_ph;
-        }
-      }
-      /* the chosen rotated state in the sign-fixed frame */
-      double dc = sg1 * cos(ph), ds = sin(ph);
-      if (dc < 0.0) {
-        dc = -dc;
-        ds = -ds;
-      }
-      al = (1.0 - w) + w * dc;
-      be = w * ds;
-      const double n = sqrt(al * al + be * be);
-      al /= n;
-      be /= n;
+    nrm2 = al * al;
+    proj = al * fabs(o[k1]);
+    for (size_t k = 0; k < b->ncand; k++) {
+      nrm2 += be[k] * be[k];
+      proj += be[k] * o[k];
     }
-    const double nrm = fabs(al * o[k1] * sg1 + be * o[k2]);
-    if (!(fabs(o[k1]) >= 0.5 || nrm >= 0.5))
+    const double n = sqrt(nrm2);
+    al /= n;
+    for (size_t k = 0; k < b->ncand; k++) be[k] /= n;
+    proj /= n;
+    const double ov = fmax(fabs(o[k1]), fabs(proj));
+    if (j == 0 || ov < b->last_min) b->last_min = ov;
+    if (!(ov >= 0.5) && b->soft) return LV_ERR_NUMERIC;
+    if (!(ov >= 0.5))
       return lv_error_set(err, LV_ERR_NUMERIC,
                           "galerkin: mode %zu lost at rho = %g m (overlap %.3f)", j + 1, rho,
                           fabs(o[k1]));
@@ -313,18 +359,21 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
     shape *s = &out[j];
     *s = cand[k1];
     scale_shape(s, sg1 * al);
-    if (be != 0.0) {
-      const shape *p = &cand[k2];
+    double w2 = al * al * cand[k1].omega * cand[k1].omega;
+    for (size_t k = 0; k < b->ncand; k++) {
+      if (be[k] == 0.0) continue;
+      const shape *p = &cand[k];
       for (int side = 0; side < 2; side++) {
         for (int q = 0; q < GQ; q++) {
-          s->psi[side][q] += be * p->psi[side][q];
-          s->dpsi[side][q] += be * p->dpsi[side][q];
+          s->psi[side][q] += be[k] * p->psi[side][q];
+          s->dpsi[side][q] += be[k] * p->dpsi[side][q];
         }
-        s->psi1[side] += be * p->psi1[side];
+        s->psi1[side] += be[k] * p->psi1[side];
       }
-      s->delta += be * p->delta;
-      s->omega = sqrt(al * al * cand[k1].omega * cand[k1].omega + be * be * p->omega * p->omega);
+      s->delta += be[k] * p->delta;
+      w2 += be[k] * be[k] * p->omega * p->omega;
     }
+    s->omega = sqrt(w2);
   }
   return LV_OK;
 }
@@ -384,35 +433,68 @@ static void integrals(const builder *b, const gk_layout *L, double rho, const sh
   }
 }
 
-/* Tracked shapes at rho, followed from the reference ref (NULL at the first
- * node: the lowest candidates), and the integrals there. When ref2 is given
- * (the node on the other side of an inserted node), the candidates are also
- * tracked from it and *agree receives the least overlap of the two tracked
- * sets (1 when both neighbours give the same identity, sign and diabatic
- * state; a disagreement is an identity ambiguity, not an interpolation
- * error, and no refinement would cure it). */
+/* The reference ref at x0 followed to x: the candidates at x tracked from
+ * it, and where some tracked mode's overlap with its reference is below
+ * FOLLOW_MIN (it turned by more than ~18 degrees: a strongly coupled veering
+ * narrower than the step, whose eigenvectors the step would confuse), the
+ * step bisected, up to FOLLOW_DEPTH times (the coarse grid's 1 % of the rope
+ * down to 1e-5 of it). Leaves the candidates at x in b->pool and b->kused of
+ * the last tracking. */
+#define FOLLOW_MIN 0.95
+#define FOLLOW_DEPTH 10
+static lv_status follow(builder *b, const shape *ref, double x0, double x, double wmax,
+                        shape *out, bool count_swaps, int depth, lv_error *err) {
+  lv_status st = candidates(b, x, wmax, b->pool, err);
+  if (st != LV_OK) return st;
+  b->soft = depth < FOLLOW_DEPTH;
+  st = track(b, ref, b->pool, x, out, count_swaps, err);
+  b->soft = false;
+  if (depth >= FOLLOW_DEPTH || (st == LV_OK && b->last_min >= FOLLOW_MIN)) return st;
+  shape *mid = malloc(b->m * sizeof *mid);
+  if (!mid) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+  const double xm = 0.5 * (x0 + x);
+  st = follow(b, ref, x0, xm, wmax, mid, false, depth + 1, err);
+  if (st == LV_OK) st = follow(b, mid, xm, x, fmax(wmax, max_omega(mid, b->m)), out, count_swaps,
+                               depth + 1, err);
+  free(mid);
+  return st;
+}
+
+/* Tracked shapes at rho, followed from the reference ref at ref_x (NULL at
+ * the first node: the lowest candidates), and the integrals there. When ref2
+ * is given (the node on the other side of an inserted node, at ref2_x), the
+ * mode is also followed from it and *agree receives the least overlap of the
+ * two tracked sets (1 when both neighbours give the same identity, sign and
+ * diabatic state; a disagreement is an identity ambiguity, not an
+ * interpolation error, and no refinement would cure it). */
 static lv_status node_eval(builder *b, const gk_layout *L, double rho, const shape *ref,
-                           const shape *ref2, shape *tracked, double *v, double *agree,
-                           lv_error *err) {
+                           double ref_x, const shape *ref2, double ref2_x, shape *tracked,
+                           double *v, double *agree, lv_error *err) {
   shape *cand = b->pool, lo[LV_GALERKIN_MAX_MODES], hi[LV_GALERKIN_MAX_MODES];
   double wmax = ref ? max_omega(ref, b->m) : 0.0;
   if (ref2) wmax = fmax(wmax, max_omega(ref2, b->m));
-  lv_status st = candidates(b, rho, wmax, cand, err);
+  lv_status st = LV_OK;
   size_t kc = b->m - 1;
-  if (st == LV_OK && ref) {
-    st = track(b, ref, cand, rho, tracked, true, err);
+  if (ref2) {
+    /* lo as scratch: the mode followed from the other neighbour */
+    st = follow(b, ref2, ref2_x, rho, wmax, lo, false, 0, err);
     kc = b->kused;
+  }
+  if (st == LV_OK && ref) {
+    st = follow(b, ref, ref_x, rho, wmax, tracked, true, 0, err);
+    if (b->kused > kc) kc = b->kused;
   } else if (st == LV_OK) {
-    memcpy(tracked, cand, b->m * sizeof *tracked);
+    st = candidates(b, rho, wmax, cand, err);
+    if (st == LV_OK) memcpy(tracked, cand, b->m * sizeof *tracked);
   }
   if (st == LV_OK && ref2) {
-    /* lo as scratch: the same candidates tracked from the other neighbour */
-    st = track(b, ref2, cand, rho, lo, false, err);
-    if (b->kused > kc) kc = b->kused;
     const double lc = b->car_rope0 - rho, lw = b->lt - lc;
-    for (size_t j = 0; st == LV_OK && j < b->m; j++) {
+    for (size_t j = 0; j < b->m; j++) {
       const double o = overlap(b, &tracked[j], &lo[j], lc, lw);
-      if (o < *agree) *agree = o;
+      if (o < *agree) {
+        *agree = o;
+        b->agree_rho = rho;
+      }
     }
   }
   if (st == LV_OK) st = candidates_fixed(b, rho - b->hfd, kc + 2 + CAND_MARGIN, cand, err);
@@ -625,7 +707,9 @@ static lv_status grid_point(builder *b, const gk_layout *L, grid *g, double rho,
   const size_t k = g->np, m = g->m;
   g->px[k] = rho;
   lv_status st = node_eval(b, L, rho, ref == SIZE_MAX ? NULL : g->ptr + ref * m,
-                           ref2 == SIZE_MAX ? NULL : g->ptr + ref2 * m, g->ptr + k * m,
+                           ref == SIZE_MAX ? rho : g->px[ref],
+                           ref2 == SIZE_MAX ? NULL : g->ptr + ref2 * m,
+                           ref2 == SIZE_MAX ? rho : g->px[ref2], g->ptr + k * m,
                            g->pval + k * g->len, agree, err);
   if (st == LV_OK) {
     g->np++;
@@ -782,7 +866,7 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
     if (agree < 0.9) {
       st = lv_error_set(err, LV_ERR_NUMERIC,
                         "galerkin: mode identity ambiguous (neighbouring nodes track a mode to "
-                        "states with overlap %.3f)", agree);
+                        "states with overlap %.3f at rho = %g m)", agree, b.agree_rho);
       break;
     }
     if ((st = grid_gather(&g, err)) != LV_OK) break;
@@ -892,8 +976,8 @@ lv_status gk_table_direct(const lv_galerkin_table *t, double rho, double *val, l
   /* as an inserted node: tracked from the interval's left node, checked
    * against its right one */
   if (st == LV_OK)
-    st = node_eval(&b, &t->L, rho, t->tr + (size_t)i * b.m, t->tr + (size_t)(i + 1) * b.m, tr, val,
-                   &agree, err);
+    st = node_eval(&b, &t->L, rho, t->tr + (size_t)i * b.m, t->x[i], t->tr + (size_t)(i + 1) * b.m,
+                   t->x[i + 1], tr, val, &agree, err);
   if (st == LV_OK && agree < 0.9)
     st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: mode identity ambiguous at rho = %g m", rho);
   free(b.pool);
