@@ -188,7 +188,7 @@ static void test_passenger_five(void **state) {
  * counterweight-side ones, passed diabatically), passenger 9.8..10.4 m (a
  * strongly coupled veering of its modes 5-6 at 124 Hz, 25 cm wide, followed
  * by the eigenvector through bisected tracking steps); the whole travel for
- * every n is built by tests/cli/simulate_dpm.sh (n = 12) and
+ * the lab rig is built by tests/cli/simulate_dpm.sh (n = 12) and
  * tests/test_galerkin_travel.c (n = 2, 5). */
 static void test_all_counts(void **state) {
   (void)state;

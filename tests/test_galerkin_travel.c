@@ -110,7 +110,9 @@ static void test_cruise(void **state) {
  * small at the ripple frequencies below 75 Hz). Criterion: RMS of the
  * difference below 5 % of the RMS of the signal after removing the
  * reference acceleration (observed ~1e-4: the start transient is carried by
- * the two lowest modes, which both models resolve to ~1e-4 in frequency). */
+ * the two lowest modes, which both models resolve to ~1e-4 in frequency).
+ * With modal damping on, n = 2, 5 and 8 elastic modes (n = 5, 8 carry the
+ * rope modes and their near-crossings; they must keep the agreement). */
 static void test_against_lpm(void **state) {
   (void)state;
   lv_installation in;
@@ -125,26 +127,29 @@ static void test_against_lpm(void **state) {
     lv_travel_result rl, rd;
     lv_error e = {0};
     if (lv_travel_simulate(&in, &lo, &rl, &e) != LV_OK) fail_msg("lpm: %s", e.message);
-    lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
-    o.modes = 2;
-    o.t_end = 3.0;
-    o.modal_damping = modal;
-    run(&in, &o, &rd);
-    assert_int_equal(rl.n, rd.n);
-    for (int body = 0; body < 2; body++) {
-      const double *x = body ? rl.a_cw : rl.a_car, *y = body ? rd.a_cw : rd.a_car;
-      double sd = 0.0, ss = 0.0;
-      for (size_t k = 0; k < rl.n; k++) {
-        const double ref = body ? -rl.a_ref[k] : rl.a_ref[k];
-        sd += (x[k] - y[k]) * (x[k] - y[k]);
-        ss += (x[k] - ref) * (x[k] - ref);
+    static const int counts[3] = {2, 5, 8};
+    for (int c = 0; c < (modal ? 3 : 1); c++) {
+      lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
+      o.modes = counts[c];
+      o.t_end = 3.0;
+      o.modal_damping = modal;
+      run(&in, &o, &rd);
+      assert_int_equal(rl.n, rd.n);
+      for (int body = 0; body < 2; body++) {
+        const double *x = body ? rl.a_cw : rl.a_car, *y = body ? rd.a_cw : rd.a_car;
+        double sd = 0.0, ss = 0.0;
+        for (size_t k = 0; k < rl.n; k++) {
+          const double ref = body ? -rl.a_ref[k] : rl.a_ref[k];
+          sd += (x[k] - y[k]) * (x[k] - y[k]);
+          ss += (x[k] - ref) * (x[k] - ref);
+        }
+        printf("n = %d, modal damping %s, %s: rms difference / rms vibration = %.2e\n", o.modes,
+               modal ? "on" : "off", body ? "counterweight" : "car", sqrt(sd / ss));
+        if (!(sqrt(sd / ss) < 0.05)) fail_msg("DPM and LPM differ by %.3f", sqrt(sd / ss));
       }
-      printf("modal damping %s, %s: rms difference / rms vibration = %.2e\n", modal ? "on" : "off",
-             body ? "counterweight" : "car", sqrt(sd / ss));
-      if (!(sqrt(sd / ss) < 0.05)) fail_msg("DPM and LPM differ by %.3f", sqrt(sd / ss));
+      lv_travel_result_free(&rd);
     }
     lv_travel_result_free(&rl);
-    lv_travel_result_free(&rd);
   }
 }
 
@@ -289,14 +294,16 @@ static void test_near_crossing_table(void **state) {
   lv_galerkin_table_free(t);
 }
 
-/* Lab rig with n = 5: the tracked rope modes 3 and 4 (car-side rope modes,
- * 240-1600 Hz) cross counterweight-side modes at near-crossings 0.2-0.4 Hz
- * apart, passed diabatically by the table (docs/model-travel-dpm.md s. 5).
- * The table meets its tolerance, the whole travel closes the energy balance
- * (relative residual < 1e-6, as for n = 2, 3: the model stays Lagrangian),
- * and n = 5 equals n = 3 to < 5 % of the vibration RMS (the thesis finds
- * n = 2 and n = 5 nearly identical for the lab rig: the bodies sit near
- * nodes of the rope modes, whose static and dynamic share is tiny). */
+/* Lab rig with the thesis's five terms (n = 5 elastic modes: the tracked
+ * rope modes 3-5, car-side rope modes at 240-2500 Hz, cross
+ * counterweight-side modes at near-crossings 0.2-0.4 Hz apart, passed
+ * diabatically by the table, docs/model-travel-dpm.md s. 5). The whole
+ * travel closes the energy balance (relative residual < 1e-6, as for
+ * n = 1, 2: the model stays Lagrangian), and n = 2 equals n = 5 to a few
+ * tenths of a percent of the vibration RMS, as the thesis states for its
+ * two and five terms on the lab rig (section 5.3.3, Figs 5.10-5.11): the
+ * bodies sit near nodes of the rope modes, whose static and dynamic share is
+ * tiny. Bound 5e-3 of the vibration RMS. */
 static void test_lab_five(void **state) {
   (void)state;
   lv_installation in;
@@ -304,7 +311,7 @@ static void test_lab_five(void **state) {
   lv_travel_result r[2];
   for (int k = 0; k < 2; k++) {
     lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
-    o.modes = k ? 4 : 2;
+    o.modes = k ? 5 : 2;
     run(&in, &o, &r[k]);
     printf("lab n = %d: energy %.3g\n", o.modes, r[k].summary.energy_residual_rel);
     assert_true(r[k].summary.energy_residual_rel < 1e-6);
@@ -318,14 +325,14 @@ static void test_lab_five(void **state) {
       sd += (x - y) * (x - y);
       ss += (y - ref) * (y - ref);
     }
-    printf("lab %s: rms(n=3 - n=5) / rms(vibration n=5) = %.3g\n", body ? "counterweight" : "car",
+    printf("lab %s: rms(n=2 - n=5) / rms(vibration n=5) = %.3g\n", body ? "counterweight" : "car",
            sqrt(sd / ss));
-    assert_true(sqrt(sd / ss) < 0.05);
+    assert_true(sqrt(sd / ss) < 5e-3);
   }
   for (int k = 0; k < 2; k++) lv_travel_result_free(&r[k]);
 }
 
-/* n = 2 against n = 5 on the realistic example (passenger lift): the
+/* n = 2 against n = 5 (elastic modes) on the realistic example (passenger lift): the
  * thesis finds them nearly identical for the lab rig because the bodies sit
  * near nodes of the higher modes. Reported, with a loose bound (the higher
  * modes are excited by the ripple orders near them). */
@@ -338,7 +345,7 @@ static void test_two_vs_five(void **state) {
   lv_travel_result r[2];
   for (int k = 0; k < 2; k++) {
     lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
-    o.modes = k ? 4 : 1;
+    o.modes = k ? 5 : 2;
     o.t_end = 4.0;
     run(&in, &o, &r[k]);
     printf("passenger n = %d: energy %.3g\n", o.modes, r[k].summary.energy_residual_rel);

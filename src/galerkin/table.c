@@ -484,8 +484,13 @@ static lv_status node_eval(builder *b, const gk_layout *L, double rho, const sha
     st = follow(b, ref, ref_x, rho, wmax, tracked, true, 0, err);
     if (b->kused > kc) kc = b->kused;
   } else if (st == LV_OK) {
+    /* the first node: the lowest candidates, tracked from themselves, so
+     * that a near-crossing's diabatic state applies there as at every other
+     * point (the raw eigenvectors at a range end inside a window were a jump
+     * the refinement could not resolve: lab rig n = 8) */
     st = candidates(b, rho, wmax, cand, err);
-    if (st == LV_OK) memcpy(tracked, cand, b->m * sizeof *tracked);
+    if (st == LV_OK) st = track(b, cand, cand, rho, tracked, false, err);
+    kc = b->kused;
   }
   if (st == LV_OK && ref2) {
     const double lc = b->car_rope0 - rho, lw = b->lt - lc;

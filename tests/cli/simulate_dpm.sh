@@ -1,6 +1,6 @@
 #!/bin/bash
 # liftvib simulate --model dpm: summary JSON names the model, CSV columns as
-# for the LPM, bad --modes rejected with exit 2, --compare writes the figure
+# for the LPM, bad --modes (0, 13) rejected with exit 2, n = 12 runs, --compare writes the figure
 # with DPM n = 5 on the lab rig; --integrator erk|bdf accepted for the DPM (the
 # solver object names it), the structured kinds (LPM only) exit 2 naming the option.
 set -euo pipefail
@@ -14,6 +14,10 @@ head -1 "$OUT/dpm.csv" | grep -q 'a_car'
 [ "$(wc -l < "$OUT/dpm.csv")" -gt 4000 ]
 set +e
 "$BIN" simulate --model dpm --modes 0 > /dev/null 2>&1; rc=$?
+set -e
+[ "$rc" -eq 2 ]
+set +e
+"$BIN" simulate --model dpm --modes 13 > /dev/null 2>&1; rc=$?
 set -e
 [ "$rc" -eq 2 ]
 set +e
@@ -37,4 +41,7 @@ grep -q 'DPM n = 2' "$OUT/cmp.txt"
 # the lab rig's n = 5 table passes the rope-mode near-crossings: no fallback to n = 3
 grep -q 'DPM n = 5' "$OUT/cmp.txt"
 if grep -q 'instead' "$OUT/cmp.txt"; then exit 1; fi
+# the largest documented count, 12 elastic modes, over the whole lab travel's table
+"$BIN" simulate --model dpm --modes 12 --duration 0.05 --json "$OUT/n12.json" > /dev/null
+grep -q '"dpm_modes": 12' "$OUT/n12.json"
 echo ok
