@@ -1,5 +1,5 @@
 /* DPM Galerkin travel: the default 1:1 travel (lab rig, ripple on) with
- * n = 2, 3 and 5 modes and the passenger lift with n = 2 and 5, output at
+ * n = 1, 2 and 5 elastic modes and the passenger lift with n = 2 and 5, output at
  * 2048 Hz and the CSV written, all timed together (best of 3 wall-clock
  * runs); and the pieces: the modal table alone (built as the simulation
  * builds it) and the CSV writing alone. Target: >= 100x real time

@@ -443,8 +443,8 @@ static void integrals(const builder *b, const gk_layout *L, double rho, const sh
 #define FOLLOW_MIN 0.95
 #define FOLLOW_DEPTH 10
 static lv_status follow(builder *b, const shape *ref, double x0, double x, double wmax,
-                        shape *out, bool count_swaps, int depth, lv_error *err) {
-  lv_status st = candidates(b, x, wmax, b->pool, err);
+                        shape *out, bool count_swaps, int depth, bool have_pool, lv_error *err) {
+  lv_status st = have_pool ? LV_OK : candidates(b, x, wmax, b->pool, err);
   if (st != LV_OK) return st;
   b->soft = depth < FOLLOW_DEPTH;
   st = track(b, ref, b->pool, x, out, count_swaps, err);
@@ -453,9 +453,9 @@ static lv_status follow(builder *b, const shape *ref, double x0, double x, doubl
   shape *mid = malloc(b->m * sizeof *mid);
   if (!mid) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
   const double xm = 0.5 * (x0 + x);
-  st = follow(b, ref, x0, xm, wmax, mid, false, depth + 1, err);
+  st = follow(b, ref, x0, xm, wmax, mid, false, depth + 1, false, err);
   if (st == LV_OK) st = follow(b, mid, xm, x, fmax(wmax, max_omega(mid, b->m)), out, count_swaps,
-                               depth + 1, err);
+                               depth + 1, false, err);
   free(mid);
   return st;
 }
@@ -477,11 +477,13 @@ static lv_status node_eval(builder *b, const gk_layout *L, double rho, const sha
   size_t kc = b->m - 1;
   if (ref2) {
     /* lo as scratch: the mode followed from the other neighbour */
-    st = follow(b, ref2, ref2_x, rho, wmax, lo, false, 0, err);
+    st = follow(b, ref2, ref2_x, rho, wmax, lo, false, 0, false, err);
     kc = b->kused;
   }
   if (st == LV_OK && ref) {
-    st = follow(b, ref, ref_x, rho, wmax, tracked, true, 0, err);
+    /* the candidates at rho are in the pool unless the first follow bisected
+     * (then they were recomputed last, at rho, too) */
+    st = follow(b, ref, ref_x, rho, wmax, tracked, true, 0, ref2 != NULL, err);
     if (b->kused > kc) kc = b->kused;
   } else if (st == LV_OK) {
     /* the first node: the lowest candidates, tracked from themselves, so
