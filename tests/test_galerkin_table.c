@@ -83,7 +83,8 @@ static double random_error(const lv_galerkin_table *t, double lo, double hi, int
   return worst;
 }
 
-/* The lab rig with n = 5: its car-side rope modes cross counterweight-side
+/* The lab rig with n = 4 elastic modes (5 before issue 17 counted the rigid
+ * body): its car-side rope modes cross counterweight-side
  * ones at near-crossings passed diabatically, where the blend of the side
  * states switches on within a few centimetres (section 5). The refinement
  * is local: the spacing varies by a factor >= 16 (the near-crossing windows
@@ -109,7 +110,7 @@ static void test_lab_five(void **state) {
   gk_table_grid(t, &hmin, &hmax, &agree);
   const double l0 = in.travel.from_car_rope;
   const double err = random_error(t, -0.2, l0 - in.travel.to_car_rope + 0.2, 300);
-  printf("lab n = 5: %zu nodes, midpoint error %.3g, spacing %.3g..%.3g m (x%.0f), agree %.12f, "
+  printf("lab n = 4: %zu nodes, midpoint error %.3g, spacing %.3g..%.3g m (x%.0f), agree %.12f, "
          "random-position error %.3g\n",
          info.nodes, info.max_interp_error, hmin, hmax, hmax / hmin, agree, err);
   assert_true(info.max_interp_error <= TOL);
@@ -121,7 +122,7 @@ static void test_lab_five(void **state) {
   lv_galerkin_table_free(t);
 }
 
-/* Lab rig with n = 3: no near-crossing among the tracked modes (the modes
+/* Lab rig with n = 2 elastic modes: no near-crossing among the tracked modes (the modes
  * 1-2 veering is wide and smooth), so no interval needs refining below the
  * initial spacing's half (the refinement is local, not global), and the
  * interpolant agrees with the direct computation as above. */
@@ -136,7 +137,7 @@ static void test_lab_three(void **state) {
   gk_table_grid(t, &hmin, &hmax, &agree);
   const double l0 = in.travel.from_car_rope;
   const double err = random_error(t, -0.2, l0 - in.travel.to_car_rope + 0.2, 200);
-  printf("lab n = 3: %zu nodes, midpoint error %.3g, spacing %.3g..%.3g m, random-position "
+  printf("lab n = 2: %zu nodes, midpoint error %.3g, spacing %.3g..%.3g m, random-position "
          "error %.3g\n", info.nodes, info.max_interp_error, hmin, hmax, err);
   assert_true(info.max_interp_error <= TOL);
   assert_true(hmin >= 0.25 * hmax);
@@ -145,7 +146,7 @@ static void test_lab_three(void **state) {
   lv_galerkin_table_free(t);
 }
 
-/* The passenger example with n = 5 (its near-crossing pairs are strongly
+/* The passenger example with n = 4 elastic modes (its near-crossing pairs are strongly
  * coupled and followed by the eigenvector): tolerance met, interpolant
  * against the direct computation as above, and the interpolated and the
  * directly computed frequencies (lv_galerkin_table_frequencies) within the
@@ -162,7 +163,7 @@ static void test_passenger_five(void **state) {
   lv_galerkin_table_get_info(t, &info);
   const double l0 = in.travel.from_car_rope, lo = -0.2, hi = l0 - in.travel.to_car_rope + 0.2;
   const double err = random_error(t, lo, hi, 150);
-  printf("passenger n = 5: %zu nodes, midpoint error %.3g, random-position error %.3g\n",
+  printf("passenger n = 4: %zu nodes, midpoint error %.3g, random-position error %.3g\n",
          info.nodes, info.max_interp_error, err);
   assert_true(info.max_interp_error <= TOL);
   assert_true(err <= 2.0 * TOL);

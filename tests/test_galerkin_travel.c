@@ -21,7 +21,7 @@ static double max_abs(const lv_travel_result *r, const double *x, const double *
   return m;
 }
 
-/* The variants the rest and cruise checks run: n = 2, 3 modes with both
+/* The variants the rest and cruise checks run: n = 1, 2 elastic modes with both
  * integrators of the shared driver, without ripple. */
 static lv_travel_options no_ripple_variant(int n, int erk) {
   lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);

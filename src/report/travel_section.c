@@ -328,6 +328,18 @@ void lv_report_travel_html(FILE *fp, const report *r) {
         "documentation (docs/ride-quality.md).</p>\n", fp);
 }
 
+/* key: the travel summary object, or null when the travel did not run */
+static void summary_or_null(lv_json *j, const char *key, int done, const lv_travel_result *res) {
+  lv_json_key(j, key);
+  if (!done) {
+    lv_json_null(j);
+    return;
+  }
+  lv_json_begin_object(j);
+  lv_travel_summary_json(j, res);
+  lv_json_end_object(j);
+}
+
 void lv_report_travel_json(lv_json *j, const report *r) {
   const report_travel *tr = &r->travel;
   lv_json_key(j, "simulation");
@@ -339,22 +351,8 @@ void lv_report_travel_json(lv_json *j, const report *r) {
     lv_travel_summary_json(j, &tr->res);
     lv_json_end_object(j);
   }
-  lv_json_key(j, "simulation_dpm");
-  if (!tr->dpm_done) {
-    lv_json_null(j);
-  } else {
-    lv_json_begin_object(j);
-    lv_travel_summary_json(j, &tr->dpm);
-    lv_json_end_object(j);
-  }
-  lv_json_key(j, "simulation_dpm5");
-  if (!tr->dpm5_done) {
-    lv_json_null(j);
-  } else {
-    lv_json_begin_object(j);
-    lv_travel_summary_json(j, &tr->dpm5);
-    lv_json_end_object(j);
-  }
+  summary_or_null(j, "simulation_dpm", tr->dpm_done, &tr->dpm);
+  summary_or_null(j, "simulation_dpm5", tr->dpm5_done, &tr->dpm5);
   lv_json_key(j, "ride");
   if (tr->have_ride) {
     lv_json_begin_object(j);
