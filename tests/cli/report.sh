@@ -19,7 +19,8 @@ for f in index.html summary.json sweep.png sweep.csv shapes-start.png shapes-mid
 done
 for k in liftvib_version installation modal resonances gaps '"order"' '"reference"' '"mode"' \
   '"car_rope"' '"time"' '"excitation_hz"' '"natural_hz"' '"car_acceleration"' '"simulation"' \
-  '"vibration_max_pk_pk"' '"energy_balance_residual"' '"simulation_dpm"'; do
+  '"vibration_max_pk_pk"' '"energy_balance_residual"' '"simulation_dpm"' \
+  '"simulation_dpm5": {'; do
   grep -q "$k" "$out/summary.json" || fail "summary.json lacks $k"
 done
 if command -v python3 >/dev/null; then
