@@ -1,5 +1,5 @@
 /* DPM Galerkin travel: the default 1:1 travel (lab rig, ripple on) with
- * n = 2, 3 and 5 modes and the passenger lift with n = 2 and 5, output at
+ * n = 1, 2 and 5 elastic modes and the passenger lift with n = 2 and 5, output at
  * 2048 Hz and the CSV written, all timed together (best of 3 wall-clock
  * runs); and the pieces: the modal table alone (built as the simulation
  * builds it) and the CSV writing alone. Target: >= 100x real time
@@ -77,8 +77,8 @@ static void one(const lv_installation *in, const char *name, int modes) {
 void bench_galerkin(void) {
   lv_installation in;
   lv_installation_default(&in);
+  one(&in, "lab", 1);
   one(&in, "lab", 2);
-  one(&in, "lab", 3);
   one(&in, "lab", 5);
   lv_error e = {0};
   if (lv_installation_load("examples/passenger-1to1.yaml", &in, &e) == LV_OK) {

@@ -83,7 +83,8 @@ static double random_error(const lv_galerkin_table *t, double lo, double hi, int
   return worst;
 }
 
-/* The lab rig with n = 5: its car-side rope modes cross counterweight-side
+/* The lab rig with n = 4 elastic modes (5 before issue 17 counted the rigid
+ * body): its car-side rope modes cross counterweight-side
  * ones at near-crossings passed diabatically, where the blend of the side
  * states switches on within a few centimetres (section 5). The refinement
  * is local: the spacing varies by a factor >= 16 (the near-crossing windows
@@ -102,14 +103,14 @@ static void test_lab_five(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  lv_galerkin_table *t = build(&in, 5);
+  lv_galerkin_table *t = build(&in, 4);
   lv_galerkin_table_info info;
   lv_galerkin_table_get_info(t, &info);
   double hmin, hmax, agree;
   gk_table_grid(t, &hmin, &hmax, &agree);
   const double l0 = in.travel.from_car_rope;
   const double err = random_error(t, -0.2, l0 - in.travel.to_car_rope + 0.2, 300);
-  printf("lab n = 5: %zu nodes, midpoint error %.3g, spacing %.3g..%.3g m (x%.0f), agree %.12f, "
+  printf("lab n = 4: %zu nodes, midpoint error %.3g, spacing %.3g..%.3g m (x%.0f), agree %.12f, "
          "random-position error %.3g\n",
          info.nodes, info.max_interp_error, hmin, hmax, hmax / hmin, agree, err);
   assert_true(info.max_interp_error <= TOL);
@@ -121,7 +122,7 @@ static void test_lab_five(void **state) {
   lv_galerkin_table_free(t);
 }
 
-/* Lab rig with n = 3: no near-crossing among the tracked modes (the modes
+/* Lab rig with n = 2 elastic modes: no near-crossing among the tracked modes (the modes
  * 1-2 veering is wide and smooth), so no interval needs refining below the
  * initial spacing's half (the refinement is local, not global), and the
  * interpolant agrees with the direct computation as above. */
@@ -129,14 +130,14 @@ static void test_lab_three(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  lv_galerkin_table *t = build(&in, 3);
+  lv_galerkin_table *t = build(&in, 2);
   lv_galerkin_table_info info;
   lv_galerkin_table_get_info(t, &info);
   double hmin, hmax, agree;
   gk_table_grid(t, &hmin, &hmax, &agree);
   const double l0 = in.travel.from_car_rope;
   const double err = random_error(t, -0.2, l0 - in.travel.to_car_rope + 0.2, 200);
-  printf("lab n = 3: %zu nodes, midpoint error %.3g, spacing %.3g..%.3g m, random-position "
+  printf("lab n = 2: %zu nodes, midpoint error %.3g, spacing %.3g..%.3g m, random-position "
          "error %.3g\n", info.nodes, info.max_interp_error, hmin, hmax, err);
   assert_true(info.max_interp_error <= TOL);
   assert_true(hmin >= 0.25 * hmax);
@@ -145,7 +146,7 @@ static void test_lab_three(void **state) {
   lv_galerkin_table_free(t);
 }
 
-/* The passenger example with n = 5 (its near-crossing pairs are strongly
+/* The passenger example with n = 4 elastic modes (its near-crossing pairs are strongly
  * coupled and followed by the eigenvector): tolerance met, interpolant
  * against the direct computation as above, and the interpolated and the
  * directly computed frequencies (lv_galerkin_table_frequencies) within the
@@ -157,12 +158,12 @@ static void test_passenger_five(void **state) {
   lv_error e = {0};
   if (lv_installation_load(test_source_path("examples/passenger-1to1.yaml"), &in, &e) != LV_OK)
     fail_msg("load: %s", e.message);
-  lv_galerkin_table *t = build(&in, 5);
+  lv_galerkin_table *t = build(&in, 4);
   lv_galerkin_table_info info;
   lv_galerkin_table_get_info(t, &info);
   const double l0 = in.travel.from_car_rope, lo = -0.2, hi = l0 - in.travel.to_car_rope + 0.2;
   const double err = random_error(t, lo, hi, 150);
-  printf("passenger n = 5: %zu nodes, midpoint error %.3g, random-position error %.3g\n",
+  printf("passenger n = 4: %zu nodes, midpoint error %.3g, random-position error %.3g\n",
          info.nodes, info.max_interp_error, err);
   assert_true(info.max_interp_error <= TOL);
   assert_true(err <= 2.0 * TOL);
@@ -178,6 +179,47 @@ static void test_passenger_five(void **state) {
   lv_galerkin_table_free(t);
 }
 
+/* Every mode count n = 1..12 (elastic modes) on both plain 1:1 examples,
+ * lab rig and passenger lift: the table builds with its error control
+ * converged (midpoint error below the tolerance, every inserted node tracked
+ * alike from both neighbours), and at random positions the interpolant
+ * equals the direct modal solves within 2 x the tolerance (as above). To
+ * keep the test short each table spans a window of the travel where the
+ * tracking is hardest: lab rho 0.75..1.0 m (car-side rope modes crossing
+ * counterweight-side ones, passed diabatically), passenger 9.8..10.4 m (a
+ * strongly coupled veering of its modes 5-6 at 124 Hz, 25 cm wide, followed
+ * by the eigenvector through bisected tracking steps); the whole travel for
+ * the lab rig is built by tests/cli/simulate_dpm.sh (n = 12) and
+ * tests/test_galerkin_travel.c (n = 2, 5). */
+static void test_all_counts(void **state) {
+  (void)state;
+  lv_installation lab, pas;
+  lv_error e = {0};
+  lv_installation_default(&lab);
+  if (lv_installation_load(test_source_path("examples/passenger-1to1.yaml"), &pas, &e) != LV_OK)
+    fail_msg("load: %s", e.message);
+  const lv_installation *ins[2] = {&lab, &pas};
+  const double win[2][2] = {{0.75, 1.0}, {9.8, 10.4}};
+  for (int c = 0; c < 2; c++)
+    for (int n = 1; n <= LV_GALERKIN_MAX_MODES; n++) {
+      lv_galerkin_table *t = NULL;
+      if (lv_galerkin_table_build(ins[c], n, ins[c]->travel.from_car_rope, win[c][0], win[c][1],
+                                  TOL, &t, &e) != LV_OK)
+        fail_msg("%s n = %d: %s", c ? "passenger" : "lab", n, e.message);
+      lv_galerkin_table_info info;
+      lv_galerkin_table_get_info(t, &info);
+      double agree;
+      gk_table_grid(t, NULL, NULL, &agree);
+      const double err = random_error(t, win[c][0], win[c][1], 12);
+      printf("%s n = %2d: %4zu nodes, midpoint error %.3g, random-position error %.3g, agree "
+             "%.9f\n", c ? "passenger" : "lab", n, info.nodes, info.max_interp_error, err, agree);
+      assert_true(info.max_interp_error <= TOL);
+      assert_true(agree > 0.999);
+      assert_true(err <= 2.0 * TOL);
+      lv_galerkin_table_free(t);
+    }
+}
+
 /* The mechanics use the interpolant's rho-derivative as the exact
  * derivative of its values (energy identity). Central differences of the
  * interpolated values with step h = 1e-6 m agree with it to their rounding,
@@ -188,7 +230,7 @@ static void test_derivative(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  lv_galerkin_table *t = build(&in, 3);
+  lv_galerkin_table *t = build(&in, 2);
   const gk_layout *L = gk_table_layout(t);
   const size_t len = L->len;
   double *v = malloc(len * sizeof *v), *d = malloc(len * sizeof *d);
@@ -224,6 +266,7 @@ int main(void) {
       cmocka_unit_test(test_lab_three),
       cmocka_unit_test(test_passenger_five),
       cmocka_unit_test(test_derivative),
+      cmocka_unit_test(test_all_counts),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
