@@ -10,10 +10,11 @@
 #include "modal_cli.h"
 
 static const char *HELP =
-    "usage: liftvib modes [FILE] (--car-rope L | --counterweight-rope L) [options]\n"
+    "usage: liftvib modes [FILE] [--car-rope L | --counterweight-rope L] [options]\n"
     "\n"
     "Natural frequencies (ascending, rigid-body mode at 0 Hz first) and mode shapes of\n"
-    "the installation FILE (default: the thesis's 1:1 laboratory rig) at one position.\n"
+    "the installation FILE (default: the thesis's 1:1 laboratory rig) at one position\n"
+    "(default: the start of the travel block's travel, travel.from_car_rope).\n"
     "\n"
     "  --car-rope L            car-side rope length, m (1:1: car to sheave; 2:1: l1)\n"
     "  --counterweight-rope L  counterweight-side rope length, m\n"
@@ -31,8 +32,11 @@ static const char *HELP =
 
 static void print_text(const lv_installation *inst, const lv_position *pos, const lv_network *net,
                        const lv_modes *m) {
-  printf("%s (%s roping), model %s", inst->name[0] ? inst->name : "installation",
-         inst->roping == LV_ROPING_1TO1 ? "1:1" : "2:1", lv_modal_model_name(m->model));
+  const char *roping = inst->roping == LV_ROPING_1TO1 ? "1:1" : "2:1";
+  const char *name = inst->name[0] ? inst->name : "installation";
+  /* the roping once: names often say it already ("Laboratory rig, 1:1 roping") */
+  if (strstr(name, roping)) printf("%s, model %s", name, lv_modal_model_name(m->model));
+  else printf("%s (%s roping), model %s", name, roping, lv_modal_model_name(m->model));
   if (m->model != LV_MODAL_DPM) printf(" (%d per span)", m->elements);
   printf("\ncar rope %.4f m, counterweight rope %.4f m\n\n", pos->car_rope, pos->counterweight_rope);
   printf("%5s %16s %14s", "mode", "frequency (Hz)", "modal mass(kg)");

@@ -49,12 +49,22 @@ lv_modal_options modal_cli_options(const modal_cli_args *a, lv_modal_model model
 int modal_cli_position(const char *cmd, const lv_installation *inst, const modal_cli_args *a,
                        lv_position *pos, lv_network *net) {
   bool has_c = !isnan(a->car_rope), has_w = !isnan(a->counterweight_rope);
-  if (has_c == has_w) {
-    cli_error(cmd, "give exactly one of --car-rope L and --counterweight-rope L (m)");
+  if (has_c && has_w) {
+    cli_error(cmd, "give only one of --car-rope L and --counterweight-rope L (m)");
     return CLI_BAD_INPUT;
   }
+  double car_rope = a->car_rope;
+  if (!has_c && !has_w) { /* no position: where the travel block's travel starts */
+    if (!inst->has_travel) {
+      cli_error(cmd, "give --car-rope L or --counterweight-rope L (m): the installation has no "
+                     "travel block whose start could be used");
+      return CLI_BAD_INPUT;
+    }
+    car_rope = inst->travel.from_car_rope;
+    has_c = true;
+  }
   lv_error err;
-  lv_status st = has_c ? lv_position_from_car_rope(inst, a->car_rope, pos, &err)
+  lv_status st = has_c ? lv_position_from_car_rope(inst, car_rope, pos, &err)
                        : lv_position_from_counterweight_rope(inst, a->counterweight_rope, pos, &err);
   if (st == LV_OK) st = lv_network_build(inst, pos, net, &err);
   return cli_report(cmd, st, &err);

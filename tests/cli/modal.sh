@@ -44,8 +44,12 @@ expect_rc 0 "modes plot" "$bin" modes --car-rope 6.6 --plot "$scratch/shapes.png
   fail "shapes.png is not a PNG"
 
 # bad input: exit 2, one message, no output file
-expect_rc 2 "no position" "$bin" modes
-grep -q "exactly one of --car-rope" "$scratch/err" || fail "no position: message"
+# no position: the travel block's start (6.6 m on the default rig: 9.2499 Hz as above)
+expect_rc 0 "no position" "$bin" modes --json
+grep -q '"car_rope": 6.6' "$scratch/out" || fail "no position: not the travel start"
+grep -q '"frequency_hz": 9.2499' "$scratch/out" || fail "no position: 9.2499 Hz"
+expect_rc 0 "modes text" "$bin" modes
+[ "$(head -1 "$scratch/out" | grep -o '1:1' | wc -l)" -eq 1 ] || fail "modes heading: roping not said once"
 expect_rc 2 "both positions" "$bin" modes --car-rope 3 --counterweight-rope 3
 expect_rc 2 "outside rope" "$bin" modes --car-rope 9.0
 grep -q "8.6" "$scratch/err" || fail "outside rope: message lacks the valid range"

@@ -18,7 +18,8 @@ lab="$src/examples/lab-2to1.yaml" mrl="$src/examples/mrl-2to1.yaml"
 
 # modes at the level position: text with the five coordinates, then JSON
 expect_rc 0 "modes text" "$bin" modes "$lab" --car-rope 5.5
-grep -q "(2:1 roping)" "$scratch/out" || fail "modes text: roping"
+# the roping said once (the name says it already)
+[ "$(head -1 "$scratch/out" | grep -o '2:1' | wc -l)" -eq 1 ] || fail "modes text: roping"
 grep -q "car pulley" "$scratch/out" && grep -q "counterweight pulley" "$scratch/out" ||
   fail "modes text: pulley coordinates"
 expect_rc 0 "modes json" "$bin" modes "$lab" --car-rope 5.5 --json
