@@ -38,8 +38,12 @@ static void test_rest(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  for (int variant = 0; variant < 4; variant++) {
-    const int n = 2 + variant / 2, erk = variant % 2;
+  /* variants 4, 5: n = 2 with guide friction (40 N car, 25 N counterweight) beside the
+   * viscous guides; at cruise tanh(v / v_s) = 1 to 1e-40, so its torque is (40 + 25) N r */
+  for (int variant = 0; variant < 6; variant++) {
+    const int n = variant >= 4 ? 2 : 2 + variant / 2, erk = variant % 2;
+    in.damping.car_guide_friction = variant >= 4 ? 40.0 : 0.0;
+    in.damping.counterweight_guide_friction = variant >= 4 ? 25.0 : 0.0;
     lv_travel_options o = no_ripple_variant(n, erk);
     o.t_end = 0.45; /* inside the first dwell */
     lv_travel_result r;
@@ -65,8 +69,12 @@ static void test_cruise(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  for (int variant = 0; variant < 4; variant++) {
-    const int n = 2 + variant / 2, erk = variant % 2;
+  /* variants 4, 5: n = 2 with guide friction (40 N car, 25 N counterweight) beside the
+   * viscous guides; at cruise tanh(v / v_s) = 1 to 1e-40, so its torque is (40 + 25) N r */
+  for (int variant = 0; variant < 6; variant++) {
+    const int n = variant >= 4 ? 2 : 2 + variant / 2, erk = variant % 2;
+    in.damping.car_guide_friction = variant >= 4 ? 40.0 : 0.0;
+    in.damping.counterweight_guide_friction = variant >= 4 ? 25.0 : 0.0;
     lv_travel_options o = no_ripple_variant(n, erk);
     lv_travel_result r;
     run(&in, &o, &r);
@@ -89,7 +97,8 @@ static void test_cruise(void **state) {
     const double lw = in.rope.length - lc, v = s->speed_peak;
     const double expect =
         ((in.car.mass - in.counterweight.mass + in.rope.linear_density * (lc - lw)) * in.gravity +
-         (in.damping.car_guides + in.damping.counterweight_guides + in.damping.sheave) * v) *
+         (in.damping.car_guides + in.damping.counterweight_guides + in.damping.sheave) * v +
+         in.damping.car_guide_friction + in.damping.counterweight_guide_friction) *
         in.sheave.radius;
     printf("mean torque %.5f, expected %.5f N m\n", tq, expect);
     assert_close(tq, expect, 5e-3, 0.0);

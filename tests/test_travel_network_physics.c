@@ -75,9 +75,12 @@ static double torque_2to1(const lv_installation *in, double l1, double v_car) {
   const double r = in->sheave.radius, tq = static_torque_2to1(in, l1);
   /* viscous dampers at constant speed: their power over the shaft speed */
   const double v_rim = 2.0 * v_car, v_cw = -v_car;
+  /* and the guide friction, F0 tanh(v / 0.01 m/s) (docs/model-damping.md) */
   const double p = in->damping.car_guides * v_car * v_car +
                    in->damping.counterweight_guides * v_cw * v_cw +
-                   in->damping.sheave * v_rim * v_rim;
+                   in->damping.sheave * v_rim * v_rim +
+                   in->damping.car_guide_friction * tanh(v_car / 0.01) * v_car +
+                   in->damping.counterweight_guide_friction * tanh(v_cw / 0.01) * v_cw;
   return tq + p * r / v_rim;
 }
 
@@ -85,9 +88,15 @@ static double torque_2to1(const lv_installation *in, double l1, double v_car) {
  * speed against first principles within 0.5 %. */
 static void test_energy_and_torque(void **state) {
   (void)state;
-  for (int f = 0; f < 2; f++) {
+  /* the two 2:1 examples, then the first again with guide friction (300 N on the car,
+   * 200 N on the counterweight) beside its viscous guides */
+  for (int f = 0; f < 3; f++) {
     lv_installation inst;
-    load(TWO_TO_ONE[f], &inst);
+    load(TWO_TO_ONE[f % 2], &inst);
+    if (f == 2) {
+      inst.damping.car_guide_friction = 300.0;
+      inst.damping.counterweight_guide_friction = 200.0;
+    }
     lv_travel_options o = lv_travel_options_default();
     o.ripple = false;
     lv_travel_result r;
@@ -110,7 +119,8 @@ static void test_energy_and_torque(void **state) {
                  static_torque_2to1(&inst, inst.travel.from_car_rope), 5e-3,
                  1e-3 * inst.car.mass * inst.gravity * inst.sheave.radius);
     if (fabs(sim - ref) > 5e-3 * fabs(ref))
-      fail_msg("%s: mean torque %.6g N m, first principles %.6g", TWO_TO_ONE[f], sim, ref);
+      fail_msg("%s%s: mean torque %.6g N m, first principles %.6g", TWO_TO_ONE[f % 2],
+               f == 2 ? " with friction" : "", sim, ref);
     lv_travel_result_free(&r);
   }
 }

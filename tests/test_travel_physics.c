@@ -150,10 +150,13 @@ static window_mean torque_window(const lv_installation *in, const lv_travel_resu
     if (!n) k0 = k;
     k1 = k;
     w.tau += r->torque[k];
-    /* dampers: sheave on the rim speed, guides on the car and cw speeds */
+    /* dampers: sheave on the rim speed, guides on the car and cw speeds; the guide
+     * friction law of docs/model-damping.md written out, F0 tanh(v / 0.01 m/s) */
     w.friction += rad * (in->damping.sheave * r->omega_m[k] * rad +
                          in->damping.car_guides * r->v_car[k] -
-                         in->damping.counterweight_guides * r->v_cw[k]);
+                         in->damping.counterweight_guides * r->v_cw[k] +
+                         in->damping.car_guide_friction * tanh(r->v_car[k] / 0.01) -
+                         in->damping.counterweight_guide_friction * tanh(r->v_cw[k] / 0.01));
     n++;
   }
   w.tau /= (double)n;
@@ -180,10 +183,8 @@ static window_mean torque_window(const lv_installation *in, const lv_travel_resu
  * stage: + inertia of all moving masses (car, cw, rope, sheave) times the
  * mean rim acceleration. The elastic parts average out over the windows;
  * the issue's bound 0.5 %. Ripple on: it averages out too. */
-static void test_mean_torque(void **state) {
-  (void)state;
-  lv_installation in;
-  lv_installation_default(&in);
+static void mean_torque_of(const lv_installation *inst) {
+  lv_installation in = *inst;
   lv_travel_options o = lv_travel_options_default();
   lv_travel_result r;
   run(&in, &o, &r);
@@ -215,7 +216,44 @@ static void test_mean_torque(void **state) {
   pred = d.tau_static + d.friction + m_all * dec * rad;
   print_message("deceleration: torque %.6g, predicted %.6g\n", d.tau, pred);
   assert_close(d.tau, pred, 5e-3, 0.0);
+  /* the balance closes with whatever dissipates */
+  assert_true(s->energy_residual_rel < 1e-6);
   lv_travel_result_free(&r);
+}
+
+static void test_mean_torque(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  mean_torque_of(&in);
+}
+
+/* The same with guide friction (constant running resistance) beside the viscous guides: 40 N
+ * on the car and 25 N on the counterweight of the lab rig (~1.6 N m at the sheave, about the
+ * viscous guides' share at 0.5 m/s): the torque balance carries it and the energy balance
+ * closes. */
+static void test_mean_torque_friction(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  in.damping.car_guide_friction = 40.0;
+  in.damping.counterweight_guide_friction = 25.0;
+  mean_torque_of(&in);
+  /* the friction is in the torque: the cruise torque rises by (40 + 25) N x r */
+  lv_installation plain;
+  lv_installation_default(&plain);
+  lv_travel_options o = lv_travel_options_default();
+  lv_travel_result a, b;
+  run(&plain, &o, &a);
+  run(&in, &o, &b);
+  window_mean wa = torque_window(&plain, &a, 1, a.summary.t_cruise0 + 2.0, a.summary.t_cruise1);
+  window_mean wb = torque_window(&in, &b, 1, b.summary.t_cruise0 + 2.0, b.summary.t_cruise1);
+  assert_close(wb.tau - wa.tau, 65.0 * in.sheave.radius, 2e-2, 0.0);
+  /* and in the dissipated energy: F0 times the distance each body runs (4.5 m) */
+  const double d = fabs(in.travel.from_car_rope - in.travel.to_car_rope);
+  assert_close(b.summary.dissipated - a.summary.dissipated, 65.0 * d, 2e-2, 0.0);
+  lv_travel_result_free(&a);
+  lv_travel_result_free(&b);
 }
 
 /* Amplitude of the Fourier component of x at f over the window (Hann). */
@@ -281,6 +319,7 @@ int main(void) {
       cmocka_unit_test(test_no_ripple_steady),
       cmocka_unit_test(test_energy_balance),
       cmocka_unit_test(test_mean_torque),
+      cmocka_unit_test(test_mean_torque_friction),
       cmocka_unit_test(test_spectral_lines),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -105,6 +105,10 @@ typedef struct {
     double sheave;               /* kg/s at the sheave rim */
     double diverting_pulley;     /* kg/s at the diverting pulley's rim */
     double compensation_pulley;  /* kg/s on the tension pulley's vertical motion */
+    /* constant (Coulomb) running resistance of the guide shoes or rollers, N, smoothed near
+     * zero speed: lv_guide_friction_force (docs/model-damping.md, "Guide friction") */
+    double car_guide_friction;           /* N */
+    double counterweight_guide_friction; /* N */
     int modal_modes;             /* lowest elastic modes that carry modal_ratio (both travel
                                     models, docs/model-damping.md); 0 = the default */
   } damping;
@@ -159,6 +163,16 @@ void lv_installation_default(lv_installation *inst);
 /* Loads and validates an installation file. On failure err names the file,
  * line, key and valid range and LV_ERR_INPUT (or LV_ERR_IO when the file
  * cannot be opened or read) is returned; *inst is then left unchanged. */
+/* Speed below which the guide friction is smoothed (m/s): F(v) = F0 tanh(v / v_s). Small
+ * against any travel speed (at 0.1 m/s the force is within 1e-4 of F0), large enough that the
+ * slope F0 / v_s at rest stays a mild damper (300 N: 3e4 kg/s, c / m ~ 25 1/s on a 1.2 t car). */
+#define LV_GUIDE_FRICTION_SPEED 0.01
+
+/* The guide friction force of a body moving at v (m/s) with constant running resistance f0 (N):
+ * f0 tanh(v / LV_GUIDE_FRICTION_SPEED), opposing the motion (the caller subtracts it). Its power
+ * F(v) v >= 0 is dissipated. The one definition used by every travel model. */
+double lv_guide_friction_force(double f0, double v);
+
 lv_status lv_installation_load(const char *path, lv_installation *inst, lv_error *err);
 
 /* Same, from a YAML text in memory; `name` is used as the file name in messages. */

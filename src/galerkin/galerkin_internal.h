@@ -57,6 +57,7 @@ typedef struct {
   size_t nd;                 /* 1 + m */
   double l0[2], kappa[2];    /* car side: l = l0 - rho (kappa +1); cw: l0 + rho */
   double mass[2], damper[2];
+  double friction[2]; /* N, guide friction of car and counterweight (lv_guide_friction_force) */
   double mu, ea, g, radius, m_sheave, c_sheave;
   double cm_on;              /* 1: apply the extra modal damping, 0: not */
   const lv_installation *inst; /* damping values; modes 0..cm_modes-1 get modal damping */

@@ -27,6 +27,8 @@ lv_status gk_mech_init(gk_mech *mc, const lv_installation *inst, const lv_galerk
   mc->mass[1] = inst->counterweight.mass;
   mc->damper[0] = inst->damping.car_guides;
   mc->damper[1] = inst->damping.counterweight_guides;
+  mc->friction[0] = inst->damping.car_guide_friction;
+  mc->friction[1] = inst->damping.counterweight_guide_friction;
   mc->mu = inst->rope.linear_density;
   mc->ea = inst->rope.axial_stiffness;
   mc->g = inst->gravity;
@@ -143,20 +145,22 @@ static int assemble(gk_mech *mc, const double *q, const double *qd, double tau, 
     }
     /* potential forces and dampers */
     const double vend = rd * G1 - dot(v.E, ad, m);
+    /* guide damper and friction on the end body, along vend */
+    const double fguide = mc->damper[s] * vend + lv_guide_friction_force(mc->friction[s], vend);
     const double dAa = dot(d.A, a, m), dEa = dot(d.E, a, m), aKda = quad(d.K, a, a, m);
     const double dvdrho = -mu * g * (-kap * l - kap * Aa + l * dAa) - Ms * g * (-kap + dEa) +
                           0.5 * ea * (kap * aKa / (l * l) + aKda / l);
-    f[0] += -dvdrho - mc->damper[s] * vend * G1;
+    f[0] += -dvdrho - fguide * G1;
     for (size_t k = 0; k < m; k++) {
       double ka = 0.0;
       for (size_t j = 0; j < m; j++) ka += v.K[k * m + j] * a[j];
       const double dvda = -mu * g * l * v.A[k] - Ms * g * v.E[k] + ea / l * ka;
-      f[1 + k] += -dvda + mc->damper[s] * vend * v.E[k];
+      f[1 + k] += -dvda + fguide * v.E[k];
     }
     if (en) {
       en->gravity += -mu * g * (0.5 * l * l + l * Aa) - Ms * g * (l + Ea);
       en->strain += 0.5 * ea * aKa / l;
-      en->dissipation += mc->damper[s] * vend * vend;
+      en->dissipation += fguide * vend;
       if (s == 0) en->v_car = vend;
       else en->v_cw = vend;
     }

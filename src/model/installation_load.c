@@ -234,7 +234,8 @@ static lv_status load_damping(lv_yr *r, const yaml_node_t *root, lv_installation
   static const char *const keys[] = {"modal_ratio",      "car_guides",
                                      "counterweight_guides", "sheave",
                                      "diverting_pulley", "compensation_pulley",
-                                     "modal_modes",      NULL};
+                                     "modal_modes",      "car_guide_friction",
+                                     "counterweight_guide_friction", NULL};
   yaml_node_t *m;
   in->damping.modal_modes = LV_DAMPING_MODAL_MODES_DEFAULT;
   TRY(get_block(r, root, "", "damping", false, "", &m, NULL));
@@ -248,6 +249,10 @@ static lv_status load_damping(lv_yr *r, const yaml_node_t *root, lv_installation
                          &in->damping.counterweight_guides, NULL, NULL));
   TRY(lv_yr_field_number(r, m, "damping", "sheave", false, LV_YR_NONNEG, "kg/s",
                          &in->damping.sheave, NULL, NULL));
+  TRY(lv_yr_field_number(r, m, "damping", "car_guide_friction", false, LV_YR_NONNEG, "N",
+                         &in->damping.car_guide_friction, NULL, NULL));
+  TRY(lv_yr_field_number(r, m, "damping", "counterweight_guide_friction", false, LV_YR_NONNEG, "N",
+                         &in->damping.counterweight_guide_friction, NULL, NULL));
   TRY(part_damper(r, m, "diverting_pulley", in->has_diverting_pulley, "diverting_pulley",
                   &in->damping.diverting_pulley));
   TRY(part_damper(r, m, "compensation_pulley", in->has_compensation, "compensation",

@@ -90,6 +90,10 @@ lv_status lv_installation_write_yaml(const lv_installation *in, char **text, siz
   num(&b, "  ", "car_guides", in->damping.car_guides);
   num(&b, "  ", "counterweight_guides", in->damping.counterweight_guides);
   num(&b, "  ", "sheave", in->damping.sheave);
+  if (in->damping.car_guide_friction > 0.0)
+    num(&b, "  ", "car_guide_friction", in->damping.car_guide_friction);
+  if (in->damping.counterweight_guide_friction > 0.0)
+    num(&b, "  ", "counterweight_guide_friction", in->damping.counterweight_guide_friction);
   if (in->damping.modal_modes > 0) put(&b, "  modal_modes: %d\n", in->damping.modal_modes);
   if (in->has_motor) {
     put(&b, "motor:\n  pole_pairs: %d\n", in->motor.pole_pairs);

@@ -71,8 +71,10 @@ static lv_status lpm_equilibrium(void *mv, double *q0, double *torque, lv_error 
 static double dissipation_power(const trv_mech *m, const double *qd) {
   const size_t n = m->n;
   const double vc = qd[0] - qd[n], vw = -qd[0] - qd[2 * n];
-  return m->c_sheave * qd[0] * qd[0] + m->side[0].damper * vc * vc +
-         m->side[1].damper * vw * vw + m->modal_power;
+  return m->c_sheave * qd[0] * qd[0] +
+         (m->side[0].damper * vc + lv_guide_friction_force(m->side[0].friction, vc)) * vc +
+         (m->side[1].damper * vw + lv_guide_friction_force(m->side[1].friction, vw)) * vw +
+         m->modal_power;
 }
 
 static int lpm_accel(void *mv, const double *q, const double *qd, double tau, double *qdd,

@@ -65,10 +65,12 @@ lv_status trv_mech_init(trv_mech *m, const lv_installation *inst, int masses, do
   c->l0 = car_rope0;
   c->mass = inst->car.mass;
   c->damper = inst->damping.car_guides;
+  c->friction = inst->damping.car_guide_friction;
   w->kappa = -1.0;
   w->l0 = lt - car_rope0;
   w->mass = inst->counterweight.mass;
   w->damper = inst->damping.counterweight_guides;
+  w->friction = inst->damping.counterweight_guide_friction;
   return LV_OK;
 }
 
@@ -149,8 +151,10 @@ static void side_eval(const trv_mech *m, trv_side *s, double rho, double rhod, c
                                             2.0 * kap * rhod * av + vpv);
   const double dv_dl = -mu * g * (l + aw) - M * g - ea * wkw / (2.0 * l * l);
   const double vend = kap * rhod - v[n - 1];
+  /* guide damper and friction on the end body, along vend */
+  const double fguide = s->damper * vend + lv_guide_friction_force(s->friction, vend);
   *mrr += m_rr;
-  *frho += kap * dv_dl - (mrr_dot * rhod + mrw_dot_v - dt_drho) - s->damper * kap * vend;
+  *frho += kap * dv_dl - (mrr_dot * rhod + mrw_dot_v - dt_drho) - kap * fguide;
   for (size_t j = 0; j < n; j++) {
     const double aj = (j + 1 == n) ? 0.5 * h : h;
     const double hw = -kap * mu * (ld * aj + dtv[j]) * rhod + mu * ld * pv[j] -
@@ -158,7 +162,7 @@ static void side_eval(const trv_mech *m, trv_side *s, double rho, double rhod, c
     const double dvdw = -mu * g * l * aj + ea / l * kw[j];
     s->fw[j] = -dvdw - hw;
   }
-  s->fw[n - 1] += M * g + s->damper * vend;
+  s->fw[n - 1] += M * g + fguide;
   if (en) {
     double tk = m_rr * rhod * rhod;
     for (size_t j = 0; j < n; j++) {
@@ -168,7 +172,7 @@ static void side_eval(const trv_mech *m, trv_side *s, double rho, double rhod, c
     en->kinetic += 0.5 * tk;
     en->gravity += -mu * g * (0.5 * l * l + l * aw) - M * g * (l + w[n - 1]);
     en->strain += ea * wkw / (2.0 * l);
-    en->dissipation += s->damper * vend * vend;
+    en->dissipation += fguide * vend;
   }
 }
 
@@ -328,7 +332,7 @@ void trv_mech_energy(const trv_mech *m, const double *q, const double *qd, trv_e
     en->kinetic += 0.5 * (m_rr * rhod * rhod + 2.0 * rhod * bv + mu * l * vpv + M * vn * vn);
     en->gravity += -mu * g * (0.5 * l * l + l * aw) - M * g * (l + w[n - 1]);
     en->strain += m->ea * wkw / (2.0 * l);
-    en->dissipation += s->damper * vend * vend;
+    en->dissipation += (s->damper * vend + lv_guide_friction_force(s->friction, vend)) * vend;
   }
   en->kinetic += 0.5 * m->m_sheave * rhod * rhod;
   en->dissipation += m->c_sheave * rhod * rhod;

@@ -380,10 +380,11 @@ static void coord_terms(const nm_mech *m, const double *q, const double *qd, con
   for (size_t c = 0; c < nc; c++) {
     const double v = qd ? qd[c] : 0.0, wg = m->translation[c] ? m->mass[c] * m->g : 0.0;
     S[c * nc + c] = m->mass[c];
-    r[c] = (qf ? qf[c] : 0.0) - m->damper[c] * v - wg;
+    const double fd = m->damper[c] * v + lv_guide_friction_force(m->friction[c], v);
+    r[c] = (qf ? qf[c] : 0.0) - fd - wg;
     if (en) {
       en->kinetic += 0.5 * m->mass[c] * v * v;
-      en->dissipation += m->damper[c] * v * v;
+      en->dissipation += fd * v;
       en->gravity += wg * q[c];
     }
   }

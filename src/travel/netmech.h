@@ -66,6 +66,8 @@ typedef struct {
   nm_span span[LV_NETWORK_MAX_SPANS];
   double mass[NM_MAXC];   /* kg (rotations: I / r^2) */
   double damper[NM_MAXC]; /* kg/s on the scaled coordinate */
+  double friction[NM_MAXC]; /* N, guide friction (lv_guide_friction_force; car and
+                               counterweight, set by the caller after nm_init) */
   double radius[NM_MAXC]; /* m for rotations, 0 for translations */
   bool translation[NM_MAXC];
   double g;               /* m/s^2 */

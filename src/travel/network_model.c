@@ -65,6 +65,10 @@ lv_status trv_network_create(const lv_installation *inst, int masses, bool modal
   if (st == LV_OK)
     st = network_at(inst, inst->travel.from_car_rope, "travel.from_car_rope", &net, &pos, err);
   if (st == LV_OK) st = nm_init(&m->mech, &net, masses, inst->gravity, err);
+  if (st == LV_OK) {
+    m->mech.friction[m->mech.car] = inst->damping.car_guide_friction;
+    m->mech.friction[m->mech.cw] = inst->damping.counterweight_guide_friction;
+  }
   if (st == LV_OK) st = nm_rigid_mode(&m->mech, m->rate, err);
   if (st == LV_OK) {
     m->car_rope0 = pos.car_rope;
@@ -185,7 +189,8 @@ static int net_accel(void *mv, const double *q, const double *qd, double tau, do
   qf[mm->sheave] = tau / m->radius;
   if (nm_accel(&m->mech, q, qd, qf, qdd, NULL) != 0) return -1;
   double p = mm->modal_power;
-  for (size_t c = 0; c < mm->nc; c++) p += mm->damper[c] * qd[c] * qd[c];
+  for (size_t c = 0; c < mm->nc; c++)
+    p += (mm->damper[c] * qd[c] + lv_guide_friction_force(mm->friction[c], qd[c])) * qd[c];
   *power = p;
   return isfinite(qdd[mm->sheave]) ? 0 : 1;
 }

@@ -29,6 +29,7 @@ typedef struct {
   double l0;     /* m, unstretched length at rho = 0 */
   double mass;   /* kg, end body */
   double damper; /* kg/s, guide damper of the end body */
+  double friction; /* N, its guide friction (lv_guide_friction_force) */
   size_t n;      /* nodes with unknowns (N + 1) */
   double h;      /* element length in xi, 1 / n */
   /* per element e = 0..n-1 (nodes e and e+1 in 0-based node numbering,
