@@ -20,7 +20,8 @@ static void usage(FILE *out) {
           "       liftvib identify decay FILE.csv --column NAME [--from T0 --to T1] [--mass M]\n"
           "                        [--fmin HZ --fmax HZ] [--order P] [--no-bandpass]\n"
           "                        [--floor F] [--json]\n"
-          "       liftvib identify friction FILE.csv [INSTALLATION] [--torque-column NAME]\n"
+          "       liftvib identify friction FILE.csv [FILE2.csv ...] [INSTALLATION.yaml]\n"
+          "                        [--torque-column NAME]\n"
           "                        [--speed-column NAME] [--from T0 --to T1] [--radius R]\n"
           "                        [--roping 1|2] [--guide-dampers C_CAR,C_CW]\n"
           "                        [--static-torque NM] [--tolerance F] [--json]\n\n"
@@ -48,7 +49,13 @@ static void usage(FILE *out) {
           "  as a power balance): c_sh = <tau w>/(<w^2> r^2) - (c_car + c_cw)/roping^2. The\n"
           "  radius, roping and guide dampers come from INSTALLATION (default: built-in rig)\n"
           "  unless given; the constant-speed stage is detected (speed within --tolerance,\n"
-          "  default 0.03, of its maximum) unless --from/--to are given.\n\n"
+          "  default 0.03, of its maximum) unless --from/--to are given.\n"
+          "  With two or more runs at two or more speeds: the running resistance, Coulomb\n"
+          "  friction F0 (N, the bodies together) and all viscous losses c (kg/s at the rim),\n"
+          "  by least squares of each run's mean torque minus static torque against its mean\n"
+          "  speed, tau - tau_s = (F0 r / roping) sgn(w) + c r^2 w. The static torque is the\n"
+          "  installation's at each run's mean car_rope (when the run has that column, as\n"
+          "  simulate's CSV), else --static-torque.\n\n"
           "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n");
 }
 
@@ -427,6 +434,124 @@ static int identify_decay(int argc, char **argv) {
 
 /* -------------------------------------------------------------- friction */
 
+#define RES_MAX_RUNS 64
+
+static bool is_yaml(const char *p) {
+  size_t n = strlen(p);
+  return (n > 5 && strcmp(p + n - 5, ".yaml") == 0) || (n > 4 && strcmp(p + n - 4, ".yml") == 0);
+}
+
+typedef struct {
+  signal_cli_args *a;
+  const char *speed_col;
+  double tol, tau_s;
+  bool static_given;
+  double radius;
+  int roping;
+  double ccar, ccw;
+  int json;
+} res_setup;
+
+/* One run: the mean shaft speed and the mean torque minus the static out-of-balance over its
+ * constant-speed stage; the static torque from the installation at the mean car_rope (when the
+ * run has that column, as simulate's CSV) or --static-torque. */
+static lv_status run_mean(const char *cmd, const res_setup *rs, const lv_installation *inst,
+                          const char *file, double *omega, double *dtau, double *t0, double *t1,
+                          double *tstat, int *rc) {
+  signal_cli_args a = *rs->a;
+  a.file = file;
+  signal_cli_input in;
+  *rc = signal_cli_load(cmd, &a, &in);
+  if (*rc != CLI_OK) return LV_ERR_INPUT;
+  lv_error err;
+  lv_error_clear(&err);
+  const double *w = NULL, *rope = NULL;
+  size_t i0 = 0, i1 = 0;
+  lv_status st = lv_table_require(in.table, rs->speed_col, file, &w, &err);
+  if (st == LV_OK) st = lv_identify_constant_speed(w, in.n, in.fs, rs->tol, &i0, &i1, &err);
+  if (st == LV_OK && i1 < i0 + 2)
+    st = lv_error_set(&err, LV_ERR_INPUT, "%s: no constant-speed stage found", file);
+  double tau = 0.0, om = 0.0, lc = 0.0;
+  if (st == LV_OK) {
+    rope = lv_table_column(in.table, "car_rope");
+    for (size_t i = i0; i < i1; i++) {
+      tau += in.x[i];
+      om += w[i];
+      if (rope) lc += rope[i];
+    }
+    const double m = (double)(i1 - i0);
+    *omega = om / m;
+    *tstat = rs->tau_s;
+    if (rope && !rs->static_given)
+      st = lv_travel_static(inst, 1, lc / m, tstat, NULL, NULL, &err);
+    *dtau = tau / m - *tstat;
+    *t0 = in.t0 + (double)i0 / in.fs;
+    *t1 = in.t0 + (double)(i1 - 1) / in.fs;
+  }
+  signal_cli_input_free(&in);
+  if (st != LV_OK) *rc = finish(cmd, st, &err);
+  return st;
+}
+
+/* Several runs at two or more speeds: Coulomb friction and viscous losses by least squares. */
+static int identify_resistance(const char *cmd, const res_setup *rs, const lv_installation *inst,
+                               const char *const *runs, size_t n) {
+  double w[RES_MAX_RUNS], d[RES_MAX_RUNS], t0[RES_MAX_RUNS], t1[RES_MAX_RUNS], ts[RES_MAX_RUNS];
+  int rc = CLI_OK;
+  for (size_t i = 0; i < n; i++)
+    if (run_mean(cmd, rs, inst, runs[i], &w[i], &d[i], &t0[i], &t1[i], &ts[i], &rc) != LV_OK)
+      return rc;
+  lv_identify_resistance_result r;
+  lv_error err;
+  lv_error_clear(&err);
+  lv_status st = lv_identify_running_resistance(w, d, n, rs->radius, rs->roping, rs->ccar,
+                                                rs->ccw, &r, &err);
+  if (st != LV_OK) return finish(cmd, st, &err);
+  if (rs->json) {
+    lv_json j;
+    lv_json_init(&j, stdout, 2);
+    lv_json_begin_object(&j);
+    lv_json_key(&j, "runs");
+    lv_json_begin_array(&j);
+    for (size_t i = 0; i < n; i++) {
+      lv_json_begin_object(&j);
+      lv_json_kv_string(&j, "file", runs[i]);
+      lv_json_kv_number(&j, "from", t0[i]);
+      lv_json_kv_number(&j, "to", t1[i]);
+      lv_json_kv_number(&j, "mean_speed", w[i]);
+      lv_json_kv_number(&j, "static_torque", ts[i]);
+      lv_json_kv_number(&j, "torque_minus_static", d[i]);
+      lv_json_end_object(&j);
+    }
+    lv_json_end_array(&j);
+    lv_json_kv_number(&j, "radius", rs->radius);
+    lv_json_kv_int(&j, "roping", rs->roping);
+    lv_json_kv_number(&j, "coulomb_force", r.coulomb_force);
+    lv_json_kv_number(&j, "coulomb_torque", r.coulomb_torque);
+    lv_json_kv_number(&j, "viscous_rim_damper", r.viscous_rim);
+    lv_json_kv_number(&j, "car_guides", rs->ccar);
+    lv_json_kv_number(&j, "counterweight_guides", rs->ccw);
+    lv_json_kv_number(&j, "sheave_damper", r.sheave_damper);
+    lv_json_kv_number(&j, "rms_residual", r.rms_residual);
+    lv_json_end_object(&j);
+    st = lv_json_finish(&j, &err);
+  } else {
+    for (size_t i = 0; i < n; i++)
+      printf("%s: constant speed %g .. %g s, mean shaft speed %.4g rad/s, torque - static "
+             "%.4g N m (static %.4g N m)\n", runs[i], t0[i], t1[i], w[i], d[i], ts[i]);
+    printf("Coulomb friction %.4g N on the bodies together (%.4g N m at the shaft)\n",
+           r.coulomb_force, r.coulomb_torque);
+    printf("viscous losses %.4g kg/s at the rim; with guides %g + %g kg/s (roping %d): sheave "
+           "damper c_sh = %.4g kg/s\n", r.viscous_rim, rs->ccar, rs->ccw, rs->roping,
+           r.sheave_damper);
+    if (n > 2) printf("fit residual %.3g N m rms\n", r.rms_residual);
+  }
+  if (r.coulomb_force < 0 || r.viscous_rim < 0)
+    cli_warn(cmd, "a negative resistance: the runs' static torques are not removed well (give "
+                  "--static-torque or runs with a car_rope column and the installation)");
+  return finish(cmd, st, &err);
+}
+
 static int identify_friction(int argc, char **argv) {
   const char *cmd = "identify friction";
   signal_cli_args a;
@@ -436,6 +561,7 @@ static int identify_friction(int argc, char **argv) {
   double from = NAN, to = NAN, radius = NAN, ccar = NAN, ccw = NAN, tau_s = 0.0, tol = 0.03;
   long roping = 0;
   int json = 0;
+  bool static_given = false;
   static const struct option lo[] = {{"torque-column", required_argument, 0, SIGCLI_COLUMN},
                                      {"time-column", required_argument, 0, SIGCLI_TIME_COLUMN},
                                      {"time-unit", required_argument, 0, SIGCLI_TIME_UNIT},
@@ -462,7 +588,10 @@ static int identify_friction(int argc, char **argv) {
     case 'r': ok = cli_parse_double(cmd, "--radius", optarg, 1e-6, 100, &radius); break;
     case 'R': ok = cli_parse_int(cmd, "--roping", optarg, 1, 2, &roping); break;
     case 'g': ok = parse_pair(cmd, "--guide-dampers", optarg, &ccar, &ccw); break;
-    case 'T': ok = cli_parse_double(cmd, "--static-torque", optarg, -1e9, 1e9, &tau_s); break;
+    case 'T':
+      ok = cli_parse_double(cmd, "--static-torque", optarg, -1e9, 1e9, &tau_s);
+      static_given = true;
+      break;
     case 'l': ok = cli_parse_double(cmd, "--tolerance", optarg, 1e-6, 0.5, &tol); break;
     case 'j': json = 1; break;
     case '?':
@@ -473,19 +602,39 @@ static int identify_friction(int argc, char **argv) {
     }
     if (!ok) return CLI_BAD_INPUT;
   }
-  if (optind >= argc || argc - optind > 2) {
-    cli_error(cmd, "expected FILE.csv [INSTALLATION]");
+  /* positional: the runs (CSV) and at most one installation (.yaml / .yml) */
+  const char *runs[RES_MAX_RUNS], *inst_file = NULL;
+  size_t n_runs = 0;
+  for (int i = optind; i < argc; i++) {
+    if (is_yaml(argv[i]) && !inst_file) inst_file = argv[i];
+    else if (n_runs < RES_MAX_RUNS) runs[n_runs++] = argv[i];
+    else {
+      cli_error(cmd, "more than %d runs given", RES_MAX_RUNS);
+      return CLI_BAD_INPUT;
+    }
+  }
+  if (n_runs == 0) {
+    cli_error(cmd, "expected FILE.csv [FILE2.csv ...] [INSTALLATION.yaml]");
     return CLI_BAD_INPUT;
   }
-  a.file = argv[optind];
+  a.file = runs[0];
   lv_installation inst;
-  int rc = cli_load_installation(cmd, argc - optind == 2 ? argv[optind + 1] : NULL, &inst);
+  int rc = cli_load_installation(cmd, inst_file, &inst);
   if (rc != CLI_OK) return rc;
   if (!isfinite(radius)) radius = inst.sheave.radius;
   if (!roping) roping = inst.roping == LV_ROPING_2TO1 ? 2 : 1;
   if (!isfinite(ccar)) {
     ccar = inst.damping.car_guides;
     ccw = inst.damping.counterweight_guides;
+  }
+  if (n_runs > 1) {
+    if (isfinite(from) || isfinite(to)) {
+      cli_error(cmd, "--from/--to apply to one run; with several runs each run's constant-speed "
+                     "stage is detected");
+      return CLI_BAD_INPUT;
+    }
+    res_setup rs = {&a, speed_col, tol, tau_s, static_given, radius, (int)roping, ccar, ccw, json};
+    return identify_resistance(cmd, &rs, &inst, runs, n_runs);
   }
   signal_cli_input in;
   rc = signal_cli_load(cmd, &a, &in);

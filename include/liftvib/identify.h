@@ -140,6 +140,31 @@ lv_status lv_identify_friction(const double *torque, const double *omega, size_t
                                double static_torque, lv_identify_friction_result *res,
                                lv_error *err);
 
+/* ------------------------------------------ running resistance: Coulomb and viscous */
+
+typedef struct {
+  double coulomb_force;   /* N: the bodies' constant guide friction together (car + counterweight),
+                             as forces on bodies moving at the car speed omega r / roping */
+  double coulomb_torque;  /* N m at the shaft: coulomb_force r / roping */
+  double viscous_rim;     /* kg/s: all viscous losses as one damper at the sheave rim
+                             (c_sh + (c_car + c_cw) / roping^2) */
+  double sheave_damper;   /* viscous_rim - (c_car + c_cw) / roping^2 with the given guides */
+  double rms_residual;    /* N m, of the fit over the runs (0 for two runs) */
+  size_t n_runs;
+} lv_identify_resistance_result;
+
+/* Running resistance from n >= 2 constant-speed runs at two or more speeds (docs/measurements.md,
+ * "Running resistance"): per run i its mean shaft speed omega[i] (rad/s, sign = direction) and
+ * its mean torque minus the static out-of-balance torque at the run's mean position,
+ * dtau[i] (N m). The power balance at constant speed, tau omega = F0 |v| + c (omega r)^2 with
+ * v = omega r / roping, gives dtau = (F0 r / roping) sgn(omega) + c r^2 omega: a linear least
+ * squares in (F0, c). LV_ERR_INPUT when fewer than two runs, a speed is zero or not finite, or
+ * the runs do not separate the two terms (all at the same |omega|: sgn(omega) and omega are
+ * then proportional; the speeds must differ by at least 5 %). */
+lv_status lv_identify_running_resistance(const double *omega, const double *dtau, size_t n,
+                                         double radius, int roping, double c_car, double c_cw,
+                                         lv_identify_resistance_result *res, lv_error *err);
+
 /* The constant-speed stage of a run: the longest run of samples where the speed, low-passed
  * at 2 Hz (zero phase), stays within tol (fraction, e.g. 0.03) of its largest magnitude.
  * Returns [*i0, *i1) ; LV_ERR_INPUT when the record is shorter than 1 s or never moves. */

@@ -56,6 +56,20 @@ awk 'BEGIN { fs = 500; print "t,torque,omega_m"; for (i = 0; i < 12 * fs; i++) {
   fail "identify friction exited $?: $(cat "$scratch/err")"
 near "$(num sheave_damper "$scratch/f.json")" 3.0 0.01 || fail "friction c_sh $(num sheave_damper "$scratch/f.json")"
 
+# --- running resistance: two simulated travels of the lab rig (40 N + 25 N guide friction, viscous
+# guides 148 + 148 kg/s, sheave 3 kg/s) at 0.3 and 0.6 m/s: Coulomb 65 N, viscous 299 kg/s at the rim
+for v in 0.3 0.6; do
+  sed -e "s/^  speed: 0.4 .*/  speed: $v/" \
+      -e "s/^damping:/damping:\n  car_guide_friction: 40\n  counterweight_guide_friction: 25/" \
+      "$src/examples/lab-1to1.yaml" >"$scratch/lab$v.yaml"
+  "$bin" simulate "$scratch/lab$v.yaml" --no-ripple --rate 512 --csv "$scratch/run$v.csv" >/dev/null 2>&1 ||
+    fail "simulate at $v m/s"
+done
+"$bin" identify friction "$scratch/run0.3.csv" "$scratch/run0.6.csv" "$scratch/lab0.3.yaml" --json \
+  >"$scratch/rr.json" 2>"$scratch/err" || fail "identify friction, two runs: exit $? $(cat "$scratch/err")"
+near "$(num coulomb_force "$scratch/rr.json")" 65 0.02 || fail "Coulomb $(num coulomb_force "$scratch/rr.json")"
+near "$(num viscous_rim_damper "$scratch/rr.json")" 299 0.02 || fail "viscous $(num viscous_rim_damper "$scratch/rr.json")"
+
 # --- errors: exit 2 with a message naming the problem
 expect2() { local re=$1; shift
   "$bin" identify "$@" >"$scratch/out" 2>&1; rc=$?
@@ -72,6 +86,8 @@ expect2 "no column 'b'" decay "$scratch/decay.csv" --column b
 expect2 "too short" decay "$scratch/decay.csv" --column a --from 2 --to 2.15
 expect2 "unknown subcommand" frobnicate
 expect2 "no column 'omega'" friction "$scratch/fr.csv" --speed-column omega
+expect2 "cannot be told apart" friction "$scratch/run0.3.csv" "$scratch/run0.3.csv" "$scratch/lab0.3.yaml"
+expect2 "apply to one run" friction "$scratch/run0.3.csv" "$scratch/run0.6.csv" --from 2 --to 5
 "$bin" identify --help >/dev/null || fail "identify --help"
 
 [ $fails -eq 0 ] && echo "identify CLI: all checks passed"
