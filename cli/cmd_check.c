@@ -379,6 +379,15 @@ int cmd_check(int argc, char **argv) {
     lv_installation_default(&in);
   }
   for (size_t i = 0; i < in.n_warnings; i++) cli_warn(CMD, "%s", in.warnings[i]);
+  const double drag = lv_installation_guide_drag_ratio(&in);
+  if (drag > LV_GUIDE_DRAG_WARN_FRACTION)
+    cli_warn(CMD, "the viscous guide drag (%g + %g kg/s at %g m/s: %.0f N) is %.0f %% of the static "
+                  "out-of-balance force |m_car - m_cw| g, more than %.0f %%: real guides resist with "
+                  "a roughly constant force (damping.car_guide_friction, "
+                  "damping.counterweight_guide_friction, N), docs/installation-file.md",
+             in.damping.car_guides, in.damping.counterweight_guides, in.travel.speed,
+             (in.damping.car_guides + in.damping.counterweight_guides) * in.travel.speed,
+             100.0 * drag, 100.0 * LV_GUIDE_DRAG_WARN_FRACTION);
   const char *source = path ? path : "built-in default (1:1 laboratory rig)";
   if (json) return print_json(&in, source);
   print_text(&in, source);

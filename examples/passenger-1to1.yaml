@@ -32,8 +32,20 @@ sheave:
   inertia: 12.0
 damping:                    # assumptions: typical orders of magnitude, not measured
   modal_ratio: 0.02         # steel wire ropes, a few per cent
-  car_guides: 800           # kg/s, roller guides with rubber tyres
-  counterweight_guides: 400 # kg/s
+  # Guides: the running resistance of guide shoes and rollers is a roughly
+  # constant force (Coulomb friction; its stick-slip and velocity dependence on
+  # slide guides: Zhang, Li, Meng, J. Phys. Conf. Ser. 96 (2008) 012074).
+  # Assumed: 300 N on the car (four roller guides with preloaded rubber tyres
+  # and the travelling cable), 200 N on the counterweight (four sliding shoes on
+  # lubricated rails) - the "few hundred newtons" of issue 16. Replace by
+  # liftvib identify friction on runs at two speeds. The small viscous part
+  # stands for the rubber tyres' rolling hysteresis: at 2 m/s it adds 300 N.
+  # (Before: 800 and 400 kg/s alone, 2.4 kN of drag at 2 m/s, 51 % of the
+  # out-of-balance force - `check` warns above 50 %.)
+  car_guide_friction: 300   # N
+  counterweight_guide_friction: 200 # N
+  car_guides: 100           # kg/s
+  counterweight_guides: 50  # kg/s
   sheave: 20                # kg/s at the rim (bearings, seals)
 motor:
   # Gearless outer-rotor PMSM, 20 poles. Rated: unbalanced load torque

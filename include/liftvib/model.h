@@ -173,6 +173,15 @@ void lv_installation_default(lv_installation *inst);
  * F(v) v >= 0 is dissipated. The one definition used by every travel model. */
 double lv_guide_friction_force(double f0, double v);
 
+/* Viscous guide drag (c_car + c_cw) v at the travel block's rated speed over the static
+ * out-of-balance force |m_car - m_cw| g of the bodies (rope weight left out: it changes along
+ * the travel). NaN without a travel block, infinite for balanced bodies. `check` warns above
+ * LV_GUIDE_DRAG_WARN_FRACTION: real guide shoes and rollers resist with a roughly constant force
+ * (damping.*_guide_friction), and a large viscous guide damper then stands for friction it
+ * overstates at speed. The lab rig's identified dampers give 0.32. */
+#define LV_GUIDE_DRAG_WARN_FRACTION 0.5
+double lv_installation_guide_drag_ratio(const lv_installation *inst);
+
 lv_status lv_installation_load(const char *path, lv_installation *inst, lv_error *err);
 
 /* Same, from a YAML text in memory; `name` is used as the file name in messages. */

@@ -12,7 +12,12 @@ for f in "$src"/examples/lab-1to1.yaml "$src"/examples/lab-2to1.yaml \
          "$src"/examples/passenger-1to1.yaml "$src"/examples/mrl-2to1.yaml; do
   out=$("$bin" check "$f" 2>"$scratch/err") || fail "check $f exited $?: $(cat "$scratch/err")"
   grep -q "^roping:" <<<"$out" || fail "check $f: no summary"
-  [ -s "$scratch/err" ] && fail "check $f wrote to stderr: $(cat "$scratch/err")"
+  case $f in
+  *mrl-2to1.yaml) # viscous guides 500 + 300 kg/s at 1 m/s: 53 % of the out-of-balance force
+    grep -q "viscous guide drag.* 53 % of the static out-of-balance" "$scratch/err" ||
+      fail "check $f: no guide-drag warning: $(cat "$scratch/err")" ;;
+  *) [ -s "$scratch/err" ] && fail "check $f wrote to stderr: $(cat "$scratch/err")" ;;
+  esac
 done
 
 # The default and the lab file print the same summary apart from the source line.
