@@ -2,10 +2,12 @@
  * summary.json and index.html. */
 #include <getopt.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "cli.h"
 #include "commands.h"
 #include "liftvib/report.h"
+#include "progress.h"
 
 static const char *HELP =
     "usage: liftvib report [FILE] --out DIR [--margin F]\n"
@@ -20,9 +22,10 @@ static const char *HELP =
     "\n"
     "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n";
 
-static void show_progress(int step, int total, const char *what, void *ctx) {
-  (void)ctx;
-  fprintf(stderr, "liftvib report: [%d/%d] %s\n", step, total, what);
+static void show_progress(void *ctx, double fraction, const char *what) {
+  cli_progress *p = ctx;
+  if (strcmp(p->text, what) != 0) cli_progress_text(p, "%s", what);
+  cli_progress_update(p, fraction);
 }
 
 int cmd_report(int argc, char **argv) {
@@ -31,16 +34,19 @@ int cmd_report(int argc, char **argv) {
     return CLI_OK;
   }
   const char *out = NULL;
+  bool quiet = false;
   lv_report_options opt;
   lv_report_options_default(&opt);
   static const struct option longopts[] = {{"out", required_argument, 0, 'o'},
                                            {"margin", required_argument, 0, 'm'},
+                                           {"quiet", no_argument, 0, 'q'},
                                            {0, 0, 0, 0}};
   opterr = 0;
   optind = 1;
   int c;
   while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
     if (c == 'o') out = optarg;
+    else if (c == 'q') quiet = true;
     else if (c == 'm') {
       if (!cli_parse_double("report", "--margin", optarg, 0.0, 0.99, &opt.margin)) return CLI_BAD_INPUT;
     } else {
@@ -61,9 +67,13 @@ int cmd_report(int argc, char **argv) {
   int rc = cli_load_installation("report", file, &inst);
   if (rc != CLI_OK) return rc;
   if (file) opt.source = file;
-  opt.progress = show_progress;
+  cli_progress prog;
+  cli_progress_init(&prog, "report", quiet);
+  opt.progress_fraction = show_progress;
+  opt.progress_ctx = &prog;
   lv_error err;
   lv_status st = lv_report_write(&inst, out, &opt, &err);
+  cli_progress_done(&prog);
   if (st != LV_OK) return cli_report("report", st, &err);
   printf("%s/index.html\n", out);
   return CLI_OK;

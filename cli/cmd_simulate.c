@@ -10,6 +10,7 @@
 #include "liftvib/limits.h"
 #include "commands.h"
 #include "exchange_cli.h"
+#include "progress.h"
 #include "liftvib/io.h"
 #include "liftvib/json.h"
 #include "liftvib/ride.h"
@@ -57,6 +58,8 @@ static const char *HELP =
     "                          ratio's excess, in both models (docs/model-damping.md)\n"
     "  --duration T            simulate T s instead of the whole travel\n"
     "  --digits D              significant digits in the CSV, 1..17 (default 10)\n"
+    "  --quiet                 no progress on standard error (shown for runs over 2 s:\n"
+    "                          percentage, elapsed, time left)\n"
     "\n"
     "Without --json to stdout a short text summary is printed.\n"
     "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
@@ -144,7 +147,7 @@ static int write_json(const lv_travel_result *r, const lv_ride_result *ride,
  * for reevings the DPM travel does not cover (2:1, diverting pulley,
  * compensation), LPM N = 1, 4 and 16: the discrete model's convergence. */
 static int simulate_compare(const lv_installation *inst, const lv_travel_options *opt,
-                            const char *prefix) {
+                            const char *prefix, cli_progress *prog) {
   lv_travel_result r[3];
   lv_error err = {0};
   bool five = true;
@@ -156,12 +159,18 @@ static int simulate_compare(const lv_installation *inst, const lv_travel_options
   lv_travel_options o = *opt;
   o.model = LV_TRAVEL_MODEL_LPM;
   o.masses = 1;
+  /* three runs, a third of the progress each */
+  cli_progress_stage(prog, 0.0, 1.0 / 3.0, "LPM N = 1");
   lv_status st = lv_travel_simulate(inst, &o, &r[0], &err);
   if (dpm) o.model = LV_TRAVEL_MODEL_DPM;
   else o.integrator = LV_TRAVEL_INTEGRATOR_AUTO; /* erk is for N <= 2 */
   for (int k = 1; k < 3; k++) {
     o.modes = k == 1 ? 2 : 5;
     o.masses = lpm_n[k];
+    char what[32];
+    if (dpm) snprintf(what, sizeof what, "DPM n = %d", o.modes);
+    else snprintf(what, sizeof what, "LPM N = %d", o.masses);
+    cli_progress_stage(prog, k / 3.0, (k + 1) / 3.0, what);
     if (st == LV_OK) st = lv_travel_simulate(inst, &o, &r[k], &err);
     else memset(&r[k], 0, sizeof r[k]);
     if (dpm && k == 2 && st == LV_ERR_NUMERIC) {
@@ -175,6 +184,7 @@ static int simulate_compare(const lv_installation *inst, const lv_travel_options
       five = false;
     }
   }
+  cli_progress_done(prog);
   for (int k = 0; k < 3; k++) {
     if (!dpm || k == 0) snprintf(labels_buf[k], sizeof labels_buf[k], "LPM N = %d", lpm_n[k]);
     else snprintf(labels_buf[k], sizeof labels_buf[k], "DPM n = %d", k == 1 ? 2 : five ? 5 : 3);
@@ -208,12 +218,13 @@ int cmd_simulate(int argc, char **argv) {
       {"integrator", required_argument, NULL, 'I'},
       {"duration", required_argument, NULL, 'd'}, {"digits", required_argument, NULL, 'D'},
       {"compare", required_argument, NULL, 'C'},
-      {"no-modal-damping", no_argument, NULL, 'P'}, CLI_EXCHANGE_LONGOPTS, {NULL, 0, NULL, 0}};
+      {"no-modal-damping", no_argument, NULL, 'P'}, {"quiet", no_argument, NULL, 'q'},
+      CLI_EXCHANGE_LONGOPTS, {NULL, 0, NULL, 0}};
   cli_exchange xch = {0};
   lv_travel_options opt = lv_travel_options_default();
   const char *csv = NULL, *json = NULL, *plot = NULL;
   long digits = LV_CSV_DEFAULT_DIGITS, lval;
-  bool modes_given = false;
+  bool modes_given = false, quiet = false;
   const char *compare = NULL;
   int c;
   optind = 1;
@@ -262,6 +273,7 @@ int cmd_simulate(int argc, char **argv) {
       break;
     case 'R': opt.ripple = false; break;
     case 'P': opt.modal_damping = false; break;
+    case 'q': quiet = true; break;
     case 'd':
       if (!cli_parse_double("simulate", "--duration", optarg, 1e-3, 1e5, &opt.t_end))
         return CLI_BAD_INPUT;
@@ -302,12 +314,17 @@ int cmd_simulate(int argc, char **argv) {
   if (rc != CLI_OK) return rc;
   lv_travel_result res;
   lv_error err = {0};
-  if (compare) return simulate_compare(&inst, &opt, compare);
+  cli_progress prog;
+  cli_progress_init(&prog, "simulate", quiet);
+  opt.progress = cli_progress_cb;
+  opt.progress_ctx = &prog;
+  if (compare) return simulate_compare(&inst, &opt, compare, &prog);
   char what[96];
   snprintf(what, sizeof what, "the time series of %.3g samples", lv_travel_result_samples(&inst, &opt));
   lv_status st = lv_mem_check(lv_travel_result_bytes(&inst, &opt), cli_max_memory, what, &err);
   if (st != LV_OK) return cli_report("simulate", st, &err);
   st = lv_travel_simulate(&inst, &opt, &res, &err);
+  cli_progress_done(&prog);
   if (st != LV_OK) {
     lv_travel_result_free(&res);
     return cli_report("simulate", st, &err);

@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "liftvib/study.h"
+#include "progress.h"
 
 static const char *HELP =
     "usage: liftvib study STUDY.yaml [--out DIR] [--jobs N] [--shard I/K] [--resume] [--quiet]\n"
@@ -37,44 +38,16 @@ static const char *HELP =
     "fails has its error as status in its row; the study goes on (exit 0, with a warning).\n"
     "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n";
 
-typedef struct {
-  bool tty, quiet;
-  double last;
-  size_t last_decile;
-} progress_state;
-
-static void fmt_time(double s, char *buf, size_t cap) {
-  if (s < 90) snprintf(buf, cap, "%.0f s", s);
-  else if (s < 5400) snprintf(buf, cap, "%.1f min", s / 60);
-  else snprintf(buf, cap, "%.1f h", s / 3600);
-}
-
+/* The study's counts as the text of the one progress display (progress.h). */
 static void progress(void *ctx, const lv_study_progress *p, bool final) {
-  progress_state *ps = ctx;
-  if (ps->quiet) return;
-  size_t decile = p->total ? 10 * p->done / p->total : 10;
-  /* a terminal: one line refreshed at most 5 times a second; else a line per 10 % */
-  if (!final && (ps->tty ? p->elapsed - ps->last < 0.2 && p->done < p->total
-                         : p->done == p->total ||
-                               (decile == ps->last_decile && p->elapsed - ps->last < 60)))
-    return;
-  ps->last = p->elapsed;
-  ps->last_decile = decile;
-  char el[32], left[48] = "";
-  fmt_time(p->elapsed, el, sizeof el);
-  if (p->done > 0 && p->done < p->total) {
-    char t[32];
-    fmt_time(p->elapsed / (double)p->done * (double)(p->total - p->done), t, sizeof t);
-    snprintf(left, sizeof left, ", about %s left", t);
-  }
+  cli_progress *ps = ctx;
   char skipped[48] = "", remote[48] = "";
   if (p->skipped) snprintf(skipped, sizeof skipped, " (%zu done before)", p->skipped);
   if (p->remote) snprintf(remote, sizeof remote, " (%zu by other ranks)", p->remote);
-  fprintf(stderr, "%sliftvib study: %zu/%zu cases%s%s, %zu failed, %s%s%s",
-          ps->tty ? "\r" : "", p->done, p->total, skipped, remote, p->failed, el, left,
-          ps->tty ? "\033[K" : "\n");
-  if (ps->tty && final) fputc('\n', stderr);
-  fflush(stderr);
+  cli_progress_text(ps, "%zu/%zu cases%s%s, %zu failed", p->done, p->total, skipped, remote,
+                    p->failed);
+  if (final) cli_progress_summary(ps);
+  else cli_progress_update(ps, p->total ? (double)p->done / (double)p->total : 1.0);
 }
 
 static bool parse_shard(const char *text, size_t *i, size_t *k) {
@@ -196,7 +169,8 @@ static int run(int argc, char **argv, int rank, bool mpi) {
                         (size_t)(argc - optind - 1), &err);
     rc = cli_report("study", st, &err);
   } else {
-    progress_state ps = {isatty(STDERR_FILENO) != 0, quiet, -1.0, (size_t)-1};
+    cli_progress ps;
+    cli_progress_init(&ps, "study", quiet);
     o.out_dir = out;
     o.jobs = (size_t)jobs;
     o.mpi = mpi;

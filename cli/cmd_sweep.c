@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "modal_cli.h"
+#include "progress.h"
 
 static const char *HELP =
     "usage: liftvib sweep [FILE] --from L0 --to L1 [options]\n"
@@ -29,6 +30,7 @@ static const char *HELP =
     "  --plot OUT.png          frequencies against position, the models overlaid\n"
     "  --shapes-plot OUT.png   mode shapes 2-5 at --shapes-at (DPM with the first discrete\n"
     "  --shapes-at L           model of --model, or lpm), by default at the start position\n"
+    "  --quiet                 no progress on standard error (shown for runs over 2 s)\n"
     "\n"
     "Without --csv, --mat and --plot the CSV goes to standard output.\n"
     "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
@@ -93,7 +95,8 @@ int cmd_sweep(int argc, char **argv) {
       {"count", required_argument, 0, 'k'},       {"csv", required_argument, 0, 'o'},
       {"plot", required_argument, 0, 'p'},        {"shapes-plot", required_argument, 0, 's'},
       {"shapes-at", required_argument, 0, 'a'},   {"mat", required_argument, 0, 'm'},
-      {0, 0, 0, 0}};
+      {"quiet", no_argument, 0, 'q'},             {0, 0, 0, 0}};
+  bool quiet = false;
   const char *mat = NULL;
   opterr = 0;
   optind = 1;
@@ -118,6 +121,7 @@ int cmd_sweep(int argc, char **argv) {
     case 'm': mat = optarg; break;
     case 'p': plot = optarg; break;
     case 's': shapes_plot = optarg; break;
+    case 'q': quiet = true; break;
     case '?':
       cli_error("sweep", "unknown or incomplete option '%s' (liftvib sweep --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;
@@ -152,11 +156,19 @@ int cmd_sweep(int argc, char **argv) {
   size_t done = 0;
   lv_error err;
   lv_status st = LV_OK;
+  cli_progress prog;
+  cli_progress_init(&prog, "sweep", quiet);
   for (; done < n_models && st == LV_OK; done++) {
     lv_modal_options o = modal_cli_options(&a, models[done]);
     if (o.count == 0) o.count = 6;
+    /* one share per model */
+    cli_progress_stage(&prog, (double)done / (double)n_models, (double)(done + 1) / (double)n_models,
+                       lv_modal_model_name(models[done]));
+    o.progress = cli_progress_cb;
+    o.progress_ctx = &prog;
     st = lv_modal_sweep(&inst, by, from, to, (size_t)points, &o, &sw[done], &err);
     if (st != LV_OK) break;
+    if (done + 1 == n_models) cli_progress_done(&prog);
     swp[done] = &sw[done];
     if (models[done] == LV_MODAL_DPM) snprintf(labels[done], sizeof labels[done], "DPM (exact)");
     else

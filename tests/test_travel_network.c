@@ -41,6 +41,7 @@ static void build_g(const lv_installation *inst, double car_rope, int masses, do
   lv_error err = {0};
   network_of(inst, car_rope, &net);
   assert_int_equal(nm_init(m, &net, masses, g, &err), LV_OK);
+  nm_set_guide_friction(m, inst);
 }
 
 static void build(const lv_installation *inst, double car_rope, int masses, nm_mech *m) {

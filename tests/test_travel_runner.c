@@ -213,6 +213,39 @@ static void test_toy_extra_columns(void **state) {
   lv_travel_result_free(&r);
 }
 
+/* The progress callback: called, non-decreasing, ending at 1 (every sample written). */
+typedef struct {
+  size_t calls;
+  double last;
+  int decreasing;
+} progress_log;
+
+static void log_progress(void *ctx, double f) {
+  progress_log *p = ctx;
+  if (f < p->last) p->decreasing = 1;
+  p->last = f;
+  p->calls++;
+}
+
+static void test_toy_progress(void **state) {
+  (void)state;
+  lv_installation in;
+  setup(&in);
+  lv_travel_options o = lv_travel_options_default();
+  o.integrator = LV_TRAVEL_INTEGRATOR_ERK;
+  o.t_end = 4.0;
+  progress_log pl = {0};
+  o.progress = log_progress;
+  o.progress_ctx = &pl;
+  lv_travel_result r;
+  lv_error e = {0};
+  if (trv_runner_run(&toy_ops, &in, &o, &r, &e) != LV_OK) fail_msg("runner: %s", e.message);
+  assert_true(pl.calls > 10);
+  assert_false(pl.decreasing);
+  assert_true(pl.last == 1.0);
+  lv_travel_result_free(&r);
+}
+
 /* The runner refuses what the model cannot do: a structured kind without a
  * preconditioner, erk without a highest frequency, more extra columns than
  * the result holds. */
@@ -246,6 +279,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_toy_vs_rigid_drive),
       cmocka_unit_test(test_toy_extra_columns),
+      cmocka_unit_test(test_toy_progress),
       cmocka_unit_test(test_toy_refusals),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

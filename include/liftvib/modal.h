@@ -39,6 +39,9 @@ typedef struct {
   bool no_modal_mass; /* DPM: leave modal_mass at 0 (its maximum-displacement scan, 201
                          points per span and mode, is a quarter of a modal solve; for callers
                          that need the shapes only); default false */
+  /* lv_modal_sweep: called after each position with the fraction (0..1] done; NULL: none */
+  void (*progress)(void *ctx, double fraction);
+  void *progress_ctx;
 } lv_modal_options;
 
 /* Defaults: DPM, 8 modes, shapes on, 101 points, LPM/FE with 1/20 elements. */

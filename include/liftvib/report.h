@@ -18,6 +18,9 @@ typedef struct {
    * (e.g. to print progress on a terminal); may be NULL. */
   void (*progress)(int step, int total, const char *what, void *ctx);
   void *progress_ctx;
+  /* Finer: the fraction (0..1) of the whole report done and what is being done, called often
+   * during the long steps (sweeps, travel simulations); may be NULL. Same progress_ctx. */
+  void (*progress_fraction)(void *ctx, double fraction, const char *what);
 } lv_report_options;
 
 void lv_report_options_default(lv_report_options *opt);

@@ -98,6 +98,11 @@ typedef struct {
    * over the point dampers' modal share, in both models (docs/model-damping.md);
    * false: point dampers only (the behaviour before). Default true. */
   bool modal_damping;
+  /* Progress of the integration: called with the fraction (0..1] of the output samples
+   * written, at most once per integrator step, from the thread running lv_travel_simulate;
+   * the callee decides what to show and how often. NULL (default): none. */
+  void (*progress)(void *ctx, double fraction);
+  void *progress_ctx;
 } lv_travel_options;
 
 /* The defaults (the LPM with N = 1), and the same for another model. */
@@ -255,8 +260,8 @@ lv_status lv_travel_modal_damping_info(const lv_installation *inst, int masses,
                                        lv_travel_modal_info *info, lv_error *err);
 
 /* Damped small vibrations of the mechanics about the static equilibrium at
- * car_rope (torque held, no controller), with the point dampers and, when
- * modal_damping, the modal damping: the oscillatory eigenvalue pairs as
+ * car_rope (torque held, no controller), with the point dampers (viscous; the guide friction
+ * is left out, docs/model-damping.md section 6) and, when modal_damping, the modal damping: the oscillatory eigenvalue pairs as
  * undamped-equivalent frequency |lambda| / 2 pi (Hz, ascending) and damping
  * ratio -Re(lambda) / |lambda|. *count (<= 2 N + 2) pairs are written.
  * Dense (a (4 N + 6)^2 eigenproblem): meant for tests and N up to ~100. */

@@ -59,6 +59,7 @@ lv_status lv_modal_sweep(const lv_installation *inst, lv_sweep_axis by, double f
     out->counterweight_rope[p] = pos.counterweight_rope;
     for (size_t i = 0; i < out->n_modes; i++) out->frequency_hz[p * o.count + i] = m.frequency_hz[i];
     lv_modes_free(&m);
+    if (o.progress) o.progress(o.progress_ctx, (double)(p + 1) / (double)n_points);
   }
   /* Compact to the common number of modes. */
   if (out->n_modes < o.count)

@@ -44,8 +44,27 @@ const char *lv_report_path(report *r, const char *file) {
   return r->path;
 }
 
-static void progress(const report *r, int step, const char *what) {
+/* The steps' shares of the run time (the travel simulations dominate). */
+static const double STEP_END[N_STEPS] = {0.08, 0.11, 0.18, 0.98, 0.99, 1.0};
+
+static void progress(report *r, int step, const char *what) {
   if (r->opt->progress) r->opt->progress(step, N_STEPS, what, r->opt->progress_ctx);
+  r->prog_lo = step > 1 ? STEP_END[step - 2] : 0.0;
+  r->prog_hi = STEP_END[step - 1];
+  snprintf(r->prog_what, sizeof r->prog_what, "%s", what);
+  lv_report_fraction(r, 0.0, 1.0, 0.0, NULL);
+}
+
+void lv_report_fraction(report *r, double a, double b, double f, const char *what) {
+  if (!r->opt->progress_fraction) return;
+  const double step = a + (b - a) * f;
+  r->opt->progress_fraction(r->opt->progress_ctx, r->prog_lo + (r->prog_hi - r->prog_lo) * step,
+                            what ? what : r->prog_what);
+}
+
+void lv_report_progress_cb(void *ctx, double f) {
+  report_progress_part *p = ctx;
+  lv_report_fraction(p->r, p->a, p->b, f, p->what);
 }
 
 static const char *roping_str(const lv_installation *inst) {
@@ -83,6 +102,9 @@ static lv_status step_sweep(report *r, lv_error *err) {
     o.model = models[i];
     o.elements = 1;
     o.count = r->inst->roping == LV_ROPING_2TO1 ? 7 : 6;
+    report_progress_part part = {r, 0.5 * i, 0.5 * (i + 1), NULL};
+    o.progress = lv_report_progress_cb;
+    o.progress_ctx = &part;
     lv_status st = lv_modal_sweep(r->inst, LV_SWEEP_BY_CAR_ROPE, r->from, r->to,
                                   r->opt->sweep_points, &o, &r->sweep[i], err);
     if (st != LV_OK) return st;

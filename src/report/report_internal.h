@@ -48,7 +48,21 @@ typedef struct {
   lv_resonance_map map;
   int have_map;
   report_travel travel;
+  /* progress: the current share [prog_lo, prog_hi] of the whole and its title */
+  double prog_lo, prog_hi;
+  char prog_what[160];
 } report;
+
+/* Progress inside the current step: its part [a, b] (fractions of the step) is fraction f done,
+ * titled what (NULL: the step's title). */
+void lv_report_fraction(report *r, double a, double b, double f, const char *what);
+/* A travel or sweep progress callback (ctx: report_progress_part) for lv_report_fraction. */
+typedef struct {
+  report *r;
+  double a, b;
+  const char *what;
+} report_progress_part;
+void lv_report_progress_cb(void *ctx, double f);
 
 /* DIR/file (a buffer inside r, valid until the next call). */
 const char *lv_report_path(report *r, const char *file);

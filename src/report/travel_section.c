@@ -127,6 +127,9 @@ static lv_status lpm_fine_travel(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
   lv_travel_options o = lv_travel_options_default();
   o.masses = 8;
+  report_progress_part part = {r, 0.4, 0.9, "travel simulation, LPM with N = 8"};
+  o.progress = lv_report_progress_cb;
+  o.progress_ctx = &part;
   lv_error e;
   lv_error_clear(&e);
   if (lv_travel_simulate(r->inst, &o, &tr->dpm, &e) != LV_OK) {
@@ -155,6 +158,11 @@ static lv_status dpm_travel(report *r, lv_error *err) {
   for (int modes = 3; modes >= 2 && !tr->dpm_done; modes--) {
     lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
     o.modes = modes;
+    char what[64];
+    snprintf(what, sizeof what, "travel simulation, DPM with %d modes", modes);
+    report_progress_part part = {r, 0.4, 0.9, what};
+    o.progress = lv_report_progress_cb;
+    o.progress_ctx = &part;
     lv_error e;
     lv_error_clear(&e);
     if (lv_travel_simulate(r->inst, &o, &tr->dpm, &e) == LV_OK) {
@@ -182,6 +190,9 @@ lv_status lv_report_travel(report *r, lv_error *err) {
     return LV_OK;
   }
   lv_travel_options o = lv_travel_options_default();
+  report_progress_part part = {r, 0.0, 0.4, "travel simulation, LPM"};
+  o.progress = lv_report_progress_cb;
+  o.progress_ctx = &part;
   lv_status st = lv_travel_simulate(in, &o, &tr->res, err);
   if (st != LV_OK) return st;
   tr->done = 1;
@@ -195,6 +206,7 @@ lv_status lv_report_travel(report *r, lv_error *err) {
   }
   st = lv_travel_plot(&tr->res, lv_report_path(r, "travel"), err);
   if (st == LV_OK) st = dpm_travel(r, err);
+  lv_report_fraction(r, 0.9, 1.0, 0.0, "spectrograms and ride quality");
   if (st == LV_OK) st = ripple_spectrum(r, err);
   if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "Car", "a_car", "spectrogram-car.png", err);
   if (st == LV_OK) st = spectrogram_of(r, tr->res.a_cw, "Counterweight", "a_cw", "spectrogram-cw.png", err);

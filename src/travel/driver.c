@@ -86,7 +86,7 @@ lv_status trv_run_integrate(const trv_run *r, lv_travel_result *res, lv_error *e
   }
   trv_energy_track et;
   memset(&et, 0, sizeof et);
-  size_t k_out = 0, k_samp = ts > 0.0 ? 1 : 0, k_seg = 0;
+  size_t k_out = 0, k_samp = ts > 0.0 ? 1 : 0, k_seg = 0, k_told = 0;
   double t = 0.0;
   r->record(r->ode.user, 0.0, r->y0, NULL, res, k_out++, &et);
   /* The integration stops at the profile's segment boundaries, where the
@@ -128,6 +128,10 @@ lv_status trv_run_integrate(const trv_run *r, lv_travel_result *res, lv_error *e
         }
         r->record(r->ode.user, tk, N_VGetArrayPointer(ig.yout),
                   r->dense_derivative ? N_VGetArrayPointer(ig.ydout) : NULL, res, k_out++, &et);
+      }
+      if (r->progress && k_out != k_told) { /* the caller throttles what it shows */
+        k_told = k_out;
+        r->progress(r->progress_ctx, (double)k_out / (double)n_out);
       }
     }
     if (k_out >= n_out || t >= t_end) break;

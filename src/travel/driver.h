@@ -138,6 +138,8 @@ typedef struct {
   trv_drive_link drive;
   bool dense_derivative;    /* hand record the dense output's time derivative */
   trv_record_fn record;     /* user: ode.user */
+  void (*progress)(void *ctx, double fraction); /* lv_travel_options.progress, may be NULL */
+  void *progress_ctx;
 } trv_run;
 
 /* Integrates from (0, y0) to the end of the grid, recording every sample

@@ -28,6 +28,10 @@ lv_status lv_travel_linear_damping(const lv_installation *inst, int masses, doub
   trv_mech m;
   lv_status st = trv_mech_init(&m, inst, masses, car_rope, err);
   if (st != LV_OK) return st;
+  /* the guide friction is no linear damper: at rest the slope F0 / v_s of its smoothed law is
+   * an artefact of the smoothing, in motion its slope vanishes (docs/model-damping.md,
+   * section 6); the small vibrations here carry the viscous dampers only */
+  m.side[0].friction = m.side[1].friction = 0.0;
   if (modal_damping && (st = trv_mech_modal_init(&m, inst, 0.0, 0.0, err)) != LV_OK) {
     trv_mech_free(&m);
     return st;

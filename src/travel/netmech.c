@@ -87,6 +87,11 @@ static lv_status init_coords(nm_mech *m, const lv_network *net, lv_error *err) {
   return LV_OK;
 }
 
+void nm_set_guide_friction(nm_mech *m, const lv_installation *inst) {
+  m->friction[m->car] = inst->damping.car_guide_friction;
+  m->friction[m->cw] = inst->damping.counterweight_guide_friction;
+}
+
 lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity, lv_error *err) {
   memset(m, 0, sizeof *m);
   lv_status st = lv_network_check(net, err);

@@ -93,6 +93,8 @@ typedef struct {
  * span lengths are the unstretched lengths at q = 0) with `masses` interior
  * nodes per span. */
 lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity, lv_error *err);
+/* The installation's guide friction on the car and counterweight coordinates (after nm_init). */
+void nm_set_guide_friction(nm_mech *m, const lv_installation *inst);
 void nm_free(nm_mech *m);
 
 /* Accelerations qdd at (q, qd) under the generalised forces qf on the

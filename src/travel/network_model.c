@@ -65,10 +65,7 @@ lv_status trv_network_create(const lv_installation *inst, int masses, bool modal
   if (st == LV_OK)
     st = network_at(inst, inst->travel.from_car_rope, "travel.from_car_rope", &net, &pos, err);
   if (st == LV_OK) st = nm_init(&m->mech, &net, masses, inst->gravity, err);
-  if (st == LV_OK) {
-    m->mech.friction[m->mech.car] = inst->damping.car_guide_friction;
-    m->mech.friction[m->mech.cw] = inst->damping.counterweight_guide_friction;
-  }
+  if (st == LV_OK) nm_set_guide_friction(&m->mech, inst);
   if (st == LV_OK) st = nm_rigid_mode(&m->mech, m->rate, err);
   if (st == LV_OK) {
     m->car_rope0 = pos.car_rope;

@@ -410,7 +410,8 @@ lv_status trv_runner_run(const trv_model_ops *ops, const lv_installation *inst,
       .kind = (int)method, .max_order = max_order,
       .h_max = h_max, .rtol = opt.rtol, .y0 = y0, .atol = atol, .grid = grid,
       .drive = c.drive,
-      .dense_derivative = !opt.accel_from_rhs, .record = record};
+      .dense_derivative = !opt.accel_from_rhs, .record = record,
+      .progress = opt.progress, .progress_ctx = opt.progress_ctx};
   st = trv_run_integrate(&run, res, err);
 done:
   free(y0);

@@ -11,7 +11,13 @@ fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
 out="$scratch/lab"
 "$bin" report --out "$out" >"$scratch/stdout" 2>"$scratch/stderr" || fail "report exited $?: $(cat "$scratch/stderr")"
 [ "$(cat "$scratch/stdout")" = "$out/index.html" ] || fail "report does not print the index path"
-grep -q "\[1/6\]" "$scratch/stderr" || fail "no progress shown"
+# progress (shown after 2 s, so maybe not at all on a fast machine): every line in its format,
+# the last one 100 %
+if [ -s "$scratch/stderr" ]; then
+  grep -qv '^liftvib report: *[0-9]* %, [0-9.]* \(s\|min\|h\) elapsed' "$scratch/stderr" &&
+    fail "stderr holds other lines than progress: $(cat "$scratch/stderr")"
+  tail -1 "$scratch/stderr" | grep -q '^liftvib report: 100 %' || fail "progress does not end at 100 %"
+fi
 for f in index.html summary.json sweep.png sweep.csv shapes-start.png shapes-middle.png shapes-end.png \
   resonance.png travel-speed.png travel-accel.png travel-torque.png travel-compare.png ripple-psd.png spectrogram-car.png \
   spectrogram-cw.png; do
