@@ -15,6 +15,8 @@
 #include "liftvib/plot.h"
 #include "liftvib/recording.h"
 #include "liftvib/ride.h"
+#include "liftvib/ride_plot.h"
+#include "ride_cli.h"
 #include "signal_cli.h"
 
 static const char *CMD = "ride";
@@ -22,7 +24,8 @@ static const char *CMD = "ride";
 static void usage(FILE *out) {
   fprintf(out,
           "usage: liftvib ride FILE.csv [--column NAME] [--time-column NAME] [--units m/s2|g]\n"
-          "                    [--axis z|x|y] [--vertical-column NAME] [--json] [--plot OUT.png]\n\n"
+          "                    [--axis z|x|y] [--vertical-column NAME] [--json] [--plot OUT.png]\n"
+          "                    [--ride-units m/s2|mg] [--limit KEY=VALUE ...]\n\n"
           "Ride quality of one lift travel after ISO 18738-1: weighted vibration (Wk for z, Wd\n"
           "for x, y; maximum and A95 half-period peak-to-peak) in the constant-speed region and\n"
           "over the travel, maximum and A95 acceleration and deceleration, maximum jerk,\n"
@@ -44,17 +47,28 @@ static void usage(FILE *out) {
           "  --hysteresis A          zero-crossing hysteresis, m/s^2 (default 0.005)\n"
           "output:\n"
           "  --json                  JSON on standard output instead of the summary\n"
-          "  --plot OUT.png          figure: weighted vibration, acceleration, jerk, speed\n\n"
+          "  --plot OUT.png          figure: weighted vibration (max and A95 pk-pk, limits),\n"
+          "                          acceleration, jerk, speed\n"
+          "  --ride-units m/s2|mg    units of the accelerations in the summary and the figure\n"
+          "                          (default m/s2; mg = 1e-3 x 9.80665 m/s^2; JSON stays SI)\n"
+          "  --limit KEY=VALUE       a limit on a value, KEY a field of the JSON (vibration_ may\n"
+          "                          be left out: a95_pk_pk), VALUE in its SI unit; repeatable.\n"
+          "                          Adds a pass/fail table and the verdict (exit code still 0)\n\n"
           "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n");
 }
 
 static void write_json(FILE *fp, const lv_ride_result *r, const lv_ride_options *o,
                        const lv_ride_warnings *input_warnings, const char *file,
-                       const char *column, int resampled, lv_error *err_out, lv_status *st) {
+                       const char *column, int resampled, const double *limits,
+                       lv_error *err_out, lv_status *st) {
   lv_json j;
   lv_json_init(&j, fp, 2);
   lv_json_begin_object(&j);
   lv_ride_result_json(&j, r);
+  lv_ride_check_row rows[LV_RIDE_LIMIT_COUNT];
+  int verdict;
+  const size_t nrows = lv_ride_check(r, limits, rows, &verdict);
+  lv_ride_check_json(&j, rows, nrows, verdict);
   lv_json_key(&j, "settings");
   lv_json_begin_object(&j);
   lv_json_kv_string(&j, "file", file);
@@ -90,7 +104,7 @@ static void write_json(FILE *fp, const lv_ride_result *r, const lv_ride_options 
   *st = lv_json_finish(&j, err_out);
 }
 
-static void print_summary(const lv_ride_result *r) {
+static void print_summary(const lv_ride_result *r, lv_ride_units u, double hysteresis) {
   const lv_ride_regions *g = &r->regions;
   printf("travel %s, %.3f s (%.3f .. %.3f s), %s constant-speed stage\n",
          r->direction > 0 ? "up" : "down", r->travel_time, g->start, g->stop,
@@ -102,69 +116,7 @@ static void print_summary(const lv_ride_result *r) {
   else
     printf("regions: acceleration %.3f-%.3f s, deceleration %.3f-%.3f s\n", g->start,
            g->accel_end, g->decel_start, g->stop);
-  printf("vibration (%s) constant speed: max pk-pk %s m/s^2, A95 %s m/s^2 (%zu values)\n",
-         lv_weighting_name(r->weighting), cli_num(r->vibration_max_pk_pk),
-         cli_num(r->vibration_a95_pk_pk), r->n_pk_pk);
-  printf("vibration (%s) whole travel:   max pk-pk %s m/s^2, A95 %s m/s^2 (%zu values)\n",
-         lv_weighting_name(r->weighting), cli_num(r->vibration_travel_max_pk_pk),
-         cli_num(r->vibration_travel_a95_pk_pk), r->n_pk_pk_travel);
-  printf("acceleration max %s m/s^2, A95 %s m/s^2; deceleration max %s m/s^2, A95 %s m/s^2\n",
-         cli_num(r->acceleration_max), cli_num(r->acceleration_a95), cli_num(r->deceleration_max),
-         cli_num(r->deceleration_a95));
-  printf("jerk max %s m/s^3; speed max %s m/s, V95 %s m/s\n", cli_num(r->jerk_max),
-         cli_num(r->speed_max), cli_num(r->speed_v95));
-}
-
-static lv_status make_figure(const lv_ride_result *r, const char *path, const char *title,
-                             lv_error *err) {
-  size_t n = r->n;
-  double *t = malloc(n * sizeof *t);
-  if (!t) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
-  for (size_t i = 0; i < n; i++) t[i] = r->t0 + (double)i / r->fs;
-  lv_figure *fig = lv_figure_create(4, 1, 1200, 1100, err);
-  if (!fig) {
-    free(t);
-    return err ? err->status : LV_ERR_NOMEM;
-  }
-  lv_figure_set_title(fig, title);
-  const lv_ride_regions *g = &r->regions;
-  char ylab[64];
-  snprintf(ylab, sizeof ylab, "%s-weighted (m/s²)", lv_weighting_name(r->weighting));
-  for (int k = 0; k < 4; k++) {
-    lv_panel *p = lv_figure_panel(fig, k);
-    lv_panel_band(p, g->start, g->accel_end, LV_COLOR_ORANGE, k == 0 ? "acceleration" : NULL);
-    if (r->has_constant_speed)
-      lv_panel_band(p, g->constant_start, g->constant_end, LV_COLOR_GREEN,
-                    k == 0 ? "constant speed" : NULL);
-    lv_panel_band(p, g->decel_start, g->stop, LV_COLOR_BLUE, k == 0 ? "deceleration" : NULL);
-  }
-  lv_panel *p0 = lv_figure_panel(fig, 0);
-  lv_panel_set_labels(p0, NULL, ylab, "Weighted vibration");
-  lv_line_style ws = {.color = LV_COLOR_BLACK, .width = 1.0};
-  lv_panel_line(p0, t, r->weighted, n, &ws);
-  const lv_ride_pkpk *m = r->has_constant_speed ? &r->max_pk_pk : &r->max_pk_pk_travel;
-  if (!isnan(m->value)) {
-    char lab[96];
-    snprintf(lab, sizeof lab, "max pk-pk %.3g m/s²%s", m->value,
-             r->has_constant_speed ? " (constant speed)" : " (travel)");
-    lv_line_style ms = {.color = LV_COLOR_RED, .line = LV_LINE_SOLID, .marker = LV_MARKER_CIRCLE,
-                        .marker_size = 1.5, .label = lab};
-    double xs[2] = {m->t1, m->t2}, ys[2] = {m->x1, m->x2};
-    lv_panel_line(p0, xs, ys, 2, &ms);
-  }
-  lv_panel *p1 = lv_figure_panel(fig, 1);
-  lv_panel_set_labels(p1, NULL, "acceleration (m/s²)", "Acceleration, 10 Hz low-pass");
-  lv_panel_plot(p1, t, r->acc_lp, n, NULL);
-  lv_panel *p2 = lv_figure_panel(fig, 2);
-  lv_panel_set_labels(p2, NULL, "jerk (m/s³)", "Jerk");
-  lv_panel_plot(p2, t, r->jerk, n, NULL);
-  lv_panel *p3 = lv_figure_panel(fig, 3);
-  lv_panel_set_labels(p3, "time (s)", "speed (m/s)", "Speed");
-  lv_panel_plot(p3, t, r->speed, n, NULL);
-  lv_status st = lv_figure_save_png(fig, path, err);
-  lv_figure_free(fig);
-  free(t);
-  return st;
+  ride_cli_print_values(r, u, hysteresis);
 }
 
 int cmd_ride(int argc, char **argv) {
@@ -190,7 +142,11 @@ int cmd_ride(int argc, char **argv) {
                                            {"hysteresis", required_argument, 0, 'h'},
                                            {"json", no_argument, 0, 'j'},
                                            {"plot", required_argument, 0, 'p'},
+                                           {"ride-units", required_argument, 0, 'U'},
+                                           {"limit", required_argument, 0, 'L'},
                                            {0, 0, 0, 0}};
+  lv_ride_units units = LV_RIDE_UNITS_SI;
+  double limits[LV_RIDE_LIMIT_COUNT] = {0};
   opterr = 0;
   optind = 1;
   int c;
@@ -230,6 +186,12 @@ int cmd_ride(int argc, char **argv) {
       break;
     case 'j': json = 1; break;
     case 'p': plot = optarg; break;
+    case 'U':
+      if (!ride_cli_units_option(CMD, optarg, &units)) return CLI_BAD_INPUT;
+      break;
+    case 'L':
+      if (!ride_cli_limit_option(CMD, optarg, limits)) return CLI_BAD_INPUT;
+      break;
     default:
       cli_error(CMD, "unknown or incomplete option '%s' (liftvib ride --help)", argv[optind - 1]);
       return CLI_BAD_INPUT;
@@ -284,17 +246,19 @@ int cmd_ride(int argc, char **argv) {
     for (int i = 0; i < r.warnings.n; i++) cli_warn(CMD, "%s: %s", file, r.warnings.msg[i]);
     if (json) {
       lv_status js;
-      write_json(stdout, &r, &o, &iw, file, column, resampled, &err, &js);
+      write_json(stdout, &r, &o, &iw, file, column, resampled, limits, &err, &js);
       if (js != LV_OK) {
         cli_report(CMD, js, &err);
         rc = CLI_FAIL; /* stdout could not be written */
       }
-    } else
-      print_summary(&r);
+    } else {
+      print_summary(&r, units, o.hysteresis);
+      ride_cli_print_check(&r, limits, units);
+    }
     if (plot && rc == CLI_OK) {
       char title[300];
       snprintf(title, sizeof title, "Ride quality (ISO 18738-1): %s, column %s", file, column);
-      if (make_figure(&r, plot, title, &err) != LV_OK) {
+      if (lv_plot_ride(&r, units, limits, title, plot, &err) != LV_OK) {
         cli_report(CMD, err.status, &err);
         rc = CLI_FAIL;
       }

@@ -79,6 +79,10 @@ static void finish(cli_progress *p) {
 
 void cli_progress_done(cli_progress *p) {
   if (p->quiet || !p->shown) return;
+  if (p->last_fraction >= 1.0) { /* the 100 % line is out already */
+    if (p->tty) fputc('\n', stderr);
+    return;
+  }
   p->text[0] = '\0';
   finish(p);
 }

@@ -44,6 +44,7 @@ typedef struct {
   double phase;            /* rad */
 } lv_ripple_term;
 
+#define LV_RIDE_LIMIT_COUNT 12 /* ride_limits: lv_ride_limit_names */
 #define LV_RIPPLE_MAX 64
 
 /* Defaults of optional keys (docs/installation-file.md). */
@@ -150,6 +151,10 @@ typedef struct {
     double dwell;         /* s */
   } travel;
 
+  /* Ride-quality limits (the optional ride_limits block), indexed as lv_ride_limit_names;
+   * 0: no limit (a limit must be > 0). SI units of the ride JSON field (m/s^2, m/s^3, m/s, s). */
+  double ride_limits[LV_RIDE_LIMIT_COUNT];
+
   /* Warnings found while loading (e.g. torque constant and flux disagree).
    * Not errors: the CLI prints them to stderr. */
   size_t n_warnings;
@@ -163,6 +168,13 @@ void lv_installation_default(lv_installation *inst);
 /* Loads and validates an installation file. On failure err names the file,
  * line, key and valid range and LV_ERR_INPUT (or LV_ERR_IO when the file
  * cannot be opened or read) is returned; *inst is then left unchanged. */
+/* The ride-quality values a limit can be set on: the fields of the ride JSON
+ * (lv_ride_result_json), in this order. */
+extern const char *const lv_ride_limit_names[LV_RIDE_LIMIT_COUNT];
+/* Index of a limit name: the JSON field name, or for the vibration fields the name without
+ * "vibration_" (a95_pk_pk = vibration_a95_pk_pk); -1 when unknown. */
+int lv_ride_limit_index(const char *name);
+
 /* Speed below which the guide friction is smoothed (m/s): F(v) = F0 tanh(v / v_s). Small
  * against any travel speed (at 0.1 m/s the force is within 1e-4 of F0), large enough that the
  * slope F0 / v_s at rest stays a mild damper (300 N: 3e4 kg/s, c / m ~ 25 1/s on a 1.2 t car). */

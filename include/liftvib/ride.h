@@ -22,6 +22,7 @@
 #include <stddef.h>
 
 #include "liftvib/json.h"
+#include "liftvib/model.h"
 #include "liftvib/status.h"
 #include "liftvib/weighting.h"
 
@@ -148,6 +149,54 @@ lv_status lv_ride_pk_pk(const double *x, size_t i0, size_t i1, double fs, double
  * such that at least p % of the values are <= it (sorted ascending: v[ceil(p n / 100) - 1]).
  * NaN for n = 0. v is not modified. */
 double lv_ride_percentile(const double *v, size_t n, double p);
+
+/* ---- values by name, units, limits (src/ride/limits.c) ----------------------------- */
+
+/* The value k (lv_ride_limit_names order, include/liftvib/model.h) of a result, SI. */
+double lv_ride_value(const lv_ride_result *r, int k);
+
+/* Display units of ride values: SI, or milli-g for the accelerations (vibration,
+ * acceleration, deceleration: 1 mg = 1e-3 x 9.80665 m/s^2, as vibration analysers report);
+ * jerk, speed and time stay in m/s^3, m/s and s. */
+typedef enum { LV_RIDE_UNITS_SI = 0, LV_RIDE_UNITS_MG } lv_ride_units;
+/* Parses "m/s2" (also "m/s^2", "si") or "mg". */
+bool lv_ride_units_parse(const char *text, lv_ride_units *u);
+/* Factor from SI to the display unit of value k, and that unit's name ("m/s²", "mg", ...). */
+double lv_ride_display_scale(int k, lv_ride_units u);
+const char *lv_ride_display_unit(int k, lv_ride_units u);
+/* The same for the weighted vibration and accelerations (k = 0). */
+#define LV_RIDE_MG_PER_MS2 (1000.0 / LV_RIDE_G)
+
+/* One row of the check against limits. */
+typedef struct {
+  int index;         /* into lv_ride_limit_names */
+  double value;      /* SI; NaN when the region does not exist or nothing was found */
+  double limit;      /* SI */
+  int verdict;       /* 1 pass (value <= limit), 0 fail, -1 not available (value NaN) */
+} lv_ride_check_row;
+
+/* Checks r against limits[LV_RIDE_LIMIT_COUNT] (0: none): one row per limit set, in index
+ * order, into rows (room for LV_RIDE_LIMIT_COUNT). Returns the number of rows; *verdict is 1
+ * when every available value passes, 0 when one fails, -1 without rows or available values. */
+size_t lv_ride_check(const lv_ride_result *r, const double *limits, lv_ride_check_row *rows,
+                     int *verdict);
+/* The rows as a JSON array member "limits" and the verdict "verdict" ("pass", "fail", null)
+ * of an open object. */
+void lv_ride_check_json(lv_json *j, const lv_ride_check_row *rows, size_t n, int verdict);
+
+/* Why a vibration value is NaN, for text outputs: "no constant-speed stage" or "below the
+ * 0.005 m/s² hysteresis" (no half-period passed the zero-crossing hysteresis); NULL when it is
+ * not NaN. which: 0 constant speed, 1 whole travel. */
+const char *lv_ride_vibration_na(const lv_ride_result *r, int which, double hysteresis, char *buf,
+                                 size_t cap);
+
+/* Jerk dominated by vibration in the pass band (docs/ride-quality.md, "Jerk"): the 10 Hz
+ * low-pass of the standard keeps vibration below 10 Hz (and part of it above) in the jerk, so
+ * a car vibrating at a few hertz shows a jerk far above the motion profile's. The criterion:
+ * jerk_max > LV_RIDE_JERK_VIBRATION_FACTOR x the reference profile's jerk. Returns the ratio
+ * jerk_max / reference_jerk (NaN when either is not positive and finite). */
+#define LV_RIDE_JERK_VIBRATION_FACTOR 1.5
+double lv_ride_jerk_ratio(const lv_ride_result *r, double reference_jerk);
 
 #ifdef __cplusplus
 }

@@ -531,12 +531,30 @@ static lv_status load_travel(lv_yr *r, const yaml_node_t *root, lv_installation 
   return LV_OK;
 }
 
+/* ride_limits: each key a ride JSON field (lv_ride_limit_names), each value > 0 in its SI unit. */
+static lv_status load_ride_limits(lv_yr *r, const yaml_node_t *root, lv_installation *in) {
+  static const char *const units[LV_RIDE_LIMIT_COUNT] = {
+      "m/s^2", "m/s^2", "m/s^2", "m/s^2", "m/s^2", "m/s^2", "m/s^2", "m/s^2", "m/s^3", "m/s",
+      "m/s", "s"};
+  const char *keys[LV_RIDE_LIMIT_COUNT + 1];
+  for (int k = 0; k < LV_RIDE_LIMIT_COUNT; k++) keys[k] = lv_ride_limit_names[k];
+  keys[LV_RIDE_LIMIT_COUNT] = NULL;
+  yaml_node_t *m;
+  TRY(get_block(r, root, "", "ride_limits", false, "", &m, NULL));
+  if (!m) return LV_OK;
+  TRY(lv_yr_check_keys(r, m, "ride_limits", keys));
+  for (int k = 0; k < LV_RIDE_LIMIT_COUNT; k++)
+    TRY(lv_yr_field_number(r, m, "ride_limits", lv_ride_limit_names[k], false, LV_YR_POSITIVE,
+                           units[k], &in->ride_limits[k], NULL, NULL));
+  return LV_OK;
+}
+
 static lv_status load_root(lv_yr *r, const yaml_node_t *root, lv_installation *in) {
   static const char *const keys[] = {"name",    "roping",        "gravity",
                                      "rope",    "car",           "counterweight",
                                      "sheave",  "diverting_pulley", "compensation",
                                      "damping", "motor",         "control",
-                                     "ripple",  "travel",        NULL};
+                                     "ripple",  "travel",        "ride_limits", NULL};
   if (!root)
     return lv_error_at(r->err, LV_ERR_INPUT, r->file, 0, "",
                        "the file is empty: expected a map with roping, rope, car, "
@@ -564,6 +582,7 @@ static lv_status load_root(lv_yr *r, const yaml_node_t *root, lv_installation *i
   TRY(load_control(r, root, in));
   TRY(load_ripple(r, root, in));
   TRY(load_travel(r, root, in));
+  TRY(load_ride_limits(r, root, in));
   return LV_OK;
 }
 

@@ -132,6 +132,13 @@ lv_status lv_installation_write_yaml(const lv_installation *in, char **text, siz
         shortest(t->proportional_to_iq ? t->per_ampere : t->amplitude, a, sizeof a),
         shortest(t->phase, ph, sizeof ph));
   }
+  bool any_limit = false;
+  for (int k = 0; k < LV_RIDE_LIMIT_COUNT; k++) any_limit = any_limit || in->ride_limits[k] > 0.0;
+  if (any_limit) {
+    put(&b, "ride_limits:\n");
+    for (int k = 0; k < LV_RIDE_LIMIT_COUNT; k++)
+      if (in->ride_limits[k] > 0.0) num(&b, "  ", lv_ride_limit_names[k], in->ride_limits[k]);
+  }
   if (in->has_travel) {
     put(&b, "travel:\n");
     num(&b, "  ", "from_car_rope", in->travel.from_car_rope);
