@@ -6,19 +6,40 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "liftvib/galerkin.h"
 #include "liftvib/report.h"
 #include "progress.h"
+#include "ride_cli.h"
 
 static const char *HELP =
-    "usage: liftvib report [FILE] --out DIR [--margin F]\n"
+    "usage: liftvib report [FILE] --out DIR [options]\n"
     "\n"
     "Writes the analysis of the installation FILE (default: the thesis's 1:1 laboratory\n"
-    "rig) into DIR: natural frequencies over the travel (DPM and LPM), mode shapes at the\n"
-    "start, middle and end, the resonance map of machine harmonics against natural\n"
-    "frequencies, DIR/summary.json with the numbers and DIR/index.html to open in a browser.\n"
+    "rig) into DIR: natural frequencies over the travel (DPM and LPM) and mode shapes at the\n"
+    "start, middle and end; with motor and travel blocks also the resonance map of the\n"
+    "machine harmonics against the natural frequencies, the simulated travel (speed,\n"
+    "accelerations, torque; the other travel model or a finer LPM overlaid), the torque\n"
+    "ripple spectrum, spectrograms of the car and counterweight accelerations with the\n"
+    "natural and excitation frequencies traced, the simulated car acceleration at each\n"
+    "resonance, and the ride quality (ISO 18738-1: figure, table, limits and verdict);\n"
+    "with --rated-load the load cases. DIR/summary.json holds the numbers, DIR/index.html\n"
+    "is the page to open in a browser (docs/report.md).\n"
     "\n"
-    "  --out DIR    output directory (created if needed)\n"
-    "  --margin F   relative margin of near approaches in the resonance map (default 0.1)\n"
+    "  --out DIR            output directory (created if needed)\n"
+    "  --margin F           relative margin of near approaches in the resonance map (0.1)\n"
+    "  --model lpm|dpm      model of the simulated travel (default lpm)\n"
+    "  --lpm-masses N       lpm: interior rope nodes per side, 0..1000 (default 1)\n"
+    "  --modes n            dpm: modes, rigid-body mode included (default 3)\n"
+    "  --rate HZ            output sampling rate of the simulations (default 2048)\n"
+    "  --fmax HZ            upper end of the spectrograms (default 128 Hz; at most half\n"
+    "                       the rate)\n"
+    "  --ride-units m/s2|mg units of the ride values and figures (default m/s2)\n"
+    "  --limit KEY=VALUE    ride limit (as `ride --limit`; replaces the installation's\n"
+    "                       ride_limits for that key); repeatable\n"
+    "  --rated-load KG      load cases: empty car (car.mass as given) and full car (+ KG),\n"
+    "                       each up and down: a table, ride and acceleration figures per\n"
+    "                       case, the worst case named\n"
+    "  --quiet              no progress on standard error\n"
     "\n"
     "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n";
 
@@ -40,13 +61,47 @@ int cmd_report(int argc, char **argv) {
   static const struct option longopts[] = {{"out", required_argument, 0, 'o'},
                                            {"margin", required_argument, 0, 'm'},
                                            {"quiet", no_argument, 0, 'q'},
+                                           {"model", required_argument, 0, 'M'},
+                                           {"lpm-masses", required_argument, 0, 'n'},
+                                           {"modes", required_argument, 0, 'k'},
+                                           {"rate", required_argument, 0, 'r'},
+                                           {"fmax", required_argument, 0, 'f'},
+                                           {"ride-units", required_argument, 0, 'U'},
+                                           {"limit", required_argument, 0, 'L'},
+                                           {"rated-load", required_argument, 0, 'R'},
                                            {0, 0, 0, 0}};
   opterr = 0;
   optind = 1;
   int c;
   while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
-    if (c == 'o') out = optarg;
+    if (c == 'o') {
+      out = optarg;
+    }
     else if (c == 'q') quiet = true;
+    else if (c == 'M') {
+      if (!lv_travel_model_parse(optarg, &opt.model)) {
+        cli_error("report", "--model: expected lpm or dpm, got '%s'", optarg);
+        return CLI_BAD_INPUT;
+      }
+    } else if (c == 'n' || c == 'k') {
+      long v;
+      if (!cli_parse_int("report", c == 'n' ? "--lpm-masses" : "--modes", optarg, c == 'n' ? 0 : 2,
+                         c == 'n' ? LV_TRAVEL_MAX_MASSES : LV_GALERKIN_MAX_MODES, &v))
+        return CLI_BAD_INPUT;
+      if (c == 'n') opt.masses = (int)v;
+      else opt.modes = (int)v;
+    } else if (c == 'r') {
+      if (!cli_parse_double("report", "--rate", optarg, 256.0, 1e6, &opt.rate)) return CLI_BAD_INPUT;
+    } else if (c == 'f') {
+      if (!cli_parse_double("report", "--fmax", optarg, 1.0, 5e5, &opt.fmax_hz)) return CLI_BAD_INPUT;
+    } else if (c == 'U') {
+      if (!ride_cli_units_option("report", optarg, &opt.ride_units)) return CLI_BAD_INPUT;
+    } else if (c == 'L') {
+      if (!ride_cli_limit_option("report", optarg, opt.ride_limits)) return CLI_BAD_INPUT;
+    } else if (c == 'R') {
+      if (!cli_parse_double("report", "--rated-load", optarg, 1.0, 1e6, &opt.rated_load))
+        return CLI_BAD_INPUT;
+    }
     else if (c == 'm') {
       if (!cli_parse_double("report", "--margin", optarg, 0.0, 0.99, &opt.margin)) return CLI_BAD_INPUT;
     } else {

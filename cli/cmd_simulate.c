@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "exchange_cli.h"
 #include "progress.h"
+#include "ride_cli.h"
 #include "liftvib/io.h"
 #include "liftvib/json.h"
 #include "liftvib/ride.h"
@@ -58,6 +59,9 @@ static const char *HELP =
     "                          ratio's excess, in both models (docs/model-damping.md)\n"
     "  --duration T            simulate T s instead of the whole travel\n"
     "  --digits D              significant digits in the CSV, 1..17 (default 10)\n"
+    "  --ride-units m/s2|mg    units of the ride accelerations in the text (default m/s2)\n"
+    "  --limit KEY=VALUE       ride limit (as `ride --limit`), beside the installation's\n"
+    "                          ride_limits (a key given here replaces the file's)\n"
     "  --quiet                 no progress on standard error (shown for runs over 2 s:\n"
     "                          percentage, elapsed, time left)\n"
     "\n"
@@ -219,12 +223,15 @@ int cmd_simulate(int argc, char **argv) {
       {"duration", required_argument, NULL, 'd'}, {"digits", required_argument, NULL, 'D'},
       {"compare", required_argument, NULL, 'C'},
       {"no-modal-damping", no_argument, NULL, 'P'}, {"quiet", no_argument, NULL, 'q'},
+      {"ride-units", required_argument, NULL, 'U'}, {"limit", required_argument, NULL, 'L'},
       CLI_EXCHANGE_LONGOPTS, {NULL, 0, NULL, 0}};
   cli_exchange xch = {0};
   lv_travel_options opt = lv_travel_options_default();
   const char *csv = NULL, *json = NULL, *plot = NULL;
   long digits = LV_CSV_DEFAULT_DIGITS, lval;
   bool modes_given = false, quiet = false;
+  lv_ride_units units = LV_RIDE_UNITS_SI;
+  double cli_limits[LV_RIDE_LIMIT_COUNT] = {0};
   const char *compare = NULL;
   int c;
   optind = 1;
@@ -274,6 +281,12 @@ int cmd_simulate(int argc, char **argv) {
     case 'R': opt.ripple = false; break;
     case 'P': opt.modal_damping = false; break;
     case 'q': quiet = true; break;
+    case 'U':
+      if (!ride_cli_units_option("simulate", optarg, &units)) return CLI_BAD_INPUT;
+      break;
+    case 'L':
+      if (!ride_cli_limit_option("simulate", optarg, cli_limits)) return CLI_BAD_INPUT;
+      break;
     case 'd':
       if (!cli_parse_double("simulate", "--duration", optarg, 1e-3, 1e5, &opt.t_end))
         return CLI_BAD_INPUT;
@@ -354,11 +367,21 @@ int cmd_simulate(int argc, char **argv) {
   const bool stdout_used = (csv && strcmp(csv, "-") == 0) || (json && strcmp(json, "-") == 0);
   if (rc == CLI_OK && !stdout_used) {
     print_text(&res);
-    if (ride)
-      printf("ride (ISO 18738-1)      vibration %.4f m/s^2 max pk-pk, %.4f A95 (constant speed);"
-             " acceleration %.3f, deceleration %.3f m/s^2, jerk %.3f m/s^3\n",
-             ride->vibration_max_pk_pk, ride->vibration_a95_pk_pk, ride->acceleration_max,
-             ride->deceleration_max, ride->jerk_max);
+    if (ride) {
+      lv_ride_options ro;
+      lv_ride_options_default(&ro);
+      printf("ride (ISO 18738-1):\n");
+      ride_cli_print_values(ride, units, ro.hysteresis);
+      const double jr = lv_ride_jerk_ratio(ride, inst.travel.jerk);
+      if (jr > LV_RIDE_JERK_VIBRATION_FACTOR)
+        printf("the jerk, %.3g m/s³, is %.3g x the profile's %g m/s³: it is vibration in the "
+               "10 Hz low-pass band, not the motion profile (docs/ride-quality.md, \"Jerk\")\n",
+               ride->jerk_max, jr, inst.travel.jerk);
+      double limits[LV_RIDE_LIMIT_COUNT];
+      for (int k = 0; k < LV_RIDE_LIMIT_COUNT; k++)
+        limits[k] = cli_limits[k] > 0.0 ? cli_limits[k] : inst.ride_limits[k];
+      ride_cli_print_check(ride, limits, units);
+    }
   }
   if (ride) lv_ride_result_free(ride);
   lv_travel_result_free(&res);

@@ -4,7 +4,9 @@
 #define LIFTVIB_REPORT_H
 
 #include "liftvib/model.h"
+#include "liftvib/ride.h"
 #include "liftvib/status.h"
+#include "liftvib/travel.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -14,6 +16,17 @@ typedef struct {
   const char *source;   /* installation file name shown in the report ("built-in default") */
   double margin;        /* resonance near-approach margin, default 0.1 */
   size_t sweep_points;  /* default 300 */
+  lv_travel_model model; /* the report's travel simulation: LPM (default) or DPM; the other
+                            model is overlaid as before */
+  int masses;           /* LPM: interior rope nodes per side (default 1) */
+  int modes;            /* DPM: modes (default 3) */
+  double rate;          /* Hz, output sampling rate of the simulations (default 2048) */
+  double fmax_hz;       /* spectrogram range, Hz (0: 128 Hz, the thesis's band) */
+  lv_ride_units ride_units; /* ride values and figures: m/s^2 (default) or mg */
+  double ride_limits[LV_RIDE_LIMIT_COUNT]; /* SI, 0: none; a key set here replaces the
+                                              installation's ride_limits */
+  double rated_load;    /* kg; > 0: the load cases (empty car as given, full car with this
+                           load added, each up and down) */
   /* Called before each longer step with its number, the total and a title
    * (e.g. to print progress on a terminal); may be NULL. */
   void (*progress)(int step, int total, const char *what, void *ctx);

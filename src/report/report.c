@@ -37,6 +37,18 @@ void lv_report_options_default(lv_report_options *opt) {
   opt->source = "built-in default";
   opt->margin = 0.1;
   opt->sweep_points = 300;
+  opt->model = LV_TRAVEL_MODEL_LPM;
+  opt->masses = 1;
+  opt->modes = 3;
+  opt->rate = LV_TRAVEL_DEFAULT_RATE;
+}
+
+lv_travel_options lv_report_travel_options(const report *r) {
+  lv_travel_options o = lv_travel_options_for(r->opt->model);
+  o.masses = r->opt->masses;
+  o.modes = r->opt->modes;
+  o.rate = r->opt->rate;
+  return o;
 }
 
 const char *lv_report_path(report *r, const char *file) {
@@ -390,6 +402,7 @@ static void free_report(report *r) {
     lv_modes_free(&r->pos[k].lpm);
   }
   lv_resonance_map_free(&r->map);
+  lv_report_cases_free(r);
   lv_report_travel_free(r);
 }
 

@@ -37,6 +37,18 @@ typedef struct {
   char ripple_label[64][48];
 } report_travel;
 
+/* One load case (ride_section.c): empty or full car, up or down. */
+typedef struct {
+  char name[32], label[64];
+  int done;
+  char error[LV_ERROR_MSG_MAX];
+  double car_mass;
+  lv_ride_result ride;
+  int have_ride;
+  double a_car_rms;
+  int verdict;
+} report_case;
+
 typedef struct {
   const lv_installation *inst;
   const lv_report_options *opt;
@@ -48,6 +60,8 @@ typedef struct {
   lv_resonance_map map;
   int have_map;
   report_travel travel;
+  report_case cases[4];
+  int n_cases, worst_case; /* worst_case: index, -1 none */
   /* progress: the current share [prog_lo, prog_hi] of the whole and its title */
   double prog_lo, prog_hi;
   char prog_what[160];
@@ -72,5 +86,17 @@ lv_status lv_report_travel(report *r, lv_error *err);
 void lv_report_travel_html(FILE *fp, const report *r);
 void lv_report_travel_json(lv_json *j, const report *r);
 void lv_report_travel_free(report *r);
+
+/* The travel options of the report's simulations (model, N, rate from the options). */
+lv_travel_options lv_report_travel_options(const report *r);
+/* The ride section (ride_section.c): figure, table in the chosen units, limits, verdict, the
+ * jerk note, and the load cases. */
+lv_status lv_report_ride_figure(report *r, const lv_ride_result *q, const char *file,
+                                lv_error *err);
+void lv_report_ride_html(FILE *fp, const report *r);
+void lv_report_ride_json(lv_json *j, const report *r, const lv_ride_result *q);
+lv_status lv_report_cases(report *r, lv_error *err);
+void lv_report_cases_json(lv_json *j, const report *r);
+void lv_report_cases_free(report *r);
 
 #endif

@@ -94,7 +94,8 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
   const lv_travel_result *res = &r->travel.res;
   lv_signal_spec_opts o;
   lv_signal_spec_opts_default(&o); /* Burg, block 200, 90 %, order 150 */
-  o.fmax = SPEC_FMAX < 0.5 * res->rate ? SPEC_FMAX : 0.0;
+  const double fmax = r->opt->fmax_hz > 0.0 ? r->opt->fmax_hz : SPEC_FMAX;
+  o.fmax = fmax < 0.5 * res->rate ? fmax : 0.0;
   lv_signal_spectrogram s;
   lv_status st = lv_signal_spectrogram_compute(x, res->n, res->rate, &o, &s, err);
   if (st != LV_OK) return st;
@@ -125,9 +126,10 @@ static lv_status spectrogram_of(report *r, const double *x, const char *what, co
  * of the DPM comparison. */
 static lv_status lpm_fine_travel(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
-  lv_travel_options o = lv_travel_options_default();
+  lv_travel_options o = lv_report_travel_options(r);
+  o.model = LV_TRAVEL_MODEL_LPM;
   o.masses = 8;
-  report_progress_part part = {r, 0.4, 0.9, "travel simulation, LPM with N = 8"};
+  report_progress_part part = {r, 0.3, 0.6, "travel simulation, LPM with N = 8"};
   o.progress = lv_report_progress_cb;
   o.progress_ctx = &part;
   lv_error e;
@@ -141,7 +143,8 @@ static lv_status lpm_fine_travel(report *r, lv_error *err) {
   tr->fine_lpm = o.masses;
   const lv_travel_result *res[2] = {&tr->res, &tr->dpm};
   char l0[64], l1[64];
-  snprintf(l0, sizeof l0, "LPM N = %d", tr->res.masses);
+  if (tr->res.model == LV_TRAVEL_MODEL_DPM) snprintf(l0, sizeof l0, "DPM n = %d", tr->res.modes);
+  else snprintf(l0, sizeof l0, "LPM N = %d", tr->res.masses);
   snprintf(l1, sizeof l1, "LPM N = %d", o.masses);
   const char *labels[2] = {l0, l1};
   return lv_galerkin_compare_plot(res, labels, 2, lv_report_path(r, "travel"), err);
@@ -154,13 +157,16 @@ static lv_status lpm_fine_travel(report *r, lv_error *err) {
  * report's time budget. A DPM that cannot run is stated, not an error. */
 static lv_status dpm_travel(report *r, lv_error *err) {
   report_travel *tr = &r->travel;
-  if (!lv_galerkin_supports(r->inst)) return lpm_fine_travel(r, err);
+  /* the DPM as the main model: the finer LPM beside it */
+  if (!lv_galerkin_supports(r->inst) || tr->res.model == LV_TRAVEL_MODEL_DPM)
+    return lpm_fine_travel(r, err);
   for (int modes = 3; modes >= 2 && !tr->dpm_done; modes--) {
-    lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
+    lv_travel_options o = lv_report_travel_options(r);
+    o.model = LV_TRAVEL_MODEL_DPM;
     o.modes = modes;
     char what[64];
     snprintf(what, sizeof what, "travel simulation, DPM with %d modes", modes);
-    report_progress_part part = {r, 0.4, 0.9, what};
+    report_progress_part part = {r, 0.3, 0.6, what};
     o.progress = lv_report_progress_cb;
     o.progress_ctx = &part;
     lv_error e;
@@ -189,8 +195,8 @@ lv_status lv_report_travel(report *r, lv_error *err) {
     snprintf(tr->skipped, sizeof tr->skipped, "the installation has no motor or travel block");
     return LV_OK;
   }
-  lv_travel_options o = lv_travel_options_default();
-  report_progress_part part = {r, 0.0, 0.4, "travel simulation, LPM"};
+  lv_travel_options o = lv_report_travel_options(r);
+  report_progress_part part = {r, 0.0, 0.3, "travel simulation"};
   o.progress = lv_report_progress_cb;
   o.progress_ctx = &part;
   lv_status st = lv_travel_simulate(in, &o, &tr->res, err);
@@ -206,7 +212,7 @@ lv_status lv_report_travel(report *r, lv_error *err) {
   }
   st = lv_travel_plot(&tr->res, lv_report_path(r, "travel"), err);
   if (st == LV_OK) st = dpm_travel(r, err);
-  lv_report_fraction(r, 0.9, 1.0, 0.0, "spectrograms and ride quality");
+  lv_report_fraction(r, 0.6, 0.65, 0.0, "spectrograms and ride quality");
   if (st == LV_OK) st = ripple_spectrum(r, err);
   if (st == LV_OK) st = spectrogram_of(r, tr->res.a_car, "Car", "a_car", "spectrogram-car.png", err);
   if (st == LV_OK) st = spectrogram_of(r, tr->res.a_cw, "Counterweight", "a_cw", "spectrogram-cw.png", err);
@@ -215,10 +221,14 @@ lv_status lv_report_travel(report *r, lv_error *err) {
   lv_ride_options_default(&ro);
   ro.remove_offset = 0; /* the simulated acceleration has no gravity */
   ro.t0 = tr->res.t[0];
+  ro.keep_signals = 1; /* for the ride figure */
   lv_error rerr;
   lv_error_clear(&rerr);
   tr->have_ride = lv_ride_evaluate(tr->res.a_car, tr->res.n, tr->res.rate, &ro, &tr->ride, &rerr) == LV_OK;
   if (!tr->have_ride) snprintf(tr->ride_error, sizeof tr->ride_error, "%s", rerr.message);
+  if (tr->have_ride && (st = lv_report_ride_figure(r, &tr->ride, "ride.png", err)) != LV_OK)
+    return st;
+  if ((st = lv_report_cases(r, err)) != LV_OK) return st;
   if (r->have_map && r->map.n_resonances) {
     tr->resonance_accel = malloc(r->map.n_resonances * sizeof(double));
     if (!tr->resonance_accel) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
@@ -239,11 +249,6 @@ void lv_report_travel_free(report *r) {
   memset(tr, 0, sizeof *tr);
 }
 
-static void ride_row(FILE *fp, const char *what, double v, const char *unit) {
-  if (isnan(v)) lv_html_row(fp, what, "-");
-  else lv_html_row(fp, what, "%.4g %s", v, unit);
-}
-
 void lv_report_travel_html(FILE *fp, const report *r) {
   const report_travel *tr = &r->travel;
   fputs("<h2>Simulated travel</h2>\n", fp);
@@ -254,10 +259,18 @@ void lv_report_travel_html(FILE *fp, const report *r) {
     return;
   }
   const lv_travel_summary *s = &tr->res.summary;
-  fprintf(fp, "<p>Lumped-parameter rope model with %d node(s) per span (the thesis's 5-DOF model "
-              "for 1 with 1:1 roping), the PMSM with its cascaded PI control and the configured torque ripple in the "
-              "loop, sampled at %g Hz. Energy balance residual %.2g (relative).</p>\n",
-          tr->res.masses, tr->res.rate, s->energy_residual_rel);
+  if (tr->res.model == LV_TRAVEL_MODEL_DPM)
+    fprintf(fp, "<p>Distributed-parameter rope model (Galerkin on %d tracked stationary modes, "
+                "rigid-body mode included), the PMSM with its cascaded PI control and the "
+                "configured torque ripple in the loop, sampled at %g Hz. Energy balance residual "
+                "%.2g (relative).</p>\n",
+            tr->res.modes, tr->res.rate, s->energy_residual_rel);
+  else
+    fprintf(fp, "<p>Lumped-parameter rope model with %d node(s) per span (the thesis's 5-DOF "
+                "model for 1 with 1:1 roping), the PMSM with its cascaded PI control and the "
+                "configured torque ripple in the loop, sampled at %g Hz. Energy balance residual "
+                "%.2g (relative).</p>\n",
+            tr->res.masses, tr->res.rate, s->energy_residual_rel);
   fputs("<table>\n", fp);
   lv_html_row(fp, "travel time", "%.3f s (%.3f to %.3f s)", s->travel_time, s->t_start, s->t_stop);
   lv_html_row(fp, "constant speed", "%.3f m/s from %.3f to %.3f s", s->speed_peak, s->t_cruise0, s->t_cruise1);
@@ -307,28 +320,7 @@ void lv_report_travel_html(FILE *fp, const report *r) {
   lv_html_figure(fp, "spectrogram-car.png", "Car acceleration: Burg spectrogram with the natural "
                                             "frequencies (white) and machine excitation frequencies (dashed)");
   lv_html_figure(fp, "spectrogram-cw.png", "Counterweight acceleration, as above (thesis Figs 5.12-5.13)");
-  fputs("<h2>Ride quality (ISO 18738-1)</h2>\n", fp);
-  if (!tr->have_ride) {
-    fputs("<p class=gap>No ride-quality values: ", fp);
-    lv_html_text(fp, tr->ride_error);
-    fputs("</p>\n", fp);
-    return;
-  }
-  const lv_ride_result *q = &tr->ride;
-  fputs("<table>\n", fp);
-  ride_row(fp, "vibration max peak-to-peak (Wk, constant speed)", q->vibration_max_pk_pk, "m/s²");
-  ride_row(fp, "vibration A95 peak-to-peak (Wk, constant speed)", q->vibration_a95_pk_pk, "m/s²");
-  ride_row(fp, "vibration max peak-to-peak (whole travel)", q->vibration_travel_max_pk_pk, "m/s²");
-  ride_row(fp, "acceleration max", q->acceleration_max, "m/s²");
-  ride_row(fp, "acceleration A95", q->acceleration_a95, "m/s²");
-  ride_row(fp, "deceleration max", q->deceleration_max, "m/s²");
-  ride_row(fp, "deceleration A95", q->deceleration_a95, "m/s²");
-  ride_row(fp, "jerk max", q->jerk_max, "m/s³");
-  ride_row(fp, "speed max", q->speed_max, "m/s");
-  ride_row(fp, "V95", q->speed_v95, "m/s");
-  ride_row(fp, "travel time", q->travel_time, "s");
-  fputs("</table>\n<p>Regions are found from the signal itself; definitions in the liftvib "
-        "documentation (docs/ride-quality.md).</p>\n", fp);
+  lv_report_ride_html(fp, r);
 }
 
 void lv_report_travel_json(lv_json *j, const report *r) {
@@ -354,8 +346,10 @@ void lv_report_travel_json(lv_json *j, const report *r) {
   if (tr->have_ride) {
     lv_json_begin_object(j);
     lv_ride_result_json(j, &tr->ride);
+    lv_report_ride_json(j, r, &tr->ride);
     lv_json_end_object(j);
   } else {
     lv_json_null(j);
   }
+  lv_report_cases_json(j, r);
 }
