@@ -194,6 +194,40 @@ static void test_minimal_defaults(void **state) {
   assert_false(in.car.has_pulley);
 }
 
+/* The guide friction keys and the ride_limits block: loaded, validated (> 0, known keys, with
+ * the file, line and key in the message), and written back by lv_installation_write_yaml. */
+static void test_friction_and_ride_limits(void **state) {
+  (void)state;
+  lv_installation in;
+  load_ok(append(MIN, "damping:\n  car_guide_friction: 300\n  counterweight_guide_friction: 200\n"
+                      "ride_limits:\n  vibration_a95_pk_pk: 0.15\n  jerk_max: 2.0\n"),
+          &in);
+  assert_true(in.damping.car_guide_friction == 300.0);
+  assert_true(in.damping.counterweight_guide_friction == 200.0);
+  assert_true(in.ride_limits[lv_ride_limit_index("vibration_a95_pk_pk")] == 0.15);
+  assert_true(in.ride_limits[lv_ride_limit_index("jerk_max")] == 2.0);
+  assert_true(in.ride_limits[lv_ride_limit_index("travel_time")] == 0.0);
+  char *text = NULL;
+  size_t len = 0;
+  lv_error e;
+  assert_int_equal(lv_installation_write_yaml(&in, &text, &len, &e), LV_OK);
+  lv_installation back;
+  if (lv_installation_load_string(text, len, "back.yaml", &back, &e) != LV_OK)
+    fail_msg("written file does not load: %s", e.message);
+  free(text);
+  assert_true(back.damping.car_guide_friction == 300.0);
+  assert_true(back.ride_limits[1] == 0.15 && back.ride_limits[8] == 2.0);
+  expect_error(append(MIN, "ride_limits:\n  vibration_a95_pk_pk: 0\n"), 14,
+               "ride_limits.vibration_a95_pk_pk", "must be > 0");
+  expect_error(append(MIN, "ride_limits:\n  a95: 0.1\n"), 14, "ride_limits.a95", "a95");
+  expect_error(append(MIN, "damping:\n  car_guide_friction: -1\n"), 14,
+               "damping.car_guide_friction", ">= 0");
+  /* the short names of the vibration keys */
+  assert_int_equal(lv_ride_limit_index("a95_pk_pk"), 1);
+  assert_int_equal(lv_ride_limit_index("travel_max_pk_pk"), 2);
+  assert_int_equal(lv_ride_limit_index("nonsense"), -1);
+}
+
 static void test_lab_2to1_geometry(void **state) {
   (void)state;
   lv_installation in;
@@ -849,6 +883,7 @@ int main(void) {
       cmocka_unit_test(test_document_errors),
       cmocka_unit_test(test_file_errors),
       cmocka_unit_test(test_unchanged_on_failure),
+      cmocka_unit_test(test_friction_and_ride_limits),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -296,6 +296,59 @@ static void test_no_constant_speed(void **state) {
   free(a);
 }
 
+/* Values by name, display units, the check against limits, the n/a reasons and the jerk
+ * ratio, on a hand-filled result (the definitions, not the evaluation). */
+static void test_limits_units(void **state) {
+  (void)state;
+  lv_ride_result r;
+  memset(&r, 0, sizeof r);
+  r.vibration_max_pk_pk = NAN;
+  r.vibration_a95_pk_pk = NAN;
+  r.vibration_travel_max_pk_pk = 0.2;
+  r.vibration_travel_a95_pk_pk = 0.1;
+  r.acceleration_max = 0.9;
+  r.jerk_max = 3.0;
+  r.travel_time = 12.0;
+  r.has_constant_speed = 1;
+  for (int k = 0; k < LV_RIDE_LIMIT_COUNT; k++)
+    assert_int_equal(lv_ride_limit_index(lv_ride_limit_names[k]), k);
+  assert_true(lv_ride_value(&r, 2) == 0.2 && lv_ride_value(&r, 8) == 3.0 &&
+              lv_ride_value(&r, 11) == 12.0);
+  /* 1 mg = 9.80665e-3 m/s^2: 0.2 m/s^2 = 20.394 mg; jerk and time keep their units */
+  assert_close(0.2 * lv_ride_display_scale(2, LV_RIDE_UNITS_MG), 20.394324, 1e-6, 0);
+  assert_true(lv_ride_display_scale(8, LV_RIDE_UNITS_MG) == 1.0);
+  assert_string_equal(lv_ride_display_unit(0, LV_RIDE_UNITS_MG), "mg");
+  assert_string_equal(lv_ride_display_unit(8, LV_RIDE_UNITS_MG), "m/s³");
+  lv_ride_units u;
+  assert_true(lv_ride_units_parse("mg", &u) && u == LV_RIDE_UNITS_MG);
+  assert_false(lv_ride_units_parse("g", &u));
+  double lim[LV_RIDE_LIMIT_COUNT] = {0};
+  lv_ride_check_row rows[LV_RIDE_LIMIT_COUNT];
+  int verdict;
+  assert_int_equal(lv_ride_check(&r, lim, rows, &verdict), 0);
+  assert_int_equal(verdict, -1);
+  lim[1] = 0.15; /* n/a: NaN value */
+  lim[2] = 0.25; /* pass */
+  assert_int_equal(lv_ride_check(&r, lim, rows, &verdict), 2);
+  assert_int_equal(rows[0].verdict, -1);
+  assert_int_equal(rows[1].verdict, 1);
+  assert_int_equal(verdict, 1);
+  lim[8] = 2.0; /* fail: 3 > 2 */
+  assert_int_equal(lv_ride_check(&r, lim, rows, &verdict), 3);
+  assert_int_equal(rows[2].verdict, 0);
+  assert_int_equal(verdict, 0);
+  lim[8] = 3.0; /* equal passes */
+  lv_ride_check(&r, lim, rows, &verdict);
+  assert_int_equal(verdict, 1);
+  char buf[96];
+  assert_non_null(strstr(lv_ride_vibration_na(&r, 0, 0.005, buf, sizeof buf), "hysteresis"));
+  assert_null(lv_ride_vibration_na(&r, 1, 0.005, buf, sizeof buf));
+  r.has_constant_speed = 0;
+  assert_non_null(strstr(lv_ride_vibration_na(&r, 0, 0.005, buf, sizeof buf), "no constant"));
+  assert_close(lv_ride_jerk_ratio(&r, 1.2), 2.5, 1e-15, 0);
+  assert_true(isnan(lv_ride_jerk_ratio(&r, 0.0)));
+}
+
 /* Half-period peak-to-peak values on hand-made signals. */
 static void test_pk_pk_definition(void **state) {
   (void)state;
@@ -344,6 +397,7 @@ int main(void) {
       cmocka_unit_test(test_vibration_values),
       cmocka_unit_test(test_no_constant_speed),
       cmocka_unit_test(test_pk_pk_definition),
+      cmocka_unit_test(test_limits_units),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

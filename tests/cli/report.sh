@@ -53,6 +53,43 @@ ls -a "$out" | grep -q "\.tmp\." && fail "temporary files left in the report"
 "$bin" report "$src/examples/passenger-1to1.yaml" --out "$scratch/pass" >/dev/null 2>&1 || fail "passenger report"
 # errors
 "$bin" report >/dev/null 2>&1; [ $? -eq 2 ] || fail "no --out: expected exit 2"
+# the options: help true to them, bad values exit 2 before anything is written
+"$bin" report --help >"$scratch/help" || fail "report --help"
+for o in --model --lpm-masses --rate --fmax --ride-units --limit --rated-load --quiet; do
+  grep -q -- "$o" "$scratch/help" || fail "report --help lacks $o"
+done
+grep -q "spectrograms" "$scratch/help" || fail "report --help does not describe the travel section"
+for bad in "--model fe" "--lpm-masses -1" "--rate 10" "--fmax 0" "--ride-units g" "--limit a96=1" \
+  "--rated-load -5"; do
+  # shellcheck disable=SC2086
+  "$bin" report --out "$scratch/bad" $bad >/dev/null 2>&1; rc=$?
+  [ $rc -eq 2 ] || fail "report $bad: exit $rc, expected 2"
+  [ -e "$scratch/bad" ] && fail "report $bad wrote $scratch/bad"
+done
+# load cases, milli-g, a limit, a narrower spectrogram, --quiet: lab rig with 20 kg of load
+cases="$scratch/cases"
+"$bin" report --out "$cases" --rated-load 20 --ride-units mg --limit a95_pk_pk=0.15 --fmax 100 \
+  --rate 1024 --quiet >/dev/null 2>"$scratch/cases.err" || fail "report with options: $(cat "$scratch/cases.err")"
+[ -s "$scratch/cases.err" ] && fail "--quiet: stderr not empty: $(cat "$scratch/cases.err")"
+for c in empty-up empty-down full-up full-down; do
+  for f in ride accel; do [ -s "$cases/case-$c-$f.png" ] || fail "missing case-$c-$f.png"; done
+done
+[ -s "$cases/ride.png" ] || fail "missing ride.png"
+if command -v python3 >/dev/null; then
+  python3 - "$cases/summary.json" <<'PY' || fail "summary.json of the load cases"
+import json, sys
+d = json.load(open(sys.argv[1]))
+c = d["load_cases"]
+assert [x["case"] for x in c] == ["empty-up", "empty-down", "full-up", "full-down"], c
+assert sum(x["worst"] for x in c) == 1
+assert abs(c[2]["car_mass"] - c[0]["car_mass"] - 20) < 1e-9
+assert d["ride"]["verdict"] == "fail" and d["ride"]["limits"][0]["key"] == "vibration_a95_pk_pk"
+assert d["ride"]["jerk_over_profile"] > 1.5  # the lab's 34 m/s^3 against its 1 m/s^3 profile
+PY
+fi
+grep -q "Worst case:" "$cases/index.html" || fail "index.html does not name the worst case"
+grep -q "is the car's vibration in the 10 Hz low-pass band" "$cases/index.html" || fail "no jerk note"
+grep -q "<td>mg</td>" "$cases/index.html" || fail "ride table not in mg"
 "$bin" report --out /proc/liftvib-cannot >/dev/null 2>&1; [ $? -eq 1 ] || fail "unwritable dir: expected exit 1"
 
 chrome=$(command -v chromium || command -v chromium-browser || true)

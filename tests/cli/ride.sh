@@ -63,6 +63,32 @@ near "$(num speed_max "$scratch/j.json")" 1.6 0.01 || fail "speed_max after resa
 "$bin" ride "$scratch/travel.csv" >"$scratch/out.txt" 2>&1 || fail "summary failed"
 grep -q "vibration (Wk) constant speed: max pk-pk" "$scratch/out.txt" || fail "summary text"
 
+# milli-g: the same A95 (~0.105 m/s^2 from the 6 Hz tone of 0.05 m/s^2, |Wk(6 Hz)| = 1.05) times
+# 1000 / 9.80665 (4 significant digits printed)
+"$bin" ride "$scratch/travel.csv" --ride-units mg >"$scratch/mg.txt" 2>&1 || fail "--ride-units mg failed"
+mg=$(sed -n 's/^vibration (Wk) constant speed: .*A95 \([0-9.]*\) mg.*/\1/p' "$scratch/mg.txt")
+si=$(sed -n 's/^vibration (Wk) constant speed: .*A95 \([0-9.]*\) m\/s².*/\1/p' "$scratch/out.txt")
+awk -v m="$mg" -v s="$si" 'BEGIN { r = m / (s * 1000 / 9.80665); exit !(s > 0.1 && s < 0.115 && r > 0.999 && r < 1.001) }' ||
+  fail "A95 in mg '$mg' against m/s² '$si'"
+grep -q "acceleration max [0-9.]* mg" "$scratch/mg.txt" || fail "acceleration not in mg"
+# limits: a pass, a fail, the verdict in text and JSON; figure with limit lines
+"$bin" ride "$scratch/travel.csv" --limit a95_pk_pk=0.2 --limit jerk_max=100 >"$scratch/lim.txt" 2>&1 ||
+  fail "--limit failed"
+grep -q "^vibration_a95_pk_pk .* pass" "$scratch/lim.txt" || fail "limit pass row: $(cat "$scratch/lim.txt")"
+grep -q "^verdict: pass" "$scratch/lim.txt" || fail "verdict pass"
+"$bin" ride "$scratch/travel.csv" --limit vibration_a95_pk_pk=0.05 --json --plot "$scratch/lim.png" \
+  >"$scratch/lim.json" 2>&1 || fail "--limit --json failed"
+grep -q '"verdict": "fail"' "$scratch/lim.json" || fail "JSON verdict fail"
+grep -q '"pass": false' "$scratch/lim.json" || fail "JSON limit row"
+[ -s "$scratch/lim.png" ] || fail "no figure with limits"
+# no vibration at all: the text says why there is no peak-to-peak value
+awk -F, 'NR == 1 { print; next } { t = $1; v = (t > 2 && t < 18) ? 0.05 * sin(2 * atan2(0, -1) * 6 * t) : 0;
+  printf "%s,%.9g,%s\n", $1, $2 - v, $3 }' "$scratch/travel.csv" >"$scratch/calm.csv"
+"$bin" ride "$scratch/calm.csv" >"$scratch/calm.txt" 2>/dev/null || fail "calm travel failed"
+grep -q "constant speed: max pk-pk n/a (below the 0.005 m/s² hysteresis)" "$scratch/calm.txt" ||
+  fail "n/a text: $(cat "$scratch/calm.txt")"
+grep -q "nan" "$scratch/calm.txt" && fail "nan in the text"
+
 # bad input: exit 2, a message, no figure
 bad() { # expected-message args...
   local msg=$1
@@ -80,6 +106,10 @@ head -500 "$scratch/travel.csv" >"$scratch/short.csv"
 bad "too short" "$scratch/short.csv"
 bad "no column 'acc'" "$scratch/travel.csv" --column acc
 bad "expected m/s2 or g" "$scratch/travel.csv" --units mg
+bad "unknown key 'a96'" "$scratch/travel.csv" --limit a96=0.1
+bad "expected KEY=VALUE" "$scratch/travel.csv" --limit 0.1
+bad "limit jerk_max" "$scratch/travel.csv" --limit jerk_max=-1
+bad "expected m/s2 or mg" "$scratch/travel.csv" --ride-units g
 bad "needs --vertical-column" "$scratch/travel.csv" --axis x
 bad "no input FILE.csv" --json
 awk -F, 'NR == 1 || $1 > 5' "$scratch/travel.csv" >"$scratch/late.csv"

@@ -55,6 +55,20 @@ check_bad() {
   grep -q -- "$what" "$scratch/err" || fail "$what: message '$(cat "$scratch/err")'"
   [ -e "$scratch/bad.csv" ] && fail "$what: output left behind"
 }
+# ride lines: milli-g, limits with the verdict, the jerk note (the lab's ~34 m/s^3 against its
+# 1 m/s^3 profile), no nan; --quiet leaves standard error empty (the passenger lift runs > 2 s)
+"$bin" simulate --ride-units mg --limit a95_pk_pk=0.15 --rate 512 >"$scratch/ride.txt" 2>"$scratch/err" ||
+  fail "simulate --ride-units --limit: $(cat "$scratch/err")"
+grep -q "constant speed: max pk-pk [0-9.]* mg" "$scratch/ride.txt" || fail "ride values not in mg"
+grep -q "^verdict: FAIL" "$scratch/ride.txt" || fail "no verdict: $(tail -5 "$scratch/ride.txt")"
+grep -q "is vibration in the 10 Hz low-pass band" "$scratch/ride.txt" || fail "no jerk note"
+grep -qi "nan" "$scratch/ride.txt" && fail "nan in the text"
+"$bin" simulate "$src/examples/passenger-1to1.yaml" --rate 256 --quiet >"$scratch/p.txt" 2>"$scratch/err" ||
+  fail "simulate passenger --quiet"
+[ -s "$scratch/err" ] && fail "--quiet: stderr not empty: $(cat "$scratch/err")"
+grep -q "constant speed: max pk-pk n/a (below the 0.005 m/s² hysteresis)" "$scratch/p.txt" ||
+  fail "passenger n/a text: $(grep vibration "$scratch/p.txt")"
+check_bad "--limit" --limit nonsense=1
 check_bad "--rate" --rate 0
 check_bad "--lpm-masses" --lpm-masses -1
 check_bad "--modes" --model dpm --modes 0
