@@ -51,7 +51,8 @@ lv_status lv_plot_ride(const lv_ride_result *r, lv_ride_units u, const double *l
   lv_panel_set_labels(p0, NULL, ylab, "Weighted vibration");
   lv_line_style ws = {.color = LV_COLOR_BLACK, .width = 1.0};
   lv_panel_line(p0, t, wv, n, &ws);
-  const bool cs = r->has_constant_speed;
+  /* the constant-speed values, or the whole travel's where those do not exist */
+  const bool cs = r->has_constant_speed && !isnan(r->max_pk_pk.value);
   const lv_ride_pkpk *m = cs ? &r->max_pk_pk : &r->max_pk_pk_travel;
   if (!isnan(m->value)) {
     snprintf(lab, sizeof lab, "max pk-pk %.3g %s%s", sa * m->value, ua,
