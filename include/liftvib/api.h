@@ -156,10 +156,12 @@ lv_status lv_api_ride_with(const lv_api_result *in, const char *file, const char
                            const char *units, const char *axis, int remove_offset,
                            double constant_fraction, double hysteresis, lv_api_result **out,
                            lv_error *err);
-/* The object ride --json prints (begins and ends it); input_warnings: the resampling's. */
+/* The object ride --json prints (begins and ends it); input_warnings: the resampling's;
+ * limits: LV_RIDE_LIMIT_COUNT values (0: none) checked into "limits" and "verdict", or
+ * NULL for none. */
 void lv_api_ride_json(lv_json *j, const lv_ride_result *r, const lv_ride_options *o,
                       const lv_ride_warnings *input_warnings, const char *file,
-                      const char *column, int resampled);
+                      const char *column, int resampled, const double *limits);
 /* liftvib resonance: margin < 0, points 0, fmax 0: the defaults (0.1, 400, automatic);
  * closest > 0 adds the closest approaches. JSON: resonance --json's; columns: those of
  * resonance --mat. */

@@ -44,6 +44,7 @@ typedef struct {
   double phase;            /* rad */
 } lv_ripple_term;
 
+#define LV_RIDE_LIMIT_COUNT 12 /* ride_limits: lv_ride_limit_names */
 #define LV_RIPPLE_MAX 64
 
 /* Defaults of optional keys (docs/installation-file.md). */
@@ -105,6 +106,10 @@ typedef struct {
     double sheave;               /* kg/s at the sheave rim */
     double diverting_pulley;     /* kg/s at the diverting pulley's rim */
     double compensation_pulley;  /* kg/s on the tension pulley's vertical motion */
+    /* constant (Coulomb) running resistance of the guide shoes or rollers, N, smoothed near
+     * zero speed: lv_guide_friction_force (docs/model-damping.md, "Guide friction") */
+    double car_guide_friction;           /* N */
+    double counterweight_guide_friction; /* N */
     int modal_modes;             /* lowest elastic modes that carry modal_ratio (both travel
                                     models, docs/model-damping.md); 0 = the default */
   } damping;
@@ -146,6 +151,10 @@ typedef struct {
     double dwell;         /* s */
   } travel;
 
+  /* Ride-quality limits (the optional ride_limits block), indexed as lv_ride_limit_names;
+   * 0: no limit (a limit must be > 0). SI units of the ride JSON field (m/s^2, m/s^3, m/s, s). */
+  double ride_limits[LV_RIDE_LIMIT_COUNT];
+
   /* Warnings found while loading (e.g. torque constant and flux disagree).
    * Not errors: the CLI prints them to stderr. */
   size_t n_warnings;
@@ -159,6 +168,32 @@ void lv_installation_default(lv_installation *inst);
 /* Loads and validates an installation file. On failure err names the file,
  * line, key and valid range and LV_ERR_INPUT (or LV_ERR_IO when the file
  * cannot be opened or read) is returned; *inst is then left unchanged. */
+/* The ride-quality values a limit can be set on: the fields of the ride JSON
+ * (lv_ride_result_json), in this order. */
+extern const char *const lv_ride_limit_names[LV_RIDE_LIMIT_COUNT];
+/* Index of a limit name: the JSON field name, or for the vibration fields the name without
+ * "vibration_" (a95_pk_pk = vibration_a95_pk_pk); -1 when unknown. */
+int lv_ride_limit_index(const char *name);
+
+/* Speed below which the guide friction is smoothed (m/s): F(v) = F0 tanh(v / v_s). Small
+ * against any travel speed (at 0.1 m/s the force is within 1e-4 of F0), large enough that the
+ * slope F0 / v_s at rest stays a mild damper (300 N: 3e4 kg/s, c / m ~ 25 1/s on a 1.2 t car). */
+#define LV_GUIDE_FRICTION_SPEED 0.01
+
+/* The guide friction force of a body moving at v (m/s) with constant running resistance f0 (N):
+ * f0 tanh(v / LV_GUIDE_FRICTION_SPEED), opposing the motion (the caller subtracts it). Its power
+ * F(v) v >= 0 is dissipated. The one definition used by every travel model. */
+double lv_guide_friction_force(double f0, double v);
+
+/* Viscous guide drag (c_car + c_cw) v at the travel block's rated speed over the static
+ * out-of-balance force |m_car - m_cw| g of the bodies (rope weight left out: it changes along
+ * the travel). NaN without a travel block, infinite for balanced bodies. `check` warns above
+ * LV_GUIDE_DRAG_WARN_FRACTION: real guide shoes and rollers resist with a roughly constant force
+ * (damping.*_guide_friction), and a large viscous guide damper then stands for friction it
+ * overstates at speed. The lab rig's identified dampers give 0.32. */
+#define LV_GUIDE_DRAG_WARN_FRACTION 0.5
+double lv_installation_guide_drag_ratio(const lv_installation *inst);
+
 lv_status lv_installation_load(const char *path, lv_installation *inst, lv_error *err);
 
 /* Same, from a YAML text in memory; `name` is used as the file name in messages. */

@@ -4,7 +4,9 @@
 #define LIFTVIB_REPORT_H
 
 #include "liftvib/model.h"
+#include "liftvib/ride.h"
 #include "liftvib/status.h"
+#include "liftvib/travel.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -16,10 +18,23 @@ typedef struct {
   size_t sweep_points;  /* default 300 */
   double spectrogram_fmax; /* Hz, upper frequency of the spectrograms; 0 (default): chosen
                               above the machine's orders and the lowest natural frequencies */
+  lv_travel_model model; /* the report's travel simulation: LPM (default) or DPM; the other
+                            model is overlaid as before */
+  int masses;           /* LPM: interior rope nodes per side (default 1) */
+  int modes;            /* DPM: modes (default 3) */
+  double rate;          /* Hz, output sampling rate of the simulations (default 2048) */
+  lv_ride_units ride_units; /* ride values and figures: m/s^2 (default) or mg */
+  double ride_limits[LV_RIDE_LIMIT_COUNT]; /* SI, 0: none; a key set here replaces the
+                                              installation's ride_limits */
+  double rated_load;    /* kg; > 0: the load cases (empty car as given, full car with this
+                           load added, each up and down) */
   /* Called before each longer step with its number, the total and a title
    * (e.g. to print progress on a terminal); may be NULL. */
   void (*progress)(int step, int total, const char *what, void *ctx);
   void *progress_ctx;
+  /* Finer: the fraction (0..1) of the whole report done and what is being done, called often
+   * during the long steps (sweeps, travel simulations); may be NULL. Same progress_ctx. */
+  void (*progress_fraction)(void *ctx, double fraction, const char *what);
 } lv_report_options;
 
 void lv_report_options_default(lv_report_options *opt);

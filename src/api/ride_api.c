@@ -7,9 +7,14 @@
 
 void lv_api_ride_json(lv_json *j, const lv_ride_result *r, const lv_ride_options *o,
                       const lv_ride_warnings *input_warnings, const char *file,
-                      const char *column, int resampled) {
+                      const char *column, int resampled, const double *limits) {
+  static const double none[LV_RIDE_LIMIT_COUNT];
   lv_json_begin_object(j);
   lv_ride_result_json(j, r);
+  lv_ride_check_row rows[LV_RIDE_LIMIT_COUNT];
+  int verdict;
+  const size_t nrows = lv_ride_check(r, limits ? limits : none, rows, &verdict);
+  lv_ride_check_json(j, rows, nrows, verdict);
   lv_json_key(j, "settings");
   lv_json_begin_object(j);
   lv_json_kv_string(j, "file", file);
@@ -98,7 +103,7 @@ lv_status lv_api_ride(const lv_api_result *in, const char *file, const char *col
   api_json a;
   if (st == LV_OK) st = api_json_begin(&a, err);
   if (st == LV_OK) {
-    lv_api_ride_json(&a.j, &rr, &o, &iw, file ? file : "", column, iw.n > 0);
+    lv_api_ride_json(&a.j, &rr, &o, &iw, file ? file : "", column, iw.n > 0, NULL);
     st = api_json_end(&a, r, err);
   }
   if (evaluated) lv_ride_result_free(&rr);

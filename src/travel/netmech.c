@@ -88,6 +88,11 @@ static void factor_unit_mass(nm_span *s) {
   nm_thomas_factor(s->td + 1, s->to + 1, s->tcp + 1, s->tip + 1, n);
 }
 
+void nm_set_guide_friction(nm_mech *m, const lv_installation *inst) {
+  m->friction[m->car] = inst->damping.car_guide_friction;
+  m->friction[m->cw] = inst->damping.counterweight_guide_friction;
+}
+
 lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity, lv_error *err) {
   memset(m, 0, sizeof *m);
   lv_status st = lv_network_check(net, err);
@@ -279,10 +284,11 @@ static void coord_terms(const nm_mech *m, const double *q, const double *qd, con
   for (size_t c = 0; c < nc; c++) {
     const double v = qd ? qd[c] : 0.0, wg = m->translation[c] ? m->mass[c] * m->g : 0.0;
     S[c * nc + c] = m->mass[c];
-    r[c] = (qf ? qf[c] : 0.0) - m->damper[c] * v - wg;
+    const double fd = m->damper[c] * v + lv_guide_friction_force(m->friction[c], v);
+    r[c] = (qf ? qf[c] : 0.0) - fd - wg;
     if (en) {
       en->kinetic += 0.5 * m->mass[c] * v * v;
-      en->dissipation += m->damper[c] * v * v;
+      en->dissipation += fd * v;
       en->gravity += wg * q[c];
     }
   }

@@ -68,6 +68,8 @@ typedef struct {
   nm_span span[LV_NETWORK_MAX_SPANS];
   double mass[NM_MAXC];   /* kg (rotations: I / r^2) */
   double damper[NM_MAXC]; /* kg/s on the scaled coordinate */
+  double friction[NM_MAXC]; /* N, guide friction (lv_guide_friction_force; car and
+                               counterweight, set by the caller after nm_init) */
   double radius[NM_MAXC]; /* m for rotations, 0 for translations */
   bool translation[NM_MAXC];
   double g;               /* m/s^2 */
@@ -93,6 +95,8 @@ typedef struct {
  * span lengths are the unstretched lengths at q = 0) with `masses` interior
  * nodes per span. */
 lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity, lv_error *err);
+/* The installation's guide friction on the car and counterweight coordinates (after nm_init). */
+void nm_set_guide_friction(nm_mech *m, const lv_installation *inst);
 void nm_free(nm_mech *m);
 
 /* Accelerations qdd at (q, qd) under the generalised forces qf on the
