@@ -11,11 +11,12 @@
 #include "liftvib/identify.h"
 #include "liftvib/json.h"
 #include "liftvib/plot.h"
+#include "liftvib/recording.h"
 #include "signal_cli.h"
 
 static void usage(FILE *out) {
   fprintf(out,
-          "usage: liftvib identify ea TABLE.csv [--linear-density MU] [--gravity G]\n"
+          "usage: liftvib identify ea TABLE.csv|.mat [--linear-density MU] [--gravity G]\n"
           "                        [--termination] [--json] [--csv OUT] [--plot OUT.png]\n"
           "       liftvib identify decay FILE.csv --column NAME [--from T0 --to T1] [--mass M]\n"
           "                        [--fmin HZ --fmax HZ] [--order P] [--no-bandpass]\n"
@@ -25,7 +26,7 @@ static void usage(FILE *out) {
           "                        [--roping 1|2] [--guide-dampers C_CAR,C_CW]\n"
           "                        [--static-torque NM] [--tolerance F] [--json]\n\n"
           "ea: EA per row of a suspended-mass table (columns mass kg, length m, frequency Hz,\n"
-          "  optional damping_ratio) from beta tan(beta) = mu l / m, EA = mu (2 pi l f / beta)^2,\n"
+          "  optional damping_ratio; or a MAT file of these vectors) from beta tan(beta) = mu l / m, EA = mu (2 pi l f / beta)^2,\n"
           "  fits of EA against the mean rope tension (m + mu l / 2) g, and with --termination\n"
           "  a termination stiffness fitted together with EA to all frequencies.\n"
           "  --linear-density MU  kg/m (default 0.095, the laboratory rope)\n"
@@ -165,6 +166,23 @@ static lv_status ea_plot(const char *path, const char *file, const lv_identify_e
   return st;
 }
 
+/* The table through the shared recording reader (CSV, MAT or UFF by the extension; units in
+ * the header converted to SI), NaN allowed for a damping ratio not measured. */
+static lv_status read_ea_table(const char *cmd, const char *file, lv_identify_ea_row **rows,
+                               size_t *n, lv_error *err) {
+  lv_recording rec;
+  lv_recording_options o = {0};
+  o.csv.allow_nonfinite = 1;
+  lv_table *t = NULL;
+  lv_status st = lv_recording_read(file, &o, &rec, err);
+  for (size_t i = 0; i < rec.n_warnings; i++) cli_warn(cmd, "%s", rec.warnings[i]);
+  if (st == LV_OK) st = lv_recording_si(&rec, &t, err);
+  lv_recording_free(&rec);
+  if (st == LV_OK) st = lv_identify_ea_rows(t, lv_csv_display_name(file), rows, n, err);
+  lv_table_free(t);
+  return st;
+}
+
 static int identify_ea(int argc, char **argv) {
   const char *cmd = "identify ea";
   double mu = 0.095, g = 9.81;
@@ -205,7 +223,7 @@ static int identify_ea(int argc, char **argv) {
   lv_error_clear(&err);
   lv_identify_ea_row *rows = NULL;
   size_t n = 0;
-  lv_status st = lv_identify_ea_read(file, &rows, &n, &err);
+  lv_status st = read_ea_table(cmd, file, &rows, &n, &err);
   if (st != LV_OK) {
     cli_report(cmd, st, &err);
     return CLI_BAD_INPUT;

@@ -79,6 +79,11 @@ void lv_identify_ea_result_free(lv_identify_ea_result *res);
  * or damping_percent in %). *rows is malloc'd. */
 lv_status lv_identify_ea_read(const char *path, lv_identify_ea_row **rows, size_t *n,
                               lv_error *err);
+/* The same from a table already read (columns in SI; any recording format, e.g. MAT through
+ * lv_recording_read): each of mass, length, frequency must lie in (0, 1e6 kg], (0, 1e4 m],
+ * (0, 1e5 Hz] (bad input naming `path`, the column as key and the row otherwise). */
+lv_status lv_identify_ea_rows(const lv_table *t, const char *path, lv_identify_ea_row **rows,
+                              size_t *n, lv_error *err);
 
 /* ------------------------------------------------------------------- free decay */
 

@@ -252,16 +252,18 @@ void lv_identify_ea_result_free(lv_identify_ea_result *res) {
   memset(res, 0, sizeof *res);
 }
 
-lv_status lv_identify_ea_read(const char *path, lv_identify_ea_row **rows, size_t *n,
-                              lv_error *err) {
+/* Physical bounds of a suspended-mass test row: they keep EA = f(mass, length, frequency^2)
+ * finite for any accepted row (a typo such as 1e300 Hz is bad input, not an overflow). */
+#define EA_MAX_MASS 1e6      /* kg */
+#define EA_MAX_LENGTH 1e4    /* m */
+#define EA_MAX_FREQUENCY 1e5 /* Hz */
+
+lv_status lv_identify_ea_rows(const lv_table *t, const char *path, lv_identify_ea_row **rows,
+                              size_t *n, lv_error *err) {
   *rows = NULL;
   *n = 0;
-  lv_table *t = NULL;
-  lv_csv_read_options o = {.allow_nonfinite = 1, .separator = 0};
-  lv_status st = lv_csv_read(path, &o, &t, err);
-  if (st != LV_OK) return st;
   const double *m = NULL, *l = NULL, *f = NULL;
-  st = lv_table_require(t, "mass", path, &m, err);
+  lv_status st = lv_table_require(t, "mass", path, &m, err);
   if (st == LV_OK) st = lv_table_require(t, "length", path, &l, err);
   if (st == LV_OK) st = lv_table_require(t, "frequency", path, &f, err);
   const double *z = lv_table_column(t, "damping_ratio");
@@ -270,18 +272,17 @@ lv_status lv_identify_ea_read(const char *path, lv_identify_ea_row **rows, size_
     st = lv_error_at(err, LV_ERR_INPUT, path, 0, "", "the table has no data rows");
   lv_identify_ea_row *r = st == LV_OK ? calloc(t->n_rows, sizeof *r) : NULL;
   if (st == LV_OK && !r) st = lv_error_set(err, LV_ERR_NOMEM, "out of memory");
+  static const struct { const char *key, *unit; double max; } lim[3] = {
+      {"mass", "kg", EA_MAX_MASS}, {"length", "m", EA_MAX_LENGTH},
+      {"frequency", "Hz", EA_MAX_FREQUENCY}};
   for (size_t i = 0; st == LV_OK && i < t->n_rows; i++) {
-    const char *bad = !(m[i] > 0.0) || !isfinite(m[i])   ? "mass"
-                      : !(l[i] > 0.0) || !isfinite(l[i]) ? "length"
-                      : !(f[i] > 0.0) || !isfinite(f[i]) ? "frequency"
-                                                         : NULL;
-    if (bad) {
-      const double *c = bad[0] == 'm' ? m : bad[0] == 'l' ? l : f;
-      st = lv_error_at(err, LV_ERR_INPUT, path, 0, bad,
-                       "data row %zu: %g is not a positive number (mass kg, length m, "
-                       "frequency Hz)", i + 1, c[i]);
-      break;
-    }
+    const double v[3] = {m[i], l[i], f[i]};
+    for (int k = 0; k < 3 && st == LV_OK; k++)
+      if (!(v[k] > 0.0 && v[k] <= lim[k].max))
+        st = lv_error_at(err, LV_ERR_INPUT, path, 0, lim[k].key,
+                         "data row %zu: %g is outside the valid range (0, %g] %s", i + 1, v[k],
+                         lim[k].max, lim[k].unit);
+    if (st != LV_OK) break;
     r[i].mass = m[i];
     r[i].length = l[i];
     r[i].frequency = f[i];
@@ -293,6 +294,18 @@ lv_status lv_identify_ea_read(const char *path, lv_identify_ea_row **rows, size_
   } else {
     free(r);
   }
+  return st;
+}
+
+lv_status lv_identify_ea_read(const char *path, lv_identify_ea_row **rows, size_t *n,
+                              lv_error *err) {
+  *rows = NULL;
+  *n = 0;
+  lv_table *t = NULL;
+  lv_csv_read_options o = {.allow_nonfinite = 1, .separator = 0};
+  lv_status st = lv_csv_read(path, &o, &t, err);
+  if (st != LV_OK) return st;
+  st = lv_identify_ea_rows(t, path, rows, n, err);
   lv_table_free(t);
   return st;
 }

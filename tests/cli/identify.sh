@@ -14,6 +14,26 @@ near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d
 
 # --- ea: Table 6.2
 tab="$src/examples/suspended-mass-tests.csv"
+# the same table as MAT files written by Octave (an independent writer): version 7
+# (compressed) vectors and a version 6 struct of row vectors give the CSV's results exactly
+if command -v octave >/dev/null; then
+  rm -f "$scratch"/ea*.mat
+  octave --no-gui --quiet --norc --eval "d = dlmread('$tab', ',', 5, 0);
+    mass = d(:,1); length = d(:,2); frequency = d(:,3); damping_ratio = d(:,4);
+    save('-v7', '$scratch/ea7.mat', 'mass', 'length', 'frequency', 'damping_ratio');
+    tests = struct('mass', mass', 'length', length', 'frequency', frequency');
+    save('-v6', '$scratch/ea6.mat', 'tests');" 2>/dev/null || fail "octave could not write the MAT tables"
+  "$bin" identify ea "$tab" --termination --json >"$scratch/ea_csv.json" 2>/dev/null
+  "$bin" identify ea "$scratch/ea7.mat" --termination --json >"$scratch/ea_mat.json" 2>"$scratch/err" ||
+    fail "identify ea MAT 7 exited $?: $(cat "$scratch/err")"
+  cmp -s "$scratch/ea_csv.json" "$scratch/ea_mat.json" || fail "identify ea: MAT 7 results differ from the CSV's"
+  "$bin" identify ea "$scratch/ea6.mat" --json >"$scratch/ea_mat6.json" 2>"$scratch/err" ||
+    fail "identify ea MAT 6 struct exited $?: $(cat "$scratch/err")"
+  [ "$(num axial_stiffness "$scratch/ea_mat6.json")" = "$(num axial_stiffness "$scratch/ea_csv.json")" ] ||
+    fail "identify ea: MAT 6 struct row 1 EA $(num axial_stiffness "$scratch/ea_mat6.json") differs from the CSV's"
+else
+  fail "octave not installed (Debian: apt-get install octave)"
+fi
 "$bin" identify ea "$tab" --termination --json --plot "$scratch/ea.png" --csv "$scratch/ea.csv" \
   >"$scratch/ea.json" 2>"$scratch/err" || fail "identify ea exited $?: $(cat "$scratch/err")"
 for key in '"rows"' '"mass"' '"length"' '"frequency"' '"axial_stiffness"' '"fits"' \
@@ -68,6 +88,11 @@ expect2 "row 2" ea "$scratch/zero.csv"
 printf 'mass,length,frequency\n33,6,9\n57,6,8\n105,6,7\n153,6,6\n' >"$scratch/onelen.csv"
 expect2 "one length" ea "$scratch/onelen.csv" --termination
 expect2 "linear-density" ea "$tab" --linear-density -1
+# a value no test can have (issue #18): an input-range error naming the column, not an overflow
+printf 'mass,length,frequency\n33,6,9\n57,6,1e300\n' >"$scratch/huge.csv"
+expect2 "frequency: data row 2: 1e+300 is outside the valid range (0, 100000\] Hz" ea "$scratch/huge.csv"
+printf 'mass,length,frequency\n1e7,6,9\n' >"$scratch/heavy.csv"
+expect2 "mass: data row 1" ea "$scratch/heavy.csv"
 expect2 "no column 'b'" decay "$scratch/decay.csv" --column b
 expect2 "too short" decay "$scratch/decay.csv" --column a --from 2 --to 2.15
 expect2 "unknown subcommand" frobnicate
