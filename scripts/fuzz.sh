@@ -10,9 +10,9 @@ cd "$(dirname "$0")/.."
 secs=${1:-45}
 CC=clang cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIFTVIB_FUZZ=ON \
   -DLIFTVIB_TESTS=OFF -DLIFTVIB_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_installation fuzz_map fuzz_csv
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_installation fuzz_map fuzz_csv fuzz_uff fuzz_mat fuzz_study
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-for name in installation map csv; do
+for name in installation map csv uff mat study; do
   h=build-fuzz/fuzz/fuzz_$name
   work=build-fuzz/corpus-$name
   mkdir -p "$work"

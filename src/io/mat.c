@@ -200,6 +200,17 @@ static void char_value(const matvar_t *v, char *buf, size_t size) {
   buf[k] = '\0';
 }
 
+/* Field `name` of a 1 x 1 struct, or NULL. Matio's own lookup by name dereferences the field
+ * names and the data of a damaged struct without a check (a crash found by fuzzing). */
+static matvar_t *field_named(matvar_t *s, const char *name) {
+  if (!s || s->class_type != MAT_C_STRUCT || !s->data || numel(s) != 1) return NULL;
+  unsigned nf = Mat_VarGetNumberOfFields(s);
+  char *const *fn = Mat_VarGetStructFieldnames(s);
+  for (unsigned k = 0; fn && k < nf; k++)
+    if (fn[k] && strcmp(fn[k], name) == 0) return Mat_VarGetStructFieldByIndex(s, k, 0);
+  return NULL;
+}
+
 /* One variable or field: a column when it is a real numeric vector. */
 static lv_status add_vector(col_list *l, const matvar_t *v, const char *name, const char *source,
                             const char *unit, lv_error *err) {
@@ -222,29 +233,137 @@ static lv_status add_vector(col_list *l, const matvar_t *v, const char *name, co
   return LV_OK;
 }
 
+/* Bytes a variable's header declares (in double: the dimensions of a corrupt file overflow a
+ * size_t): 8 per element (16 complex), struct fields added up where matio read them. */
+static double declared_bytes(const matvar_t *v) {
+  double n = 1.0;
+  for (int d = 0; d < v->rank; d++) n *= (double)v->dims[d];
+  if (v->class_type == MAT_C_STRUCT) {
+    if (!v->data) return n * 8.0;
+    size_t nf = Mat_VarGetNumberOfFields((matvar_t *)v), ne = numel(v);
+    double b = 0.0;
+    for (size_t e = 0; e < ne && e < 1024; e++) /* the fields of 1024 elements at most */
+      for (size_t k = 0; k < nf; k++) {
+        const matvar_t *f = Mat_VarGetStructFieldByIndex((matvar_t *)v, k, e);
+        if (f) b += declared_bytes(f);
+      }
+    return b + n * 8.0;
+  }
+  return n * (v->isComplex ? 16.0 : 8.0);
+}
+
+/* A file without the 128-byte header of MAT 5 / 7.3 is read by matio as MAT 4: a sequence
+ * of 20-byte headers (type MOPT, rows, columns, imaginary flag, name length), each followed by
+ * its name and values. matio believes the lengths (a damaged header declaring a 1 GB name took
+ * 15 s in matio before it gave up: found by fuzzing), so they are walked here first: every
+ * header must be a MAT 4 one and its name and values must fit in the rest of the file. */
+static lv_status check_v4(const char *path, lv_error *err) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return lv_error_at(err, LV_ERR_IO, path, 0, NULL, "cannot open the MAT file");
+  unsigned char h[128];
+  size_t got = fread(h, 1, sizeof h, fp);
+  lv_status st = LV_OK;
+  if (got == sizeof h && ((h[126] == 'I' && h[127] == 'M') || (h[126] == 'M' && h[127] == 'I'))) {
+    fclose(fp);
+    return LV_OK; /* MAT 5 or 7.3 */
+  }
+  double size = fseek(fp, 0, SEEK_END) == 0 ? (double)ftell(fp) : 0.0, pos = 0.0;
+  static const double elem[6] = {8, 4, 4, 2, 2, 1}; /* bytes of precision P = 0..5 */
+  while (st == LV_OK && pos < size) {
+    unsigned char b[20];
+    if (fseek(fp, (long)pos, SEEK_SET) != 0 || fread(b, 1, 20, fp) != 20) {
+      st = lv_error_at(err, LV_ERR_INPUT, path, 0, NULL,
+                       "MAT 4: the file ends inside a variable header at byte %.0f", pos);
+      break;
+    }
+    int32_t f[5];
+    int big = 0;
+    for (int pass = 0; pass < 2; pass++) { /* little endian first, else big endian */
+      for (int k = 0; k < 5; k++) {
+        const unsigned char *q = b + 4 * k;
+        uint32_t u = pass ? (uint32_t)q[0] << 24 | (uint32_t)q[1] << 16 | (uint32_t)q[2] << 8 | q[3]
+                          : (uint32_t)q[3] << 24 | (uint32_t)q[2] << 16 | (uint32_t)q[1] << 8 | q[0];
+        f[k] = (int32_t)u;
+      }
+      big = pass;
+      if (f[0] >= 0 && f[0] < 10000) break;
+    }
+    int m = f[0] / 1000, o = f[0] / 100 % 10, p = f[0] / 10 % 10, t = f[0] % 10;
+    if (f[0] < 0 || f[0] >= 10000 || m != big || o != 0 || p > 5 || t > 2 || f[1] < 0 || f[2] < 0 ||
+        (f[3] != 0 && f[3] != 1) || f[4] < 1) {
+      st = lv_error_at(err, LV_ERR_INPUT, path, 0, NULL,
+                       "not a MAT file (version 4, 5 or 7.3): no valid MAT 4 header at byte %.0f",
+                       pos);
+      break;
+    }
+    double need = 20.0 + f[4] + (double)f[1] * f[2] * elem[p] * (f[3] ? 2.0 : 1.0);
+    if (need > size - pos)
+      st = lv_error_at(err, LV_ERR_INPUT, path, 0, NULL,
+                       "MAT 4: the variable at byte %.0f declares %.0f bytes, but only %.0f are "
+                       "left in the file (a damaged file)", pos, need, size - pos);
+    pos += need;
+  }
+  fclose(fp);
+  return st;
+}
+
+/* Before any data is read: every variable's declared size must fit what the file can hold.
+ * zlib's compression ratio is at most 1032:1, so a MAT 5 file of S bytes holds at most about
+ * 1032 S bytes of values (version 4 and 7.3 values are stored uncompressed or
+ * chunk-compressed as well); a header claiming more is corrupt, and reading it would
+ * allocate and clear gigabytes first (found by fuzzing: 278 bytes declaring 960 MB).
+ * *count: the variables whose headers are sound; reading stops after them, since matio's
+ * reading of a variable after a damaged header can take minutes before it gives up. */
+static lv_status check_sizes(mat_t *mat, const char *path, size_t *count, lv_error *err) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return lv_error_at(err, LV_ERR_IO, path, 0, NULL, "cannot open the MAT file");
+  double size = fseek(fp, 0, SEEK_END) == 0 ? (double)ftell(fp) : 0.0;
+  fclose(fp);
+  double cap = 1032.0 * size + 65536.0;
+  lv_status st = LV_OK;
+  matvar_t *v;
+  *count = 0;
+  while (st == LV_OK && (v = Mat_VarReadNextInfo(mat)) != NULL) {
+    ++*count;
+    double b = declared_bytes(v);
+    if (!(b <= cap))
+      st = lv_error_at(err, LV_ERR_INPUT, path, 0, v->name ? v->name : "",
+                       "the variable declares %.3g bytes of values, more than a MAT file of "
+                       "%.0f bytes can hold (a corrupt file)", b, size);
+    Mat_VarFree(v);
+  }
+  if (st == LV_OK && Mat_Rewind(mat) != 0)
+    st = lv_error_at(err, LV_ERR_IO, path, 0, NULL, "cannot read the MAT file again");
+  return st;
+}
+
 lv_status lv_mat_read(const char *path, lv_mat_column **cols, size_t *n, lv_error *err) {
   *cols = NULL;
   *n = 0;
-  FILE *probe = fopen(path, "rb");
-  if (!probe) return lv_error_at(err, LV_ERR_IO, path, 0, NULL, "cannot open the MAT file");
-  fclose(probe);
+  lv_status st4 = check_v4(path, err);
+  if (st4 != LV_OK) return st4;
   mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
   if (!mat) return lv_error_at(err, LV_ERR_INPUT, path, 0, NULL, "not a MAT file (version 4, 5 or 7.3)");
+  size_t count = 0;
+  lv_status st = check_sizes(mat, path, &count, err);
+  if (st != LV_OK) {
+    Mat_Close(mat);
+    return st;
+  }
   col_list l = {0};
-  lv_status st = LV_OK;
   matvar_t *v;
-  while (st == LV_OK && (v = Mat_VarReadNext(mat)) != NULL) {
+  for (size_t i = 0; st == LV_OK && i < count && (v = Mat_VarReadNext(mat)) != NULL; i++) {
     char src[192];
-    if (v->class_type == MAT_C_STRUCT && numel(v) == 1) {
+    char *const *fn = v->class_type == MAT_C_STRUCT && v->data ? Mat_VarGetStructFieldnames(v) : NULL;
+    if (fn && numel(v) == 1) {
       unsigned nf = Mat_VarGetNumberOfFields(v);
-      char *const *fn = Mat_VarGetStructFieldnames(v);
-      matvar_t *units = Mat_VarGetStructFieldByName(v, "units", 0);
+      matvar_t *units = field_named(v, "units");
       if (units && (units->class_type != MAT_C_STRUCT || numel(units) != 1)) units = NULL;
       for (unsigned k = 0; st == LV_OK && k < nf; k++) {
-        matvar_t *f = Mat_VarGetStructFieldByIndex(v, k, 0);
+        matvar_t *f = fn[k] ? Mat_VarGetStructFieldByIndex(v, k, 0) : NULL;
         if (!f || (units && f == units)) continue;
         char unit[64] = "";
-        if (units) char_value(Mat_VarGetStructFieldByName(units, fn[k], 0), unit, sizeof unit);
+        if (units) char_value(field_named(units, fn[k]), unit, sizeof unit);
         snprintf(src, sizeof src, "field %.80s.%.80s", v->name ? v->name : "?", fn[k]);
         st = add_vector(&l, f, fn[k], src, unit, err);
       }

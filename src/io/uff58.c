@@ -204,9 +204,9 @@ static lv_status read_dataset(cursor *c, const char *hdr, size_t hlen, lv_uff58 
   size_t n7 = 0;
   if (numbers(c, s, len, r7, 6, &n7) < 0 || n7 != 6)
     return bad(c, "record 7: expected 6 numbers, Format(3I10,3E13.5)");
-  d->ord_type = (int)r7[0];
   if (r7[0] != 2 && r7[0] != 4 && r7[0] != 5 && r7[0] != 6)
     return bad(c, "record 7: ordinate data type must be 2, 4 (real) or 5, 6 (complex)");
+  d->ord_type = (int)r7[0]; /* after the check: a huge value does not fit an int */
   if (!(r7[1] >= 1 && r7[1] <= 1e10 && r7[1] == floor(r7[1])))
     return bad(c, "record 7: number of points must be a whole number >= 1");
   if (r7[2] != 0 && r7[2] != 1) return bad(c, "record 7: abscissa spacing must be 0 (uneven) or 1 (even)");

@@ -82,21 +82,21 @@ static lv_status draw_all(const lv_study *s, size_t n, double *d, lv_error *err)
   return LV_OK;
 }
 
-lv_status st_design_expand(lv_study *s, lv_error *err) {
+lv_status st_design_expand(lv_study *s, size_t max_cases, lv_error *err) {
   size_t nv = s->n_vars, n_grid = 1, n_draw = 1;
   for (size_t v = 0; v < nv; v++) {
     if (is_dist(&s->vars[v])) {
       n_draw = s->samples;
       continue;
     }
-    if (s->vars[v].n_values > LV_STUDY_MAX_CASES / n_grid)
+    if (s->vars[v].n_values > max_cases / n_grid)
       return lv_error_at(err, LV_ERR_INPUT, s->file, s->vars[v].line, s->vars[v].key,
-                         "the grid has more than %d cases", LV_STUDY_MAX_CASES);
+                         "the grid has more than %zu cases", max_cases);
     n_grid *= s->vars[v].n_values;
   }
-  if (n_draw > LV_STUDY_MAX_CASES / n_grid)
-    return lv_error_set(err, LV_ERR_INPUT, "%s: samples: %zu grid points x %zu draws: more than %d cases",
-                        s->file, n_grid, n_draw, LV_STUDY_MAX_CASES);
+  if (n_draw > max_cases / n_grid)
+    return lv_error_set(err, LV_ERR_INPUT, "%s: samples: %zu grid points x %zu draws: more than %zu cases",
+                        s->file, n_grid, n_draw, max_cases);
   size_t n = n_grid * n_draw;
   double *d = malloc((n_draw * nv + 1) * sizeof *d);
   s->values = malloc((n * nv + 1) * sizeof(double));

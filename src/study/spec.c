@@ -466,6 +466,11 @@ static lv_status parse(lv_yr *r, const yaml_node_t *root, lv_study *s) {
 
 lv_status lv_study_load_string(const char *yaml, size_t len, const char *name, lv_study *s,
                                lv_error *err) {
+  return st_load_string(yaml, len, name, LV_STUDY_MAX_CASES, s, err);
+}
+
+lv_status st_load_string(const char *yaml, size_t len, const char *name, size_t max_cases,
+                         lv_study *s, lv_error *err) {
   memset(s, 0, sizeof *s);
   snprintf(s->file, sizeof s->file, "%s", name);
   yaml_parser_t parser;
@@ -482,7 +487,7 @@ lv_status lv_study_load_string(const char *yaml, size_t len, const char *name, l
   lv_status st = parse(&r, yaml_document_get_root_node(&doc), s);
   yaml_document_delete(&doc);
   yaml_parser_delete(&parser);
-  if (st == LV_OK) st = st_design_expand(s, err);
+  if (st == LV_OK) st = st_design_expand(s, max_cases, err);
   if (st == LV_OK) st = st_validate_cases(s, err);
   if (st != LV_OK) lv_study_free(s);
   return st;
@@ -503,7 +508,9 @@ lv_status lv_study_load(const char *path, lv_study *s, lv_error *err) {
 
 void lv_study_free(lv_study *s) {
   if (!s) return;
-  for (size_t i = 0; i < s->n_vars; i++) free(s->vars[i].values);
+  /* every slot: a variable whose values were allocated before its error is not counted in
+   * n_vars (the rest are NULL from the memset on loading) */
+  for (size_t i = 0; i < LV_STUDY_MAX_VARS; i++) free(s->vars[i].values);
   free(s->base_yaml);
   free(s->values);
   memset(s, 0, sizeof *s);

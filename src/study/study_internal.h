@@ -18,8 +18,15 @@ int st_buf_add(st_buf *b, const char *s, size_t n);
 /* Reads a whole file (at most max bytes) into a NUL-terminated buffer. */
 lv_status st_read_file(const char *path, size_t max, char **text, size_t *len, lv_error *err);
 
-/* Expands the design into s->n_cases and s->values (design.c). */
-lv_status st_design_expand(lv_study *s, lv_error *err);
+/* Expands the design into s->n_cases and s->values (design.c); more than max_cases cases
+ * is bad input. */
+lv_status st_design_expand(lv_study *s, size_t max_cases, lv_error *err);
+
+/* lv_study_load_string with a smaller bound on the cases than LV_STUDY_MAX_CASES: every case
+ * is validated on loading (about 0.15 ms each), so the fuzz harness keeps each input's
+ * work bounded with it (spec.c). */
+lv_status st_load_string(const char *yaml, size_t len, const char *name, size_t max_cases,
+                         lv_study *s, lv_error *err);
 
 /* Loads every case's installation; the first bad one is the error (case.c). */
 lv_status st_validate_cases(const lv_study *s, lv_error *err);
