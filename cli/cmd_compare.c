@@ -64,9 +64,12 @@ static lv_status load(sig *s, const char *file, const char *col, const char *tco
   if (st == LV_OK) st = lv_table_require(s->tab, tcol, file, &s->t, err);
   if (st != LV_OK) return st == LV_ERR_IO ? LV_ERR_INPUT : st;
   s->n = s->tab->n_rows;
-  if (s->n < 64) return lv_error_set(err, LV_ERR_INPUT, "%s: %zu rows; need at least 64", file, s->n);
+  st = lv_signal_time_check(s->t, s->n, 2, 0.0, lv_csv_display_name(file), tcol, err);
+  if (st != LV_OK) return st;
+  if (s->n < 64)
+    return lv_error_set(err, LV_ERR_INPUT, "%s: column '%s': %zu rows (too few samples); a "
+                        "comparison needs at least 64", file, col, s->n);
   double dt = (s->t[s->n - 1] - s->t[0]) / (double)(s->n - 1);
-  if (!(dt > 0.0)) return lv_error_set(err, LV_ERR_INPUT, "%s: time column does not increase", file);
   for (size_t i = 1; i < s->n; i++)
     if (fabs(s->t[i] - s->t[i - 1] - dt) > 0.01 * dt)
       return lv_error_set(err, LV_ERR_INPUT, "%s: time column not uniformly sampled at row %zu",

@@ -128,6 +128,7 @@ int cmd_filter(int argc, char **argv) {
   if (st == LV_OK)
     st = causal ? lv_signal_sosfilt(&sos, in.x, in.n, y, NULL, &err)
                 : lv_signal_filtfilt(&sos, in.x, in.n, y, &err);
+  if (st != LV_OK) signal_cli_locate(&err, a.file, a.column);
   if (st == LV_OK && !in.t) {
     t = malloc(in.n * sizeof *t);
     if (!t) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory");

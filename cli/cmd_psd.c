@@ -345,15 +345,20 @@ int cmd_psd(int argc, char **argv) {
   if (rc == CLI_OK) {
     /* One Welch segment for all series (from the shortest, after decimation),
      * so that they share the frequency grid. */
-    size_t nmin = (size_t)-1;
-    for (size_t i = 0; i < ns; i++) nmin = sr[i].in.n < nmin ? sr[i].in.n : nmin;
+    size_t nmin = (size_t)-1, imin = 0;
+    for (size_t i = 0; i < ns; i++)
+      if (sr[i].in.n < nmin) {
+        nmin = sr[i].in.n;
+        imin = i;
+      }
     int q = ps.fmax > 0.0 ? lv_signal_decimation_factor(sr[0].in.fs, ps.fmax) : 1;
     size_t nd = q > 1 ? nmin / (size_t)q : nmin;
     size_t segment = (size_t)ps.segment;
     if (!segment && nd < 8) /* a 2-sample Hann window is all zero: say what is short */
       st = lv_error_set(&err, LV_ERR_INPUT,
-                        "%zu samples%s are too few for a spectrum (at least 8)", nd,
-                        q > 1 ? " after decimation" : "");
+                        "%s: column '%s': %zu samples%s are too few for a spectrum (at least 8)",
+                        lv_csv_display_name(argv[optind + (int)(imin / ncol)]),
+                        columns[imin % ncol], nd, q > 1 ? " after decimation" : "");
     if (!segment) {
       size_t s2 = 2;
       while (s2 * 2 <= nd / 4 && s2 * 2 <= 65536) s2 *= 2;
@@ -362,6 +367,7 @@ int cmd_psd(int argc, char **argv) {
     for (size_t i = 0; st == LV_OK && i < ns; i++) {
       st = one_psd(sr[i].in.x, sr[i].in.n, sr[i].in.fs, &ps, segment, &sr[i].f, &sr[i].psd,
                    &sr[i].nf, info, sr[i].label, &err);
+      if (st != LV_OK) signal_cli_locate(&err, argv[optind + (int)(i / ncol)], columns[i % ncol]);
       if (st == LV_OK && sr[i].nf != sr[0].nf)
         st = lv_error_set(&err, LV_ERR_INPUT, "%s: %zu frequency bins, %s has %zu", sr[i].label,
                           sr[i].nf, sr[0].label, sr[0].nf);

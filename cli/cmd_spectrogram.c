@@ -192,6 +192,7 @@ int cmd_spectrogram(int argc, char **argv) {
   o.max_bytes = cli_max_memory;
   lv_signal_spectrogram s;
   lv_status st = lv_signal_spectrogram_compute(in.x, in.n, in.fs, &o, &s, &err);
+  if (st != LV_OK) signal_cli_locate(&err, a.file, a.column);
   double *tt = NULL, *ff = NULL, *db = NULL;
   if (st == LV_OK) {
     for (size_t i = 0; i < s.nt; i++) s.t[i] += in.t0; /* times on the file's clock */

@@ -6,6 +6,7 @@
 
 #include "liftvib/csv.h"
 #include "liftvib/recording.h"
+#include "liftvib/signal.h"
 #include "signal_cli.h"
 
 void signal_cli_args_init(signal_cli_args *a) {
@@ -89,8 +90,9 @@ int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input 
   }
   in->n = in->table->n_rows;
   const char *file = lv_csv_display_name(a->file);
-  if (in->n < 2) {
-    cli_error(cmd, "%s: %zu data rows; a time series needs at least 2", file, in->n);
+  if (a->fs > 0.0 && in->n < 2) {
+    cli_error(cmd, "%s: column '%s': %zu data rows (%s); a time series needs at least 2", file,
+              a->column, in->n, in->n ? "a single row" : "no data");
     signal_cli_input_free(in);
     return CLI_BAD_INPUT;
   }
@@ -102,25 +104,27 @@ int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input 
    * step must agree with it to 1 % (time stamps printed with few digits
    * jitter a little; a missing sample is a 100 % deviation). */
   const double *t = in->t;
-  double dt = (t[in->n - 1] - t[0]) / (double)(in->n - 1);
-  if (!(dt > 0.0)) {
-    cli_error(cmd, "%s: time column '%s' does not increase (%g to %g)", file, a->time_column,
-              t[0], t[in->n - 1]);
+  st = lv_signal_time_check(t, in->n, 2, 0.01, file, a->time_column, &err);
+  if (st != LV_OK) {
+    cli_report(cmd, st, &err);
+    if (strstr(err.message, "uniformly")) fprintf(stderr, "  (resample the data or give --fs HZ)\n");
     signal_cli_input_free(in);
     return CLI_BAD_INPUT;
   }
-  for (size_t i = 1; i < in->n; i++)
-    if (fabs((t[i] - t[i - 1]) - dt) > 0.01 * dt) {
-      cli_error(cmd,
-                "%s: time column '%s' is not uniformly sampled: step %g s at data row %zu "
-                "(t = %g s), mean step %g s; resample the data or give --fs HZ",
-                file, a->time_column, t[i] - t[i - 1], i + 1, t[i], dt);
-      signal_cli_input_free(in);
-      return CLI_BAD_INPUT;
-    }
+  double dt = (t[in->n - 1] - t[0]) / (double)(in->n - 1);
   in->fs = 1.0 / dt;
   in->t0 = t[0];
   return CLI_OK;
+}
+
+void signal_cli_locate(lv_error *err, const char *file, const char *column) {
+  const char *f = lv_csv_display_name(file);
+  if (err->status != LV_ERR_INPUT || strncmp(err->message, f, strlen(f)) == 0) return;
+  char m[2 * sizeof err->message];
+  int k = snprintf(m, sizeof m, "%s: column '%s': %s", f, column, err->message);
+  size_t n = k < 0 ? 0 : (size_t)k < sizeof err->message ? (size_t)k : sizeof err->message - 1;
+  memcpy(err->message, m, n);
+  err->message[n] = '\0';
 }
 
 void signal_cli_input_free(signal_cli_input *in) {

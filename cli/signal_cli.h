@@ -48,6 +48,10 @@ lv_status signal_cli_read_recording(const char *cmd, const char *file, const cha
  * the exit code (2 for a missing column, a non-uniform time column, ...). */
 int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input *in);
 void signal_cli_input_free(signal_cli_input *in);
+/* Prefixes an input error of an analysis with the series it is about, "FILE: column 'NAME': "
+ * (unless the message already starts with the file's name), so that a signal too short for
+ * a method names the file and the column. */
+void signal_cli_locate(lv_error *err, const char *file, const char *column);
 
 /* Prints the options' help text shared by the three commands. */
 void signal_cli_usage_common(FILE *out);

@@ -266,6 +266,16 @@ lv_status lv_signal_spectrogram_stft(const double *x, size_t n, double fs, size_
                                      double overlap, lv_signal_window window, double fmax,
                                      lv_signal_spectrogram *out, lv_error *err);
 
+/* ------------------------------------------------------------ time column */
+
+/* Checks the time column t[0..n-1] of a recording: at least min_n (>= 2) rows, finite,
+ * strictly increasing and, when uniform_tol > 0, every step within uniform_tol of the mean
+ * step (relative). Bad input names the file, the column and the cause: no data, a single
+ * row or too few samples; all time stamps equal (a constant column); a repeated time
+ * stamp; time going back at a row, or a whole column in reverse order; a non-uniform step. */
+lv_status lv_signal_time_check(const double *t, size_t n, size_t min_n, double uniform_tol,
+                               const char *file, const char *column, lv_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -10,6 +10,7 @@
 #include "model/yaml_read.h"
 
 #include "liftvib/identify.h"
+#include "liftvib/signal.h"
 
 void lv_identify_map_init(lv_identify_map *m) {
   memset(m, 0, sizeof *m);
@@ -302,16 +303,14 @@ lv_status lv_identify_map_apply_units(const lv_identify_map *m, const lv_table *
     fac[k] = m->entry[k].scale * (m->entry[k].unit_given || !factor ? 1.0 : factor[j]);
   }
   size_t nc = 1 + m->n + in->n_cols, nr = in->n_rows;
-  if (nr < 2)
-    return lv_error_set(err, LV_ERR_INPUT, "%s: %zu data rows; a time series needs at least 2",
-                        file ? file : "input", nr);
-  for (size_t i = 1; tcol && i < nr; i++)
-    if (!(tcol[i] > tcol[i - 1]))
-      return lv_error_set(err, LV_ERR_INPUT,
-                          "%s: time column '%s' does not increase at data row %zu (%.9g after "
-                          "%.9g)",
-                          file ? file : "input", m->time_column[0] ? m->time_column : "t", i + 1,
-                          tcol[i], tcol[i - 1]);
+  if (tcol) {
+    lv_status ts = lv_signal_time_check(tcol, nr, 2, 0.0, file, m->time_column[0] ? m->time_column : "t",
+                                        err);
+    if (ts != LV_OK) return ts;
+  } else if (nr < 2) {
+    return lv_error_set(err, LV_ERR_INPUT, "%s: %zu data rows (%s); a time series needs at least 2",
+                        file ? file : "input", nr, nr ? "a single row" : "no data");
+  }
   lv_table *t = calloc(1, sizeof *t);
   if (!t) return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
   t->names = calloc(nc, sizeof *t->names);

@@ -29,7 +29,8 @@ lv_status lv_ride_resample(const double *t, const double *x, size_t n, size_t ma
                            lv_error *err) {
   *y = NULL;
   *ny = 0;
-  if (n < 2) return lv_error_set(err, LV_ERR_INPUT, "%zu samples: a time series needs at least 2", n);
+  if (n < 2) return lv_error_set(err, LV_ERR_INPUT, "%zu samples (%s): a time series needs at least 2", n,
+                            n ? "a single row" : "no data");
   for (size_t i = 0; i < n; i++)
     if (!isfinite(t[i]) || !isfinite(x[i]))
       return lv_error_set(err, LV_ERR_INPUT, "sample %zu (t = %g): non-finite value", i + 1, t[i]);
@@ -59,7 +60,9 @@ lv_status lv_ride_resample(const double *t, const double *x, size_t n, size_t ma
     xx[m++] = x[i];
   }
   if (st == LV_OK && m < 2)
-    st = lv_error_set(err, LV_ERR_INPUT, "fewer than 2 distinct time stamps");
+    st = lv_error_set(err, LV_ERR_INPUT,
+                      "all %zu time stamps are equal (%g s): a constant time column gives no "
+                      "sampling rate", n, t[0]);
   if (st != LV_OK) {
     free(tt);
     free(xx);

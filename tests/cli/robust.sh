@@ -95,8 +95,8 @@ printf 't,acc\n' >"$scratch/i0.csv"
 printf 't,acc\n0,1\n' >"$scratch/i1.csv"
 printf 't,acc\n0,1\n1,2\n0.5,3\n' >"$scratch/idec.csv"
 printf 't,acc\n0,1\n1,2\n2,3\n' >"$scratch/i3.csv"
-expect 2 "0 data rows; a time series needs at least 2" "$bin" import "$scratch/i0.csv" --map-column a_car=acc --csv "$scratch/o/i.csv"
-expect 2 "1 data rows; a time series needs at least 2" "$bin" import "$scratch/i1.csv" --map-column a_car=acc --csv "$scratch/o/i.csv"
+expect 2 "0 data rows \(no data\); a time series needs at least 2" "$bin" import "$scratch/i0.csv" --map-column a_car=acc --csv "$scratch/o/i.csv"
+expect 2 "1 data rows \(a single row\); a time series needs at least 2" "$bin" import "$scratch/i1.csv" --map-column a_car=acc --csv "$scratch/o/i.csv"
 expect 2 "does not increase at data row 3" "$bin" import "$scratch/idec.csv" --map-column a_car=acc --csv "$scratch/o/i.csv"
 expect 2 "a_car = 1e\+308 \* \(2 - 0\) overflows at data row 2" "$bin" import "$scratch/i3.csv" --map-column 'a_car=acc*1e308' --csv "$scratch/o/i.csv"
 expect 2 "'t' is the output's time column" "$bin" import "$scratch/i3.csv" --map-column t=acc --csv "$scratch/o/i.csv"
@@ -106,7 +106,7 @@ printf 't,x\n0,\001\377\376\033[31m\n' >"$scratch/bin.csv"
 expect 2 "not a number '\\\\x01\\\\xFF\\\\xFE\\\\x1B\[31m'" "$bin" psd "$scratch/bin.csv" --column x
 printf 't,x\n0,1\n1,2\n' | "$bin" psd - --column y >"$out" 2>&1
 grep -q "<stdin>: no column 'y'" "$out" || fail "stdin not named <stdin>: $(cat "$out")"
-expect 2 "3 samples are too few for a spectrum" "$bin" psd "$scratch/i3.csv" --column acc --fs 10 \
+expect 2 "i3.csv: column 'acc': 3 samples are too few for a spectrum" "$bin" psd "$scratch/i3.csv" --column acc --fs 10 \
   --csv "$scratch/o/p.csv"
 
 "$bin" sweep --from 5 --to 1 --points 3 --csv "$scratch/sw.csv" >"$out" 2>&1 || fail "sweep --from 5 --to 1: $(cat "$out")"
@@ -139,7 +139,9 @@ awk 'BEGIN { print "t,x"; for (i = 0; i < 8192; i++) printf "%.6g,%s\n", i / 102
 expect 1 "huge2.csv: value 1 of the high-passed signal is nan \(numerical failure" \
   "$bin" compare "$scratch/huge2.csv" "$scratch/norm.csv" --column x --align none --json --plot "$scratch/o/c.png"
 sed 's/^\([0-9.]*\),\([0-9.]*\),[0-9.]*,/\1,\2,1e300,/' "$src/examples/suspended-mass-tests.csv" >"$scratch/ea.csv"
-expect 1 "is inf \(numerical failure; nothing written\)" \
+# a frequency of 1e300 Hz is out of range (exit 2 naming the column and the range), not an
+# overflow of EA (it was exit 1, "is inf")
+expect 2 "ea.csv: frequency: data row 1: 1e\+300 is outside the valid range \(0, 100000\] Hz" \
   "$bin" identify ea "$scratch/ea.csv" --json --csv "$scratch/o/ea.csv"
 
 # --- item 5: a failing later output rolls back the earlier ones
@@ -182,6 +184,55 @@ for delay in 0.3 1.5; do
     *) fail "report interrupted after ${delay}s: exit $rc: $(tail -3 "$out")" ;;
   esac
 done
+
+# --- degenerate time columns: every command reading a recording names the file, the column
+# and the cause (all stamps equal, a repeated stamp, reverse order, a single row, no rows,
+# too few samples for the method)
+d="$scratch/deg"
+mkdir -p "$d"
+printf 't,a\n1,0.1\n1,0.2\n1,0.3\n1,0.4\n' >"$d/equal.csv"
+printf 't,a\n0,0.1\n0,0.2\n0.01,0.3\n0.02,0.4\n0.03,0.2\n' >"$d/repeat.csv"
+printf 't,a\n0.03,0.1\n0.02,0.2\n0.01,0.3\n0,0.4\n' >"$d/reverse.csv"
+printf 't,a\n0,0.1\n0.01,0.2\n0.02,0.1\n0.01,0.3\n' >"$d/back.csv"
+printf 't,a\n0,0.1\n' >"$d/single.csv"
+printf 't,a\n' >"$d/empty.csv"
+printf 't,a\n0,0\n0.01,0\n' >"$d/two.csv"
+cause_equal="equal.csv: time column 't': all 4 time stamps are equal \(1 s\)"
+cause_repeat="repeat.csv: time column 't' does not increase at data row 2: time stamp 0 s repeated"
+cause_reverse="reverse.csv: time column 't' does not increase: it decreases from 0.03 to 0 s"
+cause_back="back.csv: time column 't' does not increase at data row 4: time goes back"
+cause_single="single.csv: time column 't': 1 data rows \(a single row\)"
+cause_empty="empty.csv: time column 't': 0 data rows \(no data\)"
+for cmd in "psd --column a" "spectrogram --column a" "filter --column a --lowpass 10"; do
+  for k in equal repeat reverse back single empty; do
+    eval "pat=\$cause_$k"
+    expect 2 "$pat" "$bin" $cmd "$d/$k.csv" --csv "$scratch/o/x.csv"
+  done
+done
+for k in equal repeat reverse back single empty; do
+  eval "pat=\$cause_$k"
+  expect 2 "$pat" "$bin" import "$d/$k.csv" --map-column a_car=a --csv "$scratch/o/x.csv"
+  expect 2 "$pat" "$bin" compare "$d/$k.csv" "$d/$k.csv" --column a
+done
+expect 2 "two.csv: column 'a': 2 samples are too few for a spectrum" "$bin" psd "$d/two.csv" --column a --csv "$scratch/o/x.csv"
+expect 2 "two.csv: column 'a': welch: the window of a 2-sample segment is all zero" "$bin" psd "$d/two.csv" --column a --segment 2 --csv "$scratch/o/x.csv"
+expect 2 "two.csv: column 'a': spectrogram: 2 samples at 100 Hz are fewer than one block" "$bin" spectrogram "$d/two.csv" --column a --csv "$scratch/o/x.csv"
+expect 2 "two.csv: column 'a': filtfilt: signal of 2 samples too short" "$bin" filter "$d/two.csv" --column a --lowpass 10 --csv "$scratch/o/x.csv"
+expect 2 "two.csv: column 'a': 2 rows \(too few samples\)" "$bin" compare "$d/two.csv" "$d/two.csv" --column a
+expect 2 "single.csv: column 'a': 1 data rows \(a single row\)" "$bin" psd "$d/single.csv" --column a --fs 100 --csv "$scratch/o/x.csv"
+# ride resamples (a repeated stamp is dropped with a warning): its causes and the location line
+expect 2 "all 4 time stamps are equal \(1 s\)" "$bin" ride "$d/equal.csv" --column a
+grep -q "equal.csv, column 'a', time column 't'" "$out" || fail "ride: location not named: $(cat "$out")"
+expect 2 "1 samples \(a single row\)" "$bin" ride "$d/single.csv" --column a
+expect 2 "time stamps decrease at sample 2" "$bin" ride "$d/reverse.csv" --column a
+
+# --- fuzzing findings (fuzz/corpus/*/regress-*, replayed by scripts/fuzz.sh as well)
+cp "$src/fuzz/corpus/uff/regress-ord-type-huge.uff" "$scratch/huge-ord.uff"
+expect 2 "record 7: ordinate data type must be 2, 4" "$bin" import "$scratch/huge-ord.uff" --list
+cp "$src/fuzz/corpus/mat/regress-v4-damaged-header.mat" "$scratch/damaged.mat"
+expect 2 "no valid MAT 4 header at byte 86" "$bin" import "$scratch/damaged.mat" --list
+printf 'vary:\n  car.mass: [70.5, heavy]\n' >"$scratch/badlist.yaml"
+expect 2 "badlist.yaml:2: vary.car.mass" "$bin" study "$scratch/badlist.yaml" --case 0
 
 [ "$fails" -eq 0 ] || { echo "$fails failure(s)" >&2; exit 1; }
 echo "robust: all checks passed"
