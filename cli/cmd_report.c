@@ -8,7 +8,7 @@
 #include "liftvib/report.h"
 
 static const char *HELP =
-    "usage: liftvib report [FILE] --out DIR [--margin F]\n"
+    "usage: liftvib report [FILE] --out DIR [--margin F] [--mat]\n"
     "\n"
     "Writes the analysis of the installation FILE (default: the thesis's 1:1 laboratory\n"
     "rig) into DIR: natural frequencies over the travel (DPM and LPM), mode shapes at the\n"
@@ -17,6 +17,8 @@ static const char *HELP =
     "\n"
     "  --out DIR    output directory (created if needed)\n"
     "  --margin F   relative margin of near approaches in the resonance map (default 0.1)\n"
+    "  --mat        every CSV of the report also as a MAT file beside it (DIR/sweep.mat:\n"
+    "               struct 'sweep', the columns of sweep.csv with units, as sweep --mat)\n"
     "\n"
     "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n";
 
@@ -35,12 +37,14 @@ int cmd_report(int argc, char **argv) {
   lv_report_options_default(&opt);
   static const struct option longopts[] = {{"out", required_argument, 0, 'o'},
                                            {"margin", required_argument, 0, 'm'},
+                                           {"mat", no_argument, 0, 'M'},
                                            {0, 0, 0, 0}};
   opterr = 0;
   optind = 1;
   int c;
   while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
     if (c == 'o') out = optarg;
+    else if (c == 'M') opt.mat = 1;
     else if (c == 'm') {
       if (!cli_parse_double("report", "--margin", optarg, 0.0, 0.99, &opt.margin)) return CLI_BAD_INPUT;
     } else {

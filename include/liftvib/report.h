@@ -18,6 +18,7 @@ typedef struct {
    * (e.g. to print progress on a terminal); may be NULL. */
   void (*progress)(int step, int total, const char *what, void *ctx);
   void *progress_ctx;
+  int mat;              /* nonzero: every CSV also as a MAT file beside it (sweep.mat) */
 } lv_report_options;
 
 void lv_report_options_default(lv_report_options *opt);

@@ -96,6 +96,8 @@ static lv_status step_sweep(report *r, lv_error *err) {
   lv_status st = lv_plot_sweep_lowest(sw, labels, 2, LV_SWEEP_BY_CAR_ROPE, n_low, NULL, title,
                                       lv_report_path(r, "sweep.png"), err);
   if (st == LV_OK) st = lv_sweep_write_csv(lv_report_path(r, "sweep.csv"), r->sweep, models, 2, err);
+  if (st == LV_OK && r->opt->mat) /* the same columns as struct `sweep` (as sweep --mat) */
+    st = lv_sweep_write_mat(lv_report_path(r, "sweep.mat"), r->sweep, models, 2, err);
   return st;
 }
 

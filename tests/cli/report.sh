@@ -72,5 +72,20 @@ else
     fail "no screenshot"
   [ "$(stat -c %s "$scratch/screenshot.png" 2>/dev/null || echo 0)" -gt 50000 ] || fail "screenshot looks empty"
 fi
+# --mat (issue #15): sweep.mat beside sweep.csv, the same columns read back by Octave (an
+# independent reader); none without the option
+[ ! -e "$out/sweep.mat" ] || fail "sweep.mat written without --mat"
+"$bin" report --out "$scratch/mat" --mat >/dev/null 2>"$scratch/stderr" || fail "report --mat exited $?: $(cat "$scratch/stderr")"
+[ -s "$scratch/mat/sweep.mat" ] || fail "report --mat wrote no sweep.mat"
+if command -v octave >/dev/null; then
+  octave --no-gui --quiet --norc --eval "load('$scratch/mat/sweep.mat'); fid = fopen('$scratch/mat/sweep.csv');
+    h = strsplit(fgetl(fid), ','); fclose(fid); d = dlmread('$scratch/mat/sweep.csv', ',', 1, 0);
+    assert(numel(h) == size(d, 2));
+    for k = 1:numel(h), assert(max(abs(sweep.(h{k}) - d(:, k))) <= 1e-9 * max(1, max(abs(d(:, k))))); end
+    assert(strcmp(sweep.units.dpm_f2, 'Hz'));" >"$scratch/oct" 2>&1 ||
+    fail "report sweep.mat differs from sweep.csv: $(tail -3 "$scratch/oct")"
+else
+  fail "octave not installed (Debian: apt-get install octave)"
+fi
 [ "$fails" -eq 0 ] && echo "report: all checks passed"
 exit $((fails > 0))
