@@ -41,6 +41,42 @@ static bool is_var(const lv_study *s, const char *key) {
   return false;
 }
 
+/* The unit of a results.csv column (docs/file-formats.md, "Study results"), for the axis
+ * labels and legends: the installation keys by their last part, the metrics by their kind.
+ * "" when unknown; "-" for a relative (dimensionless) value. */
+static const char *key_unit(const char *key) {
+  static const struct {
+    const char *suffix, *unit;
+  } KEYS[] = {{".mass", "kg"}, {"axial_stiffness", "N"}, {"linear_density", "kg/m"},
+              {".radius", "m"}, {".inertia", "kg m^2"}, {"car_rope", "m"}, {".length", "m"},
+              {"travel.speed", "m/s"}, {"travel.acceleration", "m/s^2"}, {"travel.jerk", "m/s^3"},
+              {"_guides", "kg/s"}, {"damping.sheave", "kg/s"}, {"modal_ratio", "-"},
+              {"separation", "-"}, {"separation_cruise", "-"}, {"margin", "-"}, {"_hz", "Hz"},
+              {"vibration_a95_pk_pk", "m/s^2"}, {"vibration_max_pk_pk", "m/s^2"},
+              {"jerk_max", "m/s^3"}, {"_rms", "m/s^2"}, {"_max", "m/s^2"}, {".time", "s"},
+              {"car_speed", "m/s"}};
+  size_t n = strlen(key);
+  if (strncmp(key, "modes.", 6) == 0) return "Hz"; /* modes.<car_rope>.f<i> */
+  for (size_t k = 0; k < sizeof KEYS / sizeof KEYS[0]; k++) {
+    size_t m = strlen(KEYS[k].suffix);
+    if (n >= m && strcmp(key + n - m, KEYS[k].suffix) == 0) {
+      /* accelerations only: a _max or _rms of a torque or a speed has its own unit */
+      if ((strcmp(KEYS[k].suffix, "_rms") == 0 || strcmp(KEYS[k].suffix, "_max") == 0) &&
+          !strstr(key, "acceleration"))
+        return "";
+      return KEYS[k].unit;
+    }
+  }
+  return "";
+}
+
+/* "key (unit)" into buf. */
+static void key_label(const char *key, char *buf, size_t cap) {
+  const char *u = key_unit(key);
+  if (u[0]) snprintf(buf, cap, "%s (%s)", key, u);
+  else snprintf(buf, cap, "%s", key);
+}
+
 static lv_status line_figure(const lv_study *s, const lv_study_figure *g, const lv_study_flat *rows,
                              size_t n, lv_panel *p) {
   double *x = malloc((n + 1) * sizeof *x), *y = malloc((n + 1) * sizeof *y);
@@ -82,8 +118,10 @@ static lv_status line_figure(const lv_study *s, const lv_study_figure *g, const 
     }
     for (size_t v = 0; v < s->n_vars && grid && ln < sizeof label; v++)
       if (strcmp(s->vars[v].key, g->x) != 0)
-        ln += (size_t)snprintf(label + ln, sizeof label - ln, "%s%s = %g", ln ? ", " : "",
-                               s->vars[v].key, st_row_value(&rows[r0], s->vars[v].key));
+        ln += (size_t)snprintf(label + ln, sizeof label - ln, "%s%s = %g%s%s", ln ? ", " : "",
+                               s->vars[v].key, st_row_value(&rows[r0], s->vars[v].key),
+                               strcmp(key_unit(s->vars[v].key), "-") && key_unit(s->vars[v].key)[0] ? " " : "",
+                               strcmp(key_unit(s->vars[v].key), "-") ? key_unit(s->vars[v].key) : "");
     if (m == 0) continue;
     lv_line_style style = {.color = LV_PALETTE(groups), .marker = LV_MARKER_CIRCLE,
                            .line = grid ? LV_LINE_SOLID : LV_LINE_NONE,
@@ -141,7 +179,9 @@ static lv_status map_figure(const lv_study *s, const lv_study_figure *g, const l
   for (size_t i = 0; i < ny; i++) yi[i] = ey ? ys[i] : (double)i;
   if (!ex) snprintf(xl, cap, "%s (cell index: %g .. %g, uneven)", g->x, xs[0], xs[nx - 1]);
   if (!ey) snprintf(yl, cap, "%s (cell index: %g .. %g, uneven)", g->y, ys[0], ys[ny - 1]);
-  lv_panel_heatmap(p, xi, nx, yi, ny, z, NAN, NAN, g->z);
+  char zl[256];
+  key_label(g->z, zl, sizeof zl);
+  lv_panel_heatmap(p, xi, nx, yi, ny, z, NAN, NAN, zl);
   for (size_t ix = 0; ix < nx && nx * ny <= 400; ix++) /* values written in small maps */
     for (size_t iy = 0; iy < ny; iy++) {
       char t[32];
@@ -220,8 +260,9 @@ lv_status st_figures(const lv_study *s, const char *out_dir, const lv_study_flat
     lv_figure_set_title(fig, title);
     lv_panel *p = lv_figure_panel(fig, 0);
     char xl[256], yl[256], note[256] = "", sub[400];
-    snprintf(xl, sizeof xl, "%s", g->kind == LV_STUDY_FIG_HISTOGRAM ? g->z : g->x);
-    snprintf(yl, sizeof yl, "%s", g->kind == LV_STUDY_FIG_HISTOGRAM ? "cases" : g->y);
+    key_label(g->kind == LV_STUDY_FIG_HISTOGRAM ? g->z : g->x, xl, sizeof xl);
+    if (g->kind == LV_STUDY_FIG_HISTOGRAM) snprintf(yl, sizeof yl, "cases");
+    else key_label(g->y, yl, sizeof yl);
     lv_status st;
     if (g->kind == LV_STUDY_FIG_LINE) {
       st = line_figure(s, g, rows, n, p);
@@ -241,7 +282,7 @@ lv_status st_figures(const lv_study *s, const char *out_dir, const lv_study_flat
                           "results (columns are results.csv names)",
                           s->file, f + 1, g->file);
     }
-    if (note[0]) lv_panel_note(p, 0.02, 0.95, 0.0, note);
+    if (note[0]) lv_panel_note(p, 0.3, 0.95, 0.0, note); /* beside the tallest bars, left of the legend */
     lv_panel_set_labels(p, xl, yl, sub);
     char path[4400];
     snprintf(path, sizeof path, "%s/%s", out_dir, g->file);
