@@ -41,7 +41,7 @@ add_compile_definitions(_DEFAULT_SOURCE)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET
-  lapacke openblas fftw3 gsl yaml-0.1 plplot matio)
+  lapacke openblas fftw3 gsl yaml-0.1 plplot matio zlib)
 find_library(SUNDIALS_CVODE sundials_cvode REQUIRED)
 find_library(SUNDIALS_ARKODE sundials_arkode REQUIRED)
 find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)

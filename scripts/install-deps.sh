@@ -7,7 +7,7 @@
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config
       libyaml-dev liblapacke-dev libopenblas-dev libsundials-dev libfftw3-dev libgsl-dev
-      libplplot-dev plplot-driver-cairo fonts-dejavu-core libmatio-dev)
+      libplplot-dev plplot-driver-cairo fonts-dejavu-core libmatio-dev zlib1g-dev)
 if [ "${1:-}" = "--test" ]; then
   pkgs+=(libcmocka-dev octave octave-signal chromium libopenmpi-dev openmpi-bin clang)
 fi

@@ -3,6 +3,7 @@
 #include "liftvib/mat.h"
 
 #include <matio.h>
+#include <zlib.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -137,6 +138,7 @@ static int numeric_class(enum matio_classes c) {
 }
 
 static size_t numel(const matvar_t *v) {
+  if (!v->dims || v->rank < 1) return 0; /* a damaged header (found by fuzzing) */
   size_t n = 1;
   for (int d = 0; d < v->rank; d++) n *= v->dims[d];
   return n;
@@ -221,7 +223,9 @@ static lv_status add_vector(col_list *l, const matvar_t *v, const char *name, co
   snprintf(c->unit, sizeof c->unit, "%s", unit ? unit : "");
   c->n = numel(v);
   int vector = v->rank == 2 && (v->dims[0] == 1 || v->dims[1] == 1);
-  if (!numeric_class(v->class_type))
+  if (!v->dims || v->rank < 1)
+    snprintf(c->note, sizeof c->note, "no dimensions");
+  else if (!numeric_class(v->class_type))
     snprintf(c->note, sizeof c->note, "not numeric");
   else if (v->isComplex)
     snprintf(c->note, sizeof c->note, "complex");
@@ -237,7 +241,7 @@ static lv_status add_vector(col_list *l, const matvar_t *v, const char *name, co
  * size_t): 8 per element (16 complex), struct fields added up where matio read them. */
 static double declared_bytes(const matvar_t *v) {
   double n = 1.0;
-  for (int d = 0; d < v->rank; d++) n *= (double)v->dims[d];
+  for (int d = 0; v->dims && d < v->rank; d++) n *= (double)v->dims[d];
   if (v->class_type == MAT_C_STRUCT) {
     if (!v->data) return n * 8.0;
     size_t nf = Mat_VarGetNumberOfFields((matvar_t *)v), ne = numel(v);
@@ -307,6 +311,159 @@ static lv_status check_v4(const char *path, lv_error *err) {
   return st;
 }
 
+/* ---- MAT 5 structure, walked before matio reads it: matio allocates what a tag declares
+ * (a dimensions element claiming 1.9 GB inside a 1 kB file was found by fuzzing), so every
+ * element must fit in its parent and a struct or cell must have room for the tags of its
+ * elements. Compressed variables are checked by their outer length only (their contents
+ * would need inflating; docs/limits.md). */
+typedef struct {
+  const unsigned char *b;
+  size_t size;
+  int big;
+} v5_file;
+
+static uint32_t v5_u32(const v5_file *f, size_t p) {
+  const unsigned char *q = f->b + p;
+  return f->big ? (uint32_t)q[0] << 24 | (uint32_t)q[1] << 16 | (uint32_t)q[2] << 8 | q[3]
+                : (uint32_t)q[3] << 24 | (uint32_t)q[2] << 16 | (uint32_t)q[1] << 8 | q[0];
+}
+
+/* The element at p (< e): its type, data offset and length, and the offset after it; 0 when
+ * it does not fit in [p, e). */
+static int v5_elem(const v5_file *f, size_t p, size_t e, uint32_t *type, size_t *data,
+                   size_t *len, size_t *next) {
+  if (e - p < 8) return 0;
+  uint32_t w = v5_u32(f, p);
+  if (w >> 16) { /* small element: 4 bytes of data in the tag */
+    *type = w & 0xffff;
+    *len = w >> 16;
+    *data = p + 4;
+    *next = p + 8;
+    return *len <= 4;
+  }
+  *type = w;
+  *len = v5_u32(f, p + 4);
+  *data = p + 8;
+  size_t padded = w == 15 ? *len : (*len + 7) / 8 * 8; /* compressed data is not padded */
+  if (padded > e - p - 8) return 0;
+  *next = p + 8 + padded;
+  return 1;
+}
+
+static int v5_matrix(const v5_file *f, size_t a, size_t e, int depth) {
+  if (a == e) return 1; /* an empty array */
+  if (depth > 32) return 0;
+  uint32_t type;
+  size_t d, len, p;
+  if (!v5_elem(f, a, e, &type, &d, &len, &p) || len < 4) return 0; /* array flags */
+  unsigned cls = v5_u32(f, d) & 0xff;
+  size_t dd, dlen;
+  if (!v5_elem(f, p, e, &type, &dd, &dlen, &p)) return 0; /* dimensions */
+  double nmemb = 1.0;
+  for (size_t k = 0; k + 4 <= dlen; k += 4) nmemb *= (double)v5_u32(f, dd + k);
+  if (!v5_elem(f, p, e, &type, &d, &len, &p)) return 0; /* name */
+  double nsub = 0.0; /* nested matrices that follow */
+  if (cls == 2) { /* struct: field name length, names */
+    size_t ld, ll, nd, nl;
+    if (!v5_elem(f, p, e, &type, &ld, &ll, &p) || ll < 4) return 0;
+    uint32_t flen = v5_u32(f, ld);
+    if (!v5_elem(f, p, e, &type, &nd, &nl, &p)) return 0;
+    nsub = flen ? nmemb * (double)(nl / flen) : 0.0;
+  } else if (cls == 1) {
+    nsub = nmemb;
+  }
+  if (nsub * 8.0 > (double)(e - p)) return 0;
+  while (p < e) { /* the rest: data parts, or the nested matrices */
+    size_t next;
+    if (!v5_elem(f, p, e, &type, &d, &len, &next)) return 0;
+    if ((cls == 1 || cls == 2) && type == 14 && !v5_matrix(f, d, d + len, depth + 1)) return 0;
+    p = next;
+  }
+  return 1;
+}
+
+/* A compressed variable (miCOMPRESSED): inflated (to at most zlib's 1032:1 of its length),
+ * it must be one sound miMATRIX element; a damaged stream made matio spin for minutes (found
+ * by fuzzing). Beyond 64 MiB inflated only the element's tag is checked (the whole check
+ * would double the memory a large recording takes). */
+static int v5_compressed(const v5_file *f, size_t d, size_t len) {
+  /* at most 64 MiB: a larger variable is checked by the start of its element only */
+  size_t cap = len > ((size_t)1 << 16) ? (size_t)64 << 20 : 1032 * len + 4096, have = 0;
+  size_t alloc = len * 4 + 4096 < cap ? len * 4 + 4096 : cap;
+  unsigned char *out = malloc(alloc);
+  z_stream z;
+  memset(&z, 0, sizeof z);
+  if (!out || inflateInit(&z) != Z_OK) {
+    free(out);
+    return 0;
+  }
+  z.next_in = (unsigned char *)f->b + d;
+  z.avail_in = (uInt)len;
+  int rc = Z_OK;
+  while (rc == Z_OK) {
+    if (have == alloc) {
+      size_t na = alloc * 2 < cap ? alloc * 2 : cap;
+      unsigned char *o = na > alloc ? realloc(out, na) : NULL;
+      if (!o) break;
+      out = o;
+      alloc = na;
+    }
+    z.next_out = out + have;
+    z.avail_out = (uInt)(alloc - have);
+    rc = inflate(&z, Z_NO_FLUSH);
+    have = alloc - z.avail_out;
+    if (rc == Z_BUF_ERROR && z.avail_in == 0) break; /* the stream stops short */
+  }
+  inflateEnd(&z);
+  v5_file in = {out, have, f->big};
+  uint32_t type;
+  size_t dd, dl, next;
+  int ok;
+  if (rc != Z_STREAM_END && have == cap && cap == (size_t)64 << 20) /* large: its tag */
+    ok = have >= 8 && v5_u32(&in, 0) == 14 && v5_u32(&in, 4) <= 1032.0 * (double)len + 4096.0;
+  else
+    ok = rc == Z_STREAM_END && v5_elem(&in, 0, have, &type, &dd, &dl, &next) &&
+         (type != 14 || v5_matrix(&in, dd, dd + dl, 0));
+  free(out);
+  return ok;
+}
+
+static lv_status check_v5(const char *path, lv_error *err) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return lv_error_at(err, LV_ERR_IO, path, 0, NULL, "cannot open the MAT file");
+  unsigned char h[128];
+  /* version 0x0100 in either byte order, then the endian indicator "IM" or "MI" */
+  int v5 = fread(h, 1, sizeof h, fp) == sizeof h && (h[126] == 'I' || h[126] == 'M') &&
+           ((h[124] == 0x00 && h[125] == 0x01) || (h[124] == 0x01 && h[125] == 0x00));
+  long size = v5 && fseek(fp, 0, SEEK_END) == 0 ? ftell(fp) : -1;
+  if (!v5 || size < 128 || size > ((long)1 << 30)) { /* not MAT 5 (or too large to walk) */
+    fclose(fp);
+    return LV_OK;
+  }
+  v5_file f = {malloc((size_t)size), (size_t)size, h[126] == 'M'};
+  int ok = f.b && fseek(fp, 0, SEEK_SET) == 0 && fread((void *)f.b, 1, f.size, fp) == f.size;
+  fclose(fp);
+  if (!ok) {
+    free((void *)f.b);
+    return lv_error_at(err, LV_ERR_IO, path, 0, NULL, "cannot read the MAT file");
+  }
+  size_t p = 128;
+  lv_status st = LV_OK;
+  while (p < f.size && st == LV_OK) {
+    uint32_t type;
+    size_t d, len, next;
+    if (!v5_elem(&f, p, f.size, &type, &d, &len, &next) ||
+        (type == 14 && !v5_matrix(&f, d, d + len, 0)) ||
+        (type == 15 && !v5_compressed(&f, d, len)))
+      st = lv_error_at(err, LV_ERR_INPUT, path, 0, NULL,
+                       "MAT 5: the variable at byte %zu declares more than the file holds (a "
+                       "damaged file)", p);
+    p = next;
+  }
+  free((void *)f.b);
+  return st;
+}
+
 /* Before any data is read: every variable's declared size must fit what the file can hold.
  * zlib's compression ratio is at most 1032:1, so a MAT 5 file of S bytes holds at most about
  * 1032 S bytes of values (version 4 and 7.3 values are stored uncompressed or
@@ -341,6 +498,7 @@ lv_status lv_mat_read(const char *path, lv_mat_column **cols, size_t *n, lv_erro
   *cols = NULL;
   *n = 0;
   lv_status st4 = check_v4(path, err);
+  if (st4 == LV_OK) st4 = check_v5(path, err);
   if (st4 != LV_OK) return st4;
   mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
   if (!mat) return lv_error_at(err, LV_ERR_INPUT, path, 0, NULL, "not a MAT file (version 4, 5 or 7.3)");
