@@ -193,6 +193,8 @@ static void char_value(const matvar_t *v, char *buf, size_t size) {
   buf[0] = '\0';
   if (!v || v->class_type != MAT_C_CHAR || !v->data || size == 0) return;
   size_t n = numel(v), k = 0;
+  /* no further than the data matio holds (a damaged header's dimensions may claim more) */
+  if (v->data_size <= 0 || v->nbytes / (size_t)v->data_size < n) n = v->data_size > 0 ? v->nbytes / (size_t)v->data_size : 0;
   for (size_t i = 0; i < n && k + 1 < size; i++) {
     unsigned c = v->data_size == 2 ? ((const uint16_t *)v->data)[i]
                  : v->data_size == 4 ? (unsigned)((const uint32_t *)v->data)[i]
@@ -232,6 +234,9 @@ static lv_status add_vector(col_list *l, const matvar_t *v, const char *name, co
   else if (!vector)
     snprintf(c->note, sizeof c->note, "not a vector (%zu x %zu%s)", v->dims[0],
              v->rank > 1 ? v->dims[1] : (size_t)1, v->rank > 2 ? " x ..." : "");
+  else if (!v->data || v->data_size <= 0 || v->nbytes / (size_t)v->data_size < c->n ||
+           (size_t)v->data_size != Mat_SizeOfClass(v->class_type))
+    snprintf(c->note, sizeof c->note, "values missing (a damaged file)"); /* found by fuzzing */
   else if (!(c->data = to_double(v, c->n)))
     return lv_error_set(err, LV_ERR_NOMEM, "out of memory");
   return LV_OK;
