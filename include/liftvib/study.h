@@ -141,6 +141,10 @@ typedef struct {
   size_t skipped;             /* found on disk (--resume) */
   size_t remote;              /* of done: run by other MPI ranks */
   double elapsed;             /* s */
+  /* the cases run by this process's threads, summed: wall time and thread CPU time
+   * (CLOCK_THREAD_CPUTIME_ID) inside lv_study_case_run, so that the work of the cases can be
+   * told from the machinery around it (bench/bench_study.c) */
+  double case_wall, case_cpu; /* s */
 } lv_study_progress;
 
 typedef struct {

@@ -24,6 +24,13 @@
 #include "liftvib/io.h"
 #include "study/study_internal.h"
 
+/* CPU seconds of the calling thread. */
+static double thread_cpu(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static double now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -144,7 +151,13 @@ static void *worker(void *arg) {
     line = NULL;
     if (!more) break;
     lv_error e = {0};
+    double w0 = now(), c0 = thread_cpu();
     lv_status st = lv_study_case_run(p->s, c, &line, &ok, &e);
+    double dw = now() - w0, dc = thread_cpu() - c0;
+    pthread_mutex_lock(&p->lock);
+    p->prog.case_wall += dw;
+    p->prog.case_cpu += dc;
+    pthread_mutex_unlock(&p->lock);
     if (st != LV_OK) {
       st_pool_fail(p, st, &e);
       prev = -1;
