@@ -251,10 +251,15 @@ int cmd_psd(int argc, char **argv) {
   if (rc == CLI_OK) {
     /* One Welch segment for all series (from the shortest, after decimation),
      * so that they share the frequency grid. */
-    size_t nmin = (size_t)-1;
-    for (size_t i = 0; i < ns; i++) nmin = sr[i].in.n < nmin ? sr[i].in.n : nmin;
+    size_t nmin = (size_t)-1, imin = 0;
+    for (size_t i = 0; i < ns; i++)
+      if (sr[i].in.n < nmin) {
+        nmin = sr[i].in.n;
+        imin = i;
+      }
     size_t segment = (size_t)ps.segment;
     if (!segment) st = lv_signal_psd_segment(nmin, sr[0].in.fs, ps.fmax, &segment, &err);
+    if (st != LV_OK) signal_cli_locate(&err, argv[optind + (int)(imin / ncol)], columns[imin % ncol]);
     lv_signal_psd_opts po;
     lv_signal_psd_opts_default(&po);
     po.burg = ps.burg;
@@ -268,6 +273,7 @@ int cmd_psd(int argc, char **argv) {
       const lv_signal_psd *p = &sr[i].p;
       st = lv_signal_psd_compute(sr[i].in.x, sr[i].in.n, sr[i].in.fs, &po, segment, sr[i].label,
                                  &sr[i].p, &err);
+      if (st != LV_OK) signal_cli_locate(&err, argv[optind + (int)(i / ncol)], columns[i % ncol]);
       if (st == LV_OK && ps.burg)
         fprintf(info, "psd %s: Burg AR(%ld) of %zu samples at %g Hz (decimation %d), %zu bins of %g Hz\n",
                 sr[i].label, ps.order, p->n, p->fs, p->decimation, p->bins, p->resolution);

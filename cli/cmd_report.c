@@ -42,6 +42,8 @@ static const char *HELP =
     "                       each up and down: a table, ride and acceleration figures per\n"
     "                       case, the worst case named\n"
     "  --quiet              no progress on standard error\n"
+    "  --mat                every CSV of the report also as a MAT file beside it\n"
+    "                       (DIR/sweep.mat: struct 'sweep', as sweep --mat)\n"
     "\n"
     "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n";
 
@@ -71,6 +73,7 @@ int cmd_report(int argc, char **argv) {
                                            {"ride-units", required_argument, 0, 'U'},
                                            {"limit", required_argument, 0, 'L'},
                                            {"rated-load", required_argument, 0, 'R'},
+                                           {"mat", no_argument, 0, 'X'},
                                            {0, 0, 0, 0}};
   opterr = 0;
   optind = 1;
@@ -105,6 +108,7 @@ int cmd_report(int argc, char **argv) {
       if (!cli_parse_double("report", "--rated-load", optarg, 1.0, 1e6, &opt.rated_load))
         return CLI_BAD_INPUT;
     }
+    else if (c == 'X') opt.mat = 1;
     else if (c == 'm') {
       if (!cli_parse_double("report", "--margin", optarg, 0.0, 0.99, &opt.margin)) return CLI_BAD_INPUT;
     } else {

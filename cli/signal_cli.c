@@ -93,10 +93,21 @@ int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input 
                           &in->fs, &in->t0, &err);
   if (st != LV_OK) {
     cli_report(cmd, st, &err);
+    if (strstr(err.message, "uniformly")) fprintf(stderr, "  (resample the data or give --fs HZ)\n");
     signal_cli_input_free(in);
     return CLI_BAD_INPUT;
   }
   return CLI_OK;
+}
+
+void signal_cli_locate(lv_error *err, const char *file, const char *column) {
+  const char *f = lv_csv_display_name(file);
+  if (err->status != LV_ERR_INPUT || strncmp(err->message, f, strlen(f)) == 0) return;
+  char m[2 * sizeof err->message];
+  int k = snprintf(m, sizeof m, "%s: column '%s': %s", f, column, err->message);
+  size_t n = k < 0 ? 0 : (size_t)k < sizeof err->message ? (size_t)k : sizeof err->message - 1;
+  memcpy(err->message, m, n);
+  err->message[n] = '\0';
 }
 
 void signal_cli_input_free(signal_cli_input *in) {

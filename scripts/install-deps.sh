@@ -9,7 +9,7 @@ set -euo pipefail
 # plplot-driver-cairo: PLplot's pngcairo, svgcairo and pdfcairo devices (figures by extension)
 pkgs=(build-essential cmake pkg-config
       libyaml-dev liblapacke-dev libopenblas-dev libsundials-dev libfftw3-dev libgsl-dev
-      libplplot-dev plplot-driver-cairo fonts-dejavu-core libmatio-dev
+      libplplot-dev plplot-driver-cairo fonts-dejavu-core libmatio-dev zlib1g-dev
       python3 python3-numpy python3-matplotlib)
 if [ "${1:-}" = "--test" ]; then
   pkgs+=(libcmocka-dev octave octave-signal chromium libopenmpi-dev openmpi-bin clang)

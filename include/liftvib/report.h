@@ -35,6 +35,7 @@ typedef struct {
   /* Finer: the fraction (0..1) of the whole report done and what is being done, called often
    * during the long steps (sweeps, travel simulations); may be NULL. Same progress_ctx. */
   void (*progress_fraction)(void *ctx, double fraction, const char *what);
+  int mat;              /* nonzero: every CSV also as a MAT file beside it (sweep.mat) */
 } lv_report_options;
 
 void lv_report_options_default(lv_report_options *opt);
