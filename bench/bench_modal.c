@@ -12,9 +12,9 @@
 /* See bench.h: what a naive root finder would do, shared by the 1:1 and 2:1 benches. */
 size_t bench_sign_change_scan(const lv_network *net, double fmax, double df) {
   size_t roots = 0;
-  double prev = lv_dpm_characteristic(net, 2 * M_PI * df * 0.5);
+  double prev = lv_modal_dpm_characteristic(net, 2 * M_PI * df * 0.5);
   for (double f = df * 1.5; f < fmax; f += df) {
-    double v = lv_dpm_characteristic(net, 2 * M_PI * f);
+    double v = lv_modal_dpm_characteristic(net, 2 * M_PI * f);
     if (v * prev < 0) roots++;
     prev = v;
   }
@@ -37,7 +37,7 @@ static void bench_sweep(void) {
   }
   double fmax = 0;
   for (size_t p = 0; p < s.n_points; p++) fmax = fmax > s.frequency_hz[p * 8 + 7] ? fmax : s.frequency_hz[p * 8 + 7];
-  lv_sweep_free(&s);
+  lv_modal_sweep_free(&s);
   /* baseline on 50 positions, scaled to 1000 */
   t0 = bench_cpu();
   size_t found = 0;
@@ -80,7 +80,7 @@ static void bench_fe(void) {
   size_t ndof = 3 + 2 * (size_t)(o.elements - 1);
   printf("FE, %zu DOFs, all %zu modes below 1 kHz with shapes: %.3f s (target < 1 s)\n", ndof,
          m.n_modes, t);
-  lv_modes_free(&m);
+  lv_modal_modes_free(&m);
   /* baseline: the same problem as a dense generalised eigenproblem (dsygvd, all modes) */
   lapack_int n = (lapack_int)ndof, info = 0, itype = 1, lwork = -1, liwork = -1, iwq;
   double *K = calloc(ndof * ndof, sizeof *K), *M = calloc(ndof * ndof, sizeof *M);

@@ -62,7 +62,7 @@ void bench_modal_2to1(void) {
     size_t c = 0;
     lv_position_from_car_rope(&in, 0.05 + 10.9 * p / 49.0, &pos, &e);
     lv_network_build(&in, &pos, &net, &e);
-    lv_dpm_count_below(&net, 2 * M_PI * ftop, &c, &e);
+    lv_modal_dpm_count_below(&net, 2 * M_PI * ftop, &c, &e);
     exact += c - 1; /* minus the rigid-body mode */
   }
   printf("  baseline (sign-change scan, 0.05 Hz grid to %.0f Hz): %.3f s, %.0fx slower;\n"
@@ -84,7 +84,7 @@ void bench_modal_2to1(void) {
       }
     printf("  FE sweep, 40 elements per span (165 DOFs), same positions: %.3f s, %.0fx slower,\n"
            "  largest relative deviation from the DPM %.1e\n", tf, tf / t, dev);
-    lv_sweep_free(&f);
+    lv_modal_sweep_free(&f);
   }
-  lv_sweep_free(&s);
+  lv_modal_sweep_free(&s);
 }

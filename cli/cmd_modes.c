@@ -129,6 +129,6 @@ int cmd_modes(int argc, char **argv) {
   if (st != LV_OK) return cli_report("modes", st, &err);
   rc = json ? print_json(&inst, &pos, &net, &m) : (print_text(&inst, &pos, &net, &m), CLI_OK);
   if (rc == CLI_OK && plot) rc = modal_cli_shape_plot("modes", &inst, &net, &pos, &a, cmp_model, plot);
-  lv_modes_free(&m);
+  lv_modal_modes_free(&m);
   return rc;
 }

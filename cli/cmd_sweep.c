@@ -144,8 +144,8 @@ int cmd_sweep(int argc, char **argv) {
                o.elements);
     lbl[done] = labels[done];
   }
-  if (st == LV_OK && (csv || (!plot && !mat))) st = lv_sweep_write_csv(csv ? csv : "-", sw, models, n_models, &err);
-  if (st == LV_OK && mat) st = lv_sweep_write_mat(mat, sw, models, n_models, &err);
+  if (st == LV_OK && (csv || (!plot && !mat))) st = lv_modal_sweep_write_csv(csv ? csv : "-", sw, models, n_models, &err);
+  if (st == LV_OK && mat) st = lv_modal_sweep_write_mat(mat, sw, models, n_models, &err);
   rc = cli_report("sweep", st, &err);
   if (rc == CLI_OK && plot) {
     char title[400];
@@ -174,6 +174,6 @@ int cmd_sweep(int argc, char **argv) {
     rc = modal_cli_position("sweep", &inst, &pa, &pos, &net);
     if (rc == CLI_OK) rc = modal_cli_shape_plot("sweep", &inst, &net, &pos, &pa, cmp, shapes_plot);
   }
-  for (size_t i = 0; i < done && i < n_models; i++) lv_sweep_free(&sw[i]);
+  for (size_t i = 0; i < done && i < n_models; i++) lv_modal_sweep_free(&sw[i]);
   return rc;
 }

@@ -76,7 +76,7 @@ int modal_cli_shape_plot(const char *cmd, const lv_installation *inst, const lv_
   if (st != LV_OK) return cli_report(cmd, st, &err);
   st = lv_modal_solve(net, &od, &disc, &err);
   if (st != LV_OK) {
-    lv_modes_free(&exact);
+    lv_modal_modes_free(&exact);
     return cli_report(cmd, st, &err);
   }
   char title[400], label[64];
@@ -85,7 +85,7 @@ int modal_cli_shape_plot(const char *cmd, const lv_installation *inst, const lv_
   snprintf(label, sizeof label, "%s N=%d", cmp == LV_MODAL_FE ? "FE" : "LPM", od.elements);
   size_t first = exact.n_rigid < exact.n_modes ? exact.n_rigid : 0;
   st = lv_plot_mode_shapes(net, &exact, &disc, label, first, 4, title, path, &err);
-  lv_modes_free(&exact);
-  lv_modes_free(&disc);
+  lv_modal_modes_free(&exact);
+  lv_modal_modes_free(&disc);
   return cli_report(cmd, st, &err);
 }

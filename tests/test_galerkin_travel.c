@@ -249,7 +249,7 @@ static void test_veering_table(void **state) {
            md.frequency_hz[1], md.frequency_hz[2]);
     assert_close(f[0], md.frequency_hz[1], 1e-5, 0.0);
     assert_close(f[1], md.frequency_hz[2], 1e-5, 0.0);
-    lv_modes_free(&md);
+    lv_modal_modes_free(&md);
   }
   lv_galerkin_table_free(t);
 }
@@ -297,7 +297,7 @@ static void test_near_crossing_table(void **state) {
     printf("l_c %.2f: tracked mode 3 %.4f Hz = direct mode %zu (%.4f Hz)\n", lc[i], f[2], rank[i],
            md.frequency_hz[rank[i]]);
     assert_true(rank[i] > 0);
-    lv_modes_free(&md);
+    lv_modal_modes_free(&md);
   }
   assert_true(rank[1] > rank[0]);
   lv_galerkin_table_free(t);

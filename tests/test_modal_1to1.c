@@ -68,7 +68,7 @@ static void test_dpm_matches_thesis_characteristic(void **state) {
       double root = test_brent(thesis_char, &r, w * (1 - 1e-7), w * (1 + 1e-7));
       assert_close(w, root, 1e-12, 0.0);
     }
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
 }
 
@@ -78,7 +78,7 @@ static void test_lab_second_frequency(void **state) {
   lv_network net = lab_network(2.0);
   lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 3, false);
   assert_close(m.frequency_hz[1], 9.2499, 1e-5, 0.0);
-  lv_modes_free(&m);
+  lv_modal_modes_free(&m);
 }
 
 /* Count below a frequency equals the index of the roots around it. */
@@ -131,9 +131,9 @@ static void test_thesis_lpm_first_three(void **state) {
         }
         prev[i] = e;
       }
-      lv_modes_free(&l);
+      lv_modal_modes_free(&l);
     }
-    lv_modes_free(&d), lv_modes_free(&l1);
+    lv_modal_modes_free(&d), lv_modal_modes_free(&l1);
   }
 }
 
@@ -188,7 +188,7 @@ static void test_lpm_matches_thesis_matrices(void **state) {
     /* at the root the determinant is ~1e6 times smaller than 1e-6 away */
     assert_true(fabs(vals[0]) < 1e-5 * fabs(vals[1]));
   }
-  lv_modes_free(&l);
+  lv_modal_modes_free(&l);
 }
 
 /* Very heavy sheave: the sides decouple into rods fixed at the sheave with an
@@ -225,7 +225,7 @@ static void test_heavy_sheave_limit(void **state) {
    * sheave standing still. Coupling error is O(m_side / m_sheave) = 1e-10. */
   lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 1 + 6, false);
   for (size_t i = 0; i < 6; i++) assert_close(m.frequency_hz[1 + i], expected[i], 1e-8, 0.0);
-  lv_modes_free(&m);
+  lv_modal_modes_free(&m);
 }
 
 /* Very light rope: the three-mass spring system m_w - k_w - m_sh - k_c - m_c,
@@ -244,7 +244,7 @@ static void test_light_rope_limit(void **state) {
   /* rope mass / body mass ~ 1e-10: that is the size of the neglected effect */
   assert_close(m.frequency_hz[1], sqrt(l1) / (2 * M_PI), 1e-8, 0.0);
   assert_close(m.frequency_hz[2], sqrt(l2) / (2 * M_PI), 1e-8, 0.0);
-  lv_modes_free(&m);
+  lv_modal_modes_free(&m);
 }
 
 /* Equal end masses: mirrored positions have the same spectrum. */
@@ -256,7 +256,7 @@ static void test_mirror_symmetry(void **state) {
     b.coords[0].mass = b.coords[2].mass = 50.0;
     lv_modes ma = test_solve_modes(&a, LV_MODAL_DPM, 0, 10, false), mb = test_solve_modes(&b, LV_MODAL_DPM, 0, 10, false);
     for (size_t i = 1; i < 10; i++) assert_close(ma.frequency_hz[i], mb.frequency_hz[i], 1e-12, 0.0);
-    lv_modes_free(&ma), lv_modes_free(&mb);
+    lv_modal_modes_free(&ma), lv_modal_modes_free(&mb);
   }
 }
 
@@ -277,12 +277,12 @@ static void test_close_pair_found(void **state) {
   lv_error e;
   size_t c_lo, c_hi;
   double f_lo = d.frequency_hz[at - 1], f_hi = d.frequency_hz[at];
-  lv_dpm_count_below(&net, 2 * M_PI * (f_lo - 0.01 * min_gap), &c_lo, &e);
-  lv_dpm_count_below(&net, 2 * M_PI * (f_hi + 0.01 * min_gap), &c_hi, &e);
+  lv_modal_dpm_count_below(&net, 2 * M_PI * (f_lo - 0.01 * min_gap), &c_lo, &e);
+  lv_modal_dpm_count_below(&net, 2 * M_PI * (f_hi + 0.01 * min_gap), &c_hi, &e);
   assert_int_equal(c_hi - c_lo, 2);
   lv_modes f = test_solve_modes(&net, LV_MODAL_FE, 800, 12, false); /* O(h^2) error ~1e-5 here */
   for (size_t i = 1; i < d.n_modes; i++) assert_close(f.frequency_hz[i], d.frequency_hz[i], 2e-5, 0.0);
-  lv_modes_free(&d), lv_modes_free(&f);
+  lv_modal_modes_free(&d), lv_modal_modes_free(&f);
 }
 
 /* Mass orthogonality (thesis eq 4.34) by independent numerical quadrature of
@@ -297,7 +297,7 @@ static double quad_product(const lv_modes *m, const lv_network *net, size_t i, s
     double l = net->spans[s].length, h = l / n, acc = 0.0;
     for (size_t p = 0; p <= n; p++) {
       double x = p * h, w = (p == 0 || p == n) ? 1 : (p % 2 ? 4 : 2);
-      acc += w * lv_modes_dpm_displacement(m, net, i, s, x) * lv_modes_dpm_displacement(m, net, j, s, x);
+      acc += w * lv_modal_dpm_displacement(m, net, i, s, x) * lv_modal_dpm_displacement(m, net, j, s, x);
     }
     sum += net->spans[s].linear_density * acc * h / 3.0;
   }
@@ -324,7 +324,7 @@ static void test_orthogonality(void **state) {
       double u_car = m.spans[1].u[i * m.spans[1].n_points + m.spans[1].n_points - 1];
       assert_close(u_car, -m.coord_shape[i * 3 + 2], 1e-9, 1e-9);
     }
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
 }
 
@@ -362,7 +362,7 @@ static void test_sheave_at_node(void **state) {
   assert_close(quad_product(&m, &net, hit, hit), 1.0, 1e-8, 0.0);
   for (size_t j = 0; j < m.n_modes; j++)
     if (j != hit) assert_true(fabs(quad_product(&m, &net, hit, j)) < 1e-8);
-  lv_modes_free(&m);
+  lv_modal_modes_free(&m);
 }
 
 /* FE and LPM shapes approach the DPM shapes (same sign convention). */
@@ -376,7 +376,7 @@ static void test_discrete_shapes_match_dpm(void **state) {
     for (size_t s = 0; s < 2; s++)
       for (size_t j = 0; j < f.spans[s].n_points; j++) {
         double x = f.spans[s].x[j];
-        double ud = lv_modes_dpm_displacement(&d, &net, i, s, x);
+        double ud = lv_modal_dpm_displacement(&d, &net, i, s, x);
         double uf = f.spans[s].u[i * f.spans[s].n_points + j];
         scale = fmax(scale, fabs(ud));
         diff = fmax(diff, fabs(ud - uf));
@@ -384,7 +384,7 @@ static void test_discrete_shapes_match_dpm(void **state) {
     /* O(h^2) with h = l/200: well under 1e-3 of the amplitude */
     if (diff > 1e-3 * scale) fail_msg("mode %zu: shape difference %.3e of %.3e", i, diff, scale);
   }
-  lv_modes_free(&d), lv_modes_free(&f);
+  lv_modal_modes_free(&d), lv_modal_modes_free(&f);
 }
 
 /* All modes below a frequency limit: the same list as by count. */
@@ -408,7 +408,7 @@ static void test_fmax_mode(void **state) {
   lv_modes f;
   assert_int_equal(lv_modal_solve(&net, &o, &f, &e), LV_OK);
   assert_int_equal(f.n_modes, m.n_modes);
-  lv_modes_free(&m), lv_modes_free(&c), lv_modes_free(&f);
+  lv_modal_modes_free(&m), lv_modal_modes_free(&c), lv_modal_modes_free(&f);
 }
 
 static void test_bad_options(void **state) {
@@ -450,8 +450,8 @@ static void test_no_modal_mass_changes_nothing_else(void **state) {
     assert_true(b.modal_mass[m] == 0.0);
     if (a.frequency_hz[m] > 0.0) assert_true(a.modal_mass[m] > 0.0);
   }
-  lv_modes_free(&a);
-  lv_modes_free(&b);
+  lv_modal_modes_free(&a);
+  lv_modal_modes_free(&b);
 }
 
 int main(void) {

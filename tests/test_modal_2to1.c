@@ -141,7 +141,7 @@ static void test_rigid_body_mode(void **state) {
     assert_close(q[Y2], -y, 1e-10, 0.0);
     assert_close(g.r2 * q[PHI2], y, 1e-10, 0.0);
     assert_close(m.modal_mass[0], M / 4, 1e-10, 0.0);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
 }
 
@@ -257,7 +257,7 @@ static void test_dpm_roots_of_both_determinants(void **state) {
         if (!(lo * hi < 0.0)) fail_msg("l1 %g mode %zu: own det no sign change", l1s[k], i + 1);
         assert_true(fabs(own_det(&g, w)) < 1e-4 * fabs(lo));
       }
-      lv_modes_free(&m);
+      lv_modal_modes_free(&m);
       /* eq 7.46 is the determinant of eq 7.42 (algebra check, rounding only) */
       for (double gm = 0.05; gm < 4.0; gm += 0.173) {
         double ex, d = thesis_det(&g, gm, &ex, NULL);
@@ -293,7 +293,7 @@ static void test_dpm_complete_against_thesis_scan(void **state) {
       prev = v;
     }
     assert_int_equal(found, 14);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
 }
 
@@ -327,7 +327,7 @@ static void test_shapes_match_thesis(void **state) {
             default: X = g.l2 - x, u = -A4 * sin(gm * X); break;
             }
             th[sp][j] = u;
-            ours[sp][j] = lv_modes_dpm_displacement(&m, &net, i, (size_t)sp, x);
+            ours[sp][j] = lv_modal_dpm_displacement(&m, &net, i, (size_t)sp, x);
             num += th[sp][j] * ours[sp][j], den += th[sp][j] * th[sp][j];
           }
         assert_true(den > 0.0); /* not a degenerate position of eqs 7.51-7.56 */
@@ -340,7 +340,7 @@ static void test_shapes_match_thesis(void **state) {
         /* both exact: agreement to rounding of the SVD null vector */
         if (diff > 1e-8 * mx) fail_msg("l1 %g mode %zu: shape differs by %.2e of %.2e", l1s[k], i + 1, diff, mx);
       }
-      lv_modes_free(&m);
+      lv_modal_modes_free(&m);
     }
 }
 
@@ -400,9 +400,9 @@ static void test_lpm_converges_at_first_order(void **state) {
         }
         prev[i] = e;
       }
-      lv_modes_free(&l);
+      lv_modal_modes_free(&l);
     }
-    lv_modes_free(&d);
+    lv_modal_modes_free(&d);
   }
 }
 
@@ -418,11 +418,11 @@ static void test_mirror_symmetry(void **state) {
     lv_network a = net_at(&in, l1), b = net_at(&in, 11.0 - l1);
     lv_modes ma = test_solve_modes(&a, LV_MODAL_DPM, 0, 12, false), mb = test_solve_modes(&b, LV_MODAL_DPM, 0, 12, false);
     for (size_t i = 1; i < 12; i++) assert_close(ma.frequency_hz[i], mb.frequency_hz[i], 1e-12, 0.0);
-    lv_modes_free(&ma), lv_modes_free(&mb);
+    lv_modal_modes_free(&ma), lv_modal_modes_free(&mb);
     a.coords[Y2].mass = b.coords[Y2].mass = 120.0;
     ma = test_solve_modes(&a, LV_MODAL_DPM, 0, 3, false), mb = test_solve_modes(&b, LV_MODAL_DPM, 0, 3, false);
     assert_true(fabs(ma.frequency_hz[1] - mb.frequency_hz[1]) > 1e-4 * ma.frequency_hz[1]);
-    lv_modes_free(&ma), lv_modes_free(&mb);
+    lv_modal_modes_free(&ma), lv_modal_modes_free(&mb);
   }
 }
 
@@ -444,9 +444,9 @@ static void test_close_pairs_at_level(void **state) {
     pairs++;
     size_t c_lo, c_hi, c_mid;
     double mid = 0.5 * (d.frequency_hz[i] + d.frequency_hz[i - 1]);
-    lv_dpm_count_below(&net, 2 * M_PI * (d.frequency_hz[i - 1] - 0.01 * gap), &c_lo, &e);
-    lv_dpm_count_below(&net, 2 * M_PI * mid, &c_mid, &e);
-    lv_dpm_count_below(&net, 2 * M_PI * (d.frequency_hz[i] + 0.01 * gap), &c_hi, &e);
+    lv_modal_dpm_count_below(&net, 2 * M_PI * (d.frequency_hz[i - 1] - 0.01 * gap), &c_lo, &e);
+    lv_modal_dpm_count_below(&net, 2 * M_PI * mid, &c_mid, &e);
+    lv_modal_dpm_count_below(&net, 2 * M_PI * (d.frequency_hz[i] + 0.01 * gap), &c_hi, &e);
     assert_int_equal(c_hi - c_lo, 2);
     assert_int_equal(c_mid - c_lo, 1);
     double fgap = f.frequency_hz[i] - f.frequency_hz[i - 1];
@@ -457,7 +457,7 @@ static void test_close_pairs_at_level(void **state) {
   /* linear elements, consistent mass: relative error (k h)^2 / 24 with the
    * wavenumber k = w sqrt(mu/EA); 1.1e-5 for the 12th mode (552 Hz, h = 15 mm) */
   for (size_t i = 1; i < d.n_modes; i++) assert_close(f.frequency_hz[i], d.frequency_hz[i], 2e-5, 0.0);
-  lv_modes_free(&d), lv_modes_free(&f);
+  lv_modal_modes_free(&d), lv_modal_modes_free(&f);
 }
 
 /* ---- limits ---------------------------------------------------------------- */
@@ -475,7 +475,7 @@ static void test_stiffness_scaling(void **state) {
   lv_modes ma = test_solve_modes(&a, LV_MODAL_DPM, 0, 12, false), mb = test_solve_modes(&b, LV_MODAL_DPM, 0, 12, false);
   assert_int_equal(mb.n_rigid, 1);
   for (size_t i = 1; i < 12; i++) assert_close(mb.frequency_hz[i], 10.0 * ma.frequency_hz[i], 1e-12, 0.0);
-  lv_modes_free(&ma), lv_modes_free(&mb);
+  lv_modal_modes_free(&ma), lv_modal_modes_free(&mb);
 }
 
 /* Very light rope (mu = 1e-9 kg/m): the five bodies on massless springs
@@ -511,7 +511,7 @@ static void test_light_rope_limit(void **state) {
     assert_int_equal(m.n_rigid, 1);
     assert_true(fabs(W[0]) < 1e-9 * W[4]); /* the rigid mode of the spring model */
     for (int i = 1; i < 5; i++) assert_close(m.frequency_hz[i], sqrt(W[i]) / (2 * M_PI), 1e-7, 0.0);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
 }
 
@@ -572,7 +572,7 @@ static void test_heavy_sheave_limit(void **state) {
     assert_true(n >= 10);
     assert_int_equal(m.n_rigid, 1);
     for (size_t i = 0; i < 10; i++) assert_close(m.frequency_hz[1 + i], ex[i], 1e-8, 0.0);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
 }
 
@@ -590,7 +590,7 @@ static double quad_product(const lv_modes *m, const lv_network *net, size_t i, s
     double l = net->spans[s].length, h = l / n, acc = 0.0;
     for (size_t p = 0; p <= n; p++) {
       double x = p * h, w = (p == 0 || p == n) ? 1 : (p % 2 ? 4 : 2);
-      acc += w * lv_modes_dpm_displacement(m, net, i, s, x) * lv_modes_dpm_displacement(m, net, j, s, x);
+      acc += w * lv_modal_dpm_displacement(m, net, i, s, x) * lv_modal_dpm_displacement(m, net, j, s, x);
     }
     sum += net->spans[s].linear_density * acc * h / 3.0;
   }
@@ -626,7 +626,7 @@ static void test_orthogonality(void **state) {
         assert_close(sh->u[i * n0 + n0 - 1], ends[s][1], 1e-9, 1.0);
       }
     }
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
 }
 
@@ -640,7 +640,7 @@ static void test_discrete_shapes_match_dpm(void **state) {
     double scale = 0.0, diff = 0.0;
     for (size_t s = 0; s < 4; s++)
       for (size_t j = 0; j < f.spans[s].n_points; j++) {
-        double ud = lv_modes_dpm_displacement(&d, &net, i, s, f.spans[s].x[j]);
+        double ud = lv_modal_dpm_displacement(&d, &net, i, s, f.spans[s].x[j]);
         double uf = f.spans[s].u[i * f.spans[s].n_points + j];
         scale = fmax(scale, fabs(ud));
         diff = fmax(diff, fabs(ud - uf));
@@ -648,7 +648,7 @@ static void test_discrete_shapes_match_dpm(void **state) {
     /* O(h^2) with h = L/200: well under 1e-3 of the amplitude */
     if (diff > 1e-3 * scale) fail_msg("mode %zu: shape difference %.3e of %.3e", i + 1, diff, scale);
   }
-  lv_modes_free(&d), lv_modes_free(&f);
+  lv_modal_modes_free(&d), lv_modal_modes_free(&f);
 }
 
 /* The realistic MRL example: every model runs over the whole travel; the
@@ -676,8 +676,8 @@ static void test_mrl_example(void **state) {
   }
   lv_modes f = test_solve_modes(&net, LV_MODAL_FE, 200, 6, false);
   for (size_t i = 1; i < 6; i++) assert_close(f.frequency_hz[i], m.frequency_hz[i], 1e-4, 0.0);
-  lv_modes_free(&m), lv_modes_free(&f);
-  lv_sweep_free(&s);
+  lv_modal_modes_free(&m), lv_modal_modes_free(&f);
+  lv_modal_sweep_free(&s);
 }
 
 /* ---- 1:1 through the network: unchanged ------------------------------------ */
@@ -712,15 +712,15 @@ static void test_1to1_regression(void **state) {
     assert_int_equal(net.n_spans, 2);
     lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, 8, false);
     for (int i = 0; i < 8; i++) assert_close(m.frequency_hz[i], dpm[k][i], 1e-11, 1e-300);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
     if (k) continue;
     m = test_solve_modes(&net, LV_MODAL_FE, 20, 8, false);
     for (int i = 0; i < 8; i++) assert_close(m.frequency_hz[i], fe20[i], 1e-11, 1e-300);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
     m = test_solve_modes(&net, LV_MODAL_LPM, 1, 5, false);
     assert_int_equal(m.n_modes, 5);
     for (int i = 0; i < 5; i++) assert_close(m.frequency_hz[i], lpm1[i], 1e-11, 1e-300);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
 }
 

@@ -265,7 +265,7 @@ static void test_rigid_body_mode(void **state) {
                          q[lv_network_find_coord(&net, "tension pulley rotation")],
                      y, 1e-10, 0.0);
       }
-      lv_modes_free(&m);
+      lv_modal_modes_free(&m);
     }
   }
 }
@@ -296,8 +296,8 @@ static void richardson_fourth_order(const lv_network *net, size_t count, int n, 
       fail_msg("mode %zu: Richardson rest falls %.2f-fold from n = %d to %d", i + 1, e1 / e2, n,
                2 * n);
   }
-  for (int k = 0; k < 3; k++) lv_modes_free(&f[k]);
-  lv_modes_free(&d);
+  for (int k = 0; k < 3; k++) lv_modal_modes_free(&f[k]);
+  lv_modal_modes_free(&d);
 }
 
 static void test_dpm_against_richardson(void **state) {
@@ -351,7 +351,7 @@ static void assert_same_spectrum(const lv_network *a, const lv_network *b, size_
     if (!test_close(ma.frequency_hz[i], mb.frequency_hz[i], rel, 0.0))
       fail_msg("mode %zu: %.15g Hz against %.15g Hz", i + 1, ma.frequency_hz[i],
                mb.frequency_hz[i]);
-  lv_modes_free(&ma), lv_modes_free(&mb);
+  lv_modal_modes_free(&ma), lv_modal_modes_free(&mb);
 }
 
 /* A diverting pulley without inertia transmits the rope force unchanged
@@ -424,7 +424,7 @@ static void test_fixed_massless_tension_pulley(void **state) {
         if (!test_close(ma.frequency_hz[i + 1], mb.frequency_hz[i], 1e-9, 0.0))
           fail_msg("variant %d mode %zu: %.15g against %.15g", ks[v], i + 1, ma.frequency_hz[i + 1],
                    mb.frequency_hz[i]);
-      lv_modes_free(&ma), lv_modes_free(&mb);
+      lv_modal_modes_free(&ma), lv_modal_modes_free(&mb);
     }
   }
 }
@@ -469,11 +469,11 @@ static void test_tension_pulley_closed_form(void **state) {
         if (best > 1e-8 * fx) fail_msg("variant %d: %.12g Hz not found (nearest off by %.3g)", ks[v], fx, best);
         size_t below, above;
         lv_error e;
-        assert_int_equal(lv_dpm_count_below(&net, 2 * M_PI * fx * (1 - 1e-6), &below, &e), LV_OK);
-        assert_int_equal(lv_dpm_count_below(&net, 2 * M_PI * fx * (1 + 1e-6), &above, &e), LV_OK);
+        assert_int_equal(lv_modal_dpm_count_below(&net, 2 * M_PI * fx * (1 - 1e-6), &below, &e), LV_OK);
+        assert_int_equal(lv_modal_dpm_count_below(&net, 2 * M_PI * fx * (1 + 1e-6), &above, &e), LV_OK);
         assert_int_equal(above, below + 1);
       }
-      lv_modes_free(&md);
+      lv_modal_modes_free(&md);
     }
   }
 }

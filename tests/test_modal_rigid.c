@@ -26,7 +26,7 @@ static const char *TALL_2TO1 = "roping: \"2:1\"\n"
 static size_t count_below(const lv_network *net, double omega) {
   size_t c = 0;
   lv_error e;
-  assert_int_equal(lv_dpm_count_below(net, omega, &c, &e), LV_OK);
+  assert_int_equal(lv_modal_dpm_count_below(net, omega, &c, &e), LV_OK);
   return c;
 }
 
@@ -58,9 +58,9 @@ static void check_positions(const lv_installation *in, const double *rope, size_
     assert_int_equal(fe.n_rigid, 1);
     assert_true(fe.frequency_hz[1] >= a.frequency_hz[1] * (1.0 - 1e-12));
     assert_true(fe.frequency_hz[1] <= a.frequency_hz[1] * 1.01);
-    lv_modes_free(&fe);
-    lv_modes_free(&a);
-    lv_modes_free(&b);
+    lv_modal_modes_free(&fe);
+    lv_modal_modes_free(&a);
+    lv_modal_modes_free(&b);
   }
 }
 
@@ -136,8 +136,8 @@ static void test_no_rigid_mode(void **state) {
   lv_modes fe = test_solve_modes(&net, LV_MODAL_FE, 40, 2, false);
   assert_int_equal(fe.n_rigid, 0);
   assert_true(fe.frequency_hz[0] > 0.0);
-  lv_modes_free(&fe);
-  lv_modes_free(&m);
+  lv_modal_modes_free(&fe);
+  lv_modal_modes_free(&m);
 }
 
 /* Two rigid-body modes: two equal free rods of length l with end masses m,
@@ -172,8 +172,8 @@ static void test_two_rigid_modes(void **state) {
   lv_modes fe = test_solve_modes(&net, LV_MODAL_LPM, 4, 4, false);
   assert_int_equal(fe.n_rigid, 2);
   assert_true(fe.frequency_hz[1] == 0.0 && fe.frequency_hz[2] > 0.0);
-  lv_modes_free(&fe);
-  lv_modes_free(&m);
+  lv_modal_modes_free(&fe);
+  lv_modal_modes_free(&m);
 }
 
 int main(void) {

@@ -27,7 +27,7 @@ static void test_frequencies_along_travel(void **state) {
     lv_modal_solve(&net, &o, &m, &e);
     assert_close(f.natural_hz[i * 2 + 0], m.frequency_hz[1], 1e-14, 0.0);
     assert_close(f.natural_hz[i * 2 + 1], m.frequency_hz[2], 1e-14, 0.0);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
   /* excitation: shaft f_m = |v| / (2 pi r), electrical p f_m (model-notes section 4:
    * 0.98 Hz and 5.9 Hz at 0.4 m/s on the rig) */
@@ -98,7 +98,7 @@ static void test_resonance_map_lab(void **state) {
     lv_modal_solve(&net, &o, &m, &e);
     assert_close(r->natural_hz, m.frequency_hz[r->mode - 1], 2e-3, 0.0);
     assert_close(r->excitation_hz, lv_drive_ripple_frequency(&par, r->order_index, r->car_speed), 1e-12, 0.0);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
   assert_true(found);
   lv_resonance_map_free(&map);
@@ -161,8 +161,8 @@ static void check_map_against_modes(const char *file) {
       assert_true(fe.frequency_hz[j] >= m.frequency_hz[j] * (1.0 - 1e-12));
       assert_true(fe.frequency_hz[j] <= m.frequency_hz[j] * 1.01);
     }
-    lv_modes_free(&fe);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&fe);
+    lv_modal_modes_free(&m);
   }
   /* Every listed frequency is a natural frequency of its mode at its position:
    * exactly at a sample for a near approach, to the interpolation error
@@ -175,7 +175,7 @@ static void check_map_against_modes(const char *file) {
     assert_int_equal(lv_network_build(&in, &p, &net, &e), LV_OK);
     lv_modes m = test_solve_modes(&net, LV_MODAL_DPM, 0, res->mode, false);
     assert_close(res->natural_hz, m.frequency_hz[res->mode - 1], res->crossing ? 2e-3 : 1e-12, 0.0);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
   lv_resonance_map_free(&map);
 }

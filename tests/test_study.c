@@ -251,7 +251,7 @@ static void test_closest_approach(void **state) {
     assert_int_equal(lv_network_build(&in, &p, &net, &e), LV_OK);
     assert_int_equal(lv_modal_solve(&net, &o, &m, &e), LV_OK);
     for (size_t k = 0; k < nm; k++) fn[i * nm + k] = m.frequency_hz[k + 1];
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
   size_t crossings = 0;
   for (size_t k = 0; k < in.n_ripple; k++)

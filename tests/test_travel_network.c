@@ -252,7 +252,7 @@ static void test_linear_is_fe(void **state) {
       lv_modes fe = test_solve_modes(&net, LV_MODAL_FE, masses + 1, count, false);
       assert_true(fabs(fr[0]) < 1e-3); /* the free rigid-body mode */
       for (size_t k = 1; k < count; k++) assert_close(fr[k], fe.frequency_hz[k], 1e-6, 0.0);
-      lv_modes_free(&fe);
+      lv_modal_modes_free(&fe);
       free(fr);
       nm_free(&m);
     }
@@ -294,7 +294,7 @@ static void test_linear_converges_to_dpm(void **state) {
       free(fr);
       nm_free(&m);
     }
-    lv_modes_free(&dpm);
+    lv_modal_modes_free(&dpm);
   }
 }
 

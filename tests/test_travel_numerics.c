@@ -28,7 +28,7 @@ static void fe_frequencies(const lv_installation *in, lv_modal_model model, int 
     fail_msg("modal: %s", e.message);
   assert_true(modes.n_modes >= count);
   for (size_t i = 0; i < count; i++) f[i] = modes.frequency_hz[i];
-  lv_modes_free(&modes);
+  lv_modal_modes_free(&modes);
 }
 
 /* Without gravity the static state is unstretched and the linearisation of

@@ -61,11 +61,6 @@ void lv_galerkin_table_get_info(const lv_galerkin_table *table, lv_galerkin_tabl
 lv_status lv_galerkin_table_frequencies(const lv_galerkin_table *table, double rho,
                                         double *interp_hz, double *direct_hz, lv_error *err);
 
-/* Static equilibrium at rho = 0: holding torque (N m) and modal amplitudes
- * (modes values, may be NULL). */
-lv_status lv_galerkin_static(const lv_installation *inst, int modes, double *torque,
-                             double *amp, lv_error *err);
-
 /* Overlay figure PREFIX-compare.png (format by PREFIX's extension): car and
  * counterweight vibration (travel profile removed) of several results
  * (labels[i]) overlaid, thesis Figs 5.10-5.11, and beside them each result

@@ -75,17 +75,17 @@ typedef struct {
 /* Natural frequencies (and shapes) of a network. */
 lv_status lv_modal_solve(const lv_network *net, const lv_modal_options *opt, lv_modes *out,
                          lv_error *err);
-void lv_modes_free(lv_modes *modes);
+void lv_modal_modes_free(lv_modes *modes);
 
 /* DPM details, exposed for tests and for callers that need them. */
 
 /* Number of natural frequencies strictly below omega (rad/s), rigid-body modes
  * included (Wittrick-Williams: J = J0 + s{K(omega)}). */
-lv_status lv_dpm_count_below(const lv_network *net, double omega, size_t *count, lv_error *err);
+lv_status lv_modal_dpm_count_below(const lv_network *net, double omega, size_t *count, lv_error *err);
 
 /* Pole-free characteristic function det(K(omega)) * prod_spans sin(gamma l),
  * whose zeros are the natural frequencies (scaled to be O(1)). */
-double lv_dpm_characteristic(const lv_network *net, double omega);
+double lv_modal_dpm_characteristic(const lv_network *net, double omega);
 
 /* Modal assurance criterion of two shapes sampled at the same n points:
  * (a.b)^2 / ((a.a)(b.b)), 1 for proportional shapes, 0 for orthogonal ones (or a zero one). */
@@ -100,7 +100,7 @@ void lv_modal_mac_pair(const double *a, size_t na, const double *b, size_t nb, s
 double lv_modal_rim_radius(const lv_network *net, size_t coord);
 
 /* Axial displacement of mode `mode` on span `span` at x (m), DPM only. */
-double lv_modes_dpm_displacement(const lv_modes *modes, const lv_network *net, size_t mode,
+double lv_modal_dpm_displacement(const lv_modes *modes, const lv_network *net, size_t mode,
                                  size_t span, double x);
 
 
@@ -122,22 +122,22 @@ typedef struct {
 lv_status lv_modal_sweep(const lv_installation *inst, lv_sweep_axis by, double from, double to,
                          size_t n_points, const lv_modal_options *opt, lv_sweep *out,
                          lv_error *err);
-void lv_sweep_free(lv_sweep *sweep);
+void lv_modal_sweep_free(lv_sweep *sweep);
 
 /* Writes sweeps of several models as one CSV (atomically; "-" is stdout):
  * car_rope, counterweight_rope (m), then <model>_f<i> (Hz) for each model in
  * order and each mode i from 1. All sweeps must share the positions. */
-lv_status lv_sweep_write_csv(const char *path, const lv_sweep *sweeps, const lv_modal_model *models,
+lv_status lv_modal_sweep_write_csv(const char *path, const lv_sweep *sweeps, const lv_modal_model *models,
                              size_t n, lv_error *err);
 /* The columns of that CSV as a table (lv_table_free). */
-lv_status lv_sweep_table(const lv_sweep *sweeps, const lv_modal_model *models, size_t n,
+lv_status lv_modal_sweep_table(const lv_sweep *sweeps, const lv_modal_model *models, size_t n,
                          lv_table **out, lv_error *err);
 /* The same columns as MAT struct `sweep` with units (m, Hz) (docs/file-formats.md). */
-lv_status lv_sweep_write_mat(const char *path, const lv_sweep *sweeps, const lv_modal_model *models,
+lv_status lv_modal_sweep_write_mat(const char *path, const lv_sweep *sweeps, const lv_modal_model *models,
                              size_t n, lv_error *err);
 
 /* Position of the installation where the chosen rope length is `length`. */
-lv_status lv_position_by(const lv_installation *inst, lv_sweep_axis by, double length,
+lv_status lv_modal_position_by(const lv_installation *inst, lv_sweep_axis by, double length,
                          lv_position *pos, lv_error *err);
 
 #ifdef __cplusplus

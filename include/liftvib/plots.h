@@ -15,14 +15,10 @@ extern "C" {
 #endif
 
 /* Frequencies against position for several models overlaid (thesis Figs
- * 4.4-4.8): top panel all computed modes, bottom panel the rigid-body mode
- * and the lowest two non-zero ones. labels[i] names sweeps[i] in the legend. */
-lv_status lv_plot_sweep(const lv_sweep *const sweeps[], const char *const labels[], size_t n,
-                        lv_sweep_axis by, const char *title, const char *path, lv_error *err);
-
-/* The same with the bottom panel showing the rigid-body mode and the lowest
- * n_low non-zero modes (lv_plot_sweep: 2, the 1:1 figure; 2:1 roping: 5, thesis
- * Fig 7.5) and the x axis labelled x_label (NULL: by the rope of `by`). */
+ * 4.4-4.8): top panel all computed modes, bottom panel the rigid-body mode and
+ * the lowest n_low non-zero ones (2 for the 1:1 figure; 2:1 roping: 5, thesis
+ * Fig 7.5), the x axis labelled x_label (NULL: by the rope of `by`).
+ * labels[i] names sweeps[i] in the legend. */
 lv_status lv_plot_sweep_lowest(const lv_sweep *const sweeps[], const char *const labels[],
                                size_t n, lv_sweep_axis by, size_t n_low, const char *x_label,
                                const char *title, const char *path, lv_error *err);

@@ -94,7 +94,7 @@ lv_status lv_api_modes(const lv_installation *inst, double car_rope, double coun
     lv_api_modes_json(&a.j, inst, &pos, &net, &m);
     st = api_json_end(&a, r, err);
   }
-  lv_modes_free(&m);
+  lv_modal_modes_free(&m);
   return api_result_return(r, st, out);
 }
 
@@ -171,7 +171,7 @@ lv_status lv_api_sweep(const lv_installation *inst, const char *by, double from,
     if (st != LV_OK) break;
   }
   lv_table *t = NULL;
-  if (st == LV_OK) st = lv_sweep_table(sw, mm, nm, &t, err);
-  for (size_t i = 0; i < done && i < nm; i++) lv_sweep_free(&sw[i]);
+  if (st == LV_OK) st = lv_modal_sweep_table(sw, mm, nm, &t, err);
+  for (size_t i = 0; i < done && i < nm; i++) lv_modal_sweep_free(&sw[i]);
   return st == LV_OK ? api_result_adopt(t, out, err) : st;
 }

@@ -147,25 +147,3 @@ const trv_model_ops gk_dpm_ops = {
                        amplitudes (m sqrt(kg)) are of the size of the static stretch */
     .max_frequency = dpm_max_frequency,
 };
-
-lv_status lv_galerkin_static(const lv_installation *inst, int modes, double *torque,
-                             double *amp, lv_error *err) {
-  if (!inst->has_travel)
-    return lv_error_at(err, LV_ERR_INPUT, "", 0, "travel", "needs a travel block");
-  double lo, hi;
-  table_range(inst, &lo, &hi);
-  lv_galerkin_table *tab = NULL;
-  lv_status st = lv_galerkin_table_build(inst, modes, inst->travel.from_car_rope, lo, hi, 1e-6,
-                                         &tab, err);
-  if (st != LV_OK) return st;
-  gk_mech mc;
-  st = gk_mech_init(&mc, inst, tab, inst->travel.from_car_rope, true, err);
-  double q[LV_GALERKIN_MAX_MODES + 1];
-  if (st == LV_OK && gk_mech_static(&mc, 0.0, q, torque) != 0)
-    st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: no static equilibrium");
-  if (st == LV_OK && amp)
-    for (int k = 1; k <= modes; k++) amp[k - 1] = q[k];
-  gk_mech_free(&mc);
-  lv_galerkin_table_free(tab);
-  return st;
-}

@@ -131,7 +131,7 @@ static lv_status candidates_n(builder *b, double rho, shape *out, lv_error *err)
   b->solves++;
   if (st != LV_OK) return st;
   if (md->n_modes < b->ncand + 1 || md->n_rigid != 1) {
-    lv_modes_free(md);
+    lv_modal_modes_free(md);
     return lv_error_set(err, LV_ERR_NUMERIC, "galerkin: %zu modes (%zu rigid) at rho = %g m",
                         md->n_modes, md->n_rigid, rho);
   }
@@ -162,7 +162,7 @@ static lv_status candidates_n(builder *b, double rho, shape *out, lv_error *err)
     s->psi1[0] = ac * cos(g * lc) + bc * sin(g * lc) - ac;
     s->psi1[1] = uw_top - aw;
   }
-  lv_modes_free(md);
+  lv_modal_modes_free(md);
   return LV_OK;
 }
 

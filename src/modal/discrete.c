@@ -252,7 +252,7 @@ lv_status lv_discrete_solve(const lv_network *net, const lv_modal_options *opt, 
      * discretisation: count them exactly and report them as 0 Hz. */
     lv_dynstiff ds;
     if (lv_dynstiff_init(&ds, net) != 0) {
-      lv_modes_free(out);
+      lv_modal_modes_free(out);
       st = lv_error_set(err, LV_ERR_NUMERIC, "SVD of the network's strain matrix failed");
       goto done;
     }

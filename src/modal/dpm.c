@@ -98,7 +98,7 @@ static int isolate(const lv_dynstiff *ds, double lo, size_t c_lo, double hi, siz
   return isolate(ds, mid, c_mid, hi, c_hi, roots, solver);
 }
 
-lv_status lv_dpm_count_below(const lv_network *net, double omega, size_t *count, lv_error *err) {
+lv_status lv_modal_dpm_count_below(const lv_network *net, double omega, size_t *count, lv_error *err) {
   lv_status st = lv_network_check(net, err);
   if (st != LV_OK) return st;
   if (!(omega >= 0.0) || !isfinite(omega))
@@ -113,7 +113,7 @@ lv_status lv_dpm_count_below(const lv_network *net, double omega, size_t *count,
   return LV_OK;
 }
 
-double lv_dpm_characteristic(const lv_network *net, double omega) {
+double lv_modal_dpm_characteristic(const lv_network *net, double omega) {
   lv_dynstiff ds;
   if (lv_dynstiff_init(&ds, net) != 0) return NAN;
   return char_fn(omega, &ds);
@@ -360,7 +360,7 @@ lv_status lv_dpm_solve(const lv_network *net, const lv_modal_options *opt, lv_mo
     if (w == 0.0) mult = (int)n_rigid, i += n_rigid - 1; /* all rigid modes at once */
     if (mult > LV_NETWORK_MAX_COORDS) mult = LV_NETWORK_MAX_COORDS;
     if (boundary_null_space(net, w, mult, q, coef) != 0) {
-      lv_modes_free(out);
+      lv_modal_modes_free(out);
       free(roots.omega), free(roots.mult);
       return lv_error_set(err, LV_ERR_NUMERIC, "SVD of the boundary matrix failed at %g Hz",
                           w / (2.0 * M_PI));
@@ -396,7 +396,7 @@ lv_status lv_dpm_solve(const lv_network *net, const lv_modal_options *opt, lv_mo
   return LV_OK;
 }
 
-double lv_modes_dpm_displacement(const lv_modes *modes, const lv_network *net, size_t mode,
+double lv_modal_dpm_displacement(const lv_modes *modes, const lv_network *net, size_t mode,
                                  size_t span, double x) {
   if (!modes->dpm_coef || mode >= modes->n_modes || span >= net->n_spans) return NAN;
   const lv_network_span *sp = &net->spans[span];

@@ -35,7 +35,7 @@ lv_modal_options lv_modal_options_default(void) {
   return o;
 }
 
-void lv_modes_free(lv_modes *m) {
+void lv_modal_modes_free(lv_modes *m) {
   if (!m) return;
   free(m->frequency_hz);
   free(m->coord_shape);
@@ -77,7 +77,7 @@ lv_status lv_modes_alloc(lv_modes *m, const lv_network *net, size_t n_modes, boo
     }
   }
   if (!ok) {
-    lv_modes_free(m);
+    lv_modal_modes_free(m);
     return lv_error_set(err, LV_ERR_NOMEM, "out of memory for %zu mode shapes", n_modes);
   }
   return LV_OK;

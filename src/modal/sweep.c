@@ -5,13 +5,13 @@
 
 #include "liftvib/modal.h"
 
-lv_status lv_position_by(const lv_installation *inst, lv_sweep_axis by, double length,
+lv_status lv_modal_position_by(const lv_installation *inst, lv_sweep_axis by, double length,
                          lv_position *pos, lv_error *err) {
   return by == LV_SWEEP_BY_CAR_ROPE ? lv_position_from_car_rope(inst, length, pos, err)
                                     : lv_position_from_counterweight_rope(inst, length, pos, err);
 }
 
-void lv_sweep_free(lv_sweep *s) {
+void lv_modal_sweep_free(lv_sweep *s) {
   if (!s) return;
   free(s->car_rope);
   free(s->counterweight_rope);
@@ -31,8 +31,8 @@ lv_status lv_modal_sweep(const lv_installation *inst, lv_sweep_axis by, double f
   lv_modal_options o = *opt;
   o.shapes = false;
   lv_position pos;
-  lv_status st = lv_position_by(inst, by, from, &pos, err);
-  if (st == LV_OK) st = lv_position_by(inst, by, to, &pos, err);
+  lv_status st = lv_modal_position_by(inst, by, from, &pos, err);
+  if (st == LV_OK) st = lv_modal_position_by(inst, by, to, &pos, err);
   if (st != LV_OK) return st;
   out->n_points = n_points;
   out->n_modes = o.count;
@@ -40,25 +40,25 @@ lv_status lv_modal_sweep(const lv_installation *inst, lv_sweep_axis by, double f
   out->counterweight_rope = malloc(n_points * sizeof(double));
   out->frequency_hz = malloc(n_points * o.count * sizeof(double));
   if (!out->car_rope || !out->counterweight_rope || !out->frequency_hz) {
-    lv_sweep_free(out);
+    lv_modal_sweep_free(out);
     return lv_error_set(err, LV_ERR_NOMEM, "out of memory for a sweep of %zu points", n_points);
   }
   for (size_t p = 0; p < n_points; p++) {
     double L = from + (to - from) * (double)p / (double)(n_points - 1);
     lv_network net;
     lv_modes m;
-    st = lv_position_by(inst, by, L, &pos, err);
+    st = lv_modal_position_by(inst, by, L, &pos, err);
     if (st == LV_OK) st = lv_network_build(inst, &pos, &net, err);
     if (st == LV_OK) st = lv_modal_solve(&net, &o, &m, err);
     if (st != LV_OK) {
-      lv_sweep_free(out);
+      lv_modal_sweep_free(out);
       return st;
     }
     if (m.n_modes < out->n_modes) out->n_modes = m.n_modes; /* discrete model ran out of DOFs */
     out->car_rope[p] = pos.car_rope;
     out->counterweight_rope[p] = pos.counterweight_rope;
     for (size_t i = 0; i < out->n_modes; i++) out->frequency_hz[p * o.count + i] = m.frequency_hz[i];
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
     if (o.progress) o.progress(o.progress_ctx, (double)(p + 1) / (double)n_points);
   }
   /* Compact to the common number of modes. */

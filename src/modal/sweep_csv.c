@@ -8,7 +8,7 @@
 #include "liftvib/mat.h"
 #include "liftvib/modal.h"
 
-lv_status lv_sweep_table(const lv_sweep *sw, const lv_modal_model *models, size_t n,
+lv_status lv_modal_sweep_table(const lv_sweep *sw, const lv_modal_model *models, size_t n,
                          lv_table **out, lv_error *err) {
   *out = NULL;
   if (n == 0) return lv_error_set(err, LV_ERR_INPUT, "no sweep to write");
@@ -52,7 +52,7 @@ lv_status lv_sweep_table(const lv_sweep *sw, const lv_modal_model *models, size_
 static lv_status write_columns(const char *path, int mat, const lv_sweep *sw,
                                const lv_modal_model *models, size_t n, lv_error *err) {
   lv_table *t;
-  lv_status st = lv_sweep_table(sw, models, n, &t, err);
+  lv_status st = lv_modal_sweep_table(sw, models, n, &t, err);
   if (st != LV_OK) return st;
   const char *const *names = (const char *const *)t->names;
   const double *const *cols = (const double *const *)t->cols;
@@ -73,12 +73,12 @@ static lv_status write_columns(const char *path, int mat, const lv_sweep *sw,
   return st;
 }
 
-lv_status lv_sweep_write_csv(const char *path, const lv_sweep *sw, const lv_modal_model *models,
+lv_status lv_modal_sweep_write_csv(const char *path, const lv_sweep *sw, const lv_modal_model *models,
                              size_t n, lv_error *err) {
   return write_columns(path, 0, sw, models, n, err);
 }
 
-lv_status lv_sweep_write_mat(const char *path, const lv_sweep *sw, const lv_modal_model *models,
+lv_status lv_modal_sweep_write_mat(const char *path, const lv_sweep *sw, const lv_modal_model *models,
                              size_t n, lv_error *err) {
   return write_columns(path, 1, sw, models, n, err);
 }

@@ -35,11 +35,6 @@ static void plot_sweep_panel(lv_panel *p, const lv_sweep *const sweeps[],
   free(y);
 }
 
-lv_status lv_plot_sweep(const lv_sweep *const sweeps[], const char *const labels[], size_t n,
-                        lv_sweep_axis by, const char *title, const char *path, lv_error *err) {
-  return lv_plot_sweep_lowest(sweeps, labels, n, by, 2, NULL, title, path, err);
-}
-
 lv_status lv_plot_sweep_lowest(const lv_sweep *const sweeps[], const char *const labels[],
                                size_t n, lv_sweep_axis by, size_t n_low, const char *x_label,
                                const char *title, const char *path, lv_error *err) {
@@ -143,7 +138,7 @@ static lv_status pair_shapes(const lv_network *net, const lv_modes *exact,
   for (size_t i = 0; i < count; i++)
     for (size_t sp = 0, k = 0; sp < discrete->n_spans; sp++)
       for (size_t j = 0; j < discrete->spans[sp].n_points; j++, k++) {
-        double v = lv_modes_dpm_displacement(exact, net, first + i, sp, discrete->spans[sp].x[j]);
+        double v = lv_modal_dpm_displacement(exact, net, first + i, sp, discrete->spans[sp].x[j]);
         finite = finite && isfinite(v);
         a[i * len + k] = v;
       }
@@ -233,7 +228,7 @@ lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
       double dot = 0.0;
       for (size_t sp = 0, k = 0; sp < discrete->n_spans; sp++)
         for (size_t j = 0; j < discrete->spans[sp].n_points; j++, k++) {
-          double ue = lv_modes_dpm_displacement(exact, net, mode, sp, discrete->spans[sp].x[j]);
+          double ue = lv_modal_dpm_displacement(exact, net, mode, sp, discrete->spans[sp].x[j]);
           if (isfinite(ue)) dot += ue * u2[k];
         }
       if (dot < 0.0)

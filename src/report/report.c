@@ -129,9 +129,9 @@ static lv_status step_sweep(report *r, lv_error *err) {
   size_t n_low = r->inst->roping == LV_ROPING_2TO1 ? 5 : 2;
   lv_status st = lv_plot_sweep_lowest(sw, labels, 2, LV_SWEEP_BY_CAR_ROPE, n_low, NULL, title,
                                       lv_report_path(r, "sweep.png"), err);
-  if (st == LV_OK) st = lv_sweep_write_csv(lv_report_path(r, "sweep.csv"), r->sweep, models, 2, err);
+  if (st == LV_OK) st = lv_modal_sweep_write_csv(lv_report_path(r, "sweep.csv"), r->sweep, models, 2, err);
   if (st == LV_OK && r->opt->mat) /* the same columns as struct `sweep` (as sweep --mat) */
-    st = lv_sweep_write_mat(lv_report_path(r, "sweep.mat"), r->sweep, models, 2, err);
+    st = lv_modal_sweep_write_mat(lv_report_path(r, "sweep.mat"), r->sweep, models, 2, err);
   return st;
 }
 
@@ -397,11 +397,11 @@ static lv_status write_index(report *r, lv_error *err) {
 }
 
 static void free_report(report *r) {
-  lv_sweep_free(&r->sweep[0]);
-  lv_sweep_free(&r->sweep[1]);
+  lv_modal_sweep_free(&r->sweep[0]);
+  lv_modal_sweep_free(&r->sweep[1]);
   for (int k = 0; k < 3; k++) {
-    lv_modes_free(&r->pos[k].dpm);
-    lv_modes_free(&r->pos[k].lpm);
+    lv_modal_modes_free(&r->pos[k].dpm);
+    lv_modal_modes_free(&r->pos[k].lpm);
   }
   lv_resonance_map_free(&r->map);
   lv_report_cases_free(r);

@@ -52,7 +52,7 @@ lv_status lv_travel_frequencies_compute(const lv_installation *inst, const doubl
     if (st != LV_OK) return st;
     size_t elastic = m.n_modes - m.n_rigid;
     if (elastic > n_modes) n_modes = elastic;
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
   lv_drive_params par;
   size_t n_orders = 0;
@@ -92,7 +92,7 @@ lv_status lv_travel_frequencies_compute(const lv_installation *inst, const doubl
       size_t idx = m.n_rigid + j;
       out->natural_hz[i * n_modes + j] = idx < m.n_modes ? m.frequency_hz[idx] : (double)NAN;
     }
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
     for (size_t k = 0; k < n_orders; k++)
       out->excitation_hz[i * n_orders + k] = lv_drive_ripple_frequency(&par, k, car_speed[i]);
   }

@@ -229,12 +229,12 @@ static lv_status run_modes(const lv_study *s, const lv_installation *inst, case_
     if (st == LV_OK) st = lv_modal_solve(&net, &o, &m, err);
     if (st != LV_OK) return st;
     if (m.n_modes < nc) {
-      lv_modes_free(&m);
+      lv_modal_modes_free(&m);
       return lv_error_set(err, LV_ERR_NUMERIC, "modes at car rope %s m: %zu of %zu modes found",
                           s->modes.label[p], m.n_modes, nc);
     }
     memcpy(r->freq + p * nc, m.frequency_hz, nc * sizeof *r->freq);
-    lv_modes_free(&m);
+    lv_modal_modes_free(&m);
   }
   return LV_OK;
 }

@@ -30,7 +30,7 @@ int main(void) {
       lv_modal_solve(&net, &o, &m, NULL))
     return 1;
   printf("%.4f\n", m.frequency_hz[1]);
-  lv_modes_free(&m);
+  lv_modal_modes_free(&m);
   return 0;
 }
 C

@@ -50,7 +50,7 @@ void test_richardson_agrees_with_dpm(const lv_network *net, size_t count, double
     double rich = (4.0 * f2.frequency_hz[i] - f1.frequency_hz[i]) / 3.0;
     assert_close(rich, d.frequency_hz[i], rel_tol, 0.0);
   }
-  lv_modes_free(&d), lv_modes_free(&f1), lv_modes_free(&f2);
+  lv_modal_modes_free(&d), lv_modal_modes_free(&f1), lv_modal_modes_free(&f2);
 }
 
 void test_fe_second_order(const lv_network *net, size_t count, int n_lo, int n_hi,
@@ -69,9 +69,9 @@ void test_fe_second_order(const lv_network *net, size_t count, int n_lo, int n_h
       }
       prev[i] = e;
     }
-    lv_modes_free(&f);
+    lv_modal_modes_free(&f);
   }
-  lv_modes_free(&d);
+  lv_modal_modes_free(&d);
 }
 
 void test_counts_step_at_roots(const lv_network *net, size_t count) {
@@ -80,12 +80,12 @@ void test_counts_step_at_roots(const lv_network *net, size_t count) {
   for (size_t i = 1; i < m.n_modes; i++) {
     double w = 2.0 * M_PI * m.frequency_hz[i];
     size_t below = 0, above = 0;
-    assert_int_equal(lv_dpm_count_below(net, w * (1 - 1e-9), &below, &e), LV_OK);
-    assert_int_equal(lv_dpm_count_below(net, w * (1 + 1e-9), &above, &e), LV_OK);
+    assert_int_equal(lv_modal_dpm_count_below(net, w * (1 - 1e-9), &below, &e), LV_OK);
+    assert_int_equal(lv_modal_dpm_count_below(net, w * (1 + 1e-9), &above, &e), LV_OK);
     assert_int_equal(below, i);
     assert_int_equal(above, i + 1);
   }
-  lv_modes_free(&m);
+  lv_modal_modes_free(&m);
 }
 
 double test_brent(double (*f)(double, void *), void *p, double lo, double hi) {
