@@ -289,6 +289,14 @@ static lv_status read_dataset(cursor *c, const char *hdr, size_t hlen, lv_uff58 
     else d->x[i] = *q++;
     d->re[i] = q[0];
     if (cplx) d->im[i] = q[1];
+    /* NaN or infinity in the data, or an even abscissa x0 + i dx that overflows */
+    if (!isfinite(d->x[i]) || !isfinite(d->re[i]) || (cplx && !isfinite(d->im[i]))) {
+      free(val);
+      char msg[160];
+      snprintf(msg, sizeof msg, "point %zu: %s is not finite", i + 1,
+               isfinite(d->x[i]) ? "the value" : "the abscissa (record 7's start + point x increment)");
+      return lv_error_at(c->err, LV_ERR_INPUT, c->path, d->line, NULL, "dataset 58: %s", msg);
+    }
   }
   free(val);
   return LV_OK;
