@@ -360,7 +360,10 @@ static int v5_matrix(const v5_file *f, size_t a, size_t e, int depth) {
   if (depth > 32) return 0;
   uint32_t type;
   size_t d, len, p;
-  if (!v5_elem(f, a, e, &type, &d, &len, &p) || len < 4) return 0; /* array flags */
+  /* array flags: always two miUINT32 (8 bytes); matio reads them as that whatever the tag
+   * says, so a longer tag would make this walk and matio disagree on the layout (found by
+   * fuzzing: a flags tag of 520 bytes hid a struct of 1e9 fields from the check) */
+  if (!v5_elem(f, a, e, &type, &d, &len, &p) || len != 8) return 0;
   unsigned cls = v5_u32(f, d) & 0xff;
   size_t dd, dlen;
   if (!v5_elem(f, p, e, &type, &dd, &dlen, &p)) return 0; /* dimensions */

@@ -231,6 +231,8 @@ cp "$src/fuzz/corpus/uff/regress-ord-type-huge.uff" "$scratch/huge-ord.uff"
 expect 2 "record 7: ordinate data type must be 2, 4" "$bin" import "$scratch/huge-ord.uff" --list
 cp "$src/fuzz/corpus/uff/regress-abscissa-overflow.uff" "$scratch/abscissa.uff"
 expect 2 "is not finite" "$bin" import "$scratch/abscissa.uff" --csv "$scratch/o/abscissa.csv"
+cp "$src/fuzz/corpus/mat/regress-v5-flags-length.mat" "$scratch/flags.mat"
+expect 2 "MAT 5: the variable at byte 128 declares more than the file holds" "$bin" import "$scratch/flags.mat" --list
 cp "$src/fuzz/corpus/mat/regress-v4-damaged-header.mat" "$scratch/damaged.mat"
 expect 2 "no valid MAT 4 header at byte 86" "$bin" import "$scratch/damaged.mat" --list
 cp "$src/fuzz/corpus/mat/regress-v5-dims-1.9GB.mat" "$scratch/dims.mat"
