@@ -89,13 +89,9 @@ int signal_cli_load(const char *cmd, const signal_cli_args *a, signal_cli_input 
     return CLI_BAD_INPUT;
   }
   in->n = in->table->n_rows;
-  if (a->fs > 0.0 && in->n < 2) { /* no time column to name: the value column */
-    cli_error(cmd, "%s: column '%s': %zu data rows (%s); a time series needs at least 2",
-              lv_csv_display_name(a->file), a->column, in->n, in->n ? "a single row" : "no data");
-    signal_cli_input_free(in);
-    return CLI_BAD_INPUT;
-  }
-  st = lv_signal_sampling(in->t, in->n, a->fs, lv_csv_display_name(a->file), a->time_column,
+  /* with --fs no time column is read: messages name the value column */
+  st = lv_signal_sampling(in->t, in->n, a->fs, lv_csv_display_name(a->file),
+                          a->fs > 0.0 ? a->column : a->time_column,
                           &in->fs, &in->t0, &err);
   if (st != LV_OK) {
     cli_report(cmd, st, &err);

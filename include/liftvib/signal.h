@@ -304,7 +304,8 @@ void lv_signal_psd_free(lv_signal_psd *p);
 
 /* The sampling rate of n samples (at least 2) stamped t[0..n-1] (s): fs_given when > 0 (t0
  * then 0, t unused), else 1 / the mean step, each step within 1 % of it (uniform sampling);
- * t0 the first stamp. `file` and `time_column` name the input in messages. */
+ * t0 the first stamp. `file` and `time_column` name the input in messages (with fs_given,
+ * where no time column is read, pass the value column's name). */
 lv_status lv_signal_sampling(const double *t, size_t n, double fs_given, const char *file,
                              const char *time_column, double *fs, double *t0, lv_error *err);
 

@@ -18,7 +18,9 @@ lv_status api_series(const lv_api_result *in, const char *file, const char *colu
   if (st == LV_OK && fs_given <= 0.0)
     st = lv_table_require(in->table, time_column, file ? name : NULL, &t, err);
   *n = in->table->n_rows;
-  if (st == LV_OK) st = lv_signal_sampling(t, *n, fs_given, name, time_column, fs, t0, err);
+  if (st == LV_OK)
+    st = lv_signal_sampling(t, *n, fs_given, name, fs_given > 0.0 ? column : time_column, fs, t0,
+                            err);
   if (st == LV_OK && fmax > 0.5 * *fs)
     return lv_error_at(err, LV_ERR_INPUT, NULL, 0, "fmax", "%g Hz is above fs/2 = %g Hz", fmax,
                        0.5 * *fs);

@@ -7,8 +7,9 @@ lv_status lv_signal_sampling(const double *t, size_t n, double fs_given, const c
                              const char *time_column, double *fs, double *t0, lv_error *err) {
   if (fs_given > 0.0) {
     if (n < 2)
-      return lv_error_set(err, LV_ERR_INPUT, "%s: %zu data rows (%s); a time series needs at least 2",
-                          file, n, n ? "a single row" : "no data");
+      return lv_error_set(err, LV_ERR_INPUT,
+                          "%s: column '%s': %zu data rows (%s); a time series needs at least 2",
+                          file, time_column, n, n ? "a single row" : "no data");
     *fs = fs_given;
     *t0 = 0.0;
     return LV_OK;
