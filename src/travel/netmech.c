@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define SPAN_ARRAYS (10 + 2 * NM_NB)
+#define SPAN_ARRAYS (11 + 2 * NM_NB)
 
 static void wn_force(const nm_span *s, double fw, double *f);
 
@@ -83,9 +83,9 @@ static void factor_unit_mass(nm_span *s) {
   const size_t n = s->ne - 1;
   for (size_t j = 1; j <= n; j++) {
     s->td[j] = 2.0 * s->h / 3.0;
-    s->to[j] = s->h / 6.0;
+    s->to1[j] = s->h / 6.0;
   }
-  nm_thomas_factor(s->td + 1, s->to + 1, s->tcp + 1, s->tip + 1, n);
+  nm_thomas_factor(s->td + 1, s->to1 + 1, s->tcp + 1, s->tip + 1, n);
 }
 
 void nm_set_guide_friction(nm_mech *m, const lv_installation *inst) {
@@ -126,12 +126,12 @@ lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity,
     s->off = off;
     off += ne - 1;
     double *p = m->mem + k * SPAN_ARRAYS * (ne + 1);
-    double **arr[10] = {&s->W,  &s->Wd, &s->td, &s->to,  &s->fi,
-                        &s->cp, &s->ip, &s->x,  &s->tcp, &s->tip};
-    for (int a = 0; a < 10; a++) *arr[a] = p + (size_t)a * (ne + 1);
+    double **arr[11] = {&s->W, &s->Wd,  &s->td,  &s->to,  &s->fi, &s->cp,
+                        &s->ip, &s->x, &s->to1, &s->tcp, &s->tip};
+    for (int a = 0; a < 11; a++) *arr[a] = p + (size_t)a * (ne + 1);
     for (int b = 0; b < NM_NB; b++) {
-      s->mb[b] = p + (size_t)(10 + b) * (ne + 1);
-      s->y[b] = p + (size_t)(10 + NM_NB + b) * (ne + 1);
+      s->mb[b] = p + (size_t)(11 + b) * (ne + 1);
+      s->y[b] = p + (size_t)(11 + NM_NB + b) * (ne + 1);
     }
     factor_unit_mass(s);
   }
@@ -207,15 +207,9 @@ void nm_span_solve(nm_span *s, double *r) {
   nm_thomas_solve(s->to + 1, s->cp + 1, s->ip + 1, s->ne - 1, r + 1);
 }
 
-/* x = T1^-1 x on the interior nodes 1..ne-1 (T1's off-diagonal is h/6). */
+/* x = T1^-1 x on the interior nodes 1..ne-1. */
 static void unit_mass_solve(const nm_span *s, double *x) {
-  const size_t n = s->ne - 1;
-  if (n == 0) return;
-  const double o = s->h / 6.0, *ip = s->tip + 1, *cp = s->tcp + 1;
-  double *v = x + 1;
-  v[0] *= ip[0];
-  for (size_t j = 1; j < n; j++) v[j] = (v[j] - o * v[j - 1]) * ip[j];
-  for (size_t j = n - 1; j-- > 0;) v[j] -= cp[j] * v[j + 1];
+  nm_thomas_solve(s->to1 + 1, s->tcp + 1, s->tip + 1, s->ne - 1, x + 1);
 }
 
 /* Adds span s's condensed border block and right-hand side (after

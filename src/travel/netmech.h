@@ -55,7 +55,7 @@ typedef struct {
   double h;            /* 1 / ne */
   /* scratch, ne + 1 each (node 0..ne), and the border columns */
   double *W, *Wd, *td, *to, *fi, *cp, *ip, *x;
-  double *tcp, *tip;   /* Thomas factors of T1 = T / (mu l) (netmech.c) */
+  double *to1, *tcp, *tip; /* T1 = T / (mu l): off-diagonal, Thomas factors (netmech.c) */
   double mul;          /* mu l at the last nm_span_terms */
   double *mb[NM_NB];   /* M(interior, border dof) */
   double *y[NM_NB];    /* T^-1 mb */
