@@ -49,6 +49,32 @@ static void split_end(const nm_mech *m, const lv_span_end *end, nm_map *x, nm_ma
   }
 }
 
+/* The scatter lists of span s (netmech.h) from its maps: a coordinate
+ * system of nc unknowns. */
+static void compile_border(nm_span *s, size_t nc) {
+  const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0}; /* dW_n / dp_B */
+  s->n_sc = s->n_sr = 0;
+  for (int i = 0; i < s->nb; i++) {
+    const nm_map *mB = &s->map[s->act[i]];
+    for (int t = 0; t < mB->n; t++) {
+      s->sr[s->n_sr].coord = mB->coord[t];
+      s->sr[s->n_sr].i = i;
+      s->sr[s->n_sr].B = s->act[i];
+      s->sr[s->n_sr].ws = sign[s->act[i]] * mB->coef[t];
+      s->sr[s->n_sr++].w = mB->coef[t];
+      for (int j = 0; j < s->nb; j++) {
+        const nm_map *mC = &s->map[s->act[j]];
+        for (int u = 0; u < mC->n; u++) {
+          s->sc[s->n_sc].idx = (int)((size_t)mB->coord[t] * nc + (size_t)mC->coord[u]);
+          s->sc[s->n_sc].i = i;
+          s->sc[s->n_sc].j = j;
+          s->sc[s->n_sc++].w = mB->coef[t] * mC->coef[u];
+        }
+      }
+    }
+  }
+}
+
 static lv_status init_coords(nm_mech *m, const lv_network *net, lv_error *err) {
   for (size_t c = 0; c < net->n_coords; c++) {
     const lv_network_coord *nc = &net->coords[c];
@@ -116,6 +142,7 @@ lv_status nm_init(nm_mech *m, const lv_network *net, int masses, double gravity,
     split_end(m, &ns->end[1], &s->map[NM_X1], &s->map[NM_F1]);
     for (int b = 0; b < NM_NB; b++)
       if (s->map[b].n > 0) s->act[s->nb++] = b;
+    compile_border(s, m->nc);
     s->l0 = ns->length;
     s->mu = ns->linear_density;
     s->ea = ns->axial_stiffness;
@@ -157,14 +184,19 @@ double nm_span_length(const nm_mech *m, size_t k, const double *q) {
 /* The span's kinematic state at (q, qd): nodal values W, Wd (0..ne) in the
  * span's scratch, the border values and rates in k. */
 static void span_state(nm_span *s, const double *q, const double *qd, nm_kin *k) {
-  k->x0 = map_value(&s->map[NM_X0], q);
-  k->x1 = map_value(&s->map[NM_X1], q);
-  k->f0 = map_value(&s->map[NM_F0], q);
-  k->f1 = map_value(&s->map[NM_F1], q);
-  k->x0d = qd ? map_value(&s->map[NM_X0], qd) : 0.0;
-  k->x1d = qd ? map_value(&s->map[NM_X1], qd) : 0.0;
-  k->f0d = qd ? map_value(&s->map[NM_F0], qd) : 0.0;
-  k->f1d = qd ? map_value(&s->map[NM_F1], qd) : 0.0;
+  double p[NM_NB] = {0}, pd[NM_NB] = {0};
+  for (int e = 0; e < s->n_sr; e++) {
+    p[s->sr[e].B] += s->sr[e].w * q[s->sr[e].coord];
+    if (qd) pd[s->sr[e].B] += s->sr[e].w * qd[s->sr[e].coord];
+  }
+  k->x0 = p[NM_X0];
+  k->x1 = p[NM_X1];
+  k->f0 = p[NM_F0];
+  k->f1 = p[NM_F1];
+  k->x0d = pd[NM_X0];
+  k->x1d = pd[NM_X1];
+  k->f0d = pd[NM_F0];
+  k->f1d = pd[NM_F1];
   k->l = s->l0 + k->f0 - k->f1;
   k->ld = k->f0d - k->f1d;
   const size_t ne = s->ne;
@@ -216,7 +248,7 @@ static void unit_mass_solve(const nm_span *s, double *x) {
  * nm_span_terms) to the coordinates' system S, r: x = T^-1 fi,
  * y_B = T^-1 mb_B, S += A' (mbb - mb' y) A, r += A' (fb - mb' x). With
  * T = mu l T1 (factor_unit_mass), x and y are kept as mu l times these. */
-static void span_condense(nm_span *s, size_t nc, double *S, double *r) {
+static void span_condense(nm_span *s, double *S, double *r) {
   const size_t nn = s->ne + 1;
   const int nb = s->nb;
   const double inv = 1.0 / s->mul;
@@ -229,7 +261,7 @@ static void span_condense(nm_span *s, size_t nc, double *S, double *r) {
   }
   /* the products mb_B . x and mb_B . y_C (C >= B: the block is symmetric) in
    * one pass per column */
-  double sbc[NM_NB][NM_NB];
+  double sbc[NM_NB][NM_NB], rb[NM_NB];
   for (int i = 0; i < nb; i++) {
     const int B = s->act[i];
     const double *mb = s->mb[B];
@@ -239,21 +271,12 @@ static void span_condense(nm_span *s, size_t nc, double *S, double *r) {
       const double *y = s->y[s->act[jj]];
       for (size_t j = 1; j < s->ne; j++) dy[jj] += mb[j] * y[j];
     }
-    const double rb = s->fb[B] - inv * dx;
-    const nm_map *mB = &s->map[B];
-    for (int t = 0; t < mB->n; t++) r[mB->coord[t]] += mB->coef[t] * rb;
+    rb[i] = s->fb[B] - inv * dx;
     for (int jj = i; jj < nb; jj++)
       sbc[i][jj] = sbc[jj][i] = s->mbb[B][s->act[jj]] - inv * dy[jj];
   }
-  for (int i = 0; i < nb; i++) {
-    const nm_map *mB = &s->map[s->act[i]];
-    for (int j = 0; j < nb; j++) {
-      const nm_map *mC = &s->map[s->act[j]];
-      for (int t = 0; t < mB->n; t++)
-        for (int u = 0; u < mC->n; u++)
-          S[(size_t)mB->coord[t] * nc + (size_t)mC->coord[u]] += mB->coef[t] * mC->coef[u] * sbc[i][j];
-    }
-  }
+  for (int e = 0; e < s->n_sr; e++) r[s->sr[e].coord] += s->sr[e].w * rb[s->sr[e].i];
+  for (int e = 0; e < s->n_sc; e++) S[s->sc[e].idx] += s->sc[e].w * sbc[s->sc[e].i][s->sc[e].j];
 }
 
 /* Interior accelerations of span s from the coordinates' accelerations:
@@ -313,7 +336,7 @@ int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, do
     nm_span_terms(s, &kin, m->g, true, en);
     if (m->modal)
       for (size_t j = 1; j < s->ne; j++) s->fi[j] += m->fz[k * s->ne + j - 1];
-    span_condense(s, nc, S, r);
+    span_condense(s, S, r);
   }
   if (trv_chol_solve(S, nc, r) != 0) return -1;
   memcpy(qdd, r, nc * sizeof *qdd);
@@ -342,26 +365,22 @@ static void span_energy(const nm_span *s, const nm_kin *k, double g, nm_energy *
 }
 
 void nm_energy_at(nm_mech *m, const double *q, const double *qd, nm_energy *en) {
-  double S[NM_MAXC * NM_MAXC], r[NM_MAXC];
   memset(en, 0, sizeof *en);
-  coord_terms(m, q, qd, NULL, S, r, en);
+  for (size_t c = 0; c < m->nc; c++) {
+    en->kinetic += 0.5 * m->mass[c] * qd[c] * qd[c];
+    if (m->translation[c]) en->gravity += m->mass[c] * m->g * q[c];
+  }
   for (size_t k = 0; k < m->ns; k++) {
     nm_span *s = &m->span[k];
     nm_kin kin;
     span_state(s, q, qd, &kin);
     span_energy(s, &kin, m->g, en);
   }
-  if (m->modal) {
-    nm_deformation_rates(m, qd, m->zd);
-    en->dissipation += trv_modal_table_force(m->modal, q[m->sheave], m->zd, NULL);
-  }
 }
 
 /* A force on span s's elongation W_n = X1 - X0 - F0 + F1 onto the coordinates. */
 static void wn_force(const nm_span *s, double fw, double *f) {
-  const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0};
-  for (int B = 0; B < NM_NB; B++)
-    for (int t = 0; t < s->map[B].n; t++) f[s->map[B].coord[t]] += sign[B] * s->map[B].coef[t] * fw;
+  for (int e = 0; e < s->n_sr; e++) f[s->sr[e].coord] += s->sr[e].ws * fw;
 }
 
 void nm_deformation_rates(const nm_mech *m, const double *qd, double *zd) {
@@ -369,8 +388,9 @@ void nm_deformation_rates(const nm_mech *m, const double *qd, double *zd) {
     const nm_span *s = &m->span[k];
     double *z = zd + k * s->ne;
     for (size_t j = 1; j < s->ne; j++) z[j - 1] = qd[s->off + j - 1];
-    z[s->ne - 1] = map_value(&s->map[NM_X1], qd) - map_value(&s->map[NM_X0], qd) -
-                   map_value(&s->map[NM_F0], qd) + map_value(&s->map[NM_F1], qd);
+    double wn = 0.0; /* W_n = X1 - X0 - F0 + F1 */
+    for (int e = 0; e < s->n_sr; e++) wn += s->sr[e].ws * qd[s->sr[e].coord];
+    z[s->ne - 1] = wn;
   }
 }
 

@@ -61,6 +61,12 @@ typedef struct {
   double *y[NM_NB];    /* T^-1 mb */
   double fb[NM_NB];    /* border forces (local) */
   double mbb[NM_NB][NM_NB];
+  /* The border's scatter onto the coordinates, compiled from the maps at
+   * nm_init: S[idx] += w sbc[i][j] and r[coord] += w rb[i] over the active
+   * dofs i, j (one entry per pair of map terms). */
+  int n_sc, n_sr;
+  struct { int idx, i, j; double w; } sc[4 * NM_NB * NM_NB];
+  struct { int coord, i, B; double w, ws; } sr[2 * NM_NB]; /* ws: w dW_n/dp_B */
 } nm_span;
 
 typedef struct {
@@ -106,7 +112,9 @@ void nm_free(nm_mech *m);
 int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, double *qdd,
              nm_energy *en);
 
-/* Energies and dissipation at (q, qd) alone, without solving (output samples). */
+/* The stored energies at (q, qd) alone, without solving (output samples);
+ * en->dissipation is left 0: the dissipated work is the runner's integrated
+ * state D_int, and its rate comes with nm_accel. */
 void nm_energy_at(nm_mech *m, const double *q, const double *qd, nm_energy *en);
 
 /* Unstretched length of span k at q. */

@@ -119,8 +119,9 @@ static void interior_elements(nm_span *s, const nm_kin *k, double g, bool forces
 }
 
 /* The last element (node b = ne carries W_n, phi_n = pb), in closed form from
- * the nodal values of Phi_B and C_B, for all four border dofs (the inactive
- * ones cost less than selecting them). */
+ * the nodal values of Phi_B and C_B, for the span's active border dofs only
+ * (a 1:1 span has two of the four: at N = 1 this element is most of the
+ * span's cost, and nothing reads an inactive dof's entries). */
 static void last_element(nm_span *s, const nm_kin *k, bool forces, span_sums *u) {
   const size_t ne = s->ne, a = ne - 1, b = ne;
   const double h = u->h, h6 = h / 6.0, l = u->l, ld = u->ld, mu = u->mu, mul = u->mul;
@@ -136,13 +137,17 @@ static void last_element(nm_span *s, const nm_kin *k, bool forces, span_sums *u)
   const double pha[NM_NB] = {1.0, 0.0, 1.0 + gs * (1.0 - xa), gs * xa};
   const double phb[NM_NB] = {0.0, 1.0, 0.0, 1.0 + gs};
   const double cca[NM_NB] = {0.0, 0.0, 1.0 - xa, xa}, ccb[NM_NB] = {0.0, 0.0, 0.0, 1.0};
+  const int nb = s->nb, *act = s->act;
   if (a >= 1) {
     s->td[a] += mul * h / 3.0;
     s->to[a] = 0.0;
-    for (int B = 0; B < NM_NB; B++) s->mb[B][a] += mul * h6 * (2.0 * pha[B] + phb[B]);
+    for (int i = 0; i < nb; i++) s->mb[act[i]][a] += mul * h6 * (2.0 * pha[act[i]] + phb[act[i]]);
   }
-  for (int B = 0; B < NM_NB; B++)
-    for (int C = B; C < NM_NB; C++) u->mbb[B][C] += pint(h6, pha[B], phb[B], pha[C], phb[C]);
+  for (int i = 0; i < nb; i++)
+    for (int j = i; j < nb; j++) {
+      const int B = act[i], C = act[j]; /* act is ascending: C >= B */
+      u->mbb[B][C] += pint(h6, pha[B], phb[B], pha[C], phb[C]);
+    }
   const double i3 = pint(h6, va, vb, va, vb), tension = ea * gs;
   u->ekin += 0.5 * mul * i3;
   u->estrain += 0.5 * ea * gs * gs * h * l;
@@ -152,7 +157,8 @@ static void last_element(nm_span *s, const nm_kin *k, bool forces, span_sums *u)
   if (a >= 1)
     s->fi[a] -= mu * ld * h6 * (2.0 * va + vb) + mul * gd * h6 * (2.0 * ca + cb) +
                 mul * g_hl * i4 - tension;
-  for (int B = 0; B < NM_NB; B++) {
+  for (int i = 0; i < nb; i++) {
+    const int B = act[i];
     const double i1 = pint(h6, va, vb, pha[B], phb[B]);
     const double i2 = pint(h6, ca, cb, pha[B], phb[B]) + pint(h6, va, vb, cca[B], ccb[B]);
     const double G = sign[B] * g_hl - dl[B] * gs / l;
