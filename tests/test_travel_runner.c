@@ -275,12 +275,40 @@ static void test_toy_refusals(void **state) {
   lv_travel_result_free(&r);
 }
 
+/* The border systems' small SPD solve: A = B B' + n I from random B, the
+ * residual of the solution against the untouched copy; an indefinite matrix
+ * is refused. */
+static void test_small_spd_solve(void **state) {
+  (void)state;
+  unsigned seed = 7;
+  for (size_t n = 1; n <= 13; n++) {
+    double B[13 * 13], A[13 * 13], A0[13 * 13], x[13], b[13];
+    for (size_t i = 0; i < n * n; i++) B[i] = 2.0 * rand_r(&seed) / RAND_MAX - 1.0;
+    for (size_t i = 0; i < n; i++)
+      for (size_t j = 0; j < n; j++) {
+        double v = i == j ? (double)n : 0.0;
+        for (size_t k = 0; k < n; k++) v += B[i * n + k] * B[j * n + k];
+        A[i * n + j] = A0[i * n + j] = v;
+      }
+    for (size_t i = 0; i < n; i++) x[i] = b[i] = 2.0 * rand_r(&seed) / RAND_MAX - 1.0;
+    assert_int_equal(trv_chol_solve(A, n, x), 0);
+    for (size_t i = 0; i < n; i++) {
+      double r = -b[i];
+      for (size_t j = 0; j < n; j++) r += A0[i * n + j] * x[j];
+      assert_true(fabs(r) <= 1e-13 * (double)n * n);
+    }
+  }
+  double I[4] = {1.0, 2.0, 2.0, 1.0}, y[2] = {1.0, 1.0}; /* eigenvalues 3, -1 */
+  assert_int_equal(trv_chol_solve(I, 2, y), -1);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_toy_vs_rigid_drive),
       cmocka_unit_test(test_toy_extra_columns),
       cmocka_unit_test(test_toy_progress),
       cmocka_unit_test(test_toy_refusals),
+      cmocka_unit_test(test_small_spd_solve),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

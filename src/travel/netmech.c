@@ -239,9 +239,18 @@ void nm_span_solve(nm_span *s, double *r) {
   nm_thomas_solve(s->to + 1, s->cp + 1, s->ip + 1, s->ne - 1, r + 1);
 }
 
-/* x = T1^-1 x on the interior nodes 1..ne-1. */
-static void unit_mass_solve(const nm_span *s, double *x) {
-  nm_thomas_solve(s->to1 + 1, s->tcp + 1, s->tip + 1, s->ne - 1, x + 1);
+/* dst_r = T1^-1 src_r on the interior nodes 1..ne-1 for nr right-hand sides
+ * in one sweep (the forces and the active border columns share T1's
+ * factors; nm_thomas_solve's recurrences, run side by side). */
+static void unit_mass_solve(const nm_span *s, const double *const *src, double *const *dst, int nr) {
+  const size_t n = s->ne - 1;
+  const double *o = s->to1 + 1, *cp = s->tcp + 1, *ip = s->tip + 1;
+  if (n == 0) return;
+  for (int r = 0; r < nr; r++) dst[r][1] = src[r][1] * ip[0];
+  for (size_t j = 1; j < n; j++)
+    for (int r = 0; r < nr; r++) dst[r][j + 1] = (src[r][j + 1] - o[j - 1] * dst[r][j]) * ip[j];
+  for (size_t j = n - 1; j-- > 0;)
+    for (int r = 0; r < nr; r++) dst[r][j + 1] -= cp[j] * dst[r][j + 2];
 }
 
 /* Adds span s's condensed border block and right-hand side (after
@@ -249,16 +258,15 @@ static void unit_mass_solve(const nm_span *s, double *x) {
  * y_B = T^-1 mb_B, S += A' (mbb - mb' y) A, r += A' (fb - mb' x). With
  * T = mu l T1 (factor_unit_mass), x and y are kept as mu l times these. */
 static void span_condense(nm_span *s, double *S, double *r) {
-  const size_t nn = s->ne + 1;
   const int nb = s->nb;
   const double inv = 1.0 / s->mul;
-  memcpy(s->x, s->fi, nn * sizeof *s->x);
-  unit_mass_solve(s, s->x);
+  const double *src[1 + NM_NB] = {s->fi};
+  double *dst[1 + NM_NB] = {s->x};
   for (int i = 0; i < nb; i++) {
-    double *y = s->y[s->act[i]];
-    memcpy(y, s->mb[s->act[i]], nn * sizeof *y);
-    unit_mass_solve(s, y);
+    src[1 + i] = s->mb[s->act[i]];
+    dst[1 + i] = s->y[s->act[i]];
   }
+  unit_mass_solve(s, src, dst, 1 + nb);
   /* the products mb_B . x and mb_B . y_C (C >= B: the block is symmetric) in
    * one pass per column */
   double sbc[NM_NB][NM_NB], rb[NM_NB];
