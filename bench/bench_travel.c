@@ -68,7 +68,7 @@ void bench_travel_lpm(void) {
   /* N = 50: the dense-Newton baseline only over the start (dwell,
    * acceleration, early cruise): its whole travel takes ~25 s */
   one(&in, LV_TRAVEL_INTEGRATOR_BDF, 50, 2048.0, 3.0, 1, "start of travel, bdf (baseline)", NULL);
-  /* the structured O(N) Newton solvers (src/travel/precond.c); bdf-structured
+  /* the structured O(N) Newton solvers (src/travel/network_precond.c); bdf-structured
    * is the default for N > 2 */
   one(&in, LV_TRAVEL_INTEGRATOR_BDF_GMRES, 50, 2048.0, 3.0, 3, "start of travel, bdf-gmres", NULL);
   one(&in, LV_TRAVEL_INTEGRATOR_BDF_STRUCT, 50, 2048.0, 3.0, 3, "start of travel, bdf-structured",

@@ -1,9 +1,9 @@
 /* Travel on the rope-network model (every reeving): the 2:1 lab rig with 1
  * and 20 elements per span at 2048 Hz output, the high-rise compensated lift
  * with a converged mesh and its drive's discrete controllers at their sample
- * rate, each against the 1:1 lab travel of the same N; and the network model
- * on the plain 1:1 travel against the 1:1 form of the same equations (which
- * plain 1:1 runs on, src/travel/models.c). Issue 13 targets (one core): 2:1
+ * rate, each against the 1:1 lab travel of the same N (the same network
+ * model; until issue 13 removed it, plain 1:1 ran on a 1:1-only form, which
+ * this bench compared too: docs/benchmarks.md). Issue 13 targets (one core): 2:1
  * N = 1 >= 50x real time, the high-rise travel >= 5x. Best of 3 for the short
  * cases (the machine is shared). */
 #include <stdio.h>
@@ -64,11 +64,4 @@ void bench_travel_network(void) {
   }
   /* high-rise: the mesh converged in the car's cruise vibration (docs/benchmarks.md) */
   one(NULL, &hr, 4, 2048.0, 1, "high-rise compensated, 8 kHz control", NULL);
-  /* the network model on plain 1:1 against the 1:1 form it generalises */
-  for (int i = 0; i < 2; i++) {
-    const int n = i ? 50 : 1;
-    const double xn = one(&trv_network_ops, &lab11, n, 2048.0, 3, "1:1 lab travel, network model", NULL);
-    const double x1 = one(&trv_lpm_ops, &lab11, n, 2048.0, 3, "1:1 lab travel, 1:1 form", NULL);
-    if (x1 > 0) printf("  network / 1:1 form (real-time factors): %.2f\n", xn / x1);
-  }
 }

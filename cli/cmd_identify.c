@@ -501,7 +501,7 @@ static lv_status run_mean(const char *cmd, const res_setup *rs, const lv_install
     *omega = om / m;
     *tstat = rs->tau_s;
     if (rope && !rs->static_given)
-      st = lv_travel_static(inst, 1, lc / m, tstat, NULL, NULL, &err);
+      st = lv_travel_static(inst, 1, lc / m, tstat, &err);
     *dtau = tau / m - *tstat;
     *t0 = in.t0 + (double)i0 / in.fs;
     *t1 = in.t0 + (double)(i1 - 1) / in.fs;

@@ -59,7 +59,7 @@ static void run_mean(const lv_installation *in, double *omega, double *dtau) {
   for (int j = 0; j <= 8; j++) {
     size_t k = k0 + (size_t)((double)(k1 - k0) * j / 8.0);
     double ts;
-    if (lv_travel_static(in, 1, r.car_rope[k], &ts, NULL, NULL, &e) != LV_OK) fail_msg("%s", e.message);
+    if (lv_travel_static(in, 1, r.car_rope[k], &ts, &e) != LV_OK) fail_msg("%s", e.message);
     sum += ts * ((j == 0 || j == 8) ? 1.0 : (j % 2 ? 4.0 : 2.0));
   }
   *omega = w / (double)n;

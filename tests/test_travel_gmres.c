@@ -1,6 +1,6 @@
 /* The two structured-Newton paths of the travel simulation (--integrator
  * bdf-gmres: GMRES preconditioned by the structured O(N) solve of
- * src/travel/precond.c; bdf-structured: modified Newton with that solve as
+ * src/travel/network_precond.c; bdf-structured: modified Newton with that solve as
  * the Newton matrix) against the original BDF method with the dense direct
  * Newton solver: all integrate the same equations at the same tolerance,
  * only the linear algebra of the Newton iteration differs, so their outputs

@@ -1,7 +1,10 @@
-/* The non-stationary network mechanics (src/travel/netmech.c): against the
- * 1:1 moving-rope model it generalises (the same Lagrangian in other
- * coordinates), the energy identity at random states for every reeving, and
- * the static equilibrium. */
+/* The non-stationary network mechanics (src/travel/netmech.c): Lagrange's
+ * velocity terms against differences of the mass matrix, the energy
+ * identity at random states for every reeving, the static equilibrium, the
+ * linearisation against the stationary FE and the DPM, and the structured
+ * Newton solve. (Until issue 13 removed it, the 1:1 moving-rope model was a
+ * second reference: the accelerations agreed to 1e-10 at random states,
+ * docs/model-travel-network.md section 11.) */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -12,7 +15,6 @@
 
 #include "liftvib/network.h"
 #include "travel/netmech.h"
-#include "travel/travel_internal.h"
 
 static double urand(unsigned *seed) {
   *seed = *seed * 1103515245u + 12345u;
@@ -48,101 +50,111 @@ static void build(const lv_installation *inst, double car_rope, int masses, nm_m
   build_g(inst, car_rope, masses, inst->gravity, m);
 }
 
-/* The old state [rho, w_c (n), w_w (n)] (elongations from the sheave) in the
- * network's coordinates [y_cw, rho, y_car | car side W_1..W_N | cw side
- * W_1..W_N], the cw side's W measured from the counterweight:
- * y_car = rho - w_c,n, y_cw = -rho - w_w,n, W_j(cw) = w_w,n - w_w,n-j. The map
- * is linear, so it maps rates and accelerations alike. */
-static void map_old_to_new(const nm_mech *m, size_t n, const double *o, double *q) {
-  const double rho = o[0], *wc = o + 1, *ww = o + 1 + n;
-  q[m->cw] = -rho - ww[n - 1];
-  q[m->sheave] = rho;
-  q[m->car] = rho - wc[n - 1];
-  const nm_span *sw = &m->span[0], *sc = &m->span[1];
-  for (size_t j = 1; j < n; j++) {
-    q[sc->off + j - 1] = wc[j - 1];
-    q[sw->off + j - 1] = ww[n - 1] - ww[n - j - 1];
+/* Lagrange's equations checked term by term at random travelled states:
+ * with T = qd' M(q) qd / 2 the velocity terms of M qdd are
+ * -dM/dt qd + (1/2) d(qd' M qd)/dq, here by central differences of the
+ * model's mass matrix alone (nm_mass_matrix), against nm_accel's closed-form
+ * span terms: qdd(q, qd) - qdd(q, 0) = M^-1 (-Mdot qd + grad T). Dampers,
+ * friction and modal damping are off (they are linear in qd and checked by
+ * the energy identity and test_travel_damping). */
+static void check_velocity_terms(nm_mech *m, unsigned seed) {
+  const size_t nd = m->ndof, nc = m->nc;
+  double *buf = calloc(8 * nd + 3 * nd * nd, sizeof *buf);
+  double *q = buf, *qd = q + nd, *a1 = qd + nd, *a0 = a1 + nd, *g = a0 + nd, *r = g + nd;
+  double *zero = r + nd, *R = zero + nd, *M = R + nd, *Mp = M + nd * nd, *Mm = Mp + nd * nd;
+  double qf[NM_MAXC] = {0}, hold;
+  lv_error err = {0};
+  for (size_t c = 0; c < nc; c++) m->damper[c] = m->friction[c] = 0.0;
+  assert_int_equal(nm_static(m, q, &hold, &err), LV_OK);
+  assert_int_equal(nm_rigid_mode(m, R, &err), LV_OK);
+  for (int trial = 0; trial < 5; trial++) {
+    const double shift = 0.5 * urand(&seed), v = 2.0 * urand(&seed);
+    for (size_t i = 0; i < nd; i++) {
+      const double rigid = i < nc ? R[i] : 0.0;
+      q[i] += (i < nc ? shift * rigid : 1e-4 * urand(&seed));
+      qd[i] = v * rigid + 0.3 * urand(&seed);
+    }
+    for (size_t c = 0; c < nc; c++) qf[c] = 100.0 * urand(&seed);
+    assert_int_equal(nm_accel(m, q, qd, qf, a1, NULL), 0);
+    assert_int_equal(nm_accel(m, q, zero, qf, a0, NULL), 0);
+    /* r = -Mdot qd + grad_q (qd' M qd / 2); steps of 0.1 mm (coordinates)
+     * and 1 um (the interior elongations): M is at most quadratic in the
+     * elongations and smooth in the lengths, so rounding sets the error */
+    memset(r, 0, nd * sizeof *r);
+    for (size_t k = 0; k < nd; k++) {
+      const double h = 1e-4 * (k < nc ? 1.0 : 1e-2), qk = q[k];
+      q[k] = qk + h;
+      nm_mass_matrix(m, q, Mp);
+      q[k] = qk - h;
+      nm_mass_matrix(m, q, Mm);
+      q[k] = qk;
+      double tq = 0.0;
+      for (size_t i = 0; i < nd; i++)
+        for (size_t j = 0; j < nd; j++) {
+          const double dm = (Mp[i * nd + j] - Mm[i * nd + j]) / (2.0 * h);
+          r[i] -= dm * qd[k] * qd[j];
+          tq += 0.5 * qd[i] * dm * qd[j];
+        }
+      r[k] += tq;
+    }
+    nm_mass_matrix(m, q, M);
+    lapack_int piv[256];
+    assert_int_equal(LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)nd, 1, M, (lapack_int)nd, piv, r,
+                                   1), 0);
+    double rmax = 0.0, dmax = 0.0;
+    for (size_t i = 0; i < nd; i++) {
+      rmax = fmax(rmax, fabs(r[i]));
+      dmax = fmax(dmax, fabs((a1[i] - a0[i]) - r[i]));
+    }
+    /* measured: at most 5e-7 of rmax over these cases (halving the steps
+     * doubles it: rounding); a wrong or missing velocity term is O(1) */
+    assert_true(rmax > 0.0);
+    assert_true(dmax <= 1e-5 * rmax);
   }
+  free(buf);
 }
 
-static void test_matches_1to1_model(void **state) {
+static void test_lagrange_velocity_terms(void **state) {
   (void)state;
-  const char *files[2] = {"lab-1to1.yaml", "passenger-1to1.yaml"};
-  for (int f = 0; f < 2; f++) {
+  const char *files[4] = {"lab-1to1.yaml", "passenger-1to1.yaml", "mrl-2to1.yaml",
+                          "highrise-1to1-comp.yaml"};
+  for (int f = 0; f < 4; f++) {
     lv_installation inst;
     load_example(files[f], &inst);
     for (int masses = 0; masses <= 5; masses += 5) {
-      const double lc0 = inst.travel.from_car_rope;
       nm_mech m;
-      trv_mech old;
-      lv_error err = {0};
-      build(&inst, lc0, masses, &m);
-      assert_int_equal(trv_mech_init(&old, &inst, masses, lc0, &err), LV_OK);
-      assert_int_equal(m.span[0].off == m.nc && m.span[1].off == m.nc + (size_t)masses, 1);
-      const size_t n = (size_t)masses + 1, nd = m.ndof;
-      assert_int_equal(nd, old.ndof);
-      double *o = calloc(6 * nd, sizeof *o), *od = o + nd, *oa = o + 2 * nd;
-      double *q = o + 3 * nd, *qd = o + 4 * nd, *qa = o + 5 * nd;
-      double ref[64], qf[NM_MAXC] = {0};
-      unsigned seed = 7u + (unsigned)f;
-      for (int trial = 0; trial < 20; trial++) {
-        /* a travelled position, strains ~1e-3, speeds ~ m/s */
-        o[0] = 0.3 * fmin(lc0, inst.rope.length - lc0) * urand(&seed);
-        od[0] = 2.0 * urand(&seed);
-        for (size_t j = 0; j < 2 * n; j++) {
-          o[1 + j] = 1e-3 * (0.5 + 0.5 * urand(&seed)) * (double)(j % n + 1);
-          od[1 + j] = 0.05 * urand(&seed);
-        }
-        const double tau = 300.0 * urand(&seed);
-        trv_energy eo;
-        assert_int_equal(trv_mech_accel(&old, o, od, tau, oa, &eo), 0);
-        map_old_to_new(&m, n, o, q);
-        map_old_to_new(&m, n, od, qd);
-        map_old_to_new(&m, n, oa, ref);
-        qf[m.sheave] = tau / inst.sheave.radius;
-        nm_energy en;
-        assert_int_equal(nm_accel(&m, q, qd, qf, qa, &en), 0);
-        double amax = 0.0, dmax = 0.0;
-        for (size_t i = 0; i < nd; i++) {
-          amax = fmax(amax, fabs(ref[i]));
-          dmax = fmax(dmax, fabs(qa[i] - ref[i]));
-        }
-        /* the same equations: agreement to rounding of the O(1e3) terms */
-        assert_true(dmax <= 1e-10 * amax);
-        assert_true(fabs(en.kinetic - eo.kinetic) <= 1e-12 * fabs(eo.kinetic));
-        assert_true(fabs(en.strain - eo.strain) <= 1e-12 * fabs(eo.strain) + 1e-15);
-        assert_true(fabs(en.dissipation - eo.dissipation) <= 1e-12 * fabs(eo.dissipation));
-      }
-      free(o);
-      trv_mech_free(&old);
+      build(&inst, inst.travel.from_car_rope, masses, &m);
+      check_velocity_terms(&m, 7u + (unsigned)f);
       nm_free(&m);
     }
   }
 }
 
-/* Static state of the 1:1 model: the same as the old model's (tridiagonal
- * solve per side) and the holding torque of eq 5.47 + strain order. */
-static void test_static_matches_1to1(void **state) {
+/* Static state: no residual force with the holding force on the sheave, and
+ * for 1:1 the holding torque of the rigid out-of-balance (eq 5.47: car and
+ * counterweight with their rope, the sheave's rim at rest) to the strain
+ * order (the stretched ropes' lengths move the rope's weight by ~1e-3). */
+static void test_static_equilibrium(void **state) {
   (void)state;
   lv_installation inst;
   load_example("passenger-1to1.yaml", &inst);
   for (int masses = 0; masses <= 8; masses += 4) {
     nm_mech m;
-    trv_mech old;
     lv_error err = {0};
     const double lc0 = inst.travel.from_car_rope;
     build(&inst, lc0, masses, &m);
-    assert_int_equal(trv_mech_init(&old, &inst, masses, lc0, &err), LV_OK);
-    const size_t n = (size_t)masses + 1, nd = m.ndof;
-    double *o = calloc(3 * nd, sizeof *o), *q = o + nd, *ref = o + 2 * nd;
-    double tq_old, force;
-    trv_mech_static(&old, 0.0, o, &tq_old);
+    const size_t nd = m.ndof;
+    double *q = calloc(2 * nd, sizeof *q), *f = q + nd, qf[NM_MAXC] = {0}, force;
     assert_int_equal(nm_static(&m, q, &force, &err), LV_OK);
-    map_old_to_new(&m, n, o, ref);
-    for (size_t i = 0; i < nd; i++) assert_true(fabs(q[i] - ref[i]) <= 1e-12 + 1e-9 * fabs(ref[i]));
-    assert_true(fabs(force * inst.sheave.radius - tq_old) <= 1e-9 * fabs(tq_old));
-    free(o);
-    trv_mech_free(&old);
+    qf[m.sheave] = force;
+    nm_force_at_rest(&m, q, qf, f);
+    const double w = (inst.car.mass + inst.counterweight.mass) * inst.gravity;
+    for (size_t i = 0; i < nd; i++) assert_true(fabs(f[i]) <= 1e-9 * w);
+    const double lw = inst.rope.length - lc0, mu = inst.rope.linear_density;
+    const double oob = (inst.car.mass + mu * lc0 - inst.counterweight.mass - mu * lw) *
+                       inst.gravity * inst.sheave.radius;
+    assert_close(force * inst.sheave.radius, oob, 2e-3, 0.0);
+    free(q);
     nm_free(&m);
   }
 }
@@ -298,52 +310,6 @@ static void test_linear_converges_to_dpm(void **state) {
   }
 }
 
-/* The modal damping's power at random velocities equals the 1:1 model's
- * (its own table, elongation coordinates) at single positions: the same
- * modes, the same rule c_k = max(0, 2 zeta omega_k - c_kk^point), in other
- * coordinates (subspace iteration converged to a residual of 1e-8). */
-static void test_modal_damping_matches_1to1(void **state) {
-  (void)state;
-  const char *files[2] = {"lab-1to1.yaml", "passenger-1to1.yaml"};
-  for (int f = 0; f < 2; f++) {
-    lv_installation inst;
-    load_example(files[f], &inst);
-    for (int masses = 1; masses <= 9; masses += 8) {
-      nm_mech m;
-      trv_mech old;
-      lv_error err = {0};
-      const double lc0 = inst.travel.from_car_rope;
-      build(&inst, lc0, masses, &m);
-      assert_int_equal(trv_mech_init(&old, &inst, masses, lc0, &err), LV_OK);
-      const size_t n = (size_t)masses + 1, nd = m.ndof;
-      double *od = calloc(3 * nd + m.nz, sizeof *od), *qd = od + nd, *zd = od + 2 * nd;
-      unsigned seed = 3u;
-      for (int p = 0; p < 3; p++) {
-        const double rho = 0.2 * fmin(lc0, inst.rope.length - lc0) * (double)(p - 1);
-        trv_modal *mo = NULL;
-        trv_modal_table *mn = NULL;
-        assert_int_equal(trv_modal_build(&old, &inst, rho, rho, 1e-4, &mo, &err), LV_OK);
-        assert_int_equal(nm_modal_build(&m, &inst, rho, rho, 1e-4, &mn, &err), LV_OK);
-        assert_non_null(mo);
-        assert_non_null(mn);
-        for (int trial = 0; trial < 5; trial++) {
-          for (size_t i = 0; i < nd; i++) od[i] = urand(&seed);
-          map_old_to_new(&m, n, od, qd);
-          nm_deformation_rates(&m, qd, zd);
-          const double po = trv_modal_table_force(mo, rho, od + 1, NULL);
-          const double pn = trv_modal_table_force(mn, rho, zd, NULL);
-          assert_close(pn, po, 1e-6, 0.0);
-        }
-        trv_modal_table_free(mo);
-        trv_modal_table_free(mn);
-      }
-      free(od);
-      trv_mech_free(&old);
-      nm_free(&m);
-    }
-  }
-}
-
 /* The structured Newton solve against the dense matrix
  * M + gamma C + gamma^2 K built from the model's mass matrix and its
  * stiffness by differences (without gravity, at a travelled unstretched state:
@@ -413,12 +379,11 @@ static void test_newton_solve_dense(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_matches_1to1_model),
-      cmocka_unit_test(test_static_matches_1to1),
+      cmocka_unit_test(test_lagrange_velocity_terms),
+      cmocka_unit_test(test_static_equilibrium),
       cmocka_unit_test(test_energy_identity),
       cmocka_unit_test(test_linear_is_fe),
       cmocka_unit_test(test_linear_converges_to_dpm),
-      cmocka_unit_test(test_modal_damping_matches_1to1),
       cmocka_unit_test(test_newton_solve_dense),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -52,7 +52,7 @@ static void test_linear_vs_fe(void **state) {
         const size_t nd = 2 * (size_t)(nm + 1) + 1;
         double f[NMAX_DOF], ref[NMAX_DOF];
         lv_error e = {0};
-        if (lv_travel_linear_frequencies(&in, nm, positions[p], f, &e) != LV_OK)
+        if (lv_travel_linear_frequencies(&in, nm, positions[p], f, NULL, &e) != LV_OK)
           fail_msg("%s", e.message);
         fe_frequencies(&in, LV_MODAL_FE, nm + 1, positions[p], nd, ref);
         assert_true(fabs(f[0]) < 0.05); /* rigid-body mode: 0, or the slow rope unbalance */
@@ -77,7 +77,7 @@ static void test_linear_converges_to_dpm(void **state) {
   for (size_t k = 0; k < 4; k++) {
     double f[NMAX_DOF];
     lv_error e = {0};
-    if (lv_travel_linear_frequencies(&in, elements[k] - 1, 4.3, f, &e) != LV_OK)
+    if (lv_travel_linear_frequencies(&in, elements[k] - 1, 4.3, f, NULL, &e) != LV_OK)
       fail_msg("%s", e.message);
     for (size_t i = 1; i < 4; i++) {
       const double err = fabs(f[i] - dpm[i]);

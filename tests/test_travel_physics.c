@@ -167,7 +167,7 @@ static window_mean torque_window(const lv_installation *in, const lv_travel_resu
     size_t k = k0 + (size_t)((double)(k1 - k0) * j / 8.0);
     double ts;
     lv_error e = {0};
-    if (lv_travel_static(in, masses, r->car_rope[k], &ts, NULL, NULL, &e) != LV_OK)
+    if (lv_travel_static(in, masses, r->car_rope[k], &ts, &e) != LV_OK)
       fail_msg("%s", e.message);
     sum += ts * ((j == 0 || j == 8) ? 1.0 : (j % 2 ? 4.0 : 2.0));
   }

@@ -13,7 +13,7 @@
 
 #include "liftvib/liftvib.h"
 #include "test_support.h"
-#include "travel/travel_internal.h"
+#include "travel/runner.h"
 
 static void test_ripple_matches_direct(void **state) {
   (void)state;

@@ -1,24 +1,24 @@
-/* Travel simulation of a 1:1 roped lift: the drive (include/liftvib/drive.h)
- * coupled to a non-stationary discrete rope model whose side lengths, rope
- * masses and stiffnesses follow the ACTUAL sheave rotation.
+/* Travel simulation of a lift on any reeving: the drive
+ * (include/liftvib/drive.h) coupled to a non-stationary rope model whose
+ * span lengths, rope masses and stiffnesses follow the ACTUAL motion.
  *
- * Mechanics (derivation: docs/model-travel.md). Generalised coordinates:
- * rho = r theta (sheave rim displacement, > 0 lifts the car) and, on each
- * rope side, the elongation field e(sigma, t) along the unstretched distance
- * sigma from the sheave contact, interpolated by N + 1 linear elements
- * (N interior nodes, the last node is the car or the counterweight):
- * e = sum_i w_i phi_i(sigma / l). Side lengths l_c = l_c0 - rho, l_w = l_w0 +
- * rho. Lagrange's equations of the exact kinetic energy of the moving rope
- * (consistent, not lumped, mass integrals), gravity, strain energy, motor
- * torque, sheave and guide dampers. The model is autonomous, so
- * d(T + V)/dt = tau omega_m - dissipation holds exactly; the simulation
- * integrates motor work and dissipation alongside and reports the residual.
- * N = 1 has the 5 degrees of freedom of the thesis's 5-DOF LPM.
+ * Mechanics. The LPM/FE (model lpm) is the moving-rope model on the
+ * installation's rope network (1:1, 2:1, diverting pulley, compensation
+ * ropes; derivation: docs/model-travel-network.md, its 1:1 special case
+ * docs/model-travel.md): the network's coordinates (car, counterweight,
+ * pulley and sheave rims) and, on each span, the elongation field on N + 1
+ * linear elements (N interior nodes). Lagrange's equations of the exact
+ * kinetic energy of the moving rope (consistent mass integrals), gravity,
+ * strain energy, motor torque, sheave and guide dampers, guide friction,
+ * modal damping. The model is autonomous, so d(T + V)/dt = tau omega_m -
+ * dissipation holds exactly; the simulation integrates motor work and
+ * dissipation alongside and reports the residual. On 1:1 roping N = 1 has
+ * the 5 degrees of freedom of the thesis's 5-DOF LPM.
  *
  * The simulation itself (drive, time integration, outputs, summary) is one
  * runner for every mechanical model: lv_travel_simulate runs the model the
- * options name, this LPM or the DPM of galerkin.h (docs/model-travel.md,
- * section 9).
+ * options name, this LPM or the DPM of galerkin.h (1:1 only;
+ * docs/model-travel.md, section 9).
  *
  * Signs: coordinates and accelerations up positive, torque and omega_m > 0
  * when they lift the car (docs/interfaces.md). */
@@ -222,19 +222,21 @@ lv_status lv_travel_vibration(const lv_travel_result *res, int counterweight, do
 
 /* ---- the mechanical model alone (tests, analysis) ------------------- */
 
-/* Static equilibrium at car-side length car_rope: nodal elongations and the
- * holding torque (N m, > 0 lifts the car). w_car and w_cw get N + 1 values
- * each (may be NULL). */
+/* The LPM/FE travel model's mechanics (the installation's rope network with
+ * N = masses interior nodes per span) at rest at car-side length car_rope:
+ * the holding torque (N m, > 0 lifts the car). */
 lv_status lv_travel_static(const lv_installation *inst, int masses, double car_rope,
-                           double *torque, double *w_car, double *w_cw, lv_error *err);
+                           double *torque, lv_error *err);
 
-/* Small-vibration frequencies (Hz, ascending) of the mechanics linearised
- * about the static equilibrium at car_rope with the torque held constant
- * (no controller): 2 (N + 1) + 1 values into freq_hz. A negative value -f
- * stands for an unstable (real-exponent) mode of rate 2 pi f, e.g. the
+/* Small-vibration frequencies (Hz, ascending) of the same mechanics
+ * linearised about that equilibrium with the torque held constant (no
+ * controller): one per coordinate, *count of them (may be NULL): the
+ * network's coordinates plus N per span, 2 (N + 1) + 1 for 1:1 roping, at
+ * most LV_NETWORK_MAX_COORDS + LV_NETWORK_MAX_SPANS * N. A negative value
+ * -f stands for an unstable (real-exponent) mode of rate 2 pi f, e.g. the
  * rigid-body mode under the rope's own out-of-balance. */
 lv_status lv_travel_linear_frequencies(const lv_installation *inst, int masses, double car_rope,
-                                       double *freq_hz, lv_error *err);
+                                       double *freq_hz, size_t *count, lv_error *err);
 
 /* ---- damping shared by the travel models (docs/model-damping.md) ----- */
 

@@ -1,6 +1,5 @@
-/* The drive's part of the structured Newton matrices (precond.c for the 1:1
- * form, network_precond.c for the rope network; docs/model-travel.md
- * section 9): the drive states' own block I - gamma J_dd and their coupling
+/* The drive's part of the structured Newton matrix (network_precond.c;
+ * docs/model-travel.md section 9): the drive states' own block I - gamma J_dd and their coupling
  * to the mechanics, which acts on the sheave coordinate only. At set-up, by
  * forward differences of the runner's right-hand side: J_dd, the motor's
  * force on the sheave per drive state g = (M's sheave row) . d(qdd)/dx_d, and

@@ -2,15 +2,17 @@
  * equilibrium: the check that the modal damping gives each damped elastic
  * mode the total ratio damping.modal_ratio (docs/model-damping.md). The
  * state matrix [0 I; dqdd/dq dqdd/dqd] comes from central differences of
- * the mechanics' own accelerations (trv_mech_accel, modal force included),
- * so the test sees exactly what the simulation integrates. */
+ * the mechanics' own accelerations (nm_accel on the installation's network,
+ * modal force included), so the test sees exactly what the simulation
+ * integrates. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "liftvib/network.h"
 #include "liftvib/travel.h"
-#include "travel_internal.h"
+#include "netmech.h"
 
 typedef struct {
   double f, z;
@@ -21,51 +23,58 @@ static int by_freq(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
+/* The mechanics at car_rope (guide friction left out: at rest the slope F0 / v_s of its
+ * smoothed law is an artefact of the smoothing, in motion its slope vanishes,
+ * docs/model-damping.md section 6; the small vibrations carry the viscous dampers only),
+ * with the modal damping table at that one position when modal_damping. */
+static lv_status mechanics_at(const lv_installation *inst, int masses, double car_rope,
+                              bool modal_damping, nm_mech *m, lv_error *err) {
+  lv_position pos;
+  lv_network net;
+  lv_status st = lv_position_from_car_rope(inst, car_rope, &pos, err);
+  if (st == LV_OK) st = lv_network_build(inst, &pos, &net, err);
+  if (st == LV_OK) st = nm_init(m, &net, masses, inst->gravity, err);
+  if (st == LV_OK && modal_damping)
+    st = nm_modal_build(m, inst, 0.0, 0.0, LV_TRAVEL_MODAL_TOL, &m->modal, err);
+  return st;
+}
+
 lv_status lv_travel_linear_damping(const lv_installation *inst, int masses, double car_rope,
                                    bool modal_damping, double *freq_hz, double *zeta,
                                    size_t *count, lv_error *err) {
   *count = 0;
-  trv_mech m;
-  lv_status st = trv_mech_init(&m, inst, masses, car_rope, err);
-  if (st != LV_OK) return st;
-  /* the guide friction is no linear damper: at rest the slope F0 / v_s of its smoothed law is
-   * an artefact of the smoothing, in motion its slope vanishes (docs/model-damping.md,
-   * section 6); the small vibrations here carry the viscous dampers only */
-  m.side[0].friction = m.side[1].friction = 0.0;
-  if (modal_damping && (st = trv_mech_modal_init(&m, inst, 0.0, 0.0, err)) != LV_OK) {
-    trv_mech_free(&m);
-    return st;
-  }
+  if (masses < 0 || masses > LV_TRAVEL_MAX_MASSES)
+    return lv_error_at(err, LV_ERR_INPUT, "", 0, "lpm-masses", "%d must be in 0..%d", masses,
+                       LV_TRAVEL_MAX_MASSES);
+  nm_mech m;
+  memset(&m, 0, sizeof m);
+  lv_status st = mechanics_at(inst, masses, car_rope, modal_damping, &m, err);
   const size_t nd = m.ndof, ns = 2 * nd;
-  double *buf = malloc((5 * nd + ns * ns + 2 * ns) * sizeof *buf);
-  mode_pair *pairs = malloc(nd * sizeof *pairs);
-  if (!buf || !pairs) {
-    free(buf);
-    free(pairs);
-    trv_mech_free(&m);
-    return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
-  }
+  double *buf = st == LV_OK ? malloc((5 * nd + ns * ns + 2 * ns) * sizeof *buf) : NULL;
+  mode_pair *pairs = st == LV_OK ? malloc(nd * sizeof *pairs) : NULL;
+  if (st == LV_OK && (!buf || !pairs)) st = lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
+  if (st != LV_OK) goto done;
   double *q = buf, *qd = q + nd, *ap = qd + nd, *am = ap + nd, *a0 = am + nd, *A = a0 + nd;
-  double *wr = A + ns * ns, *wi = wr + ns;
-  double tau;
-  trv_mech_static(&m, 0.0, q, &tau);
+  double *wr = A + ns * ns, *wi = wr + ns, qf[NM_MAXC] = {0}, force = 0.0;
+  memset(q, 0, nd * sizeof *q);
+  if ((st = nm_static(&m, q, &force, err)) != LV_OK) goto done;
+  qf[m.sheave] = force;
   memset(qd, 0, nd * sizeof *qd);
   memset(A, 0, ns * ns * sizeof *A);
   for (size_t i = 0; i < nd; i++) A[i * ns + nd + i] = 1.0;
-  /* steps scaled to each coordinate (as lv_travel_linear_frequencies); the
+  /* steps scaled to the static deformation (as nm_linear_frequencies); the
    * velocity terms are at most quadratic, so central differences are exact
    * for them up to rounding */
   double wscale = 1e-9;
-  for (size_t i = 1; i < nd; i++) wscale = fmax(wscale, fabs(q[i]));
+  for (size_t i = 0; i < nd; i++) wscale = fmax(wscale, fabs(q[i]));
   for (size_t j = 0; j < ns; j++) {
     double *x = j < nd ? q + j : qd + (j - nd);
-    const double h = j < nd ? 1e-4 * (j == 0 ? fmax(wscale, 1e-6) : wscale)
-                            : 1e-4 * wscale * 2.0 * M_PI * 100.0;
+    const double h = j < nd ? 1e-4 * fmax(wscale, 1e-6) : 1e-4 * wscale * 2.0 * M_PI * 100.0;
     const double x0 = *x;
     *x = x0 + h;
-    int r1 = trv_mech_accel(&m, q, qd, tau, ap, NULL);
+    const int r1 = nm_accel(&m, q, qd, qf, ap, NULL);
     *x = x0 - h;
-    int r2 = trv_mech_accel(&m, q, qd, tau, am, NULL);
+    const int r2 = nm_accel(&m, q, qd, qf, am, NULL);
     *x = x0;
     if (r1 || r2) {
       st = lv_error_set(err, LV_ERR_NUMERIC, "travel: linearisation left the rope");
@@ -97,6 +106,6 @@ lv_status lv_travel_linear_damping(const lv_installation *inst, int masses, doub
 done:
   free(buf);
   free(pairs);
-  trv_mech_free(&m);
+  nm_free(&m);
   return st;
 }

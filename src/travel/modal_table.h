@@ -1,6 +1,6 @@
 /* The adaptive table of the modal damping over the sheave position, shared
- * by the travel models' modal damping (modal_damping.c for the 1:1 form,
- * netmech_modal.c for the rope network; docs/model-damping.md).
+ * by the travel models' modal damping (netmech_modal.c for the rope
+ * network's LPM/FE; docs/model-damping.md).
  *
  * A model's stationary problem gives, at a sheave position rho, the damped
  * operators y_k = sqrt(c_k) z_k (nm rows of nz values; the damping force on the

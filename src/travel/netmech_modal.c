@@ -15,7 +15,7 @@
  * (it is M-orthogonal to R), and the force -sum_k c_k z_k (z_k . z_dot) acts on
  * the deformation only: it does no work on the rigid motion.
  *
- * As in the 1:1 model it replaces (modal_damping.c): subspace iteration with
+ * As in the 1:1-only model it replaced: subspace iteration with
  * K^-1 and S, warm-started from the previous position, O(nodes) per position;
  * an adaptive table over rho of y_k = sqrt(c_k) z_k whose operator C = sum
  * y y' is interpolated linearly between nodes, intervals bisected until the

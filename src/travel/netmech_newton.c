@@ -1,5 +1,5 @@
 /* The structured Newton matrix of the network mechanics for BDF (netmech.h;
- * the 1:1 form and its measurements: docs/model-travel.md section 9).
+ * its design and measurements: docs/model-travel.md section 9).
  *
  * With a_q ~ -M^-1 K (strain stiffness) and a_v ~ -M^-1 C (the point
  * dampers), the mechanical block of (I - gamma J) z = r reduces to

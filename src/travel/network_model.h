@@ -41,7 +41,6 @@ void trv_network_travel_range(const trv_network *m, double *rho_min, double *rho
 lv_status trv_network_at_rest(const lv_installation *inst, int masses, double car_rope,
                               double *torque, double *freq_hz, size_t *ndof, lv_error *err);
 
-/* Its table of operations (runner.h). */
-extern const trv_model_ops trv_network_ops;
+/* Its table of operations, trv_network_ops, is declared in runner.h. */
 
 #endif

@@ -1,8 +1,8 @@
 /* The structured Newton matrix of the network model for bdf-gmres,
  * bdf-structured and dirk-structured (runner.h's optional operations): the
  * mechanics' bordered solve (netmech_newton.c) and the drive's block with its
- * coupling to the sheave (drive_coupling.c), as in the 1:1 form
- * (docs/model-travel.md section 9). */
+ * coupling to the sheave (drive_coupling.c; docs/model-travel.md
+ * section 9). */
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>

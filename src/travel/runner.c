@@ -334,7 +334,7 @@ static lv_status drive_setup(runner *c, const lv_installation *inst, bool ripple
 lv_status lv_travel_simulate(const lv_installation *inst, const lv_travel_options *opt,
                              lv_travel_result *res, lv_error *err) {
   const lv_travel_model m = opt ? opt->model : LV_TRAVEL_MODEL_LPM;
-  return trv_runner_run(trv_model_ops_for(inst, m), inst, opt, res, err);
+  return trv_runner_run(trv_model_ops_of(m), inst, opt, res, err);
 }
 
 lv_status trv_runner_run(const trv_model_ops *ops, const lv_installation *inst,

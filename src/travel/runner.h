@@ -21,7 +21,7 @@
  * How a new model plugs in:
  *  1. add its value to lv_travel_model (include/liftvib/travel.h);
  *  2. write a const trv_model_ops table (below) in the model's module,
- *     declare it here next to trv_lpm_ops and add it to the table of
+ *     declare it here next to trv_network_ops and add it to the table of
  *     src/travel/models.c (the table's name is then the model's name for
  *     lv_travel_model_name, lv_travel_model_parse and --model);
  *  3. nothing in the runner changes: it reads what it needs from the
@@ -134,19 +134,17 @@ lv_status trv_runner_run(const trv_model_ops *ops, const lv_installation *inst,
                          const lv_travel_options *opt, lv_travel_result *res, lv_error *err);
 
 /* The models (src/travel/models.c maps lv_travel_model to them). */
-extern const trv_model_ops trv_lpm_ops; /* src/travel/lpm_model.c */
-extern const trv_model_ops gk_dpm_ops;  /* src/galerkin/dpm_model.c */
+extern const trv_model_ops trv_network_ops; /* src/travel/network_model.c */
+extern const trv_model_ops gk_dpm_ops;      /* src/galerkin/dpm_model.c */
 /* The table of model m, NULL for an unknown value. */
 const trv_model_ops *trv_model_ops_of(lv_travel_model m);
-/* The table that runs model m for inst (the LPM of a plain 1:1 lift on the
- * 1:1 moving-rope model, see models.c). */
-const trv_model_ops *trv_model_ops_for(const lv_installation *inst, lv_travel_model m);
 
 /* ---- pieces of the runner a model may use too ------------------------ */
 
-/* Cholesky solve of the small symmetric positive definite n x n system a x = b
- * (row-major, a overwritten by its factor, b by x); -1 when a is not positive
- * definite. For the few-coordinate border systems of the right-hand sides. */
+/* Solve of the small symmetric positive definite n x n system a x = b
+ * (row-major, a overwritten by its LDL' factors, b by x); -1 when a is not
+ * positive definite or n > 64. For the few-coordinate border systems of the
+ * right-hand sides. */
 int trv_chol_solve(double *a, size_t n, double *b);
 
 /* The inextensible 1:1 system (sheave, car, counterweight, the whole rope)

@@ -1,6 +1,6 @@
 /* The lowest modes of a stationary problem K w = omega^2 S w by subspace
- * iteration (the modal damping of both travel forms: modal_damping.c,
- * netmech_modal.c; docs/model-damping.md): Y = K^-1 S X, Rayleigh-Ritz on Y,
+ * iteration (the LPM/FE's modal damping, netmech_modal.c;
+ * docs/model-damping.md): Y = K^-1 S X, Rayleigh-Ritz on Y,
  * warm-started from the previous position, converged when the residuals of the
  * kmax lowest Ritz vectors are below 1e-8. K^-1 and S come from the model, in
  * O(nodes) each. */
