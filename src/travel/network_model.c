@@ -206,7 +206,7 @@ static void net_sample(void *mv, const double *q, const double *qd, const double
   nm_energy_at(&m->mech, q, qd, &en);
   const double rho = q[mm->sheave];
   s->car_rope = m->car_rope0 - m->rate[mm->car] * rho;
-  s->counterweight_rope = m->cw_rope0 + m->rate[mm->cw] * rho;
+  s->counterweight_rope = m->cw_rope0 - m->rate[mm->cw] * rho; /* rate: its rise per rho */
   s->v_car = qd[mm->car];
   s->v_cw = qd[mm->cw];
   s->a_car = qdd[mm->car];

@@ -100,6 +100,17 @@ head -1 "$scratch/mr.csv" | grep -q ",omega_diverting_pulley" || fail "simulate:
 expect_rc 0 "simulate compensation" "$bin" simulate "$hr" --duration 2 --csv "$scratch/hr.csv"
 head -1 "$scratch/hr.csv" | grep -q "omega_tension_pulley\|omega_compensation" ||
   fail "simulate: tension pulley column: $(head -1 "$scratch/hr.csv")"
+# the two position-defining rope lengths keep their sum (docs/interfaces.md): the counterweight's
+# grows as the car's shortens, on every reeving
+for c in mr hr; do
+  python3 - "$scratch/$c.csv" <<'PY' || fail "simulate $c: car_rope + counterweight_rope not constant"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+s = [float(r["car_rope"]) + float(r["counterweight_rope"]) for r in rows]
+assert float(rows[-1]["car_rope"]) < float(rows[0]["car_rope"]) - 0.1
+assert max(s) - min(s) < 1e-7 * max(s), (min(s), max(s))
+PY
+done
 expect_rc 2 "simulate diverter dpm" "$bin" simulate "$mr" --model dpm --duration 1
 grep -q "plain 1:1 roping only" "$scratch/err" || fail "simulate dpm: reason"
 
