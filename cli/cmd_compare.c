@@ -26,7 +26,7 @@ static void usage(FILE *out) {
           "usage: liftvib compare MEASURED.csv SIMULATED.csv --column NAME [--sim-column NAME]\n"
           "                       [--time-column NAME] [--highpass HZ] [--align motion|none|S]\n"
           "                       [--motion-column NAME] [--fmax HZ] [--bands F0,F1,...]\n"
-          "                       [--json] [--plot OUT.png]\n\n"
+          "                       [--json] [--plot FIG]\n\n"
           "Both signals are high-pass filtered (zero-phase 4-pole Butterworth, default 1 Hz as\n"
           "the thesis), aligned in time by the start of motion, and compared:\n"
           "  --column NAME        measured column (and simulated, unless --sim-column)\n"
@@ -44,7 +44,8 @@ static void usage(FILE *out) {
           "  --bands F0,F1,...    band edges in Hz for the RMS table (default 1,5,10,20,50,100,\n"
           "                       up to fmax)\n"
           "  --json               band RMS ratios and matched peaks as JSON on stdout\n"
-          "  --plot OUT.png       time overlay, PSDs, Burg spectrograms side by side\n\n"
+          "  --plot FIG           time overlay, PSDs, Burg spectrograms side by side\n\n"
+          "FIG: a figure file, .png, .svg or .pdf (the format by its extension).\n"
           "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n");
 }
 

@@ -17,7 +17,7 @@
 static void usage(FILE *out) {
   fprintf(out,
           "usage: liftvib identify ea TABLE.csv|.mat [--linear-density MU] [--gravity G]\n"
-          "                        [--termination] [--json] [--csv OUT] [--plot OUT.png]\n"
+          "                        [--termination] [--json] [--csv OUT] [--plot FIG]\n"
           "       liftvib identify decay FILE.csv --column NAME [--from T0 --to T1] [--mass M]\n"
           "                        [--fmin HZ --fmax HZ] [--order P] [--no-bandpass]\n"
           "                        [--floor F] [--json]\n"
@@ -33,7 +33,7 @@ static void usage(FILE *out) {
           "  --linear-density MU  kg/m (default 0.095, the laboratory rope)\n"
           "  --gravity G          m/s^2 (default 9.81)\n"
           "  --csv OUT            the rows with tension and EA (and corrected EA)\n"
-          "  --plot OUT.png       EA against the suspended mass, one series per rope length\n\n"
+          "  --plot FIG           EA against the suspended mass, one series per rope length\n\n"
           "decay: frequency and damping ratio of a free decay of column NAME: Burg spectrum of\n"
           "  the window locates the mode, a zero-phase band-pass [f/1.6, 1.6 f] isolates it, the\n"
           "  logarithmic decrement over its peaks (eq 5.52, exact form) and a fit to its Hilbert\n"
@@ -57,6 +57,7 @@ static void usage(FILE *out) {
           "  speed, tau - tau_s = (F0 r / roping) sgn(w) + c r^2 w. The static torque is the\n"
           "  installation's at each run's mean car_rope (when the run has that column, as\n"
           "  simulate's CSV), else --static-torque.\n\n"
+          "FIG: a figure file, .png, .svg or .pdf (the format by its extension).\n"
           "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n");
 }
 

@@ -25,10 +25,11 @@ static const char *HELP =
     "  --count K               number of modes, rigid-body mode included (default 6)\n"
     "  --fmax HZ               instead of --count: every mode up to HZ\n"
     "  --json                  print a JSON object (with mode values at the bodies)\n"
-    "  --plot OUT.png          mode shapes 2-5 along the rope, DPM with the discrete model\n"
+    "  --plot FIG              mode shapes 2-5 along the rope, DPM with the discrete model\n"
     "                          (--compare, default lpm with --lpm-masses) as markers\n"
     "  --compare lpm|fe        discrete model drawn with the DPM in --plot\n"
     "\n"
+    "FIG: a figure file, .png, .svg or .pdf (the format by its extension).\n"
     "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
 
 static void print_text(const lv_installation *inst, const lv_position *pos, const lv_network *net,

@@ -1,6 +1,6 @@
 /* liftvib psd FILE.csv [FILE2.csv ...] --column NAME[,NAME2...] [--method welch|burg]
  * [--order P] [--segment N] [--overlap F] [--window W] [--nfft N] [--fmax HZ]
- * [--csv OUT] [--plot OUT.png]: one-sided power spectral density of one or
+ * [--csv OUT] [--plot FIG]: one-sided power spectral density of one or
  * several series (every column of every file), by Welch or by Burg's AR
  * method, on one common frequency grid and overlaid in one plot.
  * CSV columns: one series f, psd, psd_db; several f, psd_<label>, psd_db_<label>. */
@@ -27,7 +27,7 @@ static void usage(FILE *out) {
   fprintf(out,
           "usage: liftvib psd FILE.csv [FILE2.csv ...] --column NAME[,NAME2,...]\n"
           "                   [--method welch|burg] [--order P] [--segment N] [--overlap F]\n"
-          "                   [--window W] [--nfft N] [--fmax HZ] [--csv OUT] [--plot OUT.png]\n\n"
+          "                   [--window W] [--nfft N] [--fmax HZ] [--csv OUT] [--plot FIG]\n\n"
           "One-sided power spectral density in (unit)^2/Hz (its integral over 0..fs/2 is the\n"
           "variance), scaled as GNU Octave's pwelch and pburg.\n\n");
   signal_cli_usage_common(out);
@@ -47,12 +47,13 @@ static void usage(FILE *out) {
           "  --csv OUT            CSV with columns f, psd, psd_db (default: stdout when no\n"
           "                       --plot is given); with several series f, then\n"
           "                       psd_<label>, psd_db_<label> for each\n"
-          "  --plot OUT.png       PSD in dB re 1 (unit)^2/Hz against frequency, all series\n");
+          "  --plot FIG           PSD in dB re 1 (unit)^2/Hz against frequency, all series\n");
   cli_exchange_usage(out);
   fprintf(out, "\n"
           "Several series: every --column (comma-separated) of every FILE. They must share\n"
           "the sampling rate; Welch's default segment follows the shortest. Labels are the\n"
           "column names, prefixed by the file name when several files are given.\n\n"
+          "FIG: a figure file, .png, .svg or .pdf (the format by its extension).\n"
           "Both methods remove the mean (Welch per segment). Exit codes: 0 success,\n"
           "1 numerical or output failure, 2 bad input.\n");
 }

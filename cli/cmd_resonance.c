@@ -10,7 +10,7 @@
 
 static const char *HELP =
     "usage: liftvib resonance [FILE] [--margin F] [--fmax HZ] [--points N] [--json [--closest K]]\n"
-    "                         [--plot OUT.png]\n"
+    "                         [--plot FIG]\n"
     "\n"
     "Resonance (Campbell) map of the installation's reference travel (travel and motor\n"
     "blocks): the natural frequencies at each position (exact DPM) and the frequency of each\n"
@@ -25,9 +25,10 @@ static const char *HELP =
     "  --closest K    with --json: also the closest approach of each order to each of the\n"
     "                 lowest K elastic modes over the travel (`closest`, `min_separation`)\n"
     "                 and at constant speed (`closest_cruise`, `min_separation_cruise`)\n"
-    "  --plot OUT.png the map against the car-side rope length\n"
+    "  --plot FIG     the map against the car-side rope length\n"
     "  --mat OUT.mat  the list as MATLAB/Octave struct 'resonance' (one vector per field)\n"
     "\n"
+    "FIG: a figure file, .png, .svg or .pdf (the format by its extension).\n"
     "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
 
 static int print_json(const lv_installation *inst, const lv_resonance_map *m, long closest) {

@@ -1,5 +1,5 @@
 /* liftvib ride FILE.csv [--column NAME] [--time-column NAME] [--units m/s2|g] [--axis z|x|y]
- * [--vertical-column NAME] [--json] [--plot OUT.png]: ISO 18738-1 ride quality of one travel
+ * [--vertical-column NAME] [--json] [--plot FIG]: ISO 18738-1 ride quality of one travel
  * (src/ride, docs/ride-quality.md). Prints a summary (or the JSON with --json) and draws the
  * weighted vibration with the regions above acceleration, jerk and speed. */
 #include <getopt.h>
@@ -25,7 +25,7 @@ static const char *CMD = "ride";
 static void usage(FILE *out) {
   fprintf(out,
           "usage: liftvib ride FILE.csv [--column NAME] [--time-column NAME] [--units m/s2|g]\n"
-          "                    [--axis z|x|y] [--vertical-column NAME] [--json] [--plot OUT.png]\n"
+          "                    [--axis z|x|y] [--vertical-column NAME] [--json] [--plot FIG]\n"
           "                    [--ride-units m/s2|mg] [--limit KEY=VALUE ...]\n\n"
           "Ride quality of one lift travel after ISO 18738-1: weighted vibration (Wk for z, Wd\n"
           "for x, y; maximum and A95 half-period peak-to-peak) in the constant-speed region and\n"
@@ -48,13 +48,14 @@ static void usage(FILE *out) {
           "  --hysteresis A          zero-crossing hysteresis, m/s^2 (default 0.005)\n"
           "output:\n"
           "  --json                  JSON on standard output instead of the summary\n"
-          "  --plot OUT.png          figure: weighted vibration (max and A95 pk-pk, limits),\n"
+          "  --plot FIG              figure: weighted vibration (max and A95 pk-pk, limits),\n"
           "                          acceleration, jerk, speed\n"
           "  --ride-units m/s2|mg    units of the accelerations in the summary and the figure\n"
           "                          (default m/s2; mg = 1e-3 x 9.80665 m/s^2; JSON stays SI)\n"
           "  --limit KEY=VALUE       a limit on a value, KEY a field of the JSON (vibration_ may\n"
           "                          be left out: a95_pk_pk), VALUE in its SI unit; repeatable.\n"
           "                          Adds a pass/fail table and the verdict (exit code still 0)\n\n"
+          "FIG: a figure file, .png, .svg or .pdf (the format by its extension).\n"
           "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n");
 }
 

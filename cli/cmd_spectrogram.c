@@ -1,6 +1,6 @@
 /* liftvib spectrogram FILE.csv --column NAME [--method burg|stft] [--block N]
  * [--overlap F] [--order P] [--fmax HZ] [--window W] [--nfft N] [--csv OUT]
- * [--plot OUT.png] [--installation FILE]: time-frequency PSD of one column.
+ * [--plot FIG] [--installation FILE]: time-frequency PSD of one column.
  * Defaults are the reference thesis's: Burg, blocks of 200 samples, 90 %
  * overlap, AR order 150. CSV in long form: t, f, psd, psd_db. */
 #include <getopt.h>
@@ -28,7 +28,7 @@ static void usage(FILE *out) {
   fprintf(out,
           "usage: liftvib spectrogram FILE.csv --column NAME [--method burg|stft] [--block N]\n"
           "                   [--overlap F] [--order P] [--fmax HZ] [--window W] [--nfft N]\n"
-          "                   [--csv OUT] [--plot OUT.png] [--installation FILE]\n\n"
+          "                   [--csv OUT] [--plot FIG] [--installation FILE]\n\n"
           "Power spectral density of overlapping blocks, one-sided in (unit)^2/Hz.\n\n");
   signal_cli_usage_common(out);
   fprintf(out,
@@ -47,7 +47,7 @@ static void usage(FILE *out) {
           "output:\n"
           "  --csv OUT           long-form CSV, one row per cell: t (s, block centre), f (Hz),\n"
           "                      psd, psd_db (dB re 1 (unit)^2/Hz); stdout when no --plot\n"
-          "  --plot OUT.png      heat map in dB\n"
+          "  --plot FIG          heat map in dB\n"
           "  --mat OUT.mat       the CSV's columns as MATLAB/Octave struct 'spectrogram'\n"
           "  --uff OUT.uff       one UFF dataset 58b (PSD, function type 9) per block, its\n"
           "                      block time the z-axis value (--uff-ascii: ASCII 58)\n"
@@ -56,6 +56,7 @@ static void usage(FILE *out) {
           "                      excitation frequencies (each ripple order at the block's\n"
           "                      speed); needs the columns car_rope and v_car, as in a\n"
           "                      liftvib simulation\n\n"
+          "FIG: a figure file, .png, .svg or .pdf (the format by its extension).\n"
           "Each block's mean is removed first. Exit codes: 0 success, 1 numerical or output\n"
           "failure, 2 bad input.\n");
 }
@@ -157,7 +158,7 @@ int cmd_spectrogram(int argc, char **argv) {
   if (!signal_cli_file(CMD, argc, argv, optind, &a)) return CLI_BAD_INPUT;
   lv_installation installation;
   if (inst && !plot) {
-    cli_error(CMD, "--installation draws an overlay: it needs --plot OUT.png");
+    cli_error(CMD, "--installation draws an overlay: it needs --plot FIG");
     return CLI_BAD_INPUT;
   }
   if (inst) {

@@ -28,12 +28,13 @@ static const char *HELP =
     "  --count K               modes per position, rigid-body mode included (default 6)\n"
     "  --csv OUT               CSV: car_rope, counterweight_rope, <model>_f<i> (Hz, i from 1)\n"
     "  --mat OUT.mat           the same columns as MATLAB/Octave struct 'sweep' with units\n"
-    "  --plot OUT.png          frequencies against position, the models overlaid\n"
-    "  --shapes-plot OUT.png   mode shapes 2-5 at --shapes-at (DPM with the first discrete\n"
+    "  --plot FIG              frequencies against position, the models overlaid\n"
+    "  --shapes-plot FIG       mode shapes 2-5 at --shapes-at (DPM with the first discrete\n"
     "  --shapes-at L           model of --model, or lpm), by default at the start position\n"
     "  --quiet                 no progress on standard error (shown for runs over 2 s)\n"
     "\n"
     "Without --csv, --mat and --plot the CSV goes to standard output.\n"
+    "FIG: a figure file, .png, .svg or .pdf (the format by its extension).\n"
     "Exit codes: 0 success, 1 numerical failure, 2 bad input.\n";
 
 #define MAX_MODELS 3

@@ -26,7 +26,7 @@ static void usage(FILE *out) {
           "                      [--angle-offset RAD|auto] [--torque-sign 1|-1]\n"
           "                      [--pole-pairs P] [--torque-constant KT] [--from T0 --to T1]\n"
           "                      [--fmax HZ] [--snr X] [--min-amplitude NM] [--harmonics N]\n"
-          "                      [--json] [--csv OUT] [--plot OUT.png]\n\n"
+          "                      [--json] [--csv OUT] [--plot FIG]\n\n"
           "Torque from phase currents: amplitude-invariant Clarke and Park transforms at the\n"
           "electrical angle theta_s = p theta_m + offset, torque = K_t i_q. The angle comes from\n"
           "  --angle-column NAME  the shaft angle in rad (offset 0 unless --angle-offset), or\n"
@@ -56,7 +56,8 @@ static void usage(FILE *out) {
           "  --mat OUT.mat, --uff OUT.uff, --uff-ascii OUT.uff  the same columns as MAT\n"
           "                       struct 'torque' or UFF datasets 58 (docs/file-formats.md)\n"
           "  --json               JSON object with the harmonic list on stdout\n"
-          "  --plot OUT.png       torque against time and its ripple spectrum\n\n"
+          "  --plot FIG           torque against time and its ripple spectrum\n\n"
+          "FIG: a figure file, .png, .svg or .pdf (the format by its extension).\n"
           "Exit codes: 0 success, 1 numerical or output failure, 2 bad input.\n");
 }
 

@@ -52,5 +52,14 @@ for f in b/s.csv c/s.json d/s.mat e/s.uff; do [ -s "$scratch/new/$f" ] || fail "
 [ $? = 1 ] || fail "--csv under a file did not exit 1"
 grep -q "not a directory" "$scratch/err" || fail "under a file: $(cat "$scratch/err")"
 
+# --- --help of every command with a figure option names the three formats, not OUT.png only
+for c in compare "identify ea" modes psd resonance ride spectrogram sweep torque simulate; do
+  # shellcheck disable=SC2086
+  "$bin" $c --help >"$scratch/help" 2>&1 || fail "$c --help"
+  grep -q "OUT\.png" "$scratch/help" && fail "$c --help still says OUT.png"
+  grep -q "\.svg" "$scratch/help" || fail "$c --help does not name .svg"
+  grep -q "\.pdf" "$scratch/help" || fail "$c --help does not name .pdf"
+done
+
 [ "$fails" = 0 ] && echo "figures: all passed"
 exit "$fails"
