@@ -349,6 +349,49 @@ static void assert_magic(const char *path, const char *magic) {
 }
 
 /* SVG and PDF through PLplot's cairo devices, into folders that did not exist yet. */
+/* A legend that would hide data in every corner: the y range is raised for it (looked at in
+ * plot_legend_room.png); LV_LEGEND_ABOVE on a heat map; x tick labels with a common exponent. */
+static void test_legend_room(void **state) {
+  (void)state;
+  enum { N = 400 };
+  double x[N], y[N], z[4 * 5];
+  for (int i = 0; i < N; i++) {
+    x[i] = 3e-5 * i / (N - 1);
+    y[i] = 2e-5 * sin(0.1 * i);
+  }
+  for (int i = 0; i < 20; i++) z[i] = i;
+  lv_error err;
+  lv_figure *fig = lv_figure_create(1, 2, 1200, 500, &err);
+  assert_non_null(fig);
+  lv_panel *p = lv_figure_panel(fig, 0);
+  lv_panel_set_labels(p, "x (m)", "y (m)", "legend above the data");
+  lv_panel_plot(p, x, y, N, "a legend entry long enough to cover the data in every corner");
+  lv_panel *h = lv_figure_panel(fig, 1);
+  double hx[4] = {0, 1, 2, 3}, hy[5] = {0, 10, 20, 30, 40};
+  assert_int_equal(lv_panel_heatmap(h, hx, 4, hy, 5, z, NAN, NAN, "z"), LV_OK);
+  for (int k = 0; k < 4; k++) {
+    double ly[2] = {5.0 + 10 * k, 5.0 + 10 * k}, lx[2] = {0, 3};
+    char lbl[16];
+    snprintf(lbl, sizeof lbl, "line %d", k);
+    lv_panel_plot(h, lx, ly, 2, lbl);
+  }
+  assert_int_equal(lv_panel_set_legend(h, LV_LEGEND_ABOVE), LV_OK);
+  assert_int_equal(lv_panel_set_legend(h, (lv_legend_pos)(LV_LEGEND_ABOVE + 1)), LV_ERR_INPUT);
+  lv_figure_free(fig); /* the refused position is recorded: a fresh figure to save */
+  fig = lv_figure_create(1, 2, 1200, 500, &err);
+  p = lv_figure_panel(fig, 0);
+  lv_panel_plot(p, x, y, N, "a legend entry long enough to cover the data in every corner");
+  h = lv_figure_panel(fig, 1);
+  lv_panel_heatmap(h, hx, 4, hy, 5, z, NAN, NAN, "z");
+  lv_panel_plot(h, hx, hy, 4, "line");
+  lv_panel_set_legend(h, LV_LEGEND_ABOVE);
+  const char *path = test_scratch_path("plot_legend_room.png");
+  remove(path);
+  if (lv_figure_save_png(fig, path, &err) != LV_OK) fail_msg("%s", err.message);
+  lv_figure_free(fig);
+  assert_png(path, 1200, 500, 10000);
+}
+
 static void test_save_svg_pdf_new_folder(void **state) {
   (void)state;
   double x[3] = {0, 1, 2}, y[3] = {0, 1, 0.5};
@@ -384,6 +427,7 @@ int main(void) {
       cmocka_unit_test(test_save_unwritable), cmocka_unit_test(test_building_errors),
       cmocka_unit_test(test_degenerate_data),
       cmocka_unit_test(test_format_of_extension), cmocka_unit_test(test_save_svg_pdf_new_folder),
+      cmocka_unit_test(test_legend_room),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -32,8 +32,11 @@
  * of one row their top/bottom edges, so stacked time axes line up. Axis limits are taken from
  * the data with a small margin (2 % in x, 5 % in y) unless set; a heat map fills its panel.
  * Line plots get grid lines. The legend (entries for every item given a label) goes into the
- * corner chosen with lv_panel_set_legend, by default the corner that covers the fewest data
- * points. Draw order: heat map, bands, grid, lines/reference lines/points (in the order added),
+ * corner chosen with lv_panel_set_legend, by default the corner that hides the fewest data
+ * points, line segments, markers and text; when every corner would hide some and the top of
+ * the y range is automatic, the range is raised until the data lie below the legend (at most
+ * 60 % of the height). A legend too wide for its panel gets smaller text (down to 0.65).
+ * The first and last x tick labels are kept inside the panel's own cell. Draw order: heat map, bands, grid, lines/reference lines/points (in the order added),
  * text, frame and labels, colour bar, legend. See docs/file-formats.md. */
 #ifndef LIFTVIB_PLOT_H
 #define LIFTVIB_PLOT_H
@@ -103,7 +106,10 @@ typedef enum {
   LV_LEGEND_TOP_LEFT,
   LV_LEGEND_BOTTOM_RIGHT,
   LV_LEGEND_BOTTOM_LEFT,
-  LV_LEGEND_NONE
+  LV_LEGEND_NONE,
+  LV_LEGEND_ABOVE /* top right in a blank band above the data (heat maps too), as tall as the
+                     legend needs: the y range's top (automatic or set) is raised for it;
+                     entries in two columns when there are 3 or more and they fit */
 } lv_legend_pos;
 
 typedef enum { LV_CMAP_VIRIDIS = 0, LV_CMAP_JET, LV_CMAP_GREY } lv_colormap;

@@ -166,7 +166,7 @@ lv_status lv_panel_set_grid(lv_panel *p, int on) {
 
 lv_status lv_panel_set_legend(lv_panel *p, lv_legend_pos pos) {
   if (!p) return LV_ERR_INPUT;
-  if ((int)pos < LV_LEGEND_AUTO || pos > LV_LEGEND_NONE)
+  if ((int)pos < LV_LEGEND_AUTO || pos > LV_LEGEND_ABOVE)
     return lv_plot_record_error(p->fig, LV_ERR_INPUT, "plot: unknown legend position %d",
                                 (int)pos);
   p->legend = pos;

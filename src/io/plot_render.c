@@ -99,6 +99,13 @@ typedef struct {
 static int y_ok(const lv_panel *p, double y) { return isfinite(y) && (!p->logy || y > 0); }
 static double ty(const lv_panel *p, double y) { return p->logy ? log10(y) : y; }
 
+/* Characters (not bytes) of UTF-8 text. */
+static size_t utf8_len(const char *s, size_t bytes) {
+  size_t n = 0;
+  for (size_t i = 0; i < bytes && s[i]; i++) n += ((unsigned char)s[i] & 0xC0) != 0x80;
+  return n;
+}
+
 static void grow(double *lo, double *hi, double v) {
   if (!isfinite(v)) return;
   if (v < *lo) *lo = v;
@@ -247,6 +254,7 @@ static void label_cb(PLINT axis, PLFLT value, char *label, PLINT length, PLPoint
 /* Width in characters of the widest tick label between lo and hi. */
 static double tick_chars(const tick_fmt *t, double lo, double hi) {
   double w = 1;
+  if (!(t->step > 0)) return 6; /* PLplot's own ticks: "%.0f" of a huge range */
   double first = ceil(lo / t->step - 1e-9) * t->step;
   for (int k = 0; k < 40; k++) {
     double v = first + k * t->step;
@@ -332,34 +340,150 @@ static lv_status draw_line(const lv_panel *p, const plot_item *it, double ch_mm)
   return LV_OK;
 }
 
-/* Count of data points inside a corner rectangle (fractions of the viewport). */
+/* Does the segment (ax, ay)-(bx, by) meet the rectangle [x0, x1] x [y0, y1]? (Liang-Barsky
+ * clipping; all in fractions of the plot area.) */
+static int segment_meets(double ax, double ay, double bx, double by, double x0, double x1,
+                         double y0, double y1) {
+  double t0 = 0, t1 = 1, dx = bx - ax, dy = by - ay;
+  const double pq[4][2] = {{-dx, ax - x0}, {dx, x1 - ax}, {-dy, ay - y0}, {dy, y1 - ay}};
+  for (int k = 0; k < 4; k++) {
+    double pk = pq[k][0], qk = pq[k][1];
+    if (pk == 0) {
+      if (qk < 0) return 0;
+    } else {
+      double r = qk / pk;
+      if (pk < 0 && r > t0) t0 = r;
+      if (pk > 0 && r < t1) t1 = r;
+      if (t0 > t1) return 0;
+    }
+  }
+  return 1;
+}
+
+static int boxes_meet(double ax0, double ax1, double ay0, double ay1, double bx0, double bx1,
+                      double by0, double by1) {
+  return ax0 <= bx1 && bx0 <= ax1 && ay0 <= by1 && by0 <= ay1;
+}
+
+/* What a legend in the rectangle [fx0, fx1] x [fy0, fy1] (fractions of the plot area) would
+ * hide: data points and line segments crossing it (a line drawn between sparse points, such as
+ * a coarse model's markers, covers the space between them too), markers and text. Reference
+ * lines and bands are not counted: they span the panel, and the legend's background only
+ * interrupts them. vw, vh: plot area in pixels (for text extents). */
 static size_t points_in(const lv_panel *p, const limits *L, double fx0, double fx1,
-                        double fy0, double fy1) {
+                        double fy0, double fy1, double vw, double vh, double ch_px) {
   size_t count = 0;
+  const double sx = 1 / (L->x1 - L->x0), sy = 1 / (L->y1 - L->y0);
   for (size_t k = 0; k < p->n_items; k++) {
     const plot_item *it = &p->items[k];
+    if (it->kind == PLOT_POINT) {
+      double fx = (it->a - L->x0) * sx, fy = y_ok(p, it->b) ? (ty(p, it->b) - L->y0) * sy : -1;
+      if (fx >= fx0 && fx <= fx1 && fy >= fy0 && fy <= fy1) count++;
+      continue;
+    }
+    if (it->kind == PLOT_TEXT || it->kind == PLOT_NOTE) {
+      if (it->kind == PLOT_TEXT && !y_ok(p, it->b)) continue;
+      double fx = it->kind == PLOT_NOTE ? it->a : (it->a - L->x0) * sx;
+      double fy = it->kind == PLOT_NOTE ? it->b : (ty(p, it->b) - L->y0) * sy;
+      double w = 0.6 * 0.9 * ch_px * (double)utf8_len(it->text, strlen(it->text)) / vw;
+      double h = 0.5 * 0.9 * ch_px / vh;
+      if (boxes_meet(fx - it->just * w, fx + (1 - it->just) * w, fy - h, fy + h, fx0, fx1, fy0,
+                     fy1))
+        count += 10;
+      continue;
+    }
     if (it->kind != PLOT_LINE) continue;
     size_t stride = it->n > 4000 ? it->n / 4000 : 1;
+    int joined = it->style.line != LV_LINE_NONE, have_prev = 0;
+    double px = 0, py = 0;
     for (size_t i = 0; i < it->n; i += stride) {
-      if (!isfinite(it->x[i]) || !y_ok(p, it->y[i])) continue;
-      double fx = (it->x[i] - L->x0) / (L->x1 - L->x0);
-      double fy = (ty(p, it->y[i]) - L->y0) / (L->y1 - L->y0);
-      if (fx >= fx0 && fx <= fx1 && fy >= fy0 && fy <= fy1) count += stride;
+      if (!isfinite(it->x[i]) || !y_ok(p, it->y[i])) {
+        have_prev = 0;
+        continue;
+      }
+      double fx = (it->x[i] - L->x0) * sx;
+      double fy = (ty(p, it->y[i]) - L->y0) * sy;
+      if (fx >= fx0 && fx <= fx1 && fy >= fy0 && fy <= fy1)
+        count += stride;
+      else if (joined && have_prev && segment_meets(px, py, fx, fy, fx0, fx1, fy0, fy1))
+        count++;
+      px = fx, py = fy, have_prev = 1;
     }
   }
   return count;
 }
 
-static void draw_legend(const lv_panel *p, const limits *L, const px_box *vp, double ch_px) {
-  int n = 0;
+/* The legend's entries, its size estimate in pixels (entries 1.6 font sizes apart, measured 1.5; text
+ * at 0.55 font size per character, DejaVu Sans' average with digits), its text scale (0.95, less
+ * when the longest entry would not fit the plot area's width vw, but not below 0.7) and the space kept above it for band labels; 0 entries when
+ * there is no legend. */
+typedef struct {
+  int n;
+  double w, h, top_px; /* size; offset from the top edge of the plot area for top corners */
+  double scale;        /* text scale */
+  int cols;            /* 1, or 2 for LV_LEGEND_ABOVE when they fit */
+} legend_box;
+
+static legend_box legend_size(const lv_panel *p, double ch_px, double vw) {
+  legend_box b = {0, 0, 0, 8.0, 0.95, 1};
   size_t maxlen = 0;
-  for (size_t k = 0; k < p->n_items; k++)
-    if (p->items[k].label) {
-      n++;
-      size_t len = strlen(p->items[k].label);
-      if (len > maxlen) maxlen = len;
+  int band_text = 0;
+  for (size_t k = 0; k < p->n_items; k++) {
+    if (p->items[k].kind == PLOT_BAND && p->items[k].text) band_text = 1;
+    if (!p->items[k].label) continue;
+    b.n++;
+    size_t len = utf8_len(p->items[k].label, strlen(p->items[k].label));
+    if (len > maxlen) maxlen = len;
+  }
+  if (p->legend == LV_LEGEND_NONE) b.n = 0;
+  const double fixed = 3.2 * ch_px + 2.0 * ch_px, per_char = 0.55 * ch_px * (double)maxlen;
+  if (maxlen > 0 && fixed + b.scale * per_char > vw - 16.0)
+    b.scale = fmax(0.7, (vw - 16.0 - fixed) / per_char);
+  b.w = fixed + b.scale * per_char;
+  if (p->legend == LV_LEGEND_ABOVE && b.n >= 3 && 2 * b.w <= vw - 16.0) {
+    b.cols = 2;
+    b.w *= 2;
+  }
+  b.h = 1.6 * b.scale * ch_px * ((b.n + b.cols - 1) / b.cols) + ch_px;
+  /* band labels are written 1.3 displacement units below the top edge: keep clear of them */
+  if (band_text) b.top_px += 1.9 * ch_px;
+  return b;
+}
+
+static int pos_right(lv_legend_pos pos) {
+  return pos == LV_LEGEND_TOP_RIGHT || pos == LV_LEGEND_BOTTOM_RIGHT;
+}
+static int pos_top(lv_legend_pos pos) {
+  return pos == LV_LEGEND_TOP_RIGHT || pos == LV_LEGEND_TOP_LEFT;
+}
+
+/* The corner of LV_LEGEND_AUTO: the one hiding the least (top right first among equals);
+ * *hidden gets what it hides. */
+static lv_legend_pos legend_corner(const lv_panel *p, const limits *L, const legend_box *b,
+                                   double vw, double vh, double ch_px, size_t *hidden) {
+  static const lv_legend_pos order[4] = {LV_LEGEND_TOP_RIGHT, LV_LEGEND_TOP_LEFT,
+                                         LV_LEGEND_BOTTOM_RIGHT, LV_LEGEND_BOTTOM_LEFT};
+  size_t best = (size_t)-1;
+  lv_legend_pos pos = LV_LEGEND_TOP_RIGHT;
+  const double fw = (b->w + 8.0) / vw;
+  for (int c = 0; c < 4; c++) {
+    int right = pos_right(order[c]), top = pos_top(order[c]);
+    double off = (top ? b->top_px : 8.0) / vh, fh = b->h / vh;
+    double y0 = top ? 1 - off - fh : off, y1 = top ? 1 - off : off + fh;
+    size_t cnt = points_in(p, L, right ? 1 - fw : 0, right ? 1 : fw, y0, y1, vw, vh, ch_px);
+    if (cnt < best) {
+      best = cnt;
+      pos = order[c];
     }
-  if (n == 0 || p->legend == LV_LEGEND_NONE) return;
+  }
+  *hidden = best;
+  return pos;
+}
+
+static void draw_legend(const lv_panel *p, const limits *L, const px_box *vp, double ch_px) {
+  const legend_box box = legend_size(p, ch_px, vp->x1 - vp->x0);
+  const int n = box.n;
+  if (n == 0) return;
   PLINT *opt = calloc((size_t)n, sizeof *opt), *tcol = calloc((size_t)n, sizeof *tcol);
   PLINT *lcol = calloc((size_t)n, sizeof *lcol), *lsty = calloc((size_t)n, sizeof *lsty);
   PLINT *scol = calloc((size_t)n, sizeof *scol), *snum = calloc((size_t)n, sizeof *snum);
@@ -388,35 +512,20 @@ static void draw_legend(const lv_panel *p, const limits *L, const px_box *vp, do
     }
     double vw = vp->x1 - vp->x0, vh = vp->y1 - vp->y0;
     double sample_px = 3.2 * ch_px;
-    /* Size estimate for the choice of corner: entries at 2 character heights each. */
-    double fw = (sample_px + 2.0 * ch_px + 0.55 * 0.9 * ch_px * (double)maxlen) / vw;
-    double fh = (2.0 * 0.9 * ch_px * n + ch_px) / vh;
     lv_legend_pos pos = p->legend;
-    if (pos == LV_LEGEND_AUTO) {
-      static const lv_legend_pos order[4] = {LV_LEGEND_TOP_RIGHT, LV_LEGEND_TOP_LEFT,
-                                             LV_LEGEND_BOTTOM_RIGHT, LV_LEGEND_BOTTOM_LEFT};
-      size_t best = (size_t)-1;
-      for (int c = 0; c < 4; c++) {
-        int right = order[c] == LV_LEGEND_TOP_RIGHT || order[c] == LV_LEGEND_BOTTOM_RIGHT;
-        int top = order[c] == LV_LEGEND_TOP_RIGHT || order[c] == LV_LEGEND_TOP_LEFT;
-        size_t cnt = points_in(p, L, right ? 1 - fw : 0, right ? 1 : fw, top ? 1 - fh : 0,
-                               top ? 1 : fh);
-        if (cnt < best) {
-          best = cnt;
-          pos = order[c];
-        }
-      }
-    }
+    size_t hidden;
+    if (pos == LV_LEGEND_AUTO) pos = legend_corner(p, L, &box, vw, vh, ch_px, &hidden);
+    if (pos == LV_LEGEND_ABOVE) pos = LV_LEGEND_TOP_RIGHT; /* in the band made for it */
     PLINT position = PL_POSITION_INSIDE | PL_POSITION_VIEWPORT;
-    position |= (pos == LV_LEGEND_TOP_RIGHT || pos == LV_LEGEND_BOTTOM_RIGHT) ? PL_POSITION_RIGHT
-                                                                              : PL_POSITION_LEFT;
-    position |= (pos == LV_LEGEND_TOP_RIGHT || pos == LV_LEGEND_TOP_LEFT) ? PL_POSITION_TOP
-                                                                          : PL_POSITION_BOTTOM;
+    position |= pos_right(pos) ? PL_POSITION_RIGHT : PL_POSITION_LEFT;
+    position |= pos_top(pos) ? PL_POSITION_TOP : PL_POSITION_BOTTOM;
+    const double yoff = pos_top(pos) ? box.top_px : 8.0;
     PLFLT w, h;
     pllsty(1);
-    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position, 8.0 / vw,
-             8.0 / vh, sample_px / vw, p->has_heatmap ? C_LEGEND_DARK : C_BG, C_LEGEND_BOX, 1, 0,
-             0, n, opt, 0.8, 0.95, 2.0, 0.0,
+    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX |
+             (box.cols > 1 ? PL_LEGEND_ROW_MAJOR : 0), position, 8.0 / vw,
+             yoff / vh, sample_px / vw, p->has_heatmap ? C_LEGEND_DARK : C_BG, C_LEGEND_BOX, 1,
+             box.cols > 1 ? (n + 1) / 2 : 0, box.cols > 1 ? 2 : 0, n, opt, 0.8, box.scale, 2.0, 0.0,
              tcol, text, NULL, NULL, NULL, NULL, lcol, lsty, lw, scol, ssc, snum, sym);
     pllsty(1);
   }
@@ -525,12 +634,6 @@ typedef struct {
   char line[WRAP_MAX][WRAP_LEN];
 } wrapped;
 
-static size_t utf8_len(const char *s, size_t bytes) {
-  size_t n = 0;
-  for (size_t i = 0; i < bytes && s[i]; i++) n += ((unsigned char)s[i] & 0xC0) != 0x80;
-  return n;
-}
-
 static void wrap_text(const char *text, double width_px, double font_px, wrapped *w) {
   w->n = 0;
   if (!text) return;
@@ -573,6 +676,12 @@ static margins panel_margins(const lv_panel *p, const limits *L, const tick_ctx 
   m.tick_w = (p->logy ? 4.0 : tick_chars(&tc->y, L->y0, L->y1)) * 0.64 * ch_px;
   m.left = 0.6 * ch_px + (p->ylabel ? 1.6 * ch_px : 0) + m.tick_w + 0.8 * ch_px;
   m.right = p->has_heatmap ? 6.5 * ch_px + (p->cblabel ? 2.0 * ch_px : 0) : 1.5 * ch_px;
+  /* The first and last x tick labels are centred on the frame's corners: half of the widest
+   * (e.g. "2.5×10⁻⁵") must fit beside the plot area, not leave the page or run into the next
+   * panel. */
+  const double x_half = 0.5 * tick_chars(&tc->x, L->x0, L->x1) * 0.64 * ch_px + 0.4 * ch_px;
+  m.left = fmax(m.left, x_half);
+  m.right = fmax(m.right, x_half);
   m.top = p->title ? 2.4 * ch_px + (title_lines > 1 ? title_lines - 1 : 0) * PANEL_TITLE_STEP *
                                        DISP_EM * PANEL_TITLE_SCALE * ch_px
                    : 1.0 * ch_px;
@@ -679,6 +788,29 @@ static void draw_panel(const lv_figure *fig, const lv_panel *p, px_box vp, const
   draw_legend(p, &L, &vp, ch_px);
 }
 
+/* An automatic legend that would hide data in every corner gets room above the data instead:
+ * the top of an automatic y range is raised until the data lie below the legend's box (at
+ * most 60 % of the height goes to it); LV_LEGEND_ABOVE always gets its band. vw, vh: the plot area in pixels. Returns 1 when the
+ * range changed. */
+static int legend_headroom(const lv_panel *p, limits *L, double vw, double vh, double ch_px) {
+  if (p->legend == LV_LEGEND_ABOVE && vw >= 20 && vh >= 20) { /* always, over any range */
+    const legend_box b = legend_size(p, ch_px, vw);
+    if (b.n == 0) return 0;
+    L->y1 = L->y0 + (L->y1 - L->y0) / (1 - fmin(0.6, (b.h + b.top_px + 6.0) / vh));
+    return 1;
+  }
+  if (p->legend != LV_LEGEND_AUTO || p->has_heatmap || !isnan(p->ymax) || vw < 20 || vh < 20)
+    return 0;
+  const legend_box b = legend_size(p, ch_px, vw);
+  if (b.n == 0) return 0;
+  size_t hidden;
+  legend_corner(p, L, &b, vw, vh, ch_px, &hidden);
+  if (hidden == 0) return 0;
+  const double need = fmin(0.6, (b.h + b.top_px + 6.0) / vh);
+  L->y1 = L->y0 + (L->y1 - L->y0) / (1 - need);
+  return 1;
+}
+
 #if defined(__SANITIZE_ADDRESS__)
 /* LeakSanitizer hook, compiled only in sanitizer builds (-DLIFTVIB_SANITIZE=ON): fontconfig,
  * cairo and pango, loaded by PLplot's cairo driver, keep process-wide caches that are never
@@ -742,6 +874,11 @@ lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_plot_format 
     T[i].x = make_ticks(L[i].x0, L[i].x1, xt);
     T[i].y = make_ticks(L[i].y0, L[i].y1, yt);
     M[i] = panel_margins(&fig->panels[i], &L[i], &T[i], ch_px, W[i].n);
+    if (legend_headroom(&fig->panels[i], &L[i], cw - M[i].left - M[i].right,
+                        chh - M[i].top - M[i].bottom, ch_px)) {
+      T[i].y = make_ticks(L[i].y0, L[i].y1, yt);
+      M[i] = panel_margins(&fig->panels[i], &L[i], &T[i], ch_px, W[i].n);
+    }
   }
   for (int r = 0; r < fig->rows; r++)
     for (int c = 0; c < fig->cols; c++) {

@@ -46,10 +46,9 @@ lv_status lv_plot_resonance_map(const lv_resonance_map *map, const char *title, 
     if (!res->crossing && first_near) ms.label = "near approach", first_near = 0;
     lv_panel_point(p, res->car_rope, res->excitation_hz, &ms);
   }
-  /* a band above the highest frequency for the legend, so that it hides no crossing */
-  double band = fmin(0.4, 0.03 + 0.045 * (double)(3 + F->n_orders));
-  lv_panel_set_ylim(p, 0.0, map->fmax_hz / (1.0 - band));
-  lv_panel_set_legend(p, LV_LEGEND_TOP_RIGHT);
+  /* the legend in a band above the highest frequency, so that it hides no crossing */
+  lv_panel_set_ylim(p, 0.0, map->fmax_hz);
+  lv_panel_set_legend(p, LV_LEGEND_ABOVE);
   free(y);
   lv_status st = lv_figure_save_png(fig, path, err);
   lv_figure_free(fig);

@@ -64,12 +64,10 @@ lv_status lv_plot_spectrogram(const lv_signal_spectrogram *s, const char *title,
     if (overlay) {
       double dt = (s->t[s->nt - 1] - s->t[0]) / (double)(s->nt - 1);
       draw_overlay(p, overlay, s->t[0] - dt / 2, s->t[s->nt - 1] + dt / 2, s->f[s->nf - 1], y);
-      /* a blank band above the spectrogram for the legend, so that it covers no ridge:
-       * about 4.5 % of the height per entry */
-      size_t entries = (overlay->n_modes ? 1 : 0) + overlay->n_orders;
-      double band = fmin(0.4, 0.03 + 0.045 * (double)entries);
-      lv_panel_set_ylim(p, 0.0, s->f[s->nf - 1] / (1.0 - band));
-      lv_panel_set_legend(p, LV_LEGEND_TOP_RIGHT);
+      /* the legend in a blank band above the spectrogram, as tall as it needs (two columns),
+       * so that it covers no ridge */
+      lv_panel_set_ylim(p, 0.0, (double)NAN);
+      lv_panel_set_legend(p, LV_LEGEND_ABOVE);
     }
     st = lv_figure_save_png(fig, path, err);
     lv_figure_free(fig);
