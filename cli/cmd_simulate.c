@@ -98,16 +98,22 @@ static void print_text(const lv_travel_result *r) {
 }
 
 /* The summary object (--json, and the summary field of --mat). */
+typedef struct {
+  const double *limits; /* [LV_RIDE_LIMIT_COUNT]: the installation's and --limit */
+  double profile_jerk;  /* the travel block's jerk */
+} ride_check;
+
 static void summary_object(lv_json *j, const lv_travel_result *r, const lv_ride_result *ride,
-                           const lv_error *ride_err) {
+                           const lv_error *ride_err, const ride_check *rc) {
   lv_json_begin_object(j);
-  lv_travel_result_json(j, r, ride, ride_err->message);
+  lv_travel_result_json_checked(j, r, ride, ride_err->message, rc->limits, rc->profile_jerk);
   lv_json_end_object(j);
 }
 
 /* --mat / --uff: the CSV's columns, and the summary as JSON text in the MAT struct. */
 static int write_exchange(const lv_travel_result *r, const lv_ride_result *ride,
-                          const lv_error *ride_err, const cli_exchange *x) {
+                          const lv_error *ride_err, const ride_check *rck,
+                          const cli_exchange *x) {
   const char *names[LV_TRAVEL_MAX_COLUMNS];
   const double *cols[LV_TRAVEL_MAX_COLUMNS];
   size_t nc = lv_travel_columns(r, names, cols);
@@ -117,7 +123,7 @@ static int write_exchange(const lv_travel_result *r, const lv_ride_result *ride,
   lv_error err = {0};
   lv_json j;
   lv_json_init(&j, mem, 0);
-  if (mem) summary_object(&j, r, ride, ride_err);
+  if (mem) summary_object(&j, r, ride, ride_err, rck);
   lv_status st = mem ? lv_json_finish(&j, &err) : lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
   if (mem && fclose(mem) != 0 && st == LV_OK) st = lv_error_set(&err, LV_ERR_NOMEM, "out of memory");
   int rc = st == LV_OK ? cli_exchange_write("simulate", x, names, cols, NULL, nc, r->n, LV_UFF_TIME, text)
@@ -127,14 +133,14 @@ static int write_exchange(const lv_travel_result *r, const lv_ride_result *ride,
 }
 
 static int write_json(const lv_travel_result *r, const lv_ride_result *ride,
-                      const lv_error *ride_err, const char *path) {
+                      const lv_error *ride_err, const ride_check *rck, const char *path) {
   lv_error err = {0};
   lv_outfile out;
   lv_status st = lv_outfile_open(&out, path, &err);
   if (st != LV_OK) return cli_report("simulate", st, &err);
   lv_json j;
   lv_json_init(&j, out.fp ? out.fp : stdout, 2);
-  summary_object(&j, r, ride, ride_err);
+  summary_object(&j, r, ride, ride_err, rck);
   st = lv_json_finish(&j, &err);
   if (st != LV_OK) {
     lv_outfile_abort(&out);
@@ -349,8 +355,13 @@ int cmd_simulate(int argc, char **argv) {
   int evaluated = 0;
   lv_ride_result *ride = lv_api_simulate_ride(&res, &opt, &ride_store, &ride_err, &evaluated);
   if (!ride && evaluated) cli_warn("simulate", "no ride-quality values: %s", ride_err.message);
-  if (rc == CLI_OK && json) rc = write_json(&res, ride, &ride_err, json);
-  if (rc == CLI_OK && cli_exchange_wanted(&xch)) rc = write_exchange(&res, ride, &ride_err, &xch);
+  double limits[LV_RIDE_LIMIT_COUNT]; /* a key on the command line replaces the file's */
+  for (int k = 0; k < LV_RIDE_LIMIT_COUNT; k++)
+    limits[k] = cli_limits[k] > 0.0 ? cli_limits[k] : inst.ride_limits[k];
+  const ride_check rck = {limits, inst.travel.jerk};
+  if (rc == CLI_OK && json) rc = write_json(&res, ride, &ride_err, &rck, json);
+  if (rc == CLI_OK && cli_exchange_wanted(&xch))
+    rc = write_exchange(&res, ride, &ride_err, &rck, &xch);
   if (rc == CLI_OK && plot) {
     st = lv_travel_plot_named(&res, inst.name, plot, &err);
     if (st != LV_OK) rc = cli_report("simulate", st, &err);
@@ -368,9 +379,6 @@ int cmd_simulate(int argc, char **argv) {
         printf("the jerk, %.3g m/s³, is %.3g x the profile's %g m/s³: it is vibration in the "
                "10 Hz low-pass band, not the motion profile (docs/ride-quality.md, \"Jerk\")\n",
                ride->jerk_max, jr, inst.travel.jerk);
-      double limits[LV_RIDE_LIMIT_COUNT];
-      for (int k = 0; k < LV_RIDE_LIMIT_COUNT; k++)
-        limits[k] = cli_limits[k] > 0.0 ? cli_limits[k] : inst.ride_limits[k];
       ride_cli_print_check(ride, limits, units);
     }
   }

@@ -207,6 +207,14 @@ lv_status lv_travel_ride(const lv_travel_result *r, lv_ride_result *ride, lv_err
  * values, or null and "ride_error" with the reason when ride is NULL). */
 void lv_travel_result_json(lv_json *j, const lv_travel_result *r,
                            const lv_ride_result *ride, const char *ride_error);
+/* The same with, inside "ride", the check against `limits` ([LV_RIDE_LIMIT_COUNT], SI, 0 for
+ * none: the installation's ride_limits and --limit) in the fields of ride --json: "limits"
+ * [{key, value, limit, pass}] and "verdict" ("pass", "fail", null), and "jerk_over_profile"
+ * (the maximum jerk over profile_jerk, null when either is missing). limits NULL: as
+ * lv_travel_result_json. */
+void lv_travel_result_json_checked(lv_json *j, const lv_travel_result *r,
+                                   const lv_ride_result *ride, const char *ride_error,
+                                   const double *limits, double profile_jerk);
 
 /* Figures: PREFIX-speed.png (reference and actual speed, rope lengths),
  * PREFIX-accel.png (car and counterweight acceleration, raw and with the travel profile

@@ -50,7 +50,8 @@ lv_status lv_api_simulate(const lv_installation *inst, const lv_travel_options *
   if (st == LV_OK) st = api_json_begin(&a, err);
   if (st == LV_OK) {
     lv_json_begin_object(&a.j);
-    lv_travel_result_json(&a.j, &res, ride, why.message);
+    lv_travel_result_json_checked(&a.j, &res, ride, why.message, inst->ride_limits,
+                                  inst->travel.jerk);
     lv_json_end_object(&a.j);
     st = api_json_end(&a, r, err);
   }
