@@ -106,6 +106,29 @@ static size_t utf8_len(const char *s, size_t bytes) {
   return n;
 }
 
+/* Width of UTF-8 text in font sizes, from DejaVu Sans' advance widths grouped (digits 0.64,
+ * narrow punctuation and i/l/t/r 0.3-0.4, m/w and = + × − about 0.9, capitals 0.7, the rest
+ * 0.6); PLplot escapes ("#u", "#d") take no room. */
+static double text_em(const char *s) {
+  double w = 0;
+  for (const unsigned char *c = (const unsigned char *)s; *c; c++) {
+    if (*c == '#' && (c[1] == 'u' || c[1] == 'd')) {
+      c++;
+      continue;
+    }
+    if ((*c & 0xC0) == 0x80) continue; /* continuation byte */
+    if (*c >= 0x80) w += (c[0] == 0xC3 && c[1] == 0x97) || (c[0] == 0xE2 && c[1] == 0x88) ? 0.84 : 0.6;
+    else if (*c >= '0' && *c <= '9') w += 0.64;
+    else if (strchr(" .,:;il'!|j", *c)) w += 0.3;
+    else if (strchr("tfr()[]-/", *c)) w += 0.4;
+    else if (strchr("mwMW", *c)) w += 0.95;
+    else if (strchr("=+<>~%", *c)) w += 0.84;
+    else if (*c >= 'A' && *c <= 'Z') w += 0.7;
+    else w += 0.6;
+  }
+  return w;
+}
+
 static void grow(double *lo, double *hi, double v) {
   if (!isfinite(v)) return;
   if (v < *lo) *lo = v;
@@ -385,7 +408,7 @@ static size_t points_in(const lv_panel *p, const limits *L, double fx0, double f
       if (it->kind == PLOT_TEXT && !y_ok(p, it->b)) continue;
       double fx = it->kind == PLOT_NOTE ? it->a : (it->a - L->x0) * sx;
       double fy = it->kind == PLOT_NOTE ? it->b : (ty(p, it->b) - L->y0) * sy;
-      double w = 0.6 * 0.9 * ch_px * (double)utf8_len(it->text, strlen(it->text)) / vw;
+      double w = 0.9 * ch_px * text_em(it->text) / vw;
       double h = 0.5 * 0.9 * ch_px / vh;
       if (boxes_meet(fx - it->just * w, fx + (1 - it->just) * w, fy - h, fy + h, fx0, fx1, fy0,
                      fy1))
@@ -414,7 +437,7 @@ static size_t points_in(const lv_panel *p, const limits *L, double fx0, double f
 }
 
 /* The legend's entries, its size estimate in pixels (entries 1.6 font sizes apart, measured 1.5; text
- * at 0.55 font size per character, DejaVu Sans' average with digits), its text scale (0.95, less
+ * widths by text_em, 3 % spare), its text scale (0.95, less
  * when the longest entry would not fit the plot area's width vw, but not below 0.7) and the space kept above it for band labels; 0 entries when
  * there is no legend. */
 typedef struct {
@@ -426,20 +449,19 @@ typedef struct {
 
 static legend_box legend_size(const lv_panel *p, double ch_px, double vw) {
   legend_box b = {0, 0, 0, 8.0, 0.95, 1};
-  size_t maxlen = 0;
+  double em = 0;
   int band_text = 0;
   for (size_t k = 0; k < p->n_items; k++) {
     if (p->items[k].kind == PLOT_BAND && p->items[k].text) band_text = 1;
     if (!p->items[k].label) continue;
     b.n++;
-    size_t len = utf8_len(p->items[k].label, strlen(p->items[k].label));
-    if (len > maxlen) maxlen = len;
+    em = fmax(em, text_em(p->items[k].label));
   }
   if (p->legend == LV_LEGEND_NONE) b.n = 0;
-  const double fixed = 3.2 * ch_px + 2.0 * ch_px, per_char = 0.55 * ch_px * (double)maxlen;
-  if (maxlen > 0 && fixed + b.scale * per_char > vw - 16.0)
-    b.scale = fmax(0.7, (vw - 16.0 - fixed) / per_char);
-  b.w = fixed + b.scale * per_char;
+  const double fixed = 3.2 * ch_px + 2.0 * ch_px, text = 1.03 * ch_px * em;
+  if (em > 0 && fixed + b.scale * text > vw - 16.0)
+    b.scale = fmax(0.7, (vw - 16.0 - fixed) / text);
+  b.w = fixed + b.scale * text;
   if (p->legend == LV_LEGEND_ABOVE && b.n >= 3 && 2 * b.w <= vw - 16.0) {
     b.cols = 2;
     b.w *= 2;
