@@ -22,6 +22,13 @@ extern "C" {
 lv_status lv_plot_sweep_lowest(const lv_sweep *const sweeps[], const char *const labels[],
                                size_t n, lv_sweep_axis by, size_t n_low, const char *x_label,
                                const char *title, const char *path, lv_error *err);
+/* The same with the top panel's frequency axis from 0 to fmax (> 0; 0: to the highest
+ * frequency of sweeps[0], as lv_plot_sweep_lowest), titled "All modes up to fmax Hz": the
+ * report's sweep over the range of its spectrograms. */
+lv_status lv_plot_sweep_range(const lv_sweep *const sweeps[], const char *const labels[],
+                              size_t n, lv_sweep_axis by, size_t n_low, double fmax,
+                              const char *x_label, const char *title, const char *path,
+                              lv_error *err);
 
 /* Mode shapes along the rope path (material coordinate s from the start of the
  * first span), modes first..first+count-1 (0-based) in a grid of panels, the

@@ -38,6 +38,13 @@ static void plot_sweep_panel(lv_panel *p, const lv_sweep *const sweeps[],
 lv_status lv_plot_sweep_lowest(const lv_sweep *const sweeps[], const char *const labels[],
                                size_t n, lv_sweep_axis by, size_t n_low, const char *x_label,
                                const char *title, const char *path, lv_error *err) {
+  return lv_plot_sweep_range(sweeps, labels, n, by, n_low, 0.0, x_label, title, path, err);
+}
+
+lv_status lv_plot_sweep_range(const lv_sweep *const sweeps[], const char *const labels[],
+                              size_t n, lv_sweep_axis by, size_t n_low, double fmax,
+                              const char *x_label, const char *title, const char *path,
+                              lv_error *err) {
   if (n == 0) return lv_error_set(err, LV_ERR_INPUT, "nothing to plot");
   if (n_low == 0) return lv_error_set(err, LV_ERR_INPUT, "the lower panel needs >= 1 mode");
   lv_figure *fig = lv_figure_create(2, 1, 1200, 1000, err);
@@ -47,13 +54,21 @@ lv_status lv_plot_sweep_lowest(const lv_sweep *const sweeps[], const char *const
                    : by == LV_SWEEP_BY_CAR_ROPE ? "car-side rope length (m)"
                                                 : "counterweight-side rope length (m)";
   lv_panel *top = lv_figure_panel(fig, 0), *bottom = lv_figure_panel(fig, 1);
-  lv_panel_set_labels(top, xl, "natural frequency (Hz)", "All computed modes");
+  char top_title[96];
+  if (fmax > 0.0)
+    snprintf(top_title, sizeof top_title, "All modes up to %g Hz (legend below)", fmax);
+  else
+    snprintf(top_title, sizeof top_title, "All computed modes (legend below)");
+  lv_panel_set_labels(top, xl, "natural frequency (Hz)", top_title);
+  /* the same lines as the lower panel, whose legend names them: a legend here would hide
+   * modes in every corner */
+  lv_panel_set_legend(top, LV_LEGEND_NONE);
   double ymax = 0.0, yfirst = 0.0;
   /* The y range follows the first model (normally the exact one): a coarse
    * lumped model's top mode can be orders of magnitude off near the ends. */
   plot_sweep_panel(top, sweeps, labels, 0, 1, by, 0, (size_t)-1, &yfirst);
   plot_sweep_panel(top, sweeps, labels, 1, n, by, 0, (size_t)-1, &ymax);
-  lv_panel_set_ylim(top, 0.0, yfirst * 1.05);
+  lv_panel_set_ylim(top, 0.0, fmax > 0.0 ? fmax : yfirst * 1.05);
   /* Bottom: the rigid-body mode and the lowest n_low non-zero modes, where the
    * machine harmonics of a lift usually are (thesis Fig 4.7 for 1:1 with two,
    * Fig 7.5 for 2:1 with five). The range follows the first model too. */
@@ -245,7 +260,8 @@ lv_status lv_plot_mode_shapes(const lv_network *net, const lv_modes *exact,
       lv_line_style vl = {LV_COLOR_GREY, LV_LINE_DOTTED, 1.0, LV_MARKER_NONE, 0.0, NULL};
       lv_panel_vline(p, net->spans[sp].path_start, &vl);
     }
-    lv_panel_set_ylim(p, -1.1, 1.1);
+    /* the top automatic: raised for the legend when it would hide a shape */
+    lv_panel_set_ylim(p, -1.1, (double)NAN);
   }
   if (st == LV_OK) st = lv_figure_save_png(fig, path, err);
   lv_figure_free(fig);

@@ -18,6 +18,7 @@
 
 #include "html.h"
 #include "report_internal.h"
+#include "liftvib/drive.h"
 #include "liftvib/io.h"
 #include "liftvib/json.h"
 #include "liftvib/modal.h"
@@ -107,19 +108,76 @@ static lv_status make_dir(const char *dir, lv_error *err) {
                       strerror(errno));
 }
 
+/* The spectrograms' upper frequency (docs/report.md): the report's --fmax, else 15 % above the
+ * machine's orders at the rated speed and the lowest elastic natural frequencies over the
+ * travel (those of the sweep figure's lower panel, from the DPM sweep sw), within the
+ * simulation's Nyquist frequency. 0 without motor or travel block (no spectrograms). */
+static double report_fmax(const report *r, const lv_sweep *sw) {
+  const lv_installation *in = r->inst;
+  if (!in->has_motor || !in->has_travel) return 0.0;
+  double exc[64];
+  size_t ne = 0;
+  lv_drive_params par;
+  if (lv_drive_params_from_installation(in, 1.0, &par, NULL) == LV_OK)
+    for (; ne < in->n_ripple && ne < 64; ne++)
+      exc[ne] = lv_drive_ripple_frequency(&par, ne, in->travel.speed);
+  size_t n_low = in->roping == LV_ROPING_2TO1 ? 5 : 2;
+  double nat[8] = {0};
+  size_t nn = 0;
+  for (size_t m = 1; m <= n_low && m < sw->n_modes && nn < 8; m++, nn++)
+    for (size_t k = 0; k < sw->n_points; k++)
+      nat[nn] = fmax(nat[nn], sw->frequency_hz[k * sw->n_modes + m]);
+  return lv_plot_spectrogram_fmax(exc, ne, nat, nn, r->opt->spectrogram_fmax, 0.5 * r->opt->rate);
+}
+
+/* DPM modes needed to draw every mode below fmax at every position of the travel: the most
+ * found below it (Wittrick-Williams count) at nine positions, plus one. */
+static lv_status modes_below(const report *r, double fmax, size_t *count, lv_error *err) {
+  *count = 0;
+  for (int k = 0; k <= 8; k++) {
+    lv_position pos;
+    lv_network net;
+    size_t c = 0;
+    lv_status st = lv_position_from_car_rope(r->inst, r->from + (r->to - r->from) * k / 8.0, &pos, err);
+    if (st == LV_OK) st = lv_network_build(r->inst, &pos, &net, err);
+    if (st == LV_OK) st = lv_modal_dpm_count_below(&net, 2.0 * M_PI * fmax, &c, err);
+    if (st != LV_OK) return st;
+    if (c + 1 > *count) *count = c + 1;
+  }
+  return LV_OK;
+}
+
+/* The sweep figure covers at least the spectrograms' range: the base count of modes when it
+ * reaches above fmax (the lab rig: rope modes at 250 Hz over 90 Hz spectrograms), else as many
+ * DPM modes as lie below fmax, drawn to fmax (the office lift: 24 modes to 300 Hz). */
 static lv_status step_sweep(report *r, lv_error *err) {
   const lv_modal_model models[2] = {LV_MODAL_DPM, LV_MODAL_LPM};
+  const size_t base = r->inst->roping == LV_ROPING_2TO1 ? 7 : 6;
+  double plot_fmax = 0.0; /* 0: to the highest computed mode */
   for (int i = 0; i < 2; i++) {
     lv_modal_options o = lv_modal_options_default();
     o.model = models[i];
     o.elements = 1;
-    o.count = r->inst->roping == LV_ROPING_2TO1 ? 7 : 6;
+    o.count = base;
     report_progress_part part = {r, 0.5 * i, 0.5 * (i + 1), NULL};
     o.progress = lv_report_progress_cb;
     o.progress_ctx = &part;
     lv_status st = lv_modal_sweep(r->inst, LV_SWEEP_BY_CAR_ROPE, r->from, r->to,
                                   r->opt->sweep_points, &o, &r->sweep[i], err);
     if (st != LV_OK) return st;
+    if (i > 0) continue;
+    /* the DPM over the spectrograms' range: more modes when the base count ends below it */
+    r->fmax = report_fmax(r, &r->sweep[0]);
+    size_t need = 0;
+    if (r->fmax > 0.0 && (st = modes_below(r, r->fmax, &need, err)) != LV_OK) return st;
+    if (need > base) {
+      lv_modal_sweep_free(&r->sweep[0]);
+      o.count = need;
+      plot_fmax = r->fmax;
+      st = lv_modal_sweep(r->inst, LV_SWEEP_BY_CAR_ROPE, r->from, r->to, r->opt->sweep_points,
+                          &o, &r->sweep[0], err);
+      if (st != LV_OK) return st;
+    }
   }
   const lv_sweep *sw[2] = {&r->sweep[0], &r->sweep[1]};
   const char *labels[2] = {"DPM (exact)", "LPM N=1 (thesis)"};
@@ -127,8 +185,8 @@ static lv_status step_sweep(report *r, lv_error *err) {
   snprintf(title, sizeof title, "%s: natural frequencies over the travel", r->inst->name);
   /* 2:1: the five lowest non-zero modes as in thesis Fig 7.5; 1:1: two (Fig 4.7) */
   size_t n_low = r->inst->roping == LV_ROPING_2TO1 ? 5 : 2;
-  lv_status st = lv_plot_sweep_lowest(sw, labels, 2, LV_SWEEP_BY_CAR_ROPE, n_low, NULL, title,
-                                      lv_report_path(r, "sweep.png"), err);
+  lv_status st = lv_plot_sweep_range(sw, labels, 2, LV_SWEEP_BY_CAR_ROPE, n_low, plot_fmax, NULL,
+                                     title, lv_report_path(r, "sweep.png"), err);
   if (st == LV_OK) st = lv_modal_sweep_write_csv(lv_report_path(r, "sweep.csv"), r->sweep, models, 2, err);
   if (st == LV_OK && r->opt->mat) /* the same columns as struct `sweep` (as sweep --mat) */
     st = lv_modal_sweep_write_mat(lv_report_path(r, "sweep.mat"), r->sweep, models, 2, err);
@@ -236,6 +294,10 @@ static lv_status write_summary(report *r, lv_error *err) {
   }
   lv_json_end_array(&j);
   lv_json_kv_number(&j, "resonance_margin", r->opt->margin);
+  /* the spectrograms' upper frequency, to which the sweep's DPM modes reach (null: none) */
+  lv_json_key(&j, "spectrogram_fmax");
+  if (r->fmax > 0.0) lv_json_number(&j, r->fmax);
+  else lv_json_null(&j);
   lv_report_travel_json(&j, r);
   lv_json_key(&j, "gaps");
   lv_json_begin_array(&j);

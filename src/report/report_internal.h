@@ -45,6 +45,8 @@ typedef struct {
   int done;
   char error[LV_ERROR_MSG_MAX];
   double car_mass;
+  char model[32]; /* the travel model that ran it: "DPM n = 2", "LPM N = 1" */
+  lv_travel_model model_id;
   lv_ride_result ride;
   int have_ride;
   double a_car_rms;
@@ -58,6 +60,7 @@ typedef struct {
   char path[4096];
   double from, to; /* car-side rope lengths of the travel */
   lv_sweep sweep[2];
+  double fmax; /* upper end of the spectrograms and of the sweep figure (Hz); 0: no travel */
   report_position pos[3];
   lv_resonance_map map;
   int have_map;

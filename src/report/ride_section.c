@@ -98,17 +98,19 @@ void lv_report_ride_html(FILE *fp, const report *r) {
   fputs("<p>Regions are found from the signal itself; definitions in the liftvib "
         "documentation (docs/ride-quality.md).</p>\n", fp);
   if (r->n_cases == 0) return;
-  fputs("<h2>Load cases</h2>\n<table><tr><th>case</th><th>car mass (kg)</th>", fp);
+  fputs("<h2>Load cases</h2>\n<p>Each case is the report's travel (the same model, --model, "
+        "and options) with the car mass and the direction changed.</p>\n"
+        "<table><tr><th>case</th><th>car mass (kg)</th><th>model</th>", fp);
   static const int cols[6] = {0, 1, 2, 4, 6, 8};
   for (int c = 0; c < 6; c++)
     fprintf(fp, "<th>%s (%s)</th>", LABELS[cols[c]], lv_ride_display_unit(cols[c], u));
   fputs("<th>verdict</th></tr>\n", fp);
   for (int i = 0; i < r->n_cases; i++) {
     const report_case *c = &r->cases[i];
-    fprintf(fp, "<tr><td>%s%s</td><td class=num>%g</td>", c->label,
-            i == r->worst_case ? " (worst)" : "", c->car_mass);
+    fprintf(fp, "<tr><td>%s%s</td><td class=num>%g</td><td>%s</td>", c->label,
+            i == r->worst_case ? " (worst)" : "", c->car_mass, c->done ? c->model : "-");
     if (!c->have_ride) {
-      fputs("<td colspan=7>", fp);
+      fputs("<td colspan=8>", fp);
       lv_html_text(fp, c->error);
       fputs("</td></tr>\n", fp);
       continue;
@@ -126,7 +128,7 @@ void lv_report_ride_html(FILE *fp, const report *r) {
     if (!c->have_ride) continue;
     char file[64], cap[128];
     snprintf(file, sizeof file, "case-%s-ride.png", c->name);
-    snprintf(cap, sizeof cap, "Ride quality, %s", c->label);
+    snprintf(cap, sizeof cap, "Ride quality, %s (%s)", c->label, c->model);
     lv_html_figure(fp, file, cap);
     snprintf(file, sizeof file, "case-%s-accel.png", c->name);
     snprintf(cap, sizeof cap, "Car and counterweight accelerations, %s", c->label);
@@ -169,6 +171,9 @@ static lv_status run_case(report *r, report_case *c, int i, double mass, int dow
   }
   c->done = 1;
   c->a_car_rms = res.summary.a_car_rms;
+  c->model_id = res.model;
+  if (res.model == LV_TRAVEL_MODEL_DPM) snprintf(c->model, sizeof c->model, "DPM n = %d", res.modes);
+  else snprintf(c->model, sizeof c->model, "LPM N = %d", res.masses);
   char prefix[96];
   snprintf(prefix, sizeof prefix, "case-%s", c->name);
   lv_status st = lv_travel_plot(&res, lv_report_path(r, prefix), err);
@@ -235,6 +240,9 @@ void lv_report_cases_json(lv_json *j, const report *r) {
     lv_json_begin_object(j);
     lv_json_kv_string(j, "case", c->name);
     lv_json_kv_number(j, "car_mass", c->car_mass);
+    lv_json_key(j, "model"); /* "lpm" or "dpm", null when the case did not run */
+    if (c->done) lv_json_string(j, lv_travel_model_name(c->model_id));
+    else lv_json_null(j);
     lv_json_kv_bool(j, "worst", i == r->worst_case);
     lv_json_key(j, "ride");
     if (c->have_ride) {

@@ -15,21 +15,9 @@
 #include "liftvib/signal.h"
 #include "report_internal.h"
 
-/* Upper frequency of the spectrograms: the report's --fmax, else above the machine's orders at
- * the cruise speed and the lowest elastic natural frequencies over the travel (those of the
- * sweep figure's lower panel), within the simulation's Nyquist frequency. */
-static double spectrogram_fmax(const report *r) {
-  const report_travel *tr = &r->travel;
-  const lv_sweep *sw = &r->sweep[0];
-  size_t n_low = r->inst->roping == LV_ROPING_2TO1 ? 5 : 2;
-  double nat[8] = {0};
-  size_t nn = 0;
-  for (size_t m = 1; m <= n_low && m < sw->n_modes && nn < 8; m++, nn++)
-    for (size_t k = 0; k < sw->n_points; k++)
-      nat[nn] = fmax(nat[nn], sw->frequency_hz[k * sw->n_modes + m]);
-  return lv_plot_spectrogram_fmax(tr->ripple_hz, tr->n_ripple_lines, nat, nn,
-                                  r->opt->spectrogram_fmax, 0.5 * tr->res.rate);
-}
+/* Upper frequency of the spectrograms: chosen with the sweep (report.c, report_fmax), so that
+ * the sweep figure covers the same range. */
+static double spectrogram_fmax(const report *r) { return r->fmax; }
 
 /* Value of a uniformly sampled series at time t (linear interpolation). */
 static double series_at(const lv_travel_result *res, const double *x, double t) {

@@ -52,6 +52,21 @@ ls -a "$out" | grep -q "\.tmp\." && fail "temporary files left in the report"
 # 2:1 and a realistic lift work too
 "$bin" report "$src/examples/lab-2to1.yaml" --out "$scratch/lab21" >/dev/null 2>&1 || fail "2:1 report"
 "$bin" report "$src/examples/passenger-1to1.yaml" --out "$scratch/pass" >/dev/null 2>&1 || fail "passenger report"
+# the sweep covers the spectrograms' range (docs/report.md): at 2 m/s the 12x order is at 191 Hz,
+# so both run to 225 Hz, and at every position the DPM's highest mode lies above it
+if command -v python3 >/dev/null; then
+  python3 - "$scratch/pass/summary.json" "$scratch/pass/sweep.csv" <<'PY' || fail "sweep range"
+import csv, json, sys
+fmax = json.load(open(sys.argv[1]))["spectrogram_fmax"]
+assert fmax == 225, fmax
+rows = list(csv.DictReader(open(sys.argv[2])))
+dpm = sorted((k for k in rows[0] if k.startswith("dpm_f")), key=lambda k: int(k[5:]))
+assert len(dpm) > 6, dpm
+for r in rows:
+    f = [float(r[k]) for k in dpm]
+    assert f[-1] > fmax, (r["car_rope"], f[-1], fmax)
+PY
+fi
 # errors
 "$bin" report >/dev/null 2>&1; [ $? -eq 2 ] || fail "no --out: expected exit 2"
 # the options: help true to them, bad values exit 2 before anything is written
@@ -70,7 +85,7 @@ done
 # load cases, milli-g, a limit, a narrower spectrogram, --quiet: lab rig with 20 kg of load
 cases="$scratch/cases"
 "$bin" report --out "$cases" --rated-load 20 --ride-units mg --limit a95_pk_pk=0.15 --fmax 100 \
-  --rate 1024 --quiet >/dev/null 2>"$scratch/cases.err" || fail "report with options: $(cat "$scratch/cases.err")"
+  --rate 1024 --model dpm --quiet >/dev/null 2>"$scratch/cases.err" || fail "report with options: $(cat "$scratch/cases.err")"
 [ -s "$scratch/cases.err" ] && fail "--quiet: stderr not empty: $(cat "$scratch/cases.err")"
 for c in empty-up empty-down full-up full-down; do
   for f in ride accel; do [ -s "$cases/case-$c-$f.png" ] || fail "missing case-$c-$f.png"; done
@@ -84,6 +99,8 @@ c = d["load_cases"]
 assert [x["case"] for x in c] == ["empty-up", "empty-down", "full-up", "full-down"], c
 assert sum(x["worst"] for x in c) == 1
 assert abs(c[2]["car_mass"] - c[0]["car_mass"] - 20) < 1e-9
+assert [x["model"] for x in c] == ["dpm"] * 4, c  # --model dpm holds for the load cases too
+assert d["spectrogram_fmax"] == 100, d["spectrogram_fmax"]
 assert d["ride"]["verdict"] == "fail" and d["ride"]["limits"][0]["key"] == "vibration_a95_pk_pk"
 assert d["ride"]["jerk_over_profile"] > 1.5  # the lab's 34 m/s^3 against its 1 m/s^3 profile
 PY
