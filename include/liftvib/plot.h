@@ -32,8 +32,8 @@
  * of one row their top/bottom edges, so stacked time axes line up. Axis limits are taken from
  * the data with a small margin (2 % in x, 5 % in y) unless set; a heat map fills its panel.
  * Line plots get grid lines. The legend (entries for every item given a label) goes into the
- * corner chosen with lv_panel_set_legend, by default the corner that hides the fewest data
- * points, line segments, markers and text; when every corner would hide some and the top of
+ * corner chosen with lv_panel_set_legend, by default the corner (or else the top or bottom
+ * centre) that hides the fewest data points, line segments, markers and text; when every corner would hide some and the top of
  * the y range is automatic, the range is raised until the data lie below the legend (at most
  * 60 % of the height). A legend too wide for its panel gets smaller text (down to 0.65).
  * The first and last x tick labels are kept inside the panel's own cell. Draw order: heat map, bands, grid, lines/reference lines/points (in the order added),
@@ -101,7 +101,7 @@ typedef struct {
 } lv_line_style;
 
 typedef enum {
-  LV_LEGEND_AUTO = 0, /* the inside corner covering the fewest points */
+  LV_LEGEND_AUTO = 0, /* the inside corner (or top / bottom centre) hiding the least */
   LV_LEGEND_TOP_RIGHT,
   LV_LEGEND_TOP_LEFT,
   LV_LEGEND_BOTTOM_RIGHT,

@@ -472,30 +472,35 @@ static legend_box legend_size(const lv_panel *p, double ch_px, double vw) {
   return b;
 }
 
-static int pos_right(lv_legend_pos pos) {
-  return pos == LV_LEGEND_TOP_RIGHT || pos == LV_LEGEND_BOTTOM_RIGHT;
-}
-static int pos_top(lv_legend_pos pos) {
-  return pos == LV_LEGEND_TOP_RIGHT || pos == LV_LEGEND_TOP_LEFT;
+/* Where a legend goes: top or bottom, and left (-1), centred (0) or right (1). */
+typedef struct {
+  int top, h;
+} legend_place;
+
+static legend_place place_of(lv_legend_pos pos) {
+  legend_place q = {pos != LV_LEGEND_BOTTOM_RIGHT && pos != LV_LEGEND_BOTTOM_LEFT,
+                    pos == LV_LEGEND_TOP_LEFT || pos == LV_LEGEND_BOTTOM_LEFT ? -1 : 1};
+  return q;
 }
 
-/* The corner of LV_LEGEND_AUTO: the one hiding the least (top right first among equals);
+/* The place of LV_LEGEND_AUTO: the one hiding the least among the four corners (top right
+ * first among equals) and then the top and bottom centres (a travel's quiet middle);
  * *hidden gets what it hides. */
-static lv_legend_pos legend_corner(const lv_panel *p, const limits *L, const legend_box *b,
-                                   double vw, double vh, double ch_px, size_t *hidden) {
-  static const lv_legend_pos order[4] = {LV_LEGEND_TOP_RIGHT, LV_LEGEND_TOP_LEFT,
-                                         LV_LEGEND_BOTTOM_RIGHT, LV_LEGEND_BOTTOM_LEFT};
+static legend_place legend_corner(const lv_panel *p, const limits *L, const legend_box *b,
+                                  double vw, double vh, double ch_px, size_t *hidden) {
+  static const legend_place order[6] = {{1, 1}, {1, -1}, {0, 1}, {0, -1}, {1, 0}, {0, 0}};
   size_t best = (size_t)-1;
-  lv_legend_pos pos = LV_LEGEND_TOP_RIGHT;
+  legend_place pos = order[0];
   const double fw = (b->w + 8.0) / vw;
-  for (int c = 0; c < 4; c++) {
-    int right = pos_right(order[c]), top = pos_top(order[c]);
-    double off = (top ? b->top_px : 8.0) / vh, fh = b->h / vh;
-    double y0 = top ? 1 - off - fh : off, y1 = top ? 1 - off : off + fh;
-    size_t cnt = points_in(p, L, right ? 1 - fw : 0, right ? 1 : fw, y0, y1, vw, vh, ch_px);
+  for (int c = 0; c < 6; c++) {
+    const legend_place q = order[c];
+    double off = (q.top ? b->top_px : 8.0) / vh, fh = b->h / vh;
+    double y0 = q.top ? 1 - off - fh : off, y1 = q.top ? 1 - off : off + fh;
+    double x0 = q.h > 0 ? 1 - fw : q.h < 0 ? 0 : 0.5 - 0.5 * fw;
+    size_t cnt = points_in(p, L, x0, x0 + fw, y0, y1, vw, vh, ch_px);
     if (cnt < best) {
       best = cnt;
-      pos = order[c];
+      pos = q;
     }
   }
   *hidden = best;
@@ -534,18 +539,20 @@ static void draw_legend(const lv_panel *p, const limits *L, const px_box *vp, do
     }
     double vw = vp->x1 - vp->x0, vh = vp->y1 - vp->y0;
     double sample_px = 3.2 * ch_px;
-    lv_legend_pos pos = p->legend;
     size_t hidden;
-    if (pos == LV_LEGEND_AUTO) pos = legend_corner(p, L, &box, vw, vh, ch_px, &hidden);
-    if (pos == LV_LEGEND_ABOVE) pos = LV_LEGEND_TOP_RIGHT; /* in the band made for it */
+    /* LV_LEGEND_ABOVE: top right, in the band made for it */
+    legend_place pos = p->legend == LV_LEGEND_AUTO
+                           ? legend_corner(p, L, &box, vw, vh, ch_px, &hidden)
+                           : place_of(p->legend == LV_LEGEND_ABOVE ? LV_LEGEND_TOP_RIGHT
+                                                                   : p->legend);
     PLINT position = PL_POSITION_INSIDE | PL_POSITION_VIEWPORT;
-    position |= pos_right(pos) ? PL_POSITION_RIGHT : PL_POSITION_LEFT;
-    position |= pos_top(pos) ? PL_POSITION_TOP : PL_POSITION_BOTTOM;
-    const double yoff = pos_top(pos) ? box.top_px : 8.0;
+    if (pos.h) position |= pos.h > 0 ? PL_POSITION_RIGHT : PL_POSITION_LEFT;
+    position |= pos.top ? PL_POSITION_TOP : PL_POSITION_BOTTOM;
+    const double yoff = pos.top ? box.top_px : 8.0;
     PLFLT w, h;
     pllsty(1);
     pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX |
-             (box.cols > 1 ? PL_LEGEND_ROW_MAJOR : 0), position, 8.0 / vw,
+             (box.cols > 1 ? PL_LEGEND_ROW_MAJOR : 0), position, pos.h ? 8.0 / vw : 0.0,
              yoff / vh, sample_px / vw, p->has_heatmap ? C_LEGEND_DARK : C_BG, C_LEGEND_BOX, 1,
              box.cols > 1 ? (n + 1) / 2 : 0, box.cols > 1 ? 2 : 0, n, opt, 0.8, box.scale, 2.0, 0.0,
              tcol, text, NULL, NULL, NULL, NULL, lcol, lsty, lw, scol, ssc, snum, sym);
