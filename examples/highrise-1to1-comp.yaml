@@ -56,8 +56,23 @@ compensation:
     inertia: 6.0
 damping:                    # assumptions: typical orders of magnitude, not measured
   modal_ratio: 0.02         # steel wire ropes, a few per cent
-  car_guides: 1200          # kg/s, roller guides with rubber tyres
-  counterweight_guides: 600 # kg/s
+  # Guides: their running resistance is a roughly constant force (Coulomb friction;
+  # docs/model-damping.md section 6), not a viscous drag growing with speed. Estimate: the
+  # guide normal forces come from the load's eccentricity (EN 81-50 guide-rail calculation:
+  # the rated load off centre by 1/8 of the car's depth and width) and the roller preload;
+  # rolling friction of rubber-tyred rollers about 0.05-0.08 of the normal force, sliding
+  # shoes 0.15-0.2 (roller guide shoe maker's data, e.g. nbfkd.com "Elevator roller guide
+  # shoes"). Car: 1600 kg x 9.81 x 0.25 m (1/8 of a 2 m
+  # depth) / 5 m between the guide shoes = 780 N per rail pair, with the preload about 5 kN
+  # of normal force on 12 rollers: x 0.07 plus the travelling cable and the compensation
+  # ropes' guide, 450 N. Counterweight: roller guides too at 5 m/s, 250 N.
+  # A small viscous part stands for tyre hysteresis or the shoes' oil film. Replace both by
+  # liftvib identify friction on runs at two speeds. (Before: 1200 + 600 kg/s alone, 143 % of the
+  # out-of-balance force at rated speed - `check` warns above 50 %.)
+  car_guide_friction: 450   # N
+  counterweight_guide_friction: 250 # N
+  car_guides: 150           # kg/s (750 N at 5 m/s)
+  counterweight_guides: 75  # kg/s
   sheave: 40                # kg/s at the rim (bearings, seals)
   compensation_pulley: 1000 # kg/s, guide shoes of the tension-pulley frame
 motor:

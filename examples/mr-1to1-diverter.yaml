@@ -40,8 +40,23 @@ diverting_pulley:
   span: 0.8
 damping:                    # assumptions: typical orders of magnitude, not measured
   modal_ratio: 0.02         # steel wire ropes, a few per cent
-  car_guides: 800           # kg/s, roller guides with rubber tyres
-  counterweight_guides: 400 # kg/s
+  # Guides: their running resistance is a roughly constant force (Coulomb friction;
+  # docs/model-damping.md section 6), not a viscous drag growing with speed. Estimate: the
+  # guide normal forces come from the load's eccentricity (EN 81-50 guide-rail calculation:
+  # the rated load off centre by 1/8 of the car's depth and width) and the roller preload;
+  # rolling friction of rubber-tyred rollers about 0.05-0.08 of the normal force, sliding
+  # shoes 0.15-0.2 (roller guide shoe maker's data, e.g. nbfkd.com "Elevator roller guide
+  # shoes"). Car: 1000 kg x 9.81 x 0.19 m (1/8 of a 1.5 m
+  # depth) / 4 m between the guide shoes = 470 N per rail pair, with the preload about
+  # 3 kN of normal force on 12 rollers: x 0.07 plus the travelling cable, 300 N. Counterweight:
+  # four sliding shoes on lubricated rails, lightly loaded: 200 N.
+  # A small viscous part stands for tyre hysteresis or the shoes' oil film. Replace both by
+  # liftvib identify friction on runs at two speeds. (Before: 800 + 400 kg/s alone, 63 % of the
+  # out-of-balance force at rated speed - `check` warns above 50 %.)
+  car_guide_friction: 300   # N
+  counterweight_guide_friction: 200 # N
+  car_guides: 100           # kg/s (175 N at 1.75 m/s)
+  counterweight_guides: 50  # kg/s
   sheave: 20                # kg/s at the rim (bearings, seals)
   diverting_pulley: 5       # kg/s at the rim (two rolling bearings)
 motor:

@@ -29,8 +29,23 @@ sheave:
   height_above_anchors: 0.3 # m, sheave centre above the rope anchors
 damping:                    # assumptions, not measured
   modal_ratio: 0.02
-  car_guides: 500           # kg/s
-  counterweight_guides: 300 # kg/s
+  # Guides: their running resistance is a roughly constant force (Coulomb friction;
+  # docs/model-damping.md section 6), not a viscous drag growing with speed. Estimate: the
+  # guide normal forces come from the load's eccentricity (EN 81-50 guide-rail calculation:
+  # the rated load off centre by 1/8 of the car's depth and width) and the roller preload;
+  # rolling friction of rubber-tyred rollers about 0.05-0.08 of the normal force, sliding
+  # shoes 0.15-0.2 (roller guide shoe maker's data, e.g. nbfkd.com "Elevator roller guide
+  # shoes"). Car: 630 kg x 9.81 x 0.16 m (1/8 of a 1.3 m
+  # depth) / 3 m between the guide shoes = 330 N per rail pair: four sliding shoes on
+  # lubricated rails (MRL, 1 m/s) x 0.15 plus the travelling cable, 150 N. Counterweight:
+  # four sliding shoes, lightly loaded: 100 N.
+  # A small viscous part stands for tyre hysteresis or the shoes' oil film. Replace both by
+  # liftvib identify friction on runs at two speeds. (Before: 500 + 300 kg/s alone, 53 % of the
+  # out-of-balance force at rated speed - `check` warns above 50 %.)
+  car_guide_friction: 150   # N
+  counterweight_guide_friction: 100 # N
+  car_guides: 80            # kg/s (80 N at the car's 1 m/s)
+  counterweight_guides: 40  # kg/s
   sheave: 10                # kg/s
 motor:
   # Small gearless PMSM, 24 poles. Rope speed 2.0 m/s (2:1) -> 15.4 rad/s

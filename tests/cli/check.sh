@@ -12,13 +12,15 @@ for f in "$src"/examples/lab-1to1.yaml "$src"/examples/lab-2to1.yaml \
          "$src"/examples/passenger-1to1.yaml "$src"/examples/mrl-2to1.yaml; do
   out=$("$bin" check "$f" 2>"$scratch/err") || fail "check $f exited $?: $(cat "$scratch/err")"
   grep -q "^roping:" <<<"$out" || fail "check $f: no summary"
-  case $f in
-  *mrl-2to1.yaml) # viscous guides 500 + 300 kg/s at 1 m/s: 53 % of the out-of-balance force
-    grep -q "viscous guide drag.* 53 % of the static out-of-balance" "$scratch/err" ||
-      fail "check $f: no guide-drag warning: $(cat "$scratch/err")" ;;
-  *) [ -s "$scratch/err" ] && fail "check $f wrote to stderr: $(cat "$scratch/err")" ;;
-  esac
+  [ -s "$scratch/err" ] && fail "check $f wrote to stderr: $(cat "$scratch/err")"
 done
+# the guide-drag warning: mrl-2to1 with its former viscous guides, 500 + 300 kg/s at 1 m/s, 53 %
+# of the out-of-balance force (the example now has guide friction and no warning)
+sed -e 's/^  car_guides: .*/  car_guides: 500/' -e 's/^  counterweight_guides: .*/  counterweight_guides: 300/' \
+  "$src/examples/mrl-2to1.yaml" >"$scratch/mrl-viscous.yaml"
+"$bin" check "$scratch/mrl-viscous.yaml" >/dev/null 2>"$scratch/err" || fail "check mrl-viscous exited $?"
+grep -q "viscous guide drag.* 53 % of the static out-of-balance" "$scratch/err" ||
+  fail "check mrl-viscous: no guide-drag warning: $(cat "$scratch/err")"
 
 # The default and the lab file print the same summary apart from the source line.
 a=$("$bin" check | grep -v '^installation:') || fail "check (default) failed"

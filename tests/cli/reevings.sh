@@ -24,13 +24,9 @@ lab="$src/examples/lab-1to1-as-built.yaml"
 # check: the new blocks, text and JSON
 for f in "$hr" "$mr" "$lab"; do
   expect_rc 0 "check $(basename "$f")" "$bin" check "$f"
-  # the catalogue examples keep their large viscous guides: check says so (docs/model-damping.md
-  # section 6), and nothing else
-  grep -v "warning: the viscous guide drag .* of the static out-of-balance force" "$scratch/err" \
-    >"$scratch/err2"
-  [ -s "$scratch/err2" ] && fail "check $(basename "$f"): unexpected stderr $(cat "$scratch/err2")"
-  [ "$f" = "$lab" ] || grep -q "viscous guide drag" "$scratch/err" ||
-    fail "check $(basename "$f"): no guide-drag warning"
+  # the catalogue examples run on guide friction with small viscous parts (docs/model-damping.md
+  # section 6): no guide-drag warning, nothing on stderr
+  [ -s "$scratch/err" ] && fail "check $(basename "$f"): unexpected stderr $(cat "$scratch/err")"
 done
 expect_rc 0 "check lab as built" "$bin" check "$lab"
 grep -q "diverting pulley: r 0.065 m, I 0.0066 kg m^2" "$scratch/out" || fail "check: diverter line"
