@@ -343,9 +343,10 @@ static void html_installation(FILE *fp, const report *r) {
                 in->compensation.pulley.inertia, in->damping.compensation_pulley);
   lv_html_row(fp, "damping",
               "modal ratio %g (total, lowest %zu elastic modes), guides car %g / counterweight %g "
-              "kg/s, sheave %g kg/s",
+              "kg/s, sheave %g kg/s; guide friction car %g N / counterweight %g N",
               in->damping.modal_ratio, lv_travel_modal_count(in, (size_t)-1),
-              in->damping.car_guides, in->damping.counterweight_guides, in->damping.sheave);
+              in->damping.car_guides, in->damping.counterweight_guides, in->damping.sheave,
+              in->damping.car_guide_friction, in->damping.counterweight_guide_friction);
   if (in->has_motor)
     lv_html_row(fp, "motor", "%d pole pairs, R %g ohm, Ld %g H, Lq %g H, Kt %g N m/A",
                 in->motor.pole_pairs, in->motor.resistance, in->motor.inductance_d,
@@ -372,7 +373,8 @@ static void html_modal(FILE *fp, const report *r) {
   fputs("<h2>Natural frequencies</h2>\n", fp);
   lv_html_figure(fp, "sweep.png",
                  "Natural frequencies against the car-side rope length over the travel: exact "
-                 "distributed-parameter model (DPM) and the thesis's 5-DOF lumped model (LPM)");
+                 "distributed-parameter model (DPM) and the thesis's 5-DOF lumped model (LPM), "
+                 "over at least the spectrograms' frequency range");
   fputs("<table><tr><th>position</th><th>car rope (m)</th><th>model</th>", fp);
   for (size_t i = 0; i < r->pos[0].dpm.n_modes; i++) fprintf(fp, "<th>mode %zu (Hz)</th>", i + 1);
   fputs("</tr>\n", fp);
