@@ -208,6 +208,8 @@ typedef struct {
   lv_ride_result ride;
   bool have_ride;
   lv_error ride_err;
+  double ride_limits[LV_RIDE_LIMIT_COUNT]; /* the case installation's, for simulate --json's check */
+  double profile_jerk;
 } case_results;
 
 static lv_status run_modes(const lv_study *s, const lv_installation *inst, case_results *r,
@@ -269,6 +271,8 @@ static lv_status run_simulate(const lv_study *s, const lv_installation *inst, ca
   r->have_travel = true;
   if (st != LV_OK) return st;
   r->have_ride = lv_travel_ride(&r->travel, &r->ride, &r->ride_err) == LV_OK;
+  memcpy(r->ride_limits, inst->ride_limits, sizeof r->ride_limits);
+  r->profile_jerk = inst->travel.jerk;
   return LV_OK;
 }
 
@@ -315,7 +319,9 @@ static void write_line(lv_json *j, const lv_study *s, size_t c, const char *stat
   if (r && s->do_simulate) {
     lv_json_key(j, "simulate");
     lv_json_begin_object(j);
-    lv_travel_result_json(j, &r->travel, r->have_ride ? &r->ride : NULL, r->ride_err.message);
+    /* what simulate --json prints for this case: with its ride limits and verdict */
+    lv_travel_result_json_checked(j, &r->travel, r->have_ride ? &r->ride : NULL,
+                                  r->ride_err.message, r->ride_limits, r->profile_jerk);
     lv_json_end_object(j);
   }
   lv_json_end_object(j);
