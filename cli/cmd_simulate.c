@@ -53,10 +53,13 @@ static const char *HELP =
     "  --integrator M          CVODE BDF with: bdf (dense Newton; the default for N <= 2\n"
     "                          with continuous control), bdf-structured (modified Newton on\n"
     "                          the structured O(N) matrix; the default for N > 2), bdf-gmres\n"
-    "                          (GMRES with that matrix as preconditioner); or erk (explicit\n"
-    "                          Runge-Kutta at its stability limit, N <= 2 only, ~2x faster\n"
-    "                          for the 5-DOF model; the default for N <= 2 with discrete\n"
-    "                          control, control.sample_rate > 0). --model dpm: bdf or erk\n"
+    "                          (GMRES with that matrix as preconditioner); dirk-structured\n"
+    "                          (one-step ESDIRK on that matrix, crossing controller samples\n"
+    "                          without a restart; the default for N > 2 with discrete\n"
+    "                          control); or erk (explicit Runge-Kutta at its stability\n"
+    "                          limit, N <= 2 only, ~2x faster for the 5-DOF model; the\n"
+    "                          default for N <= 2 with discrete control,\n"
+    "                          control.sample_rate > 0). --model dpm: bdf or erk\n"
     "                          (default: erk with discrete control, else bdf)\n"
     "  --no-ripple             leave the installation's torque ripple out\n"
     "  --no-modal-damping      point dampers only (guides, sheave): leave out the modal\n"
@@ -265,7 +268,9 @@ int cmd_simulate(int argc, char **argv) {
       break;
     case 'I':
       if (!lv_travel_integrator_parse(optarg, &opt.integrator)) {
-        cli_error("simulate", "--integrator: expected bdf, bdf-gmres, bdf-structured or erk, got '%s'",
+        cli_error("simulate",
+                  "--integrator: expected bdf, bdf-gmres, bdf-structured, dirk-structured or "
+                  "erk, got '%s'",
                   optarg);
         return CLI_BAD_INPUT;
       }

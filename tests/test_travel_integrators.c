@@ -231,8 +231,14 @@ static void test_integrator_errors(void **state) {
 }
 
 /* The one-step implicit method (ESDIRK with the structured Newton matrix)
- * on a 2:1 lift with N = 3 and discrete control at 8 kHz (a restart per
- * sample): against BDF at a tight tolerance, and its energy balance. */
+ * on a 2:1 lift with N = 3 and discrete control at 8 kHz: it crosses each
+ * controller sample without restarting (only the currents' slope jumps,
+ * integrator.c), so it takes fewer than 2 steps per sample (observed 1.7;
+ * a restarting BDF takes 10, the DIRK with a reset at each sample 2.3).
+ * Against BDF at a tight tolerance its error is that of the restarting BDF
+ * at the same rtol (observed 8.7e-6 / 6.1e-6 of the amplitudes in a_car /
+ * a_cw, BDF 8.5e-6 / 7.2e-6): at most 1.5x, as test_travel_gmres asks of
+ * the structured solvers; and its energy balance closes. */
 static void test_dirk_matches_bdf(void **state) {
   (void)state;
   lv_installation in;
@@ -244,21 +250,31 @@ static void test_dirk_matches_bdf(void **state) {
   o.t_end = 2.5;
   o.integrator = LV_TRAVEL_INTEGRATOR_BDF;
   o.rtol = 1e-10;
-  lv_travel_result ref, r;
+  lv_travel_result ref, r, b;
   run(&in, &o, &ref);
-  o.integrator = LV_TRAVEL_INTEGRATOR_DIRK_STRUCT;
+  o.integrator = LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
   o.rtol = LV_TRAVEL_DEFAULT_RTOL;
+  run(&in, &o, &b);
+  o.integrator = LV_TRAVEL_INTEGRATOR_AUTO; /* large model, discrete control: the DIRK */
   run(&in, &o, &r);
   assert_int_equal(r.integrator, LV_TRAVEL_INTEGRATOR_DIRK_STRUCT);
   assert_int_equal(r.n, ref.n);
-  const double amp = max_abs(ref.a_car, ref.n);
-  /* observed 1.3e-7 (car) and 1.4e-7 (counterweight) of the amplitudes */
-  assert_true(max_diff(r.a_car, ref.a_car, r.n) < 1e-4 * amp);
-  assert_true(max_diff(r.a_cw, ref.a_cw, r.n) < 1e-4 * max_abs(ref.a_cw, ref.n));
+  assert_int_equal(b.n, ref.n);
+  const double ac = max_abs(ref.a_car, ref.n), aw = max_abs(ref.a_cw, ref.n);
+  const double dc = max_diff(r.a_car, ref.a_car, r.n), dw = max_diff(r.a_cw, ref.a_cw, r.n);
+  const double bc = max_diff(b.a_car, ref.a_car, r.n), bw = max_diff(b.a_cw, ref.a_cw, r.n);
+  print_message("dirk: a_car %.3g, a_cw %.3g; bdf-structured %.3g, %.3g (of the amplitudes); "
+                "%ld steps for %zu samples\n",
+                dc / ac, dw / aw, bc / ac, bw / aw, r.summary.steps, r.restarts);
+  assert_true(dc < 1.5 * bc);
+  assert_true(dw < 1.5 * bw);
+  assert_true(dc < 1e-4 * ac);
   assert_true(r.summary.energy_residual_rel < 1e-6);
-  assert_true(r.restarts > 10000);
+  assert_true(r.restarts > 19000); /* one per sample: 8 kHz for 2.5 s */
+  assert_true(r.summary.steps < 2 * (long)r.restarts);
   lv_travel_result_free(&ref);
   lv_travel_result_free(&r);
+  lv_travel_result_free(&b);
 }
 
 int main(void) {

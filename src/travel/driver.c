@@ -96,8 +96,11 @@ lv_status trv_run_integrate(const trv_run *r, lv_travel_result *res, lv_error *e
    * equilibrium, from jumping over it. The multistep BDF restarts at every
    * stop (its history straddles the jump); the one-step ERK only where the
    * right-hand side itself jumps (controller samples): at a jerk jump the
-   * right-hand side is continuous, and a step that ends there is exact. */
-  const bool restart_at_segments = r->kind != LV_TRAVEL_INTEGRATOR_ERK;
+   * right-hand side is continuous, and a step that ends there is exact. The
+   * one-step DIRK likewise (its "restart" at a sample only refreshes the
+   * dense output's slope, integrator.c). */
+  const bool restart_at_segments =
+      r->kind != LV_TRAVEL_INTEGRATOR_ERK && r->kind != LV_TRAVEL_INTEGRATOR_DIRK_STRUCT;
   const double *t_seg = d->prof->t_seg;
   for (;;) {
     /* next stop: segment boundary, sample instant or the end */

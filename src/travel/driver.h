@@ -34,6 +34,10 @@ typedef struct {
   void (*prec_free)(void *user);
   CVLsPrecSetupFn prec_setup;
   CVLsPrecSolveFn prec_solve;
+  /* Optional (NULL: the whole right-hand side is evaluated): after a
+   * discrete controller sample at t, updates in f = f(t-, y) the components
+   * that the new held outputs change, giving f(t+, y). 0 or a flag. */
+  int (*jump)(double t, const double *y, double *f, void *user);
 } trv_ode;
 
 /* ---- integrators (integrator.c) -------------------------------------- */
@@ -49,7 +53,14 @@ typedef struct {
   N_Vector y, yout, ydout, atol;
   SUNMatrix A;
   SUNLinearSolver LS;
-  double h_last;        /* s, last step taken (restarts begin with it) */
+  double h_last;        /* s, last step taken (the ERK's restarts begin with it) */
+  double h_next;        /* s, the step the error control proposes next */
+  bool h0_pending;      /* restarted: the next step sets the first step (first_step) */
+  long steps;           /* internal steps taken, over all restarts */
+  bool setup_keep;      /* restarted: the next Newton set-up may keep the last one */
+  long setup_step;      /* steps at the last Newton-matrix set-up */
+  long n_setups;        /* Newton-matrix set-ups that rebuilt it */
+  long setups_seen;     /* n_setups already in the statistics */
   long n_restarts;
   /* explicit method: cubic Hermite dense output over the last step [t0, t1]
    * from the end values and slopes (ARKODE's own costs ~100 ns a call) */
@@ -59,6 +70,10 @@ typedef struct {
    * differences since the last call */
   long dirk_seen[7];
 } trv_integ;
+
+/* The dense direct linear solver of bdf on LAPACK's LU (lapack_dense.c)
+ * for the square dense matrix A; NULL when out of memory or A is not one. */
+SUNLinearSolver trv_lapack_dense(SUNMatrix A, SUNContext sctx);
 
 /* Creates the integrator for the state y0 (ny values copied) at t0; h_max
  * caps the step (besides LV_TRAVEL_MAX_STEP; the explicit method's

@@ -4,7 +4,8 @@
  * or modified Newton on a model's structured preconditioner (the LPM's,
  * precond.c), and ARKODE's explicit Runge-Kutta (ERKStep) for small
  * models. Choice and measurements: docs/model-travel.md, "Time
- * integration". */
+ * integration": restarts at controller samples, what each method keeps
+ * across them). */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,7 +16,6 @@
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
@@ -219,6 +219,41 @@ static bool is_cvode(int kind) {
 /* The one-step methods keep their own Hermite data for the dense output. */
 static bool is_onestep(int kind) { return kind == LV_TRAVEL_INTEGRATOR_ERK || is_dirk(kind); }
 
+/* The integrator's own callbacks in front of the ODE's: the right-hand side
+ * and the preconditioner get the ODE's user data; the set-up may keep the
+ * structured Newton matrix across a restart (below). */
+static int integ_rhs(double t, N_Vector y, N_Vector yd, void *user) {
+  trv_integ *ig = user;
+  return ig->ode.rhs(t, y, yd, ig->ode.user);
+}
+/* A restart at a controller sample changes the drive's held outputs, which
+ * enter only the right-hand side of the currents; the mechanics and the
+ * drive's Jacobian (shaft speed, currents) are continuous there. CVODE
+ * after CVodeReInit (its step count is 0) asks for a fresh Newton-matrix
+ * set-up (jok false); the first such request after a restart therefore
+ * keeps the last set-up unless it is older than
+ * SETUP_MAX_AGE steps (SUNDIALS' own Jacobian age limit, CVLS_MSBJ and
+ * ARKLS_MSBJ, is 51 steps). A Newton convergence failure asks again with
+ * jok false, and then the matrix is rebuilt. */
+#define SETUP_MAX_AGE 51
+static int integ_psetup(double t, N_Vector y, N_Vector fy, sunbooleantype jok,
+                        sunbooleantype *jcur, double gamma, void *user) {
+  trv_integ *ig = user;
+  if (!jok && ig->setup_keep && ig->steps - ig->setup_step < SETUP_MAX_AGE) jok = SUNTRUE;
+  ig->setup_keep = false;
+  const int ret = ig->ode.prec_setup(t, y, fy, jok, jcur, gamma, ig->ode.user);
+  if (ret == 0 && *jcur) {
+    ig->setup_step = ig->steps;
+    ig->n_setups++;
+  }
+  return ret;
+}
+static int integ_psolve(double t, N_Vector y, N_Vector fy, N_Vector r, N_Vector z, double gamma,
+                        double delta, int lr, void *user) {
+  trv_integ *ig = user;
+  return ig->ode.prec_solve(t, y, fy, r, z, gamma, delta, lr, ig->ode.user);
+}
+
 lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
                            const trv_ode *ode, const double *y0, double t0, double rtol,
                            const double *atol, lv_error *err) {
@@ -266,33 +301,38 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
       ig->LS = pn_create(ig->sctx);
     } else {
       ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
-      ig->LS = ig->A ? SUNLinSol_Dense(ig->y, ig->A, ig->sctx) : NULL;
+      ig->LS = ig->A ? trv_lapack_dense(ig->A, ig->sctx) : NULL;
     }
-    ok = ig->LS && CVodeInit(ig->mem, ode->rhs, t0, ig->y) == CV_SUCCESS &&
+    ok = ig->LS && CVodeInit(ig->mem, integ_rhs, t0, ig->y) == CV_SUCCESS &&
          CVodeSVtolerances(ig->mem, rtol, ig->atol) == CV_SUCCESS &&
-         CVodeSetUserData(ig->mem, ode->user) == CV_SUCCESS &&
+         CVodeSetUserData(ig->mem, ig) == CV_SUCCESS &&
          CVodeSetLinearSolver(ig->mem, ig->LS, ig->A) == CV_SUCCESS &&
          CVodeSetMaxNumSteps(ig->mem, 100000000L) == CV_SUCCESS &&
          CVodeSetMaxStep(ig->mem, LV_TRAVEL_MAX_STEP) == CV_SUCCESS &&
          CVodeSetMaxOrd(ig->mem, max_order) == CV_SUCCESS &&
          (!uses_prec(kind) ||
-          CVodeSetPreconditioner(ig->mem, ode->prec_setup, ode->prec_solve) == CV_SUCCESS);
+          CVodeSetPreconditioner(ig->mem, integ_psetup, integ_psolve) == CV_SUCCESS);
   } else if (is_dirk(kind)) {
-    ig->mem = ARKStepCreate(NULL, ode->rhs, t0, ig->y, ig->sctx);
+    ig->mem = ARKStepCreate(NULL, integ_rhs, t0, ig->y, ig->sctx);
     if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "%s: ARKODE allocation", name);
     if (ode->prec_create(ode->user) != 0)
       return lv_error_set(err, LV_ERR_NOMEM, "%s: preconditioner", name);
     ig->prec_made = true;
     ig->LS = pn_create(ig->sctx);
     ok = ig->LS && ARKStepSVtolerances(ig->mem, rtol, ig->atol) == ARK_SUCCESS &&
-         ARKStepSetUserData(ig->mem, ode->user) == ARK_SUCCESS &&
+         ARKStepSetUserData(ig->mem, ig) == ARK_SUCCESS &&
          ARKStepSetTableNum(ig->mem, DIRK_TABLE, ARKODE_ERK_NONE) == ARK_SUCCESS &&
          ARKStepSetLinearSolver(ig->mem, ig->LS, NULL) == ARK_SUCCESS &&
-         ARKStepSetPreconditioner(ig->mem, ode->prec_setup, ode->prec_solve) == ARK_SUCCESS &&
+         ARKStepSetPreconditioner(ig->mem, integ_psetup, integ_psolve) == ARK_SUCCESS &&
          ARKStepSetInterpolantType(ig->mem, ARK_INTERP_HERMITE) == ARK_SUCCESS &&
          ARKStepSetInterpolantDegree(ig->mem, ERK_INTERP_DEGREE) == ARK_SUCCESS &&
          ARKStepSetMaxNumSteps(ig->mem, 100000000L) == ARK_SUCCESS &&
-         ARKStepSetMaxStep(ig->mem, LV_TRAVEL_MAX_STEP) == ARK_SUCCESS;
+         ARKStepSetMaxStep(ig->mem, LV_TRAVEL_MAX_STEP) == ARK_SUCCESS &&
+         /* a stage's derivative from its Newton solution, f = (z - data) /
+          * (h gamma), instead of one more right-hand side per stage (3 of
+          * 9 per step; the energy balance then closes to 1e-8 instead of
+          * 1e-11 on the high-rise lift, docs/model-travel.md section 9) */
+         ARKStepSetDeduceImplicitRhs(ig->mem, SUNTRUE) == ARK_SUCCESS;
   } else {
     ig->mem = ERKStepCreate(ode->rhs, t0, ig->y, ig->sctx);
     if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "%s: ARKODE allocation", name);
@@ -318,22 +358,41 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
   return LV_OK;
 }
 
+/* The first step after a CVODE restart: the step the error control
+ * proposed last (not the last step taken, which the stop shortened),
+ * divided evenly into the interval to the next stop so that no sliver step
+ * remains. */
+static double first_step(const trv_integ *ig, double t, double t_stop) {
+  const double span = t_stop - t, h = ig->h_next;
+  if (!(h > 0.0) || !(span > 0.0)) return 0.0;
+  if (h >= span) return span;
+  return span / ceil(span / h);
+}
+
 int trv_integ_step(trv_integ *ig, double t_stop, double *t, int *at_stop) {
   double tret = *t;
   int flag;
   *at_stop = 0;
+  if (ig->h0_pending) {
+    ig->h0_pending = false;
+    const double h0 = first_step(ig, *t, t_stop);
+    if (h0 > 0.0) CVodeSetInitStep(ig->mem, h0);
+  }
+  ig->steps++;
   if (is_cvode(ig->kind)) {
     CVodeSetStopTime(ig->mem, t_stop);
     flag = CVode(ig->mem, t_stop, ig->y, &tret, CV_ONE_STEP);
     if (flag < 0) return flag;
     if (flag == CV_TSTOP_RETURN) *at_stop = 1;
     CVodeGetLastStep(ig->mem, &ig->h_last);
+    CVodeGetCurrentStep(ig->mem, &ig->h_next);
   } else if (is_dirk(ig->kind)) {
     ARKStepSetStopTime(ig->mem, t_stop);
     flag = ARKStepEvolve(ig->mem, t_stop, ig->y, &tret, ARK_ONE_STEP);
     if (flag < 0) return flag;
     if (flag == ARK_TSTOP_RETURN) *at_stop = 1;
     ARKStepGetLastStep(ig->mem, &ig->h_last);
+    ARKStepGetCurrentStep(ig->mem, &ig->h_next);
     if (hermite_push(ig, *at_stop ? t_stop : tret) != 0) return -1;
   } else {
     ERKStepSetStopTime(ig->mem, t_stop);
@@ -361,21 +420,43 @@ int trv_integ_dky(trv_integ *ig, double t, int k) {
   return ERKStepGetDky(ig->mem, t, k, out) == ARK_SUCCESS ? 0 : -1;
 }
 
+/* The slope of the Hermite data at t after the input jump: the ODE's jump
+ * function updates the components the held outputs change; without it the
+ * whole right-hand side. */
+static int hermite_jump(trv_integ *ig, double t) {
+  if (!ig->ode.jump) return hermite_start(ig, t);
+  memcpy(ig->hy1, N_VGetArrayPointer(ig->y), ig->ode.ny * sizeof *ig->hy1);
+  ig->ht1 = t;
+  return ig->ode.jump(t, ig->hy1, ig->hf1, ig->ode.user);
+}
+
 int trv_integ_restart(trv_integ *ig, double t) {
   ig->n_restarts++;
   if (is_cvode(ig->kind)) {
-    /* as the original method: CVODE estimates the first step again */
+    /* CVODE begins again at order 1; its first step from the error
+     * control's last proposal (first_step), its Newton matrix kept */
+    ig->setup_keep = true;
+    ig->h0_pending = true;
     return CVodeReInit(ig->mem, t, ig->y) == CV_SUCCESS ? 0 : -1;
   }
   if (is_dirk(ig->kind)) {
-    /* a reset keeps the method's settings and the Newton matrix's set-up */
-    if (ig->h_last > 0.0) ARKStepSetInitStep(ig->mem, ig->h_last);
-    if (ARKStepReset(ig->mem, t, ig->y) != ARK_SUCCESS) return -1;
-    return hermite_start(ig, t);
+    /* No reset: the state is continuous, only the right-hand side of the
+     * currents jumps, and a one-step method whose step begins at the jump
+     * sees nothing of the old one: ARKStep evaluates every stage afresh
+     * (the first, explicit stage of the ESDIRK included: it does not reuse
+     * the last step's derivative), its error controller and step size
+     * carry on, and the Newton matrix stays. Only the dense output's slope
+     * at t is the left one: hermite_jump. Measured against the reset
+     * (ARKStepReset, which also re-evaluates f, clears the step history
+     * and asks for a new Newton set-up): the same samples to 1e-8 of the
+     * amplitude, each 3.5e-7 from a tight reference (docs/model-travel.md section 9). */
+    return hermite_jump(ig, t);
   }
   if (ig->h_last > 0.0) ERKStepSetInitStep(ig->mem, ig->h_last);
+  /* the ERK's first stage is the stored derivative at the step start: a
+   * re-initialisation evaluates it afresh */
   if (ERKStepReInit(ig->mem, ig->ode.rhs, t, ig->y) != ARK_SUCCESS) return -1;
-  return hermite_start(ig, t);
+  return hermite_jump(ig, t);
 }
 
 /* The counters of both packages restart at every re-initialisation: add
@@ -391,7 +472,7 @@ void trv_integ_stats(trv_integ *ig, lv_travel_summary *s) {
     CVodeGetNumLinRhsEvals(ig->mem, &v);
     s->rhs_evals += v;
     CVodeGetNumJacEvals(ig->mem, &v);
-    s->jac_evals += v;
+    s->jac_evals += v; /* the dense Newton's; 0 for the structured kinds (below) */
     CVodeGetNumNonlinSolvIters(ig->mem, &v);
     s->newton_iters += v;
     CVodeGetNumNonlinSolvConvFails(ig->mem, &v);
@@ -416,7 +497,7 @@ void trv_integ_stats(trv_integ *ig, lv_travel_summary *s) {
     }
     s->steps += d[0];
     s->rhs_evals += d[1] + d[2];
-    s->jac_evals += d[3];
+    (void)d[3]; /* set-up calls, most of them keeping the matrix: the rebuilds below */
     s->newton_iters += d[4];
     s->newton_fails += d[5];
     s->error_test_fails += d[6];
@@ -431,6 +512,9 @@ void trv_integ_stats(trv_integ *ig, lv_travel_summary *s) {
     ERKStepGetLastStep(ig->mem, &hl);
   }
   s->last_step = hl;
+  /* structured kinds: the Newton-matrix set-ups that rebuilt it */
+  s->jac_evals += ig->n_setups - ig->setups_seen;
+  ig->setups_seen = ig->n_setups;
 }
 
 void trv_integ_free(trv_integ *ig) {

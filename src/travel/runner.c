@@ -84,6 +84,22 @@ static int rhs(double t, N_Vector yv, N_Vector ydv, void *user) {
   return isfinite(c->qdd[c->info.sheave]) ? 0 : 1;
 }
 
+/* After a discrete controller sample: the held voltages enter only the
+ * currents' derivatives (the air-gap torque is algebraic in the currents
+ * and the angle, so the accelerations, W' and D_int' are continuous), so
+ * f(t+, y) is f(t-, y) with the drive's part evaluated again: the drive
+ * alone, not the mechanics (integrator.c's one-step restarts). */
+static int rhs_jump(double t, const double *y, double *f, void *user) {
+  runner *c = user;
+  lv_drive_input in;
+  lv_drive_car_motion mo;
+  lv_drive_state dst;
+  trv_drive_inputs(&c->drive, t, y, &in, &mo);
+  lv_drive_derivatives(&c->par_core, &c->st, &in, &dst, NULL);
+  lv_drive_state_to_array(&c->par, &dst, f + 2 * c->nd);
+  return 0;
+}
+
 /* Column storage: the interface columns, then the extras, then the model's. */
 enum { COL_T, COL_LC, COL_LW, COL_VREF, COL_VCAR, COL_ACAR, COL_ACW, COL_ASH, COL_TQ, COL_TQR,
        COL_ID, COL_IQ, COL_IA, COL_IB, COL_IC, COL_OM, COL_AREF, COL_VCW, COL_ERES, N_COLS };
@@ -244,16 +260,22 @@ static bool needs_prec(lv_travel_integrator k) {
  * sample) and the one-step ERK simply continues; its step is then set by
  * the sample period, below its stability cap. Measured (lab rig, 8 kHz
  * control, first 4 s, LPM N = 1): ERK 4x faster than BDF and 500x closer to
- * a BDF reference at rtol 1e-11 (a_car 8e-7 against 4e-4 m/s^2). */
+ * a BDF reference at rtol 1e-11 (a_car 8e-7 against 4e-4 m/s^2). With
+ * discrete controllers and a large model it is the one-step ESDIRK on the
+ * structured Newton matrix, which crosses a sample without restarting
+ * (integrator.c): the high-rise lift, N = 4, 8 kHz, first 2 s: one step per
+ * sample, 40 % fewer instructions than BDF, and 3.5e-7 of the amplitude
+ * from a tight reference where BDF at the same rtol is 1.4e-4 away. */
 static lv_travel_integrator resolve_integrator(const lv_installation *inst,
                                                const lv_travel_options *o,
                                                const trv_model_ops *ops,
                                                const trv_model_info *info) {
   if (o->integrator != LV_TRAVEL_INTEGRATOR_AUTO) return o->integrator;
-  if (info->large)
-    return ops->prec_setup ? LV_TRAVEL_INTEGRATOR_BDF_STRUCT : LV_TRAVEL_INTEGRATOR_BDF;
-  return inst->control.sample_rate > 0.0 && ops->max_frequency ? LV_TRAVEL_INTEGRATOR_ERK
-                                                               : LV_TRAVEL_INTEGRATOR_BDF;
+  const bool discrete = inst->control.sample_rate > 0.0;
+  if (info->large && ops->prec_setup)
+    return discrete ? LV_TRAVEL_INTEGRATOR_DIRK_STRUCT : LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
+  if (info->large) return LV_TRAVEL_INTEGRATOR_BDF;
+  return discrete && ops->max_frequency ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
 }
 
 /* The model's preconditioner behind the integrator's callbacks (user: the
@@ -406,7 +428,8 @@ lv_status trv_runner_run(const trv_model_ops *ops, const lv_installation *inst,
   const trv_run run = {
       .ode = {.name = c.ops->name, .ny = c.ny, .rhs = rhs, .user = &c,
               .prec_create = prec ? prec_create : NULL, .prec_free = prec ? prec_free : NULL,
-              .prec_setup = prec ? prec_setup : NULL, .prec_solve = prec ? prec_solve : NULL},
+              .prec_setup = prec ? prec_setup : NULL, .prec_solve = prec ? prec_solve : NULL,
+              .jump = rhs_jump},
       .kind = (int)method, .max_order = max_order,
       .h_max = h_max, .rtol = opt.rtol, .y0 = y0, .atol = atol, .grid = grid,
       .drive = c.drive,
