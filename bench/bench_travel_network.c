@@ -5,7 +5,8 @@
  * on the plain 1:1 travel against the 1:1 form of the same equations (which
  * plain 1:1 runs on, src/travel/models.c). Issue 13 targets (one core): 2:1
  * N = 1 >= 50x real time, the high-rise travel >= 5x. Best of 3 for the short
- * cases (the machine is shared). */
+ * cases (the machine is shared); the CPU time beside the wall time, since
+ * the machine is shared. */
 #include <stdio.h>
 
 #include "bench.h"
@@ -14,19 +15,22 @@
 #include "travel/runner.h"
 
 /* Wall time (best of `repeats`) of one run; 0 on failure. */
-static double one(const trv_model_ops *ops, const lv_installation *in, int masses, double rate,
-                  int repeats, const char *label, lv_travel_result *keep) {
+static double one_with(const trv_model_ops *ops, const lv_installation *in, int masses,
+                       double rate, lv_travel_integrator method, int repeats, const char *label,
+                       lv_travel_result *keep) {
   lv_travel_options o = lv_travel_options_default();
   o.masses = masses;
   o.rate = rate;
+  o.integrator = method;
   lv_travel_result r = {0};
   lv_error e = {0};
-  double best = 1e300;
+  double best = 1e300, cpu = 1e300;
   for (int k = 0; k < repeats; k++) {
     if (k) lv_travel_result_free(&r);
-    const double w0 = bench_now();
+    const double w0 = bench_now(), c0 = bench_cpu();
     lv_status st = ops ? trv_runner_run(ops, in, &o, &r, &e) : lv_travel_simulate(in, &o, &r, &e);
-    const double w = bench_now() - w0;
+    const double w = bench_now() - w0, c = bench_cpu() - c0;
+    if (c < cpu) cpu = c;
     if (st != LV_OK) {
       printf("%s: failed: %s\n", label, e.message);
       lv_travel_result_free(&r);
@@ -35,13 +39,19 @@ static double one(const trv_model_ops *ops, const lv_installation *in, int masse
     if (w < best) best = w;
   }
   const double sim = r.t[r.n - 1];
-  printf("%-40s N = %-2d %6.2f s: %7.3f s wall, %6.1fx real time (%s: %ld steps, %ld RHS, %zu "
-         "restarts; energy residual %.2g)\n",
-         label, masses, sim, best, sim / best, lv_travel_integrator_name(r.integrator),
-         r.summary.steps, r.summary.rhs_evals, r.restarts, r.summary.energy_residual_rel);
+  printf("%-40s N = %-2d %6.2f s: %7.3f s wall, %6.1fx real time (CPU %.3f s, %.1fx) (%s: %ld "
+         "steps, %ld RHS, %ld Newton set-ups, %zu restarts; energy residual %.2g)\n",
+         label, masses, sim, best, sim / best, cpu, sim / cpu,
+         lv_travel_integrator_name(r.integrator), r.summary.steps, r.summary.rhs_evals,
+         r.summary.jac_evals, r.restarts, r.summary.energy_residual_rel);
   if (keep) *keep = r;
   else lv_travel_result_free(&r);
   return sim / best;
+}
+
+static double one(const trv_model_ops *ops, const lv_installation *in, int masses, double rate,
+                  int repeats, const char *label, lv_travel_result *keep) {
+  return one_with(ops, in, masses, rate, LV_TRAVEL_INTEGRATOR_AUTO, repeats, label, keep);
 }
 
 static int load(const char *path, lv_installation *in) {
@@ -64,6 +74,9 @@ void bench_travel_network(void) {
   }
   /* high-rise: the mesh converged in the car's cruise vibration (docs/benchmarks.md) */
   one(NULL, &hr, 4, 2048.0, 1, "high-rise compensated, 8 kHz control", NULL);
+  /* the restarting BDF, the default before the DIRK crossed the samples */
+  one_with(NULL, &hr, 4, 2048.0, LV_TRAVEL_INTEGRATOR_BDF_STRUCT, 1,
+           "high-rise compensated, 8 kHz, bdf-structured", NULL);
   /* the network model on plain 1:1 against the 1:1 form it generalises */
   for (int i = 0; i < 2; i++) {
     const int n = i ? 50 : 1;

@@ -264,7 +264,7 @@ static bool needs_prec(lv_travel_integrator k) {
  * discrete controllers and a large model it is the one-step ESDIRK on the
  * structured Newton matrix, which crosses a sample without restarting
  * (integrator.c): the high-rise lift, N = 4, 8 kHz, first 2 s: one step per
- * sample, 40 % fewer instructions than BDF, and 3.5e-7 of the amplitude
+ * sample, 43 % fewer instructions than BDF, and 3.5e-7 of the amplitude
  * from a tight reference where BDF at the same rtol is 1.4e-4 away. */
 static lv_travel_integrator resolve_integrator(const lv_installation *inst,
                                                const lv_travel_options *o,
