@@ -16,6 +16,7 @@
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
+#include <sundials/sundials_config.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
@@ -449,8 +450,19 @@ int trv_integ_restart(trv_integ *ig, double t) {
      * at t is the left one: hermite_jump. Measured against the reset
      * (ARKStepReset, which also re-evaluates f, clears the step history
      * and asks for a new Newton set-up): the same samples to 1e-8 of the
-     * amplitude, each 3.5e-7 from a tight reference (docs/model-travel.md section 9). */
+     * amplitude, each 3.5e-7 from a tight reference (docs/model-travel.md section 9).
+     * That the first stage is evaluated afresh is ARKODE 6's behaviour (the
+     * Debian version, 6.4.1); later versions may carry a stiffly accurate
+     * method's last stage over, so there the reset stays, with the first
+     * step from the error control and the Newton matrix kept. */
+#if SUNDIALS_VERSION_MAJOR == 6
     return hermite_jump(ig, t);
+#else
+    if (ig->h_next > 0.0) ARKStepSetInitStep(ig->mem, ig->h_next);
+    ig->setup_keep = true;
+    if (ARKStepReset(ig->mem, t, ig->y) != ARK_SUCCESS) return -1;
+    return hermite_jump(ig, t);
+#endif
   }
   if (ig->h_last > 0.0) ERKStepSetInitStep(ig->mem, ig->h_last);
   /* the ERK's first stage is the stored derivative at the step start: a
