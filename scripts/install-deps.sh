@@ -2,7 +2,8 @@
 # Installs the Debian packages liftvib needs to build, run and test (as root).
 #   scripts/install-deps.sh          build and run (with Debian's python3, numpy and matplotlib
 #                                    for the Python package and its tour, docs/python.md)
-#   scripts/install-deps.sh --test   also the test references (GNU Octave + signal, Chromium)
+#   scripts/install-deps.sh --test   also the test references (GNU Octave + signal, Chromium),
+#                                    libpng (test_plot reads a heat map's pixels back)
 #                                    and Open MPI (studies across ranks, tests/cli/study.sh)
 #                                    and clang for the libFuzzer harnesses
 set -euo pipefail
@@ -12,7 +13,7 @@ pkgs=(build-essential cmake pkg-config
       libplplot-dev plplot-driver-cairo fonts-dejavu-core libmatio-dev zlib1g-dev
       python3 python3-numpy python3-matplotlib)
 if [ "${1:-}" = "--test" ]; then
-  pkgs+=(libcmocka-dev octave octave-signal chromium libopenmpi-dev openmpi-bin clang)
+  pkgs+=(libcmocka-dev libpng-dev octave octave-signal chromium libopenmpi-dev openmpi-bin clang)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

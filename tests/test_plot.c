@@ -1,12 +1,15 @@
 /* Figures (include/liftvib/plot.h): line, multi-panel and heat-map PNGs are written, are valid
  * PNG files of the requested size (signature and IHDR read back), are not blank, and failed
  * saves leave nothing behind. The images are also meant to be looked at: they stay in the
- * test scratch directory (plot_*.png). */
+ * test scratch directory (plot_*.png). A small heat map is read back pixel by pixel (libpng)
+ * to check that every cell is drawn. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+
+#include <png.h>
 
 #include "liftvib/plot.h"
 #include "liftvib/plots.h"
@@ -155,6 +158,91 @@ static void test_heatmap(void **state) {
   free(x);
   free(y);
   free(z);
+}
+
+/* The pixels of a PNG as 8-bit RGB rows (libpng's simplified API); free() the result. */
+static unsigned char *read_rgb(const char *path, int *w, int *h) {
+  png_image im;
+  memset(&im, 0, sizeof im);
+  im.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&im, path)) fail_msg("%s: %s", path, im.message);
+  im.format = PNG_FORMAT_RGB;
+  unsigned char *px = malloc(PNG_IMAGE_SIZE(im));
+  assert_non_null(px);
+  if (!png_image_finish_read(&im, NULL, px, 0, NULL)) fail_msg("%s: %s", path, im.message);
+  *w = (int)im.width;
+  *h = (int)im.height;
+  return px;
+}
+
+/* Runs of one colour along a line of n pixels (stride apart), counted when at least 20
+ * pixels long and coloured (not white, black or grey: the axes, text and background are
+ * grey tones, every colour map entry is not). Their colours go into col (up to 16). */
+static int colour_runs(const unsigned char *p, int n, int stride, unsigned long *col) {
+  int runs = 0;
+  for (int i = 0; i < n;) {
+    const unsigned char *a = p + (size_t)i * (size_t)stride * 3;
+    int len = 1;
+    while (i + len < n && memcmp(p + (size_t)(i + len) * (size_t)stride * 3, a, 3) == 0) len++;
+    bool grey = abs(a[0] - a[1]) < 10 && abs(a[1] - a[2]) < 10;
+    if (len >= 20 && !grey && runs < 16)
+      col[runs++] = ((unsigned long)a[0] << 16) | ((unsigned long)a[1] << 8) | a[2];
+    i += len;
+  }
+  return runs;
+}
+
+/* A 3 x 2 map of six different values shows six cells of six colours: 3 across on every
+ * line through the map, 2 down. Drawing the values as PLplot grid nodes instead of cells
+ * showed 2 x 1 cells stretched over the map (the last column and row lost). */
+static void test_heatmap_cells(void **state) {
+  (void)state;
+  const double x[3] = {10, 20, 30}, y[2] = {1, 2};
+  const double z[6] = {0, 3, 1, 4, 2, 5}; /* z[ix * 2 + iy] = ix + 3 iy: all different */
+  lv_error err;
+  lv_figure *fig = lv_figure_create(1, 1, 900, 600, &err);
+  assert_non_null(fig);
+  lv_panel *p = lv_figure_panel(fig, 0);
+  lv_panel_set_labels(p, "x", "y", "six cells");
+  assert_int_equal(lv_panel_heatmap(p, x, 3, y, 2, z, NAN, NAN, "z"), LV_OK);
+  const char *path = test_scratch_path("plot_heatmap_cells.png");
+  remove(path);
+  if (lv_figure_save_png(fig, path, &err) != LV_OK) fail_msg("%s", err.message);
+  lv_figure_free(fig);
+  int w, h;
+  unsigned char *px = read_rgb(path, &w, &h);
+  assert_int_equal(w, 900);
+  assert_int_equal(h, 600);
+  /* the number of cells on most lines through the map (lines along its edges also cross
+   * the tick marks, which cut the runs) */
+  int rows_with[17] = {0}, cols_with[17] = {0};
+  unsigned long colours[16], seen[32];
+  int times[32] = {0};
+  size_t n_seen = 0;
+  for (int r = 0; r < h; r++) { /* the rows (the colour bar's runs are short) */
+    int k = colour_runs(px + (size_t)r * (size_t)w * 3, w, 1, colours);
+    rows_with[k]++;
+    for (int i = 0; i < k; i++) { /* colours and on how many rows (the boundary between two
+                                     cells is a row or two of blended colours) */
+      size_t j = 0;
+      while (j < n_seen && seen[j] != colours[i]) j++;
+      if (j == n_seen && n_seen < 32) seen[n_seen++] = colours[i];
+      if (j < 32) times[j]++;
+    }
+  }
+  int cell_colours = 0;
+  for (size_t j = 0; j < n_seen; j++) cell_colours += times[j] >= 20;
+  for (int c = 0; c < w * 4 / 5; c++) /* the columns left of the colour bar */
+    cols_with[colour_runs(px + (size_t)c * 3, h, w, colours)]++;
+  int across = 1, down = 1;
+  for (int k = 1; k <= 16; k++) {
+    if (rows_with[k] > rows_with[across]) across = k;
+    if (cols_with[k] > cols_with[down]) down = k;
+  }
+  assert_int_equal(across, 3);
+  assert_int_equal(down, 2);
+  assert_int_equal(cell_colours, 6);
+  free(px);
 }
 
 /* A grid layout with a heat map beside line plots and a jet colour map. */
@@ -381,6 +469,7 @@ int main(void) {
       cmocka_unit_test(test_psd_units),
       cmocka_unit_test(test_line_figure),     cmocka_unit_test(test_multi_panel_bands),
       cmocka_unit_test(test_heatmap),         cmocka_unit_test(test_grid_layout),
+      cmocka_unit_test(test_heatmap_cells),
       cmocka_unit_test(test_save_unwritable), cmocka_unit_test(test_building_errors),
       cmocka_unit_test(test_degenerate_data),
       cmocka_unit_test(test_format_of_extension), cmocka_unit_test(test_save_svg_pdf_new_folder),

@@ -452,8 +452,12 @@ static lv_status draw_heatmap(const lv_panel *p, const px_box *vp, double *zlo, 
         zmin = zmax - 1;
     }
   }
-  PLFLT **img = malloc(mx * sizeof *img);
-  PLFLT *data = malloc(mx * my * sizeof *data);
+  /* plimagefr colours the quadrilateral between grid nodes (i, j) and (i + 1, j + 1) with
+   * the value at node (i, j) and maps node 0 to x0 and the last node to x1: mx x my cells
+   * need (mx + 1) x (my + 1) nodes, the last row and column a copy that is never drawn
+   * (passing mx x my nodes drew mx - 1 x my - 1 cells stretched over the whole map) */
+  PLFLT **img = malloc((mx + 1) * sizeof *img);
+  PLFLT *data = malloc((mx + 1) * (my + 1) * sizeof *data);
   if (!img || !data) {
     free(img);
     free(data);
@@ -461,7 +465,7 @@ static lv_status draw_heatmap(const lv_panel *p, const px_box *vp, double *zlo, 
   }
   double below = zmin - (zmax - zmin); /* NaN cells: outside the plotted range, left blank */
   for (size_t i = 0; i < mx; i++) {
-    img[i] = data + i * my;
+    img[i] = data + i * (my + 1);
     for (size_t j = 0; j < my; j++) {
       double v = -HUGE_VAL;
       for (size_t a = i * fx; a < (i + 1) * fx && a < nx; a++)
@@ -474,7 +478,10 @@ static lv_status draw_heatmap(const lv_panel *p, const px_box *vp, double *zlo, 
       else if (v > zmax) v = zmax;
       img[i][j] = v;
     }
+    img[i][my] = img[i][my - 1];
   }
+  img[mx] = data + mx * (my + 1);
+  memcpy(img[mx], img[mx - 1], (my + 1) * sizeof **img);
   double dx = (p->hx[nx - 1] - p->hx[0]) / (double)(nx - 1);
   double dy = (p->hy[ny - 1] - p->hy[0]) / (double)(ny - 1);
   double x0 = p->hx[0] - dx / 2, x1 = x0 + dx * (double)(mx * fx);
@@ -484,8 +491,8 @@ static lv_status draw_heatmap(const lv_panel *p, const px_box *vp, double *zlo, 
     y1 = log10(y1);
   }
   setup_colormap(p->cmap);
-  plimagefr((PLFLT_MATRIX)img, (PLINT)mx, (PLINT)my, x0, x1, y0, y1, zmin, zmax, zmin, zmax,
-            NULL, NULL);
+  plimagefr((PLFLT_MATRIX)img, (PLINT)mx + 1, (PLINT)my + 1, x0, x1, y0, y1, zmin, zmax, zmin,
+            zmax, NULL, NULL);
   free(img);
   free(data);
   *zlo = zmin;
