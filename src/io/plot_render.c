@@ -231,6 +231,7 @@ typedef struct {
 
 typedef struct {
   tick_fmt x, y;
+  double y_label_top; /* no y labels above it: the band raised for a legend holds no data */
 } tick_ctx;
 
 static double nice_step(double span, double target) {
@@ -271,6 +272,10 @@ static int format_tick(const tick_fmt *t, double v, char *buf, size_t n) {
 
 static void label_cb(PLINT axis, PLFLT value, char *label, PLINT length, PLPointer data) {
   const tick_ctx *c = data;
+  if (axis == PL_Y_AXIS && value > c->y_label_top + 1e-9 * c->y.step) {
+    label[0] = 0;
+    return;
+  }
   format_tick(axis == PL_X_AXIS ? &c->x : &c->y, value, label, (size_t)length);
 }
 
@@ -909,10 +914,13 @@ lv_status lv_plot_render(const lv_figure *fig, const char *file, lv_plot_format 
     double yt = fmin(8, fmax(2, 0.7 * chh / (3.5 * ch_px)));
     T[i].x = make_ticks(L[i].x0, L[i].x1, xt);
     T[i].y = make_ticks(L[i].y0, L[i].y1, yt);
+    T[i].y_label_top = INFINITY;
     M[i] = panel_margins(&fig->panels[i], &L[i], &T[i], ch_px, W[i].n);
+    const double data_top = L[i].y1;
     if (legend_headroom(&fig->panels[i], &L[i], cw - M[i].left - M[i].right,
                         chh - M[i].top - M[i].bottom, ch_px)) {
       T[i].y = make_ticks(L[i].y0, L[i].y1, yt);
+      if (!fig->panels[i].logy) T[i].y_label_top = data_top;
       M[i] = panel_margins(&fig->panels[i], &L[i], &T[i], ch_px, W[i].n);
     }
   }
