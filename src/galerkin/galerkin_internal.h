@@ -8,6 +8,29 @@
 
 #include "liftvib/galerkin.h"
 
+/* The plain 1:1 system's stationary modes in closed form (chain.c): masses
+ * m[0] counterweight, m[1] sheave rim (I / r^2), m[2] car; spans l[0]
+ * counterweight side, l[1] car side. */
+typedef struct {
+  double m[3], l[2];
+  double c, z, mu;           /* wave speed sqrt(EA / mu), impedance sqrt(EA mu), mu */
+} gk_chain;
+
+void gk_chain_init(gk_chain *ch, const lv_installation *inst, double lc, double lw);
+/* Pruefer end angle theta(omega) (0 at rest, increasing; elastic mode k at
+ * theta = k pi) and its derivative (dtheta may be NULL). */
+double gk_chain_theta(const gk_chain *ch, double omega, double *dtheta);
+/* Elastic natural frequencies below omega (rad/s). */
+size_t gk_chain_count_below(const gk_chain *ch, double omega);
+/* Elastic mode k >= 1 (rad/s), by safeguarded Newton from guess (any value:
+ * outside the a-priori bracket the bracket's middle is taken). */
+double gk_chain_root(const gk_chain *ch, size_t k, double guess);
+/* Unit-modal-mass shape at the natural frequency omega: span coefficients
+ * (A_w, B_w, A_c, B_c) of u = A cos(g x) + B sin(g x) as lv_modes.dpm_coef
+ * (counterweight span from the counterweight, car span from the sheave), and
+ * the rim displacement delta = r theta; sign as lv_modal_sign_factor. */
+void gk_chain_shape(const gk_chain *ch, double omega, double coef[4], double *delta);
+
 /* Offsets into the flat vector of tabulated quantities. Per side s (0 car,
  * 1 counterweight), m elastic modes: vectors A = int psi, AX = int chi,
  * E = psi(1), EX = chi(1) (m each), matrices [j * m + k]

@@ -1,0 +1,134 @@
+/* Stationary modes of the plain 1:1 system in closed form (the table's modal
+ * solver; docs/model-travel-dpm.md, section 5): counterweight mass, rope of
+ * length l_w, sheave (rim mass I / r^2), rope of length l_c, car mass, with
+ * the axial rope displacement u(s) along the path (src/model/network_1to1.c:
+ * u(0) = y_w, u(l_w) = -r theta, u(l_t) = -y_c).
+ *
+ * Pruefer angle: with v = u' / g (g = omega / c, c = sqrt(EA / mu)) write
+ * (v, u) = R (cos phi, sin phi). On a uniform span phi grows by g l; at a
+ * point mass m, u is continuous and v drops by a u with a = m omega / Z
+ * (Z = sqrt(EA mu)), i.e. phi grows by atan2(a sin^2 phi, 1 - a sin phi cos
+ * phi), in [0, pi). The end masses are point masses at free ends (v = 0
+ * beyond them), so from phi = pi/2 at the counterweight end the end angle
+ * theta(omega) = phi_end - pi/2 is 0 at omega = 0 (the rigid-body mode),
+ * strictly increasing (Sturm), and elastic mode k is the single root of
+ * theta(omega) = k pi. Hence: the rank of every frequency is known without
+ * any search (the number of natural frequencies below omega is
+ * floor(theta / pi) + 1), each root is bracketed a priori
+ * (omega l_t / c <= theta < omega l_t / c + 3 pi), and a safeguarded Newton
+ * iteration on theta with its analytic derivative converges in a few
+ * steps. Replaces the general network solve (Wittrick-Williams count,
+ * Brent, SVD null space) for the one network the DPM covers. */
+#include <math.h>
+
+#include "galerkin_internal.h"
+
+void gk_chain_init(gk_chain *ch, const lv_installation *inst, double lc, double lw) {
+  const double ea = inst->rope.axial_stiffness, mu = inst->rope.linear_density;
+  ch->c = sqrt(ea / mu);
+  ch->z = sqrt(ea * mu);
+  ch->mu = mu;
+  ch->m[0] = inst->counterweight.mass;
+  ch->m[1] = inst->sheave.inertia / (inst->sheave.radius * inst->sheave.radius);
+  ch->m[2] = inst->car.mass;
+  ch->l[0] = lw;
+  ch->l[1] = lc;
+}
+
+/* Pruefer angle grown by a point mass with a = m omega / Z, and its
+ * derivative (dphi: d phi / d omega before and after; da: d a / d omega). */
+static void mass_jump(double *phi, double *dphi, double a, double da) {
+  const double s = sin(*phi), c = cos(*phi);
+  const double n = a * s * s, d = 1.0 - a * s * c, q = n * n + d * d;
+  const double dd_phi = (d * 2.0 * a * s * c + n * a * (c * c - s * s)) / q;
+  const double dd_a = (d * s * s + n * s * c) / q;
+  *phi += atan2(n, d);
+  if (dphi) *dphi = *dphi * (1.0 + dd_phi) + dd_a * da;
+}
+
+double gk_chain_theta(const gk_chain *ch, double omega, double *dtheta) {
+  double phi = 0.5 * M_PI, dphi = 0.0;
+  double *dp = dtheta ? &dphi : NULL;
+  for (int k = 0; k < 3; k++) {
+    mass_jump(&phi, dp, ch->m[k] * omega / ch->z, ch->m[k] / ch->z);
+    if (k < 2) {
+      phi += omega * ch->l[k] / ch->c;
+      dphi += ch->l[k] / ch->c;
+    }
+  }
+  if (dtheta) *dtheta = dphi;
+  return phi - 0.5 * M_PI;
+}
+
+size_t gk_chain_count_below(const gk_chain *ch, double omega) {
+  if (!(omega > 0.0)) return 0;
+  return (size_t)floor(gk_chain_theta(ch, omega, NULL) / M_PI);
+}
+
+double gk_chain_root(const gk_chain *ch, size_t k, double guess) {
+  const double lt = ch->l[0] + ch->l[1], target = (double)k * M_PI;
+  double lo = fmax(0.0, ((double)k - 3.0) * M_PI * ch->c / lt), hi = target * ch->c / lt;
+  double w = guess > lo && guess < hi ? guess : 0.5 * (lo + hi);
+  /* theta is a staircase where the masses are heavy (plateaus at half
+   * multiples of pi, a steep rise through each k pi), so Newton is taken
+   * only while it stays in the bracket and shrinks the step at least by
+   * half (rtsafe), else the bracket is bisected */
+  double step_old = hi - lo, step = step_old;
+  for (int it = 0; it < 400; it++) {
+    double dth;
+    const double f = gk_chain_theta(ch, w, &dth) - target;
+    if (f == 0.0) return w;
+    if (f < 0.0) lo = w;
+    else hi = w;
+    const double wn = w - f / dth;
+    if (!(wn > lo && wn < hi) || fabs(2.0 * f) > fabs(step_old * dth)) {
+      step_old = step;
+      step = 0.5 * (hi - lo);
+      w = lo + step;
+    } else {
+      step_old = step;
+      step = fabs(wn - w);
+      w = wn;
+    }
+    /* converged: theta at the target to rounding (where theta is steep a
+     * tiny Newton step alone proves nothing), or the bracket at rounding */
+    if ((fabs(f) <= 1e-13 * target && step <= 1e-15 * w) || hi - lo <= 4e-16 * hi) return w;
+  }
+  return w;
+}
+
+void gk_chain_shape(const gk_chain *ch, double omega, double coef[4], double *delta) {
+  /* spans: 0 counterweight side (x from the counterweight), 1 car side (x
+   * from the sheave); u = A cos(g x) + B sin(g x) = R sin(phi0 + g x) */
+  const double g = omega / ch->c;
+  double phi = 0.5 * M_PI, r = 1.0, u[3], mm = 0.0;
+  for (int k = 0; k < 3; k++) {
+    const double s = sin(phi), c = cos(phi), a = ch->m[k] * omega / ch->z;
+    u[k] = r * s;
+    mm += ch->m[k] * u[k] * u[k];
+    mass_jump(&phi, NULL, a, 0.0);
+    r *= hypot(c - a * s, s);
+    if (k < 2) {
+      coef[2 * k] = r * sin(phi);
+      coef[2 * k + 1] = r * cos(phi);
+      const double gl = g * ch->l[k];
+      /* int_0^l R^2 sin^2(phi + g x) dx */
+      mm += ch->mu * r * r *
+            (0.5 * ch->l[k] - (sin(2.0 * (phi + gl)) - sin(2.0 * phi)) / (4.0 * g));
+      phi += gl;
+    }
+  }
+  /* unit modal mass; sign: the body (coordinate) of largest kinetic share
+   * positive, as lv_modal_sign_factor (coordinates y_w = u(0), theta =
+   * -u(l_w) / r, y_c = -u(l_t)) */
+  const double coord[3] = {u[0], -u[1], -u[2]};
+  int best = 0;
+  double wbest = -1.0;
+  for (int k = 0; k < 3; k++) {
+    const double wk = ch->m[k] * u[k] * u[k];
+    if (wk > wbest * (1.0 + 1e-9)) wbest = wk, best = k;
+  }
+  const double f = (coord[best] < 0.0 ? -1.0 : 1.0) / sqrt(mm);
+  for (int k = 0; k < 4; k++) coef[k] *= f;
+  *delta = -u[1] * f;
+}

@@ -1,0 +1,89 @@
+/* The closed-form 1:1 modal solver of the DPM table (src/galerkin/chain.c)
+ * against the general network solver (src/modal/dpm.c: Wittrick-Williams
+ * count, Brent, SVD null space; an independent method) at random positions
+ * of the three plain 1:1 examples: every frequency up to several kHz, the
+ * count below a trial frequency, the span coefficients and the rim
+ * displacement of the unit-modal-mass shapes. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "galerkin/galerkin_internal.h"
+#include "liftvib/liftvib.h"
+#include "test_support.h"
+
+static void check_example(const char *file, size_t nmodes) {
+  lv_installation in;
+  lv_error e = {0};
+  if (lv_installation_load(test_source_path(file), &in, &e) != LV_OK) fail_msg("%s", e.message);
+  unsigned long long s = 17ULL;
+  double werr = 0.0, cerr = 0.0;
+  for (int p = 0; p < 6; p++) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = (double)(s >> 11) / 9007199254740992.0;
+    const double lt = in.rope.length, lc = lt * (0.03 + 0.94 * u);
+    lv_position pos;
+    lv_network net;
+    if (lv_position_from_car_rope(&in, lc, &pos, &e) != LV_OK ||
+        lv_network_build(&in, &pos, &net, &e) != LV_OK)
+      fail_msg("%s", e.message);
+    lv_modal_options o = lv_modal_options_default();
+    o.count = nmodes + 1;
+    o.shapes = true;
+    o.shape_points = 2;
+    o.no_modal_mass = true;
+    lv_modes md;
+    if (lv_modal_solve(&net, &o, &md, &e) != LV_OK) fail_msg("%s", e.message);
+    gk_chain ch;
+    gk_chain_init(&ch, &in, pos.car_rope, pos.counterweight_rope);
+    const int sh = lv_network_find_coord(&net, "sheave");
+    double w = 0.0;
+    for (size_t k = 1; k <= nmodes; k++) {
+      const double wd = 2.0 * M_PI * md.frequency_hz[k];
+      w = gk_chain_root(&ch, k, w);
+      werr = fmax(werr, fabs(w - wd) / wd);
+      /* the count just below and above the frequency */
+      assert_int_equal(gk_chain_count_below(&ch, wd * (1.0 - 1e-9)), k - 1);
+      assert_int_equal(gk_chain_count_below(&ch, wd * (1.0 + 1e-9)), k);
+      double cf[4], delta;
+      gk_chain_shape(&ch, w, cf, &delta);
+      const double *ref = md.dpm_coef + k * 2 * md.n_spans;
+      const double dref = in.sheave.radius * md.coord_shape[k * md.n_coords + (size_t)sh];
+      /* relative to the shape's largest coefficient */
+      double sc = fabs(dref);
+      for (int j = 0; j < 4; j++) sc = fmax(sc, fabs(ref[j]));
+      for (int j = 0; j < 4; j++) cerr = fmax(cerr, fabs(cf[j] - ref[j]) / sc);
+      cerr = fmax(cerr, fabs(delta - dref) / sc);
+    }
+    lv_modal_modes_free(&md);
+  }
+  printf("%s: %zu modes, frequency error %.3g, shape error %.3g\n", file, nmodes, werr, cerr);
+  /* both solvers converge to rounding; the shapes of close pairs are
+   * ill-conditioned in the gap (1e-4 relative on the lab rig) */
+  assert_true(werr < 1e-12);
+  assert_true(cerr < 1e-7);
+}
+
+static void test_lab(void **state) {
+  (void)state;
+  check_example("examples/lab-1to1.yaml", 40);
+}
+
+static void test_passenger(void **state) {
+  (void)state;
+  check_example("examples/passenger-1to1.yaml", 120);
+}
+
+static void test_office(void **state) {
+  (void)state;
+  check_example("examples/office-45m-1to1.yaml", 120);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_lab),
+      cmocka_unit_test(test_passenger),
+      cmocka_unit_test(test_office),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
