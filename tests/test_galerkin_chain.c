@@ -58,10 +58,9 @@ static void check_example(const char *file, size_t nmodes) {
     lv_modal_modes_free(&md);
   }
   printf("%s: %zu modes, frequency error %.3g, shape error %.3g\n", file, nmodes, werr, cerr);
-  /* both solvers converge to rounding; the shapes of close pairs are
-   * ill-conditioned in the gap (1e-4 relative on the lab rig) */
+  /* both solvers converge to rounding (observed 1.2e-14 and 2.8e-12) */
   assert_true(werr < 1e-12);
-  assert_true(cerr < 1e-7);
+  assert_true(cerr < 1e-9);
 }
 
 static void test_lab(void **state) {

@@ -97,27 +97,82 @@ double gk_chain_root(const gk_chain *ch, size_t k, double guess) {
   return w;
 }
 
+/* int_0^l (A cos(g x) + B sin(g x))^2 dx */
+static double span_square(double A, double B, double g, double l) {
+  const double gl = g * l, s2 = sin(2.0 * gl), c2 = cos(2.0 * gl);
+  return 0.5 * (A * A + B * B) * l + 0.25 * (A * A - B * B) * s2 / g + 0.5 * A * B * (1.0 - c2) / g;
+}
+
+/* Each side shot from its own end at omega: the counterweight side's
+ * coefficients (Aw, Bw) with u(0) along its mass condition, the car side's
+ * (Ac, Bc) with the car's, and the directions of the two matching
+ * equations' solutions at the sheave, t[0] from continuity of u, t[1] from
+ * the rim mass's jump of v (angles of (alpha, beta), the amplitudes of the
+ * two sides). */
+typedef struct {
+  double Aw, Bw, Ac, Bc, uw, psi, t[2];
+} sides;
+
+static void shoot_sides(const gk_chain *ch, double omega, sides *sd) {
+  const double g = omega / ch->c, lw = ch->l[0], lc = ch->l[1];
+  const double aw = ch->m[0] * omega / ch->z, ash = ch->m[1] * omega / ch->z;
+  const double ac = ch->m[2] * omega / ch->z;
+  /* counterweight side: u(0) = 1, v(0) = u'/g = -aw (its mass at a free end) */
+  const double nw = hypot(1.0, aw);
+  sd->Aw = 1.0 / nw;
+  sd->Bw = -aw / nw;
+  const double uw = sd->Aw * cos(g * lw) + sd->Bw * sin(g * lw);
+  const double vw = -sd->Aw * sin(g * lw) + sd->Bw * cos(g * lw);
+  /* car side: at x = l_c, (u, v) along (1, ac) (v = ac u there) */
+  sd->psi = atan2(1.0, ac);
+  const double p0 = sd->psi - g * lc;
+  sd->Ac = sin(p0);
+  sd->Bc = cos(p0);
+  sd->uw = uw;
+  /* alpha uw = beta uc, alpha (vw - ash uw) = beta vc, (uc, vc) = (Ac, Bc) */
+  sd->t[0] = atan2(uw, sd->Ac);
+  sd->t[1] = atan2(vw - ash * uw, sd->Bc);
+}
+
+/* a - b reduced to (-pi/2, pi/2] (directions, not vectors) */
+static double dir_diff(double a, double b) {
+  double d = fmod(a - b, M_PI);
+  if (d > 0.5 * M_PI) d -= M_PI;
+  if (d <= -0.5 * M_PI) d += M_PI;
+  return d;
+}
+
 void gk_chain_shape(const gk_chain *ch, double omega, double coef[4], double *delta) {
-  /* spans: 0 counterweight side (x from the counterweight), 1 car side (x
-   * from the sheave); u = A cos(g x) + B sin(g x) = R sin(phi0 + g x) */
-  const double g = omega / ch->c;
-  double phi = 0.5 * M_PI, r = 1.0, u[3], mm = 0.0;
-  for (int k = 0; k < 3; k++) {
-    const double s = sin(phi), c = cos(phi), a = ch->m[k] * omega / ch->z;
-    u[k] = r * s;
-    mm += ch->m[k] * u[k] * u[k];
-    mass_jump(&phi, NULL, a, 0.0);
-    r *= hypot(c - a * s, s);
-    if (k < 2) {
-      coef[2 * k] = r * sin(phi);
-      coef[2 * k + 1] = r * cos(phi);
-      const double gl = g * ch->l[k];
-      /* int_0^l R^2 sin^2(phi + g x) dx */
-      mm += ch->mu * r * r *
-            (0.5 * ch->l[k] - (sin(2.0 * (phi + gl)) - sin(2.0 * phi)) / (4.0 * g));
-      phi += gl;
-    }
-  }
+  /* Spans: 0 counterweight side (x from the counterweight), 1 car side (x
+   * from the sheave); u = A cos(g x) + B sin(g x). Each side is shot from
+   * its own end (so each satisfies its end condition exactly) and the two
+   * are matched at the sheave. Shooting through the sheave instead leaves
+   * the residual of the frequency equation in the far side: theta is so
+   * steep at heavy masses (d theta / d ln omega ~ 1e13 on the lab rig at
+   * 835 Hz) that a root exact to rounding leaves ~1e-3 of the far side
+   * wrong. Of the two matching equations (continuity, the rim mass's jump)
+   * at a root to rounding each gives the amplitude ratio with an error
+   * proportional to its sensitivity to omega; the two directions are
+   * combined with weights inverse to the squared sensitivities (measured by
+   * a relative step of 1e-7 in omega), a smooth function of the position
+   * (choosing one equation by size switched between them and put the worse
+   * one's noise into the table: 2.6e-8 against 1.5e-9 on the lab rig). */
+  const double g = omega / ch->c, lw = ch->l[0], lc = ch->l[1];
+  sides sd, sp;
+  shoot_sides(ch, omega, &sd);
+  shoot_sides(ch, omega * (1.0 + 1e-7), &sp);
+  const double s0 = fabs(dir_diff(sp.t[0], sd.t[0])), s1 = fabs(dir_diff(sp.t[1], sd.t[1]));
+  const double w0 = s1 * s1 / (s0 * s0 + s1 * s1 + 1e-300);
+  const double t = sd.t[0] + (1.0 - w0) * dir_diff(sd.t[1], sd.t[0]);
+  const double al = cos(t), be = sin(t);
+  coef[0] = al * sd.Aw;
+  coef[1] = al * sd.Bw;
+  coef[2] = be * sd.Ac;
+  coef[3] = be * sd.Bc;
+  const double u[3] = {coef[0], al * sd.uw, be * sin(sd.psi)};
+  double mm = 0.0;
+  for (int k = 0; k < 3; k++) mm += ch->m[k] * u[k] * u[k];
+  mm += ch->mu * (span_square(coef[0], coef[1], g, lw) + span_square(coef[2], coef[3], g, lc));
   /* unit modal mass; sign: the body (coordinate) of largest kinetic share
    * positive, as lv_modal_sign_factor (coordinates y_w = u(0), theta =
    * -u(l_w) / r, y_c = -u(l_t)) */

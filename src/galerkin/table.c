@@ -24,12 +24,8 @@
 #include "galerkin_internal.h"
 
 #define GQ 64          /* Gauss points per side */
-#define EXTRA_CAND 4   /* least number of candidate modes beyond the tracked ones */
-#define MAX_CAND 192   /* most candidates: a tracked mode climbs in frequency rank
-                          along the travel (a car-side rope mode rises while the
-                          counterweight-side ones fall and cross it), so the pool
-                          grows until it reaches 1.3 x the highest tracked frequency */
-#define CAND_MARGIN 2 /* candidates asked for beyond the last solve's need */
+#define BAND 0.15     /* candidates: every mode within +-15 % of a tracked frequency
+                          (widened where a partner window reaches beyond it) */
 #define MAX_NODES 8193
 
 /* One mode sampled in the elongation representation of docs/model-travel-dpm.md. */
@@ -47,7 +43,6 @@ struct lv_galerkin_table {
   shape *tr;               /* [node * m] tracked shapes at the nodes */
   double hmin, hmax;       /* finest and coarsest interval, m */
   double agree;            /* least overlap of a node's two trackings (node_eval) */
-  size_t ncand;            /* candidate pool size at the end of the build */
   lv_galerkin_table_info info;
   /* what the direct computation needs */
   lv_installation inst;
@@ -58,10 +53,14 @@ struct lv_galerkin_table {
 typedef struct {
   const lv_installation *inst;
   double car_rope0, lt;
-  size_t m, ncand;          /* candidates of the last solve */
-  size_t want;              /* candidates the next solve asks for */
-  size_t kused;             /* highest candidate index the last tracking used */
-  shape *pool;              /* MAX_CAND candidate shapes */
+  size_t m, ncand;          /* tracked modes; candidates in the pool */
+  shape *pool;              /* [cap] candidate shapes, ascending frequency */
+  size_t *rank;             /* [cap] their ranks (elastic mode k of the chain at pool_rho) */
+  double *pool_o, *pool_be; /* [cap] track()'s overlaps and partner weights */
+  size_t cap;
+  size_t iv_lo[2 * LV_GALERKIN_MAX_MODES], iv_hi[2 * LV_GALERKIN_MAX_MODES], niv; /* rank intervals */
+  gk_chain chain;           /* the 1:1 system at pool_rho */
+  double pool_rho;
   const double *xq, *wq;
   double hfd;
   size_t solves;
@@ -70,99 +69,111 @@ typedef struct {
   double agree_rho;         /* where the two trackings of an inserted point agreed least */
   double last_min;          /* least overlap of a tracked mode with its reference, last track */
   bool soft;                /* a lost mode is not an error (follow() bisects the step) */
-  lv_modes modes;
+  size_t k1[LV_GALERKIN_MAX_MODES]; /* candidate each tracked mode followed, last track */
 } builder;
 
-/* Stationary candidate modes at rho (elastic modes 1..ncand), enough of them
- * that the highest is at least 1.3 x wmax (rad/s, the highest tracked
- * frequency; 0 at the first node). The count starts from what the previous
- * solve needed (plus a margin) and doubles when short. */
-static lv_status candidates_n(builder *b, double rho, shape *out, lv_error *err);
-static lv_status candidates(builder *b, double rho, double wmax, shape *out, lv_error *err) {
-  b->ncand = b->want;
-  for (;;) {
-    lv_status st = candidates_n(b, rho, out, err);
-    if (st != LV_OK) return st;
-    if (out[b->ncand - 1].omega >= 1.3 * wmax) break;
-    if (b->ncand >= MAX_CAND)
-      return lv_error_set(err, LV_ERR_NUMERIC,
-                          "galerkin: tracked mode at %.1f Hz above the %d candidates at rho = %g m",
-                          wmax / (2.0 * M_PI), MAX_CAND, rho);
-    b->ncand = b->ncand * 2 > MAX_CAND ? MAX_CAND : b->ncand * 2;
+static void chain_at(builder *b, double rho) {
+  const double lc = b->car_rope0 - rho;
+  gk_chain_init(&b->chain, b->inst, lc, b->lt - lc);
+  b->pool_rho = rho;
+}
+
+/* Whether the pool holds every mode of ranks lo..hi. */
+static bool pool_has(const builder *b, size_t lo, size_t hi) {
+  for (size_t i = 0; i < b->niv; i++)
+    if (lo >= b->iv_lo[i] && hi <= b->iv_hi[i]) return true;
+  return lo > hi;
+}
+
+/* Ranks lo..hi of the modes with frequencies in [wlo, whi] (lo > hi: none). */
+static void band_ranks(const builder *b, double wlo, double whi, size_t *lo, size_t *hi) {
+  *lo = gk_chain_count_below(&b->chain, wlo) + 1;
+  *hi = gk_chain_count_below(&b->chain, whi);
+}
+
+/* The candidate pool at rho: every stationary mode within the relative band
+ * around the frequencies w[0..nw-1] (closed form, chain.c), as shapes at the
+ * Gauss points. The count follows from the frequency range the tracking
+ * needs: a tracked car-side rope mode that climbs to several kHz brings the
+ * counterweight-side harmonics around it, not all the modes below it. */
+static lv_status candidates_band(builder *b, double rho, const double *w, size_t nw, double band,
+                                 lv_error *err) {
+  const double lc = b->car_rope0 - rho, lw = b->lt - lc;
+  if (!(lc > 0.0) || !(lw > 0.0))
+    return lv_error_set(err, LV_ERR_INPUT, "galerkin: rho = %g m outside the rope", rho);
+  chain_at(b, rho);
+  /* merged rank intervals */
+  size_t lo[2 * LV_GALERKIN_MAX_MODES], hi[2 * LV_GALERKIN_MAX_MODES];
+  for (size_t j = 0; j < nw; j++) {
+    band_ranks(b, w[j] / (1.0 + band), w[j] * (1.0 + band), &lo[j], &hi[j]);
+    /* at least the modes nearest below and above w (a reference frequency
+     * in a wide gap of the spectrum) */
+    const size_t below = gk_chain_count_below(&b->chain, w[j]);
+    if (below >= 1 && lo[j] > below) lo[j] = below;
+    if (hi[j] < below + 1) hi[j] = below + 1;
   }
-  /* the next solve (nearby, about the same frequencies) asks for as many
-   * candidates as this one needed plus a margin: the solve's cost grows with
-   * the count, and a tracked mode's rank changes along the travel */
-  size_t need = 0;
-  while (need < b->ncand && out[need].omega < 1.3 * wmax) need++;
-  need += 1 + CAND_MARGIN;
-  b->want = need < b->m + EXTRA_CAND ? b->m + EXTRA_CAND : (need > MAX_CAND ? MAX_CAND : need);
-  return LV_OK;
-}
-
-/* Exactly n candidates at rho (for the shapes at rho -+ hfd, tracked from
- * the shapes at rho: only the candidates the tracking at rho used can be
- * followed over 1e-5 of the rope, plus a margin for an order change). */
-static lv_status candidates_fixed(builder *b, double rho, size_t n, shape *out, lv_error *err) {
-  if (n < b->m + EXTRA_CAND) n = b->m + EXTRA_CAND;
-  b->ncand = n > MAX_CAND ? MAX_CAND : n;
-  return candidates_n(b, rho, out, err);
-}
-
-static double max_omega(const shape *s, size_t m) {
-  double w = 0.0;
-  for (size_t j = 0; j < m; j++) w = fmax(w, s[j].omega);
-  return w;
-}
-
-static lv_status candidates_n(builder *b, double rho, shape *out, lv_error *err) {
-  lv_position pos;
-  lv_network net;
-  lv_status st = lv_position_from_car_rope(b->inst, b->car_rope0 - rho, &pos, err);
-  if (st == LV_OK) st = lv_network_build(b->inst, &pos, &net, err);
-  if (st != LV_OK) return st;
-  lv_modal_options o = lv_modal_options_default();
-  o.count = b->ncand + 1;
-  o.shapes = true;
-  o.shape_points = 2;
-  o.no_modal_mass = true; /* the table takes the shapes' coefficients only */
-  lv_modes *md = &b->modes;
-  st = lv_modal_solve(&net, &o, md, err);
-  b->solves++;
-  if (st != LV_OK) return st;
-  if (md->n_modes < b->ncand + 1 || md->n_rigid != 1) {
-    lv_modal_modes_free(md);
-    return lv_error_set(err, LV_ERR_NUMERIC, "galerkin: %zu modes (%zu rigid) at rho = %g m",
-                        md->n_modes, md->n_rigid, rho);
-  }
-  const double mu = b->inst->rope.linear_density, ea = b->inst->rope.axial_stiffness;
-  const double r = b->inst->sheave.radius;
-  const double lc = pos.car_rope, lw = pos.counterweight_rope;
-  const int sh = lv_network_find_coord(&net, "sheave");
-  for (size_t k = 0; k < b->ncand; k++) {
-    const size_t mode = k + 1;
-    shape *s = &out[k];
-    const double om = 2.0 * M_PI * md->frequency_hz[mode];
-    const double g = om * sqrt(mu / ea);
-    const double *cf = md->dpm_coef + mode * 2 * md->n_spans;
-    /* span 0: counterweight side, x from the counterweight (0) to the sheave (l_w);
-     * span 1: car side, x from the sheave (0) to the car (l_c); u along the path */
-    const double aw = cf[0], bw = cf[1], ac = cf[2], bc = cf[3];
-    s->omega = om;
-    s->delta = r * md->coord_shape[mode * md->n_coords + (size_t)sh];
-    const double uw_top = aw * cos(g * lw) + bw * sin(g * lw);
-    for (int q = 0; q < GQ; q++) {
-      const double xi = b->xq[q];
-      const double xc = xi * lc, xw = lw * (1.0 - xi);
-      s->psi[0][q] = ac * cos(g * xc) + bc * sin(g * xc) - ac;
-      s->dpsi[0][q] = lc * g * (-ac * sin(g * xc) + bc * cos(g * xc));
-      s->psi[1][q] = uw_top - (aw * cos(g * xw) + bw * sin(g * xw));
-      s->dpsi[1][q] = lw * g * (-aw * sin(g * xw) + bw * cos(g * xw));
+  for (size_t j = 1; j < nw; j++) /* insertion sort by lo */
+    for (size_t i = j; i > 0 && lo[i] < lo[i - 1]; i--) {
+      size_t t = lo[i]; lo[i] = lo[i - 1]; lo[i - 1] = t;
+      t = hi[i]; hi[i] = hi[i - 1]; hi[i - 1] = t;
     }
-    s->psi1[0] = ac * cos(g * lc) + bc * sin(g * lc) - ac;
-    s->psi1[1] = uw_top - aw;
+  b->niv = 0;
+  size_t total = 0;
+  for (size_t j = 0; j < nw; j++) {
+    if (b->niv && lo[j] <= b->iv_hi[b->niv - 1] + 1) {
+      if (hi[j] > b->iv_hi[b->niv - 1]) b->iv_hi[b->niv - 1] = hi[j];
+    } else {
+      b->iv_lo[b->niv] = lo[j];
+      b->iv_hi[b->niv] = hi[j];
+      b->niv++;
+    }
   }
-  lv_modal_modes_free(md);
+  for (size_t i = 0; i < b->niv; i++) total += b->iv_hi[i] - b->iv_lo[i] + 1;
+  if (total > b->cap) {
+    size_t cap = b->cap ? b->cap : 64;
+    while (cap < total) cap *= 2;
+    shape *p = realloc(b->pool, cap * sizeof *p);
+    if (p) b->pool = p;
+    size_t *r = realloc(b->rank, cap * sizeof *r);
+    if (r) b->rank = r;
+    double *o = realloc(b->pool_o, cap * sizeof *o);
+    if (o) b->pool_o = o;
+    double *be = realloc(b->pool_be, cap * sizeof *be);
+    if (be) b->pool_be = be;
+    if (!p || !r || !o || !be) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+    b->cap = cap;
+  }
+  b->solves++;
+  const double mu = b->inst->rope.linear_density, ea = b->inst->rope.axial_stiffness;
+  size_t n = 0;
+  for (size_t i = 0; i < b->niv; i++) {
+    double prev = 0.0;
+    for (size_t k = b->iv_lo[i]; k <= b->iv_hi[i]; k++, n++) {
+      shape *s = &b->pool[n];
+      const double om = gk_chain_root(&b->chain, k, prev);
+      prev = om;
+      b->rank[n] = k;
+      const double g = om * sqrt(mu / ea);
+      double cf[4];
+      gk_chain_shape(&b->chain, om, cf, &s->delta);
+      /* span 0: counterweight side, x from the counterweight (0) to the sheave (l_w);
+       * span 1: car side, x from the sheave (0) to the car (l_c); u along the path */
+      const double aw = cf[0], bw = cf[1], ac = cf[2], bc = cf[3];
+      s->omega = om;
+      const double uw_top = aw * cos(g * lw) + bw * sin(g * lw);
+      for (int q = 0; q < GQ; q++) {
+        const double xi = b->xq[q];
+        const double xc = xi * lc, xw = lw * (1.0 - xi);
+        s->psi[0][q] = ac * cos(g * xc) + bc * sin(g * xc) - ac;
+        s->dpsi[0][q] = lc * g * (-ac * sin(g * xc) + bc * cos(g * xc));
+        s->psi[1][q] = uw_top - (aw * cos(g * xw) + bw * sin(g * xw));
+        s->dpsi[1][q] = lw * g * (-aw * sin(g * xw) + bw * cos(g * xw));
+      }
+      s->psi1[0] = ac * cos(g * lc) + bc * sin(g * lc) - ac;
+      s->psi1[1] = uw_top - aw;
+    }
+  }
+  b->ncand = n;
   return LV_OK;
 }
 
@@ -311,11 +322,10 @@ static void pair_state(const builder *b, const shape *c1, const shape *c2, doubl
 static lv_status track(builder *b, const shape *ref, shape *cand, double rho, shape *out,
                        bool count_swaps, lv_error *err) {
   const double lc = b->car_rope0 - rho, lw = b->lt - lc;
-  double o[MAX_CAND], be[MAX_CAND];
+  double *o = b->pool_o, *be = b->pool_be;
   /* spacing (rad/s) of the harmonics of the longer side */
   const double spacing = M_PI * sqrt(b->inst->rope.axial_stiffness / b->inst->rope.linear_density) /
                          fmax(lc, lw);
-  b->kused = 0;
   for (size_t j = 0; j < b->m; j++) {
     size_t k1 = 0;
     for (size_t k = 0; k < b->ncand; k++) {
@@ -325,14 +335,12 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
     const double sg1 = o[k1] < 0.0 ? -1.0 : 1.0;
     const double gnone = fmin(GAP_NONE, GAP_SPACING * spacing / cand[k1].omega);
     double al = 1.0, nrm2 = 0.0, proj = 0.0; /* s = al (sg1 phi_k1) + sum be_k phi_k */
-    if (k1 > b->kused) b->kused = k1;
+    b->k1[j] = k1;
     for (size_t k = 0; k < b->ncand; k++) {
       be[k] = 0.0;
       if (k == k1) continue;
       double w, dc, ds;
       pair_state(b, &cand[k1], &cand[k], o[k1], o[k], lc, gnone, &w, &dc, &ds);
-      if (fabs(cand[k].omega - cand[k1].omega) < gnone * cand[k1].omega && k > b->kused)
-        b->kused = k;
       if (w == 0.0) continue;
       al += w * (dc - 1.0);
       be[k] = w * ds;
@@ -355,7 +363,7 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
                           "galerkin: mode %zu lost at rho = %g m (overlap %.3f)", j + 1, rho,
                           fabs(o[k1]));
     if (fabs(o[k1]) < b->min_overlap) b->min_overlap = fabs(o[k1]);
-    if (count_swaps && k1 != j) b->swaps++;
+    if (count_swaps && b->rank[k1] != j + 1) b->swaps++;
     shape *s = &out[j];
     *s = cand[k1];
     scale_shape(s, sg1 * al);
@@ -433,35 +441,74 @@ static void integrals(const builder *b, const gk_layout *L, double rho, const sh
   }
 }
 
+/* The pool at rho for the references ref (and ref2, may be NULL), tracked
+ * from ref into out: the band around the references' frequencies, widened
+ * (doubled) until every tracked mode's partner window (GAP_NONE of its
+ * frequency) lies inside the pool, so that the tracked state does not depend
+ * on the band. reuse: the pool is already at rho (kept if it covers ref's
+ * band). */
+static lv_status pool_track(builder *b, const shape *ref, const shape *ref2, double rho,
+                            shape *out, bool count_swaps, bool reuse, lv_error *err) {
+  double band = BAND;
+  for (int it = 0;; it++) {
+    bool have = reuse && b->pool_rho == rho;
+    for (size_t j = 0; have && j < b->m; j++) {
+      size_t lo, hi;
+      band_ranks(b, ref[j].omega / (1.0 + band), ref[j].omega * (1.0 + band), &lo, &hi);
+      have = pool_has(b, lo, hi);
+    }
+    if (!have) {
+      double w[2 * LV_GALERKIN_MAX_MODES];
+      size_t nw = 0;
+      for (size_t j = 0; j < b->m; j++) w[nw++] = ref[j].omega;
+      for (size_t j = 0; ref2 && j < b->m; j++) w[nw++] = ref2[j].omega;
+      lv_status st = candidates_band(b, rho, w, nw, band, err);
+      if (st != LV_OK) return st;
+    }
+    lv_status st = track(b, ref, b->pool, rho, out, count_swaps, err);
+    if (st != LV_OK) return st;
+    bool ok = true;
+    for (size_t j = 0; ok && j < b->m; j++) {
+      const double w1 = b->pool[b->k1[j]].omega;
+      size_t lo, hi;
+      band_ranks(b, w1 * (1.0 - GAP_NONE), w1 * (1.0 + GAP_NONE), &lo, &hi);
+      ok = pool_has(b, lo, hi);
+    }
+    if (ok) return LV_OK;
+    if (it >= 6)
+      return lv_error_set(err, LV_ERR_NUMERIC, "galerkin: candidate band not closing at rho = %g m", rho);
+    band *= 2.0;
+    reuse = false;
+  }
+}
+
 /* The reference ref at x0 followed to x: the candidates at x tracked from
  * it, and where some tracked mode's overlap with its reference is below
  * FOLLOW_MIN (it turned by more than ~18 degrees: a strongly coupled veering
  * narrower than the step, whose eigenvectors the step would confuse), the
  * step bisected, up to FOLLOW_DEPTH times (the coarse grid's 1 % of the rope
- * down to 1e-5 of it). Leaves the candidates at x in b->pool and b->kused of
- * the last tracking. */
+ * down to 1e-5 of it). Leaves the candidates at x in b->pool. ref2: the other
+ * reference whose band the pool at x also covers (NULL: none). */
 #define FOLLOW_MIN 0.95
 #define FOLLOW_DEPTH 10
-static lv_status follow(builder *b, const shape *ref, double x0, double x, double wmax,
+static lv_status follow(builder *b, const shape *ref, const shape *ref2, double x0, double x,
                         shape *out, bool count_swaps, int depth, bool have_pool, lv_error *err) {
-  lv_status st = have_pool ? LV_OK : candidates(b, x, wmax, b->pool, err);
-  if (st != LV_OK) return st;
   b->soft = depth < FOLLOW_DEPTH;
-  st = track(b, ref, b->pool, x, out, count_swaps, err);
+  lv_status st = pool_track(b, ref, ref2, x, out, count_swaps, have_pool, err);
   b->soft = false;
   if (depth >= FOLLOW_DEPTH || (st == LV_OK && b->last_min >= FOLLOW_MIN)) return st;
+  if (st != LV_OK && st != LV_ERR_NUMERIC) return st;
   shape *mid = malloc(b->m * sizeof *mid);
   if (!mid) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
   const double xm = 0.5 * (x0 + x);
-  st = follow(b, ref, x0, xm, wmax, mid, false, depth + 1, false, err);
-  if (st == LV_OK) st = follow(b, mid, xm, x, fmax(wmax, max_omega(mid, b->m)), out, count_swaps,
-                               depth + 1, false, err);
+  st = follow(b, ref, NULL, x0, xm, mid, false, depth + 1, false, err);
+  if (st == LV_OK) st = follow(b, mid, ref2, xm, x, out, count_swaps, depth + 1, false, err);
   free(mid);
   return st;
 }
 
 /* Tracked shapes at rho, followed from the reference ref at ref_x (NULL at
- * the first node: the lowest candidates), and the integrals there. When ref2
+ * the first node: the lowest modes), and the integrals there. When ref2
  * is given (the node on the other side of an inserted node, at ref2_x), the
  * mode is also followed from it and *agree receives the least overlap of the
  * two tracked sets (1 when both neighbours give the same identity, sign and
@@ -470,29 +517,32 @@ static lv_status follow(builder *b, const shape *ref, double x0, double x, doubl
 static lv_status node_eval(builder *b, const gk_layout *L, double rho, const shape *ref,
                            double ref_x, const shape *ref2, double ref2_x, shape *tracked,
                            double *v, double *agree, lv_error *err) {
-  shape *cand = b->pool, lo[LV_GALERKIN_MAX_MODES], hi[LV_GALERKIN_MAX_MODES];
-  double wmax = ref ? max_omega(ref, b->m) : 0.0;
-  if (ref2) wmax = fmax(wmax, max_omega(ref2, b->m));
+  shape lo[LV_GALERKIN_MAX_MODES], hi[LV_GALERKIN_MAX_MODES];
   lv_status st = LV_OK;
-  size_t kc = b->m - 1;
   if (ref2) {
     /* lo as scratch: the mode followed from the other neighbour */
-    st = follow(b, ref2, ref2_x, rho, wmax, lo, false, 0, false, err);
-    kc = b->kused;
+    st = follow(b, ref2, ref, ref2_x, rho, lo, false, 0, false, err);
   }
   if (st == LV_OK && ref) {
-    /* the candidates at rho are in the pool unless the first follow bisected
-     * (then they were recomputed last, at rho, too) */
-    st = follow(b, ref, ref_x, rho, wmax, tracked, true, 0, ref2 != NULL, err);
-    if (b->kused > kc) kc = b->kused;
+    /* the candidates at rho are in the pool unless the first follow bisected */
+    st = follow(b, ref, ref2, ref_x, rho, tracked, true, 0, ref2 != NULL, err);
   } else if (st == LV_OK) {
-    /* the first node: the lowest candidates, tracked from themselves, so
+    /* the first node: the lowest modes, tracked from themselves, so
      * that a near-crossing's diabatic state applies there as at every other
      * point (the raw eigenvectors at a range end inside a window were a jump
      * the refinement could not resolve: lab rig n = 8) */
-    st = candidates(b, rho, wmax, cand, err);
-    if (st == LV_OK) st = track(b, cand, cand, rho, tracked, false, err);
-    kc = b->kused;
+    chain_at(b, rho);
+    double w[LV_GALERKIN_MAX_MODES], prev = 0.0;
+    for (size_t j = 0; j < b->m; j++) w[j] = prev = gk_chain_root(&b->chain, j + 1, prev);
+    st = candidates_band(b, rho, w, b->m, BAND, err);
+    if (st == LV_OK) {
+      /* the lowest m candidates as their own references */
+      shape *self = malloc(b->m * sizeof *self);
+      if (!self) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+      for (size_t j = 0; j < b->m; j++) self[j] = b->pool[j];
+      st = pool_track(b, self, NULL, rho, tracked, false, true, err);
+      free(self);
+    }
   }
   if (st == LV_OK && ref2) {
     const double lc = b->car_rope0 - rho, lw = b->lt - lc;
@@ -504,10 +554,10 @@ static lv_status node_eval(builder *b, const gk_layout *L, double rho, const sha
       }
     }
   }
-  if (st == LV_OK) st = candidates_fixed(b, rho - b->hfd, kc + 2 + CAND_MARGIN, cand, err);
-  if (st == LV_OK) st = track(b, tracked, cand, rho - b->hfd, lo, false, err);
-  if (st == LV_OK) st = candidates_fixed(b, rho + b->hfd, kc + 2 + CAND_MARGIN, cand, err);
-  if (st == LV_OK) st = track(b, tracked, cand, rho + b->hfd, hi, false, err);
+  /* the shapes at rho -+ hfd, tracked from those at rho: over 1e-5 of the
+   * rope a mode is followed to itself or its near-crossing partner */
+  if (st == LV_OK) st = pool_track(b, tracked, NULL, rho - b->hfd, lo, false, false, err);
+  if (st == LV_OK) st = pool_track(b, tracked, NULL, rho + b->hfd, hi, false, false, err);
   if (st == LV_OK) integrals(b, L, rho, tracked, lo, hi, v);
   return st;
 }
@@ -796,11 +846,18 @@ static void builder_init(builder *b, const lv_galerkin_table *t, const lv_instal
   b->car_rope0 = t->car_rope0;
   b->lt = inst->rope.length;
   b->m = t->L.m;
-  b->ncand = b->want = t->L.m + EXTRA_CAND;
   b->xq = t->xq;
   b->wq = t->wq;
   b->hfd = 1e-5 * b->lt;
   b->min_overlap = 1.0;
+  b->pool_rho = NAN;
+}
+
+static void builder_free(builder *b) {
+  free(b->pool);
+  free(b->rank);
+  free(b->pool_o);
+  free(b->pool_be);
 }
 
 lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double car_rope0,
@@ -846,7 +903,6 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
    * that is not smooth, which no grid resolves) */
   const double hmin = 1e-7 * lt;
   double *scratch = malloc(len * sizeof *scratch);
-  b.pool = malloc(MAX_CAND * sizeof *b.pool);
   grid g;
   memset(&g, 0, sizeof g);
   g.len = len;
@@ -858,7 +914,7 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
   lv_status st = LV_OK;
   double errv = INFINITY, agree = 1.0;
   double scale[N_GROUPS];
-  if (!scratch || !b.pool || !g.node || !g.mid || !g.merr || !grid_reserve(&g, 2 * nint + 1))
+  if (!scratch || !g.node || !g.mid || !g.merr || !grid_reserve(&g, 2 * nint + 1))
     st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
   /* coarse nodes in order, each tracked from the previous one; then the
    * midpoints */
@@ -906,7 +962,7 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
     st = refine(&b, L, &g, tol, nsplit, &agree, err);
   }
   free(scratch);
-  free(b.pool);
+  builder_free(&b);
   if (st == LV_OK) {
     t->tr = malloc(g.n * m * sizeof *t->tr);
     if (!t->tr) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
@@ -923,7 +979,6 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
   t->der = g.der;
   t->dd = g.dd;
   g.x = g.val = g.der = g.dd = NULL;
-  t->ncand = b.want > b.ncand ? b.want : b.ncand;
   double hmn = INFINITY, hmx = 0.0;
   for (size_t i = 0; i + 1 < t->nodes; i++) {
     hmn = fmin(hmn, t->x[i + 1] - t->x[i]);
@@ -974,11 +1029,9 @@ lv_status gk_table_direct(const lv_galerkin_table *t, double rho, double *val, l
   if (i < 0) return lv_error_set(err, LV_ERR_INPUT, "galerkin: rho %g m outside the table", rho);
   builder b;
   builder_init(&b, t, &t->inst);
-  b.want = t->ncand;
-  b.pool = malloc(MAX_CAND * sizeof *b.pool);
   shape *tr = malloc(b.m * sizeof *tr);
   lv_status st = LV_OK;
-  if (!b.pool || !tr) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+  if (!tr) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
   double agree = 1.0;
   /* as an inserted node: tracked from the interval's left node, checked
    * against its right one */
@@ -987,7 +1040,7 @@ lv_status gk_table_direct(const lv_galerkin_table *t, double rho, double *val, l
                    t->x[i + 1], tr, val, &agree, err);
   if (st == LV_OK && agree < 0.9)
     st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: mode identity ambiguous at rho = %g m", rho);
-  free(b.pool);
+  builder_free(&b);
   free(tr);
   return st;
 }
