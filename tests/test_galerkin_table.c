@@ -179,40 +179,54 @@ static void test_passenger_five(void **state) {
   lv_galerkin_table_free(t);
 }
 
-/* Every mode count n = 1..12 (elastic modes) on both plain 1:1 examples,
- * lab rig and passenger lift: the table builds with its error control
- * converged (midpoint error below the tolerance, every inserted node tracked
- * alike from both neighbours), and at random positions the interpolant
- * equals the direct modal solves within 2 x the tolerance (as above). To
- * keep the test short each table spans a window of the travel where the
- * tracking is hardest: lab rho 0.75..1.0 m (car-side rope modes crossing
- * counterweight-side ones, passed diabatically), passenger 9.8..10.4 m (a
- * strongly coupled veering of its modes 5-6 at 124 Hz, 25 cm wide, followed
- * by the eigenvector through bisected tracking steps); the whole travel for
- * the lab rig is built by tests/cli/simulate_dpm.sh (n = 12) and
- * tests/test_galerkin_travel.c (n = 2, 5). */
+/* Every mode count n = 1..12 (elastic modes) on the three plain 1:1
+ * examples: the table builds with its error control converged (midpoint
+ * error below the tolerance, every inserted node tracked alike from both
+ * neighbours), and at random positions the interpolant equals the direct
+ * modal solves within 2 x the tolerance (as above). To keep the test short
+ * each table spans a window of the travel where the tracking is hardest:
+ * lab rho 0.75..1.0 m (car-side rope modes crossing counterweight-side ones,
+ * passed diabatically); passenger 9.8..10.4 m (a strongly coupled veering of
+ * its modes 5-6 at 124 Hz, 25 cm wide, followed by the eigenvector through
+ * bisected tracking steps), 6.8..7.3 m and 4.9..5.6 m (strongly coupled
+ * veerings narrower than the coarse step: "mode identity ambiguous" for
+ * n >= 6 before the rank check of track()); office 45.0..47.25 m (the end
+ * of the travel, where a car-side mode climbs to 5 kHz, above the former
+ * 192 candidates for n >= 7). NOT covered: passenger 6.8..7.3 m with n = 11, 12
+ * (a pair at 308/314 Hz whose coupling, 2.0e-3, sits on the diabatic decision's
+ * threshold CPL_CRIT: the decision flips inside the window, a jump no grid
+ * resolves; docs/model-travel-dpm.md section 5). The whole travels are built by
+ * tests/cli/simulate_dpm.sh (lab n = 12) and tests/test_galerkin_travel.c. */
 static void test_all_counts(void **state) {
   (void)state;
-  lv_installation lab, pas;
+  lv_installation lab, pas, off;
   lv_error e = {0};
   lv_installation_default(&lab);
-  if (lv_installation_load(test_source_path("examples/passenger-1to1.yaml"), &pas, &e) != LV_OK)
+  if (lv_installation_load(test_source_path("examples/passenger-1to1.yaml"), &pas, &e) != LV_OK ||
+      lv_installation_load(test_source_path("examples/office-45m-1to1.yaml"), &off, &e) != LV_OK)
     fail_msg("load: %s", e.message);
-  const lv_installation *ins[2] = {&lab, &pas};
-  const double win[2][2] = {{0.75, 1.0}, {9.8, 10.4}};
-  for (int c = 0; c < 2; c++)
-    for (int n = 1; n <= LV_GALERKIN_MAX_MODES; n++) {
+  const struct {
+    const char *name;
+    const lv_installation *in;
+    double lo, hi;
+    int nmax;
+  } cs[] = {{"lab", &lab, 0.75, 1.0, 12},      {"passenger", &pas, 9.8, 10.4, 12},
+            {"passenger", &pas, 6.8, 7.3, 10}, {"passenger", &pas, 4.9, 5.6, 12},
+            {"office", &off, 45.0, 47.25, 12}};
+  for (size_t c = 0; c < sizeof cs / sizeof cs[0]; c++)
+    for (int n = 1; n <= cs[c].nmax; n++) {
       lv_galerkin_table *t = NULL;
-      if (lv_galerkin_table_build(ins[c], n, ins[c]->travel.from_car_rope, win[c][0], win[c][1],
+      if (lv_galerkin_table_build(cs[c].in, n, cs[c].in->travel.from_car_rope, cs[c].lo, cs[c].hi,
                                   TOL, &t, &e) != LV_OK)
-        fail_msg("%s n = %d: %s", c ? "passenger" : "lab", n, e.message);
+        fail_msg("%s %g..%g n = %d: %s", cs[c].name, cs[c].lo, cs[c].hi, n, e.message);
       lv_galerkin_table_info info;
       lv_galerkin_table_get_info(t, &info);
       double agree;
       gk_table_grid(t, NULL, NULL, &agree);
-      const double err = random_error(t, win[c][0], win[c][1], 12);
-      printf("%s n = %2d: %4zu nodes, midpoint error %.3g, random-position error %.3g, agree "
-             "%.9f\n", c ? "passenger" : "lab", n, info.nodes, info.max_interp_error, err, agree);
+      const double err = random_error(t, cs[c].lo, cs[c].hi, 12);
+      printf("%s %g..%g n = %2d: %4zu nodes, midpoint error %.3g, random-position error %.3g, "
+             "agree %.9f\n", cs[c].name, cs[c].lo, cs[c].hi, n, info.nodes, info.max_interp_error,
+             err, agree);
       assert_true(info.max_interp_error <= TOL);
       assert_true(agree > 0.999);
       assert_true(err <= 2.0 * TOL);

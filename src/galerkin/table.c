@@ -33,6 +33,7 @@ typedef struct {
   double psi[2][GQ], dpsi[2][GQ], psi1[2];
   double delta; /* sheave rim displacement r theta */
   double omega; /* rad/s */
+  size_t rank;  /* elastic mode k of the 1:1 system (of the followed eigenvector) */
 } shape;
 
 struct lv_galerkin_table {
@@ -153,6 +154,7 @@ static lv_status candidates_band(builder *b, double rho, const double *w, size_t
       const double om = gk_chain_root(&b->chain, k, prev);
       prev = om;
       b->rank[n] = k;
+      s->rank = k;
       const double g = om * sqrt(mu / ea);
       double cf[4];
       gk_chain_shape(&b->chain, om, cf, &s->delta);
@@ -259,6 +261,21 @@ static double car_side(const builder *b, const shape *x, const shape *y, double 
   return b->inst->rope.linear_density * lc * acc;
 }
 
+/* Coupling of the pair's two side states (those diagonalising the car-side
+ * kinetic share S; *ph0 their angle in the pair's eigenvector frame), V =
+ * (w1^2 - w2^2) sin(2 phi) / 2, relative to w1 w2: the relative gap at the
+ * closest approach, nearly constant through it. Only weak couplings are
+ * passed diabatically (as the travel passes them); a strong one (a wide
+ * veering) is followed by the eigenvector. */
+static double pair_coupling(const builder *b, const shape *c1, const shape *c2, double lc,
+                            double *ph0) {
+  const double s11 = car_side(b, c1, c1, lc), s22 = car_side(b, c2, c2, lc);
+  const double s12 = car_side(b, c1, c2, lc);
+  *ph0 = 0.5 * atan2(2.0 * s12, s11 - s22);
+  return fabs(0.5 * (c1->omega * c1->omega - c2->omega * c2->omega) * sin(2.0 * *ph0)) /
+         (c1->omega * c2->omega);
+}
+
 /* Weight and diabatic state of the pair (k1, k2) for the reference of
  * overlaps o: *w = 0 outside the window gnone (relative gap); else (*dc, *ds) is the rotated
  * (side-localised) state nearest to the reference in the sign-fixed frame
@@ -270,16 +287,8 @@ static void pair_state(const builder *b, const shape *c1, const shape *c2, doubl
   *dc = 1.0;
   *ds = 0.0;
   if (*w == 0.0) return;
-  const double s11 = car_side(b, c1, c1, lc), s22 = car_side(b, c2, c2, lc);
-  const double s12 = car_side(b, c1, c2, lc);
-  const double ph0 = 0.5 * atan2(2.0 * s12, s11 - s22);
-  /* coupling of the two side states, V = (w1^2 - w2^2) sin(2 phi) / 2,
-   * relative to w1 w2: the relative gap at the closest approach, nearly
-   * constant through it. Only weak couplings are passed diabatically (as
-   * the travel passes them); a strong one (a wide veering) is followed by
-   * the eigenvector. */
-  const double cpl = fabs(0.5 * (c1->omega * c1->omega - c2->omega * c2->omega) * sin(2.0 * ph0)) /
-                     (c1->omega * c2->omega);
+  double ph0;
+  const double cpl = pair_coupling(b, c1, c2, lc, &ph0);
   if (!(cpl < CPL_CRIT)) *w = 0.0;
   if (*w == 0.0) return;
   const double sg1 = o1 < 0.0 ? -1.0 : 1.0;
@@ -331,6 +340,29 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
     for (size_t k = 0; k < b->ncand; k++) {
       o[k] = overlap(b, &ref[j], &cand[k], lc, lw);
       if (fabs(o[k]) > fabs(o[k1])) k1 = k;
+    }
+    /* A followed mode changes rank only by crossing other modes, which it
+     * may do diabatically (weak coupling); an eigenvector followed through
+     * a strongly coupled veering keeps its rank. A rank change across a
+     * strongly coupled partner means the step jumped over a veering
+     * narrower than itself (passenger lift, 154.6/156.8 Hz, coupling 8e-3
+     * at rho = 7.05 m: the coarse step of 0.58 m took the mode diabatically,
+     * the bisected steps to the midpoint adiabatically): such a step is
+     * bisected like one with a low overlap. */
+    if (ref[j].rank && cand[k1].rank != ref[j].rank) {
+      const size_t rlo = ref[j].rank < cand[k1].rank ? ref[j].rank : cand[k1].rank;
+      const size_t rhi = ref[j].rank < cand[k1].rank ? cand[k1].rank : ref[j].rank;
+      for (size_t k = 0; k < b->ncand; k++) {
+        if (k == k1 || cand[k].rank < rlo || cand[k].rank > rhi) continue;
+        double ph;
+        if (pair_coupling(b, &cand[k1], &cand[k], lc, &ph) < CPL_CRIT) continue;
+        b->last_min = 0.0;
+        if (b->soft) return LV_ERR_NUMERIC;
+        return lv_error_set(err, LV_ERR_NUMERIC,
+                            "galerkin: mode %zu crosses a strongly coupled mode within %g m at "
+                            "rho = %g m (a veering narrower than the finest tracking step)",
+                            j + 1, 1e-5 * b->lt, rho);
+      }
     }
     const double sg1 = o[k1] < 0.0 ? -1.0 : 1.0;
     const double gnone = fmin(GAP_NONE, GAP_SPACING * spacing / cand[k1].omega);
