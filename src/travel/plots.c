@@ -143,7 +143,7 @@ lv_status lv_travel_plot_named(const lv_travel_result *r, const char *name, cons
   const char *sep = name && name[0] ? ": " : "";
   if (!name) name = "";
   if (r->model == LV_TRAVEL_MODEL_DPM)
-    snprintf(title, sizeof title, "%s%stravel simulation, DPM n = %d modes", name, sep, r->modes);
+    snprintf(title, sizeof title, "%s%stravel simulation, DPM n = %d elastic modes", name, sep, r->modes);
   else
     snprintf(title, sizeof title, "%s%stravel simulation, LPM N = %d", name, sep, r->masses);
   if (!sep[0]) title[0] = 'T';
