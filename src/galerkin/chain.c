@@ -19,6 +19,8 @@
  * iteration on theta with its analytic derivative converges in a few
  * steps. Replaces the general network solve (Wittrick-Williams count,
  * Brent, SVD null space) for the one network the DPM covers. */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
 #include <math.h>
 
 #include "galerkin_internal.h"
@@ -65,36 +67,64 @@ size_t gk_chain_count_below(const gk_chain *ch, double omega) {
   return (size_t)floor(gk_chain_theta(ch, omega, NULL) / M_PI);
 }
 
+/* The matching determinant at the sheave: the counterweight side shot from
+ * its end, (u, v - a_sh u) just past the rim mass, against the car side shot
+ * back from the car, (u_c, v_c): zero exactly at the natural frequencies, and
+ * an entire, smooth function of omega (no staircase: both sides are
+ * normalised, the heavy masses enter through bounded angles). */
+static double match_det(double omega, void *p) {
+  const gk_chain *ch = p;
+  const double g = omega / ch->c, lw = ch->l[0], lc = ch->l[1];
+  const double aw = ch->m[0] * omega / ch->z, ash = ch->m[1] * omega / ch->z;
+  const double ac = ch->m[2] * omega / ch->z;
+  const double nw = hypot(1.0, aw), Aw = 1.0 / nw, Bw = -aw / nw;
+  const double uw = Aw * cos(g * lw) + Bw * sin(g * lw), vw = -Aw * sin(g * lw) + Bw * cos(g * lw);
+  const double p0 = atan2(1.0, ac) - g * lc;
+  return uw * cos(p0) - (vw - ash * uw) * sin(p0);
+}
+
 double gk_chain_root(const gk_chain *ch, size_t k, double guess) {
   const double lt = ch->l[0] + ch->l[1], target = (double)k * M_PI;
   double lo = fmax(0.0, ((double)k - 3.0) * M_PI * ch->c / lt), hi = target * ch->c / lt;
-  double w = guess > lo && guess < hi ? guess : 0.5 * (lo + hi);
-  /* theta is a staircase where the masses are heavy (plateaus at half
-   * multiples of pi, a steep rise through each k pi), so Newton is taken
-   * only while it stays in the bracket and shrinks the step at least by
-   * half (rtsafe), else the bracket is bisected */
-  double step_old = hi - lo, step = step_old;
-  for (int it = 0; it < 400; it++) {
-    double dth;
-    const double f = gk_chain_theta(ch, w, &dth) - target;
-    if (f == 0.0) return w;
-    if (f < 0.0) lo = w;
-    else hi = w;
-    const double wn = w - f / dth;
-    if (!(wn > lo && wn < hi) || fabs(2.0 * f) > fabs(step_old * dth)) {
-      step_old = step;
-      step = 0.5 * (hi - lo);
-      w = lo + step;
-    } else {
-      step_old = step;
-      step = fabs(wn - w);
-      w = wn;
-    }
-    /* converged: theta at the target to rounding (where theta is steep a
-     * tiny Newton step alone proves nothing), or the bracket at rounding */
-    if ((fabs(f) <= 1e-13 * target && step <= 1e-15 * w) || hi - lo <= 4e-16 * hi) return w;
+  /* the previous mode's frequency (theta = (k - 1) pi) is a lower bound */
+  if (guess > lo && guess < hi && gk_chain_theta(ch, guess, NULL) <= target) lo = guess;
+  /* bisection on the count (theta) until mode k is the only one in
+   * (lo, hi); then Brent (GSL) on the smooth matching determinant, which
+   * changes sign exactly once there. theta is a staircase where the masses
+   * are heavy (plateaus at half multiples of pi, a steep rise through each
+   * k pi), on which neither Newton nor Brent converge fast. */
+  double tlo = gk_chain_theta(ch, lo, NULL), thi = gk_chain_theta(ch, hi, NULL);
+  for (int it = 0; it < 200 && !(tlo >= target - M_PI && thi < target + M_PI); it++) {
+    const double mid = 0.5 * (lo + hi), tm = gk_chain_theta(ch, mid, NULL);
+    if (!(mid > lo && mid < hi)) break;
+    if (tm < target) lo = mid, tlo = tm;
+    else hi = mid, thi = tm;
   }
-  return w;
+  if (tlo == target) return lo;
+  gsl_function F = {match_det, (void *)ch};
+  double flo = match_det(lo, (void *)ch), fhi = match_det(hi, (void *)ch);
+  gsl_root_fsolver *sv = NULL;
+  if (flo * fhi < 0.0) sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (sv && gsl_root_fsolver_set(sv, &F, lo, hi) == GSL_SUCCESS) {
+    for (int it = 0; it < 100; it++) {
+      if (gsl_root_fsolver_iterate(sv) != GSL_SUCCESS) break;
+      const double a = gsl_root_fsolver_x_lower(sv), b = gsl_root_fsolver_x_upper(sv);
+      if (gsl_root_test_interval(a, b, 0.0, 4e-16) == GSL_SUCCESS) {
+        const double w = gsl_root_fsolver_root(sv);
+        gsl_root_fsolver_free(sv);
+        return w;
+      }
+    }
+  }
+  gsl_root_fsolver_free(sv);
+  /* fallback: bisection on theta to rounding */
+  while (hi - lo > 4e-16 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) break;
+    if (gk_chain_theta(ch, mid, NULL) < target) lo = mid;
+    else hi = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 /* int_0^l (A cos(g x) + B sin(g x))^2 dx */
