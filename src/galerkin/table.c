@@ -1,6 +1,6 @@
 /* Table of the modal quantities of the DPM Galerkin travel model over the
- * travel: at each grid position the stationary 1:1 modes (exact DPM,
- * include/liftvib/modal.h), tracked by their mass-weighted overlap with the
+ * travel: at each grid position the stationary 1:1 modes (exact DPM, in
+ * closed form for the plain 1:1 system: chain.c), tracked by their mass-weighted overlap with the
  * neighbouring position (weakly coupled near-crossings of car-side and
  * counterweight-side rope modes passed diabatically, section 5 of the
  * doc), their rho-derivatives by central differences of the
@@ -240,7 +240,7 @@ static double smooth_step(double x) {
 #define GAP_FULL_SHARE 0.3
 /* Relative coupling (closest-approach gap) below which a near-crossing is
  * passed diabatically (lab rig: 2.6e-4 to 1.2e-3), above which the
- * eigenvector is followed (passenger lift: 3.0e-3 to 1.2e-2; the threshold
+ * eigenvector is followed (passenger lift: 2.0e-3 to 3.9e-2; the threshold
  * sits between the two). A decision, not a blend: with a partial weight
  * (the former smooth step from 2e-3 to 4e-3) the tracked state through a
  * crossing is a mixture of the eigenvector and the side state nearest the
@@ -250,7 +250,10 @@ static double smooth_step(double x) {
  * coupling is nearly constant through a crossing (that pair: 3.02e-3 all
  * through its window), so the decision is the same across it; should it
  * change inside a window, the table's error control reports the jump (no
- * refinement resolves it) and the build fails with a message. */
+ * refinement resolves it) and the build fails with a message: the passenger
+ * lift's pair at 308/314 Hz (coupling 2.0e-3, n >= 11 near rho = 6.95 m)
+ * does exactly that. The open defect of this design (docs/model-travel-dpm.md,
+ * section 5, "All counts"). */
 #define CPL_CRIT 2e-3
 
 /* Kinetic share of the car-side rope of two shapes (the side-localisation
