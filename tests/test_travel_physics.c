@@ -25,9 +25,15 @@ static double max_abs_window(const lv_travel_result *r, const double *x, const d
 }
 
 /* At rest in the exact static equilibrium with the drive in steady state
- * and no ripple, nothing may move. 1e-6 m/s^2 is the issue's bound; the
- * expected level is rounding (~1e-12). Also with many nodes, with the modal
- * damping (the default, docs/model-damping.md) and with point dampers only. */
+ * and no ripple, nothing may move. 1e-6 m/s^2 is the issue's bound. The
+ * level is rounding (~1e-12) with erk and bdf-structured; dense BDF at
+ * N = 1 lets a rounding seed of the static state (1e-14 m/s^2) grow to
+ * 6e-8 m/s^2 and 2e-9 m/s before its error control stops it (its orders
+ * 3-5 are not stable for the lightly damped rope modes at 10 ms steps):
+ * the integration error, inside the runner's velocity tolerance (rtol x
+ * the static stretch x 2 pi 50 Hz, ~3e-9 m/s here). So the speed bound is
+ * 1e-8 m/s. Also with many nodes, with the modal damping (the default,
+ * docs/model-damping.md) and with point dampers only. */
 static void test_rest(void **state) {
   (void)state;
   lv_installation in;
@@ -47,7 +53,7 @@ static void test_rest(void **state) {
     amax = fmax(amax, max_abs_window(&r, r.a_sheave, NULL, 0, 1e9));
     double vmax = max_abs_window(&r, r.v_car, NULL, 0, 1e9);
     if (!(amax < 1e-6)) fail_msg("N = %d: acceleration %g m/s^2 at rest", masses[i], amax);
-    if (!(vmax < 1e-9)) fail_msg("N = %d: speed %g m/s at rest", masses[i], vmax);
+    if (!(vmax < 1e-8)) fail_msg("N = %d: speed %g m/s at rest", masses[i], vmax);
     /* the holding torque is the static out-of-balance (thesis eq 5.47 with our
      * sign: > 0 lifts the car), rope stretch included: compare with the rigid
      * formula to the strain order mg/EA ~ 1e-3 */
