@@ -247,7 +247,7 @@ lv_status lv_position_from_counterweight_rope(const lv_installation *inst, doubl
                                               lv_position *pos, lv_error *err);
 
 /* 1:1 roping with the hoist rope alone (no diverting pulley, no compensation
- * ropes): the reeving the DPM travel and the 1:1 form of the LPM cover. */
+ * ropes): the reeving the DPM travel covers. */
 bool lv_installation_is_plain_1to1(const lv_installation *inst);
 
 /* Equivalent translational mass of the sheave, I / r^2 (kg). */
