@@ -10,9 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "liftvib/network.h"
 #include "liftvib/travel.h"
-#include "netmech.h"
+#include "network_model.h"
 
 typedef struct {
   double f, z;
@@ -23,32 +22,18 @@ static int by_freq(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-/* The mechanics at car_rope (guide friction left out: at rest the slope F0 / v_s of its
- * smoothed law is an artefact of the smoothing, in motion its slope vanishes,
- * docs/model-damping.md section 6; the small vibrations carry the viscous dampers only),
- * with the modal damping table at that one position when modal_damping. */
-static lv_status mechanics_at(const lv_installation *inst, int masses, double car_rope,
-                              bool modal_damping, nm_mech *m, lv_error *err) {
-  lv_position pos;
-  lv_network net;
-  lv_status st = lv_position_from_car_rope(inst, car_rope, &pos, err);
-  if (st == LV_OK) st = lv_network_build(inst, &pos, &net, err);
-  if (st == LV_OK) st = nm_init(m, &net, masses, inst->gravity, err);
-  if (st == LV_OK && modal_damping)
-    st = nm_modal_build(m, inst, 0.0, 0.0, LV_TRAVEL_MODAL_TOL, &m->modal, err);
-  return st;
-}
-
 lv_status lv_travel_linear_damping(const lv_installation *inst, int masses, double car_rope,
                                    bool modal_damping, double *freq_hz, double *zeta,
                                    size_t *count, lv_error *err) {
   *count = 0;
-  if (masses < 0 || masses > LV_TRAVEL_MAX_MASSES)
-    return lv_error_at(err, LV_ERR_INPUT, "", 0, "lpm-masses", "%d must be in 0..%d", masses,
-                       LV_TRAVEL_MAX_MASSES);
+  /* without the guide friction: at rest the slope F0 / v_s of its smoothed law is an artefact
+   * of the smoothing, in motion its slope vanishes (docs/model-damping.md section 6); the
+   * small vibrations carry the viscous dampers only. The modal damping's table at this one
+   * position. */
   nm_mech m;
-  memset(&m, 0, sizeof m);
-  lv_status st = mechanics_at(inst, masses, car_rope, modal_damping, &m, err);
+  lv_status st = trv_network_mechanics_at(inst, masses, car_rope, &m, err);
+  if (st == LV_OK && modal_damping)
+    st = nm_modal_build(&m, inst, 0.0, 0.0, LV_TRAVEL_MODAL_TOL, &m.modal, err);
   const size_t nd = m.ndof, ns = 2 * nd;
   double *buf = st == LV_OK ? malloc((5 * nd + ns * ns + 2 * ns) * sizeof *buf) : NULL;
   mode_pair *pairs = st == LV_OK ? malloc(nd * sizeof *pairs) : NULL;

@@ -31,6 +31,12 @@ static lv_status network_at(const lv_installation *inst, double car_rope, const 
   return lv_network_build(inst, pos, net, err);
 }
 
+static lv_status masses_check(int masses, lv_error *err) {
+  if (masses >= 0 && masses <= LV_TRAVEL_MAX_MASSES) return LV_OK;
+  return lv_error_at(err, LV_ERR_INPUT, "", 0, "lpm-masses", "%d must be in 0..%d", masses,
+                     LV_TRAVEL_MAX_MASSES);
+}
+
 /* J of the inextensible system referred to the shaft: the coordinates'
  * masses and every span's rope moving at the rigid speed of its end 0
  * (contact plus feed), per unit rim speed, times r^2. */
@@ -52,16 +58,15 @@ static double shaft_inertia(const nm_mech *m, const double *rate, double radius)
 lv_status trv_network_create(const lv_installation *inst, int masses, bool modal_damping,
                              trv_network **out, lv_error *err) {
   *out = NULL;
-  if (masses < 0 || masses > LV_TRAVEL_MAX_MASSES)
-    return lv_error_at(err, LV_ERR_INPUT, "", 0, "lpm-masses", "%d must be in 0..%d", masses,
-                       LV_TRAVEL_MAX_MASSES);
+  lv_status st = masses_check(masses, err);
+  if (st != LV_OK) return st;
   trv_network *m = calloc(1, sizeof *m);
   if (!m) return lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
   m->inst = inst;
   m->masses = masses;
   lv_network net;
   lv_position pos;
-  lv_status st = network_at(inst, inst->travel.to_car_rope, "travel.to_car_rope", &net, &pos, err);
+  st = network_at(inst, inst->travel.to_car_rope, "travel.to_car_rope", &net, &pos, err);
   if (st == LV_OK)
     st = network_at(inst, inst->travel.from_car_rope, "travel.from_car_rope", &net, &pos, err);
   if (st == LV_OK) st = nm_init(&m->mech, &net, masses, inst->gravity, err);
@@ -107,17 +112,25 @@ void trv_network_travel_range(const trv_network *m, double *rho_min, double *rho
   *rho_max = fmax(r_a, r_b);
 }
 
-lv_status trv_network_at_rest(const lv_installation *inst, int masses, double car_rope,
-                              double *torque, double *freq_hz, size_t *ndof, lv_error *err) {
+lv_status trv_network_mechanics_at(const lv_installation *inst, int masses, double car_rope,
+                                   nm_mech *m, lv_error *err) {
   lv_network net;
   lv_position pos;
-  nm_mech m;
+  memset(m, 0, sizeof *m);
   lv_status st = network_at(inst, car_rope, "car_rope", &net, &pos, err);
-  if (st != LV_OK) return st;
-  if (masses < 0 || masses > LV_TRAVEL_MAX_MASSES)
-    return lv_error_at(err, LV_ERR_INPUT, "", 0, "lpm-masses", "%d must be in 0..%d", masses,
-                       LV_TRAVEL_MAX_MASSES);
-  if ((st = nm_init(&m, &net, masses, inst->gravity, err)) != LV_OK) return st;
+  if (st == LV_OK) st = masses_check(masses, err);
+  if (st == LV_OK) st = nm_init(m, &net, masses, inst->gravity, err);
+  return st;
+}
+
+lv_status trv_network_at_rest(const lv_installation *inst, int masses, double car_rope,
+                              double *torque, double *freq_hz, size_t *ndof, lv_error *err) {
+  nm_mech m;
+  lv_status st = trv_network_mechanics_at(inst, masses, car_rope, &m, err);
+  if (st != LV_OK) {
+    nm_free(&m);
+    return st;
+  }
   double *q = calloc(m.ndof, sizeof *q), force = 0.0, qf[NM_MAXC] = {0};
   if (!q) st = lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory");
   if (st == LV_OK) st = nm_static(&m, q, &force, err);

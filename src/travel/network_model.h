@@ -33,6 +33,12 @@ void trv_network_free(trv_network *m);
 /* The sheave positions (rim displacement, m) the travel covers, with a margin. */
 void trv_network_travel_range(const trv_network *m, double *rho_min, double *rho_max);
 
+/* The mechanics alone at car_rope (a position of inst; no guide friction, no
+ * modal damping): the network built there with `masses` interior nodes per
+ * span. m is zeroed first, so nm_free is safe whatever the result. */
+lv_status trv_network_mechanics_at(const lv_installation *inst, int masses, double car_rope,
+                                   nm_mech *m, lv_error *err);
+
 /* The model at rest at car_rope (a position of inst, not necessarily the
  * travel's start; the travel block is not needed): the holding torque (N m,
  * > 0 lifts the car; may be NULL) and, when freq_hz is given, the
