@@ -13,12 +13,6 @@
 
 static void wn_force(const nm_span *s, double fw, double *f);
 
-static double map_value(const nm_map *mp, const double *q) {
-  double s = 0.0;
-  for (int t = 0; t < mp->n; t++) s += mp->coef[t] * q[mp->coord[t]];
-  return s;
-}
-
 /* The rim radius of rotation coordinate c: |coef| of its attachments, which
  * must agree (one rigid pulley). 0 when unattached or inconsistent. */
 static double rotation_radius(const lv_network *net, int c) {
@@ -52,7 +46,6 @@ static void split_end(const nm_mech *m, const lv_span_end *end, nm_map *x, nm_ma
 /* The scatter lists of span s (netmech.h) from its maps: a coordinate
  * system of nc unknowns. */
 static void compile_border(nm_span *s, size_t nc) {
-  const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0}; /* dW_n / dp_B */
   s->n_sc = s->n_sr = 0;
   for (int i = 0; i < s->nb; i++) {
     const nm_map *mB = &s->map[s->act[i]];
@@ -60,7 +53,7 @@ static void compile_border(nm_span *s, size_t nc) {
       s->sr[s->n_sr].coord = mB->coord[t];
       s->sr[s->n_sr].i = i;
       s->sr[s->n_sr].B = s->act[i];
-      s->sr[s->n_sr].ws = sign[s->act[i]] * mB->coef[t];
+      s->sr[s->n_sr].ws = nm_wn_sign[s->act[i]] * mB->coef[t];
       s->sr[s->n_sr++].w = mB->coef[t];
       for (int j = 0; j < s->nb; j++) {
         const nm_map *mC = &s->map[s->act[j]];
@@ -178,7 +171,7 @@ void nm_free(nm_mech *m) {
 
 double nm_span_length(const nm_mech *m, size_t k, const double *q) {
   const nm_span *s = &m->span[k];
-  return s->l0 + map_value(&s->map[NM_F0], q) - map_value(&s->map[NM_F1], q);
+  return s->l0 + nm_map_value(&s->map[NM_F0], q) - nm_map_value(&s->map[NM_F1], q);
 }
 
 /* The span's kinematic state at (q, qd): nodal values W, Wd (0..ne) in the
@@ -295,7 +288,7 @@ static void span_recover(const nm_span *s, const double *qdd_c, double *qdd) {
   for (size_t j = 1; j < s->ne; j++) a[j] = s->x[j];
   for (int i = 0; i < s->nb; i++) {
     const int B = s->act[i];
-    const double p = map_value(&s->map[B], qdd_c), *y = s->y[B];
+    const double p = nm_map_value(&s->map[B], qdd_c), *y = s->y[B];
     for (size_t j = 1; j < s->ne; j++) a[j] -= y[j] * p;
   }
   for (size_t j = 1; j < s->ne; j++) a[j] *= inv;
@@ -440,7 +433,7 @@ void nm_mass_apply(const nm_mech *m, const double *x, double *y) {
     double *ys = y + s->off - 1;
     const size_t ne = s->ne;
     double p[NM_NB] = {0};
-    for (int i = 0; i < s->nb; i++) p[s->act[i]] = map_value(&s->map[s->act[i]], x);
+    for (int i = 0; i < s->nb; i++) p[s->act[i]] = nm_map_value(&s->map[s->act[i]], x);
     tridiag_apply(s, xs, ys);
     for (int i = 0; i < s->nb; i++) {
       const int B = s->act[i];

@@ -38,11 +38,21 @@
 /* Local border dofs of a span: the contact displacements and the flows. */
 enum { NM_X0, NM_X1, NM_F0, NM_F1, NM_NB };
 
+/* dW_n / dp_B: the span's elongation W_n = X1 - X0 - F0 + F1. */
+static const double nm_wn_sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0};
+
 typedef struct {
   int n;          /* terms */
   int coord[2];   /* network coordinate */
   double coef[2]; /* per unit of the scaled coordinate (+-1 for a rotation's rim) */
 } nm_map;
+
+/* A border dof's value (or rate) from the coordinates q. */
+static inline double nm_map_value(const nm_map *mp, const double *q) {
+  double s = 0.0;
+  for (int t = 0; t < mp->n; t++) s += mp->coef[t] * q[mp->coord[t]];
+  return s;
+}
 
 typedef struct {
   nm_map map[NM_NB];   /* X0, X1, F0, F1 as combinations of the coordinates */

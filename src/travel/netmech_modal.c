@@ -188,12 +188,10 @@ static lv_status elongation_map(const nm_mech *m, double *ginv, lv_error *err) {
   lapack_int piv[NM_MAXC];
   for (size_t k = 0; k < ns; k++) {
     const nm_span *s = &m->span[k];
-    const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0};
-    for (int B = 0; B < NM_NB; B++)
-      for (int t = 0; t < s->map[B].n; t++) {
-        const int c = s->map[B].coord[t];
-        if (c != m->sheave) a[k * ns + (size_t)(c < m->sheave ? c : c - 1)] += sign[B] * s->map[B].coef[t];
-      }
+    for (int e = 0; e < s->n_sr; e++) { /* the terms of W_n = X1 - X0 - F0 + F1 */
+      const int c = s->sr[e].coord;
+      if (c != m->sheave) a[k * ns + (size_t)(c < m->sheave ? c : c - 1)] += s->sr[e].ws;
+    }
     b[k * ns + k] = 1.0;
   }
   if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)ns, (lapack_int)ns, a, (lapack_int)ns, piv, b,

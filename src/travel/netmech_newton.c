@@ -97,12 +97,6 @@ void nm_newton_setup(nm_newton *nw, nm_mech *m, const double *q) {
 
 const double *nm_newton_sheave_row(const nm_newton *nw) { return nw->sheave_int; }
 
-static double mapv(const nm_map *mp, const double *q) {
-  double s = 0.0;
-  for (int t = 0; t < mp->n; t++) s += mp->coef[t] * q[mp->coord[t]];
-  return s;
-}
-
 /* Span k's part of S for gamma: its interior blocks factored (Thomas), the
  * border columns y_B = S_ii^-1 sb_B, and the condensed border block added to
  * the coordinates' matrix A. */
@@ -112,7 +106,6 @@ static void span_factor(nm_newton *nw, size_t k, double gamma, double *A) {
   nw_span *w = &nw->sp[k];
   const size_t ne = s->ne, nc = m->nc;
   const double g2 = gamma * gamma, kk = w->k;
-  const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0}; /* dW_n / dp_B */
   for (size_t j = 1; j < ne; j++) {
     w->sd[j] = w->td[j] + 2.0 * g2 * kk;
     w->so[j] = w->to[j] - g2 * kk; /* (j, j+1); the last is unused */
@@ -121,7 +114,7 @@ static void span_factor(nm_newton *nw, size_t k, double gamma, double *A) {
   for (int i = 0; i < s->nb; i++) {
     const int B = s->act[i];
     for (size_t j = 1; j < ne; j++)
-      w->sb[B][j] = w->mb[B][j] + (j + 1 == ne ? -g2 * kk * sign[B] : 0.0);
+      w->sb[B][j] = w->mb[B][j] + (j + 1 == ne ? -g2 * kk * nm_wn_sign[B] : 0.0);
     memcpy(w->y[B], w->sb[B], (ne + 1) * sizeof *w->y[B]);
     nm_thomas_solve(w->so + 1, w->cp + 1, w->ip + 1, ne - 1, w->y[B] + 1);
   }
@@ -131,7 +124,7 @@ static void span_factor(nm_newton *nw, size_t k, double gamma, double *A) {
     for (int jj = 0; jj < s->nb; jj++) {
       const int C = s->act[jj];
       const nm_map *mC = &s->map[C];
-      double sbc = w->mbb[B][C] + g2 * kk * sign[B] * sign[C];
+      double sbc = w->mbb[B][C] + g2 * kk * nm_wn_sign[B] * nm_wn_sign[C];
       for (size_t j = 1; j < ne; j++) sbc -= w->sb[B][j] * w->y[C][j];
       for (int t = 0; t < mB->n; t++)
         for (int u = 0; u < mC->n; u++)
@@ -149,14 +142,13 @@ static void span_rhs(nm_newton *nw, size_t k, double gamma, const double *rq, co
   nw_span *w = &nw->sp[k];
   const size_t ne = s->ne, o = s->off - 1;
   const double kk = w->k;
-  const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0}; /* dW_n / dp_B */
   double pq[NM_NB] = {0}, pv[NM_NB] = {0};
   for (int i = 0; i < s->nb; i++) {
-    pq[s->act[i]] = mapv(&s->map[s->act[i]], rq);
-    pv[s->act[i]] = mapv(&s->map[s->act[i]], rv);
+    pq[s->act[i]] = nm_map_value(&s->map[s->act[i]], rq);
+    pv[s->act[i]] = nm_map_value(&s->map[s->act[i]], rv);
   }
   double wn_q = 0.0;
-  for (int B = 0; B < NM_NB; B++) wn_q += sign[B] * pq[B];
+  for (int B = 0; B < NM_NB; B++) wn_q += nm_wn_sign[B] * pq[B];
   /* interior rows */
   const double *v = rv + o, *u = rq + o, gk = gamma * kk;
   double *x = w->x;
@@ -180,7 +172,7 @@ static void span_rhs(nm_newton *nw, size_t k, double gamma, const double *rq, co
     double mv = 0.0;
     for (int j = 0; j < s->nb; j++) mv += w->mbb[B][s->act[j]] * pv[s->act[j]];
     for (size_t j = 1; j < ne; j++) mv += w->mb[B][j] * rv[o + j] - w->sb[B][j] * w->x[j];
-    const double rb = mv - gamma * kk * sign[B] * (wn_q - wlast);
+    const double rb = mv - gamma * kk * nm_wn_sign[B] * (wn_q - wlast);
     for (int t = 0; t < mB->n; t++) b[mB->coord[t]] += mB->coef[t] * rb;
   }
 }
@@ -223,7 +215,7 @@ int nm_newton_solve(nm_newton *nw, double gamma, const double *rq, const double 
     const nm_span *s = &m->span[k];
     const nw_span *w = &nw->sp[k];
     double pz[NM_NB] = {0};
-    for (int i = 0; i < s->nb; i++) pz[s->act[i]] = mapv(&s->map[s->act[i]], b);
+    for (int i = 0; i < s->nb; i++) pz[s->act[i]] = nm_map_value(&s->map[s->act[i]], b);
     double *z = zv + s->off - 1; /* interior node j at z[j] */
     for (size_t j = 1; j < s->ne; j++) z[j] = w->x[j];
     for (int i = 0; i < s->nb; i++) {

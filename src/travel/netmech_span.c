@@ -126,7 +126,6 @@ static void last_element(nm_span *s, const nm_kin *k, bool forces, span_sums *u)
   const size_t ne = s->ne, a = ne - 1, b = ne;
   const double h = u->h, h6 = h / 6.0, l = u->l, ld = u->ld, mu = u->mu, mul = u->mul;
   const double ea = u->ea, xa = h * (double)a;
-  const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0}; /* dW_n / dp_B */
   const double dl[NM_NB] = {0.0, 0.0, 1.0, -1.0};    /* dl / dp_B */
   const double gs = (s->W[b] - s->W[a]) / (h * l);
   const double gd = (s->Wd[b] - s->Wd[a]) / (h * l) - gs * ld / l;
@@ -161,10 +160,10 @@ static void last_element(nm_span *s, const nm_kin *k, bool forces, span_sums *u)
     const int B = act[i];
     const double i1 = pint(h6, va, vb, pha[B], phb[B]);
     const double i2 = pint(h6, ca, cb, pha[B], phb[B]) + pint(h6, va, vb, cca[B], ccb[B]);
-    const double G = sign[B] * g_hl - dl[B] * gs / l;
+    const double G = nm_wn_sign[B] * g_hl - dl[B] * gs / l;
     const double hb = mu * ld * i1 + mul * gd * i2 - 0.5 * mu * dl[B] * i3 - mul * G * i4;
     /* strain: N dDeltaW/dp, and through l: -(EA/2) g^2 h dl/dp */
-    u->fb[B] -= hb + tension * sign[B] - 0.5 * ea * gs * gs * h * dl[B];
+    u->fb[B] -= hb + tension * nm_wn_sign[B] - 0.5 * ea * gs * gs * h * dl[B];
   }
 }
 

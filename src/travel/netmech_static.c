@@ -26,14 +26,12 @@ lv_status nm_rigid_mode(const nm_mech *m, double *rate, lv_error *err) {
   lapack_int piv[NM_MAXC];
   for (size_t k = 0; k < ns; k++) {
     const nm_span *s = &m->span[k];
-    const double sign[NM_NB] = {-1.0, 1.0, -1.0, 1.0}; /* X0, X1, F0, F1 */
-    for (int B = 0; B < NM_NB; B++)
-      for (int t = 0; t < s->map[B].n; t++) {
-        const int c = s->map[B].coord[t];
-        const double v = sign[B] * s->map[B].coef[t];
-        if (c == m->sheave) b[k] -= v;
-        else a[k * ns + (size_t)(c < m->sheave ? c : c - 1)] += v;
-      }
+    for (int e = 0; e < s->n_sr; e++) { /* the terms of W_n = X1 - X0 - F0 + F1 */
+      const int c = s->sr[e].coord;
+      const double v = s->sr[e].ws;
+      if (c == m->sheave) b[k] -= v;
+      else a[k * ns + (size_t)(c < m->sheave ? c : c - 1)] += v;
+    }
   }
   lapack_int info = LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)ns, 1, a, (lapack_int)ns, piv, b, 1);
   if (info != 0)
