@@ -50,6 +50,15 @@ find_library(MATH_LIB m REQUIRED)
 # One library: every src/<module>/*.c belongs to it (see docs/architecture.md).
 file(GLOB LIFTVIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.c)
 add_library(liftvib STATIC ${LIFTVIB_SOURCES})
+# The vector kernels run on the integrators' small state vectors (15-200
+# entries) millions of times per travel: GCC's -O2 (very cheap vectoriser
+# cost model) leaves their element-wise loops scalar, as it would need a
+# run-time alias check; let it vectorise them with the check. Element-wise
+# operations only, so the results are bit-identical (tests/test_nvector_fast.c).
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/nvector_fast.c PROPERTIES
+    COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-ftree-loop-vectorize;-fvect-cost-model=dynamic>")
+endif()
 target_include_directories(liftvib
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)

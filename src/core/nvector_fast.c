@@ -13,6 +13,7 @@
 #include "core/nvector_fast.h"
 
 #include <math.h>
+#include <stdbool.h>
 
 #include <nvector/nvector_serial.h>
 
@@ -136,7 +137,21 @@ static int k_linearcombination(int nv, double *c, N_Vector *X, N_Vector z) {
   }
   double *xs[64];
   if (nv > 64) return -1;
-  for (int j = 0; j < nv; j++) xs[j] = DATA(X[j]);
+  bool z_is_later = false; /* z may be X[0] (SUNDIALS); a later X[j] is handled too */
+  for (int j = 0; j < nv; j++) {
+    xs[j] = DATA(X[j]);
+    z_is_later |= j > 0 && xs[j] == zd;
+  }
+  if (!z_is_later) {
+    /* one pass per vector (contiguous, vectorisable), the same sum per
+     * element in the same order as the loop below */
+    for (size_t i = 0; i < n; i++) zd[i] = c[0] * xs[0][i];
+    for (int j = 1; j < nv; j++) {
+      const double cj = c[j], *xj = xs[j];
+      for (size_t i = 0; i < n; i++) zd[i] += cj * xj[i];
+    }
+    return 0;
+  }
   for (size_t i = 0; i < n; i++) {
     double s = c[0] * xs[0][i];
     for (int j = 1; j < nv; j++) s += c[j] * xs[j][i];
