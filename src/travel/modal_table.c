@@ -66,6 +66,7 @@ void trv_modal_table_free(trv_modal_table *t) {
   if (!t) return;
   free(t->rho);
   free(t->y);
+  free(t->c);
   free(t);
 }
 
@@ -123,6 +124,21 @@ static lv_status refine(grid *g, double rb, const double *yb, const double *wb, 
   return refine(g, rb, yb, wb, depth + 1);
 }
 
+/* Each node's damping operator C = sum_k y_k y_k' (symmetric, nz x nz). */
+static double *operators(const trv_modal_table *t) {
+  const size_t nz = t->nz, nm = t->nm;
+  double *c = calloc(t->nodes * nz * nz, sizeof *c);
+  if (!c) return NULL;
+  for (size_t i = 0; i < t->nodes; i++) {
+    const double *y = t->y + i * nm * nz;
+    double *ci = c + i * nz * nz;
+    for (size_t k = 0; k < nm; k++)
+      for (size_t r = 0; r < nz; r++)
+        for (size_t j = 0; j < nz; j++) ci[r * nz + j] += y[k * nz + r] * y[k * nz + j];
+  }
+  return c;
+}
+
 lv_status trv_modal_table_build(const trv_modal_source *src, double rho_min, double rho_max,
                                 double tol, trv_modal_table **out, lv_error *err) {
   *out = NULL;
@@ -161,6 +177,8 @@ lv_status trv_modal_table_build(const trv_modal_source *src, double rho_min, dou
   }
   free(g.w);
   free(mem);
+  if (st == LV_OK && nz < 2 * src->nm && !(t->c = operators(t)))
+    st = lv_error_set(err, LV_ERR_NOMEM, "travel: out of memory (modal damping)");
   if (st != LV_OK) {
     trv_modal_table_free(t);
     return st;
@@ -171,7 +189,7 @@ lv_status trv_modal_table_build(const trv_modal_source *src, double rho_min, dou
 
 /* Node index of the interval holding rho and the weight of its right node
  * (clamped to the table). */
-static size_t locate(const trv_modal_table *t, double rho, double *w) {
+static size_t locate(const trv_modal_table *t, double rho, size_t *hint, double *w) {
   const size_t nn = t->nodes;
   if (nn < 2 || rho <= t->rho[0]) {
     *w = 0.0;
@@ -182,19 +200,46 @@ static size_t locate(const trv_modal_table *t, double rho, double *w) {
     return nn - 2;
   }
   size_t lo = 0, hi = nn - 1; /* rho[lo] <= rho < rho[hi] */
+  if (hint && *hint + 1 < nn && t->rho[*hint] <= rho && rho < t->rho[*hint + 1]) {
+    lo = *hint; /* successive evaluations stay in one interval for many steps */
+    hi = lo + 1;
+  }
   while (hi - lo > 1) {
     const size_t mid = (lo + hi) / 2;
     if (t->rho[mid] <= rho) lo = mid;
     else hi = mid;
   }
+  if (hint) *hint = lo;
   *w = (rho - t->rho[lo]) / (t->rho[hi] - t->rho[lo]);
   return lo;
 }
 
-double trv_modal_table_force(const trv_modal_table *t, double rho, const double *v, double *f) {
+/* The force by the nodes' operators: C v at both nodes, blended (2 nz^2
+ * products, against 4 nm nz by the modes: the 1:1 lab rig's N = 1 has
+ * nz = nm = 4, half the work). The power v' C v from the same products. */
+static double force_by_operators(const trv_modal_table *t, size_t i, double w, const double *v,
+                                 double *f) {
+  const size_t nz = t->nz;
+  double power = 0.0;
+  for (int side = 0; side < 2; side++) {
+    const double wgt = side ? w : 1.0 - w;
+    if (wgt == 0.0) continue;
+    const double *c = t->c + (i + (size_t)side) * nz * nz;
+    for (size_t r = 0; r < nz; r++) {
+      const double cv = wgt * dotn(c + r * nz, v, nz);
+      power += cv * v[r];
+      if (f) f[r] -= cv;
+    }
+  }
+  return power;
+}
+
+double trv_modal_table_force(const trv_modal_table *t, double rho, const double *v, double *f,
+                             size_t *hint) {
   const size_t nz = t->nz, nm = t->nm, per = nm * nz;
   double w, power = 0.0;
-  const size_t i = locate(t, rho, &w);
+  const size_t i = locate(t, rho, hint, &w);
+  if (t->c) return force_by_operators(t, i, w, v, f);
   for (int side = 0; side < 2; side++) {
     const double wgt = side ? w : 1.0 - w;
     if (wgt == 0.0) continue;

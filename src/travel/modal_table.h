@@ -26,6 +26,8 @@ typedef struct {
   size_t nz, nm, nodes;
   double *rho;  /* m, increasing */
   double *y;    /* [node][k][nz] */
+  double *c;    /* [node][nz][nz]: C = sum_k y_k y_k' when nz < 2 nm (cheaper than the
+                   modes there, see trv_modal_table_force); else NULL */
   double tol, max_error, cross_error;
   size_t n_cross, iterations;
 } trv_modal_table;
@@ -48,8 +50,10 @@ lv_status trv_modal_table_build(const trv_modal_source *src, double rho_min, dou
                                 double tol, trv_modal_table **out, lv_error *err);
 void trv_modal_table_free(trv_modal_table *t);
 /* Adds the damping force at rho for the rates v (nz) to f (may be NULL) and
- * returns its power v' C v (W, >= 0). */
-double trv_modal_table_force(const trv_modal_table *t, double rho, const double *v, double *f);
+ * returns its power v' C v (W, >= 0). hint (may be NULL): the caller's last
+ * interval, tried before the search and updated. */
+double trv_modal_table_force(const trv_modal_table *t, double rho, const double *v, double *f,
+                             size_t *hint);
 void trv_modal_table_info(const trv_modal_table *t, lv_travel_modal_info *info);
 
 #endif

@@ -322,7 +322,7 @@ int nm_accel(nm_mech *m, const double *q, const double *qd, const double *qf, do
   if (m->modal) { /* on the deformation only; its W_n part acts on the coordinates */
     nm_deformation_rates(m, qd, m->zd);
     memset(m->fz, 0, m->nz * sizeof *m->fz);
-    m->modal_power = trv_modal_table_force(m->modal, q[m->sheave], m->zd, m->fz);
+    m->modal_power = trv_modal_table_force(m->modal, q[m->sheave], m->zd, m->fz, &m->modal_hint);
     for (size_t k = 0; k < m->ns; k++) {
       const nm_span *s = &m->span[k];
       wn_force(s, m->fz[k * s->ne + s->ne - 1], r);

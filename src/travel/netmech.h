@@ -97,6 +97,7 @@ typedef struct {
   size_t nz;            /* deformation coordinates: per span W_1..W_n */
   double *zd, *fz;      /* nz scratch: their rates and the modal force */
   double modal_power;   /* W, of the last nm_accel */
+  size_t modal_hint;    /* the modal table's interval of the last nm_accel */
 } nm_mech;
 
 
