@@ -187,16 +187,15 @@ static void span_gravity(nm_span *s, const nm_kin *k, double g, const span_sums 
 
 void nm_span_terms(nm_span *s, const nm_kin *k, double g, bool forces, nm_energy *en) {
   const size_t ne = s->ne;
-  span_sums u;
-  memset(&u, 0, sizeof u);
-  u.h = s->h;
-  u.l = k->l;
-  u.ld = k->ld;
-  u.mu = s->mu;
-  u.mul = s->mu * k->l;
+  /* the accumulators zero (an initialiser, not a memset call: 2 per RHS) */
+  span_sums u = {.h = s->h,
+                 .l = k->l,
+                 .ld = k->ld,
+                 .mu = s->mu,
+                 .mul = s->mu * k->l,
+                 .ea = s->ea,
+                 .base = k->x0d + k->f0d};
   s->mul = u.mul;
-  u.ea = s->ea;
-  u.base = k->x0d + k->f0d;
   memset(s->fi, 0, (ne + 1) * sizeof *s->fi);
   interior_elements(s, k, g, forces, &u);
   last_element(s, k, forces, &u);
