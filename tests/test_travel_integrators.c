@@ -96,12 +96,13 @@ static void test_auto_discrete_control(void **state) {
                 ea, ew, ba, bw, aa, aw);
   assert_true(ea < 1e-4 * aa && ew < 1e-4 * aw);
   assert_true(ea <= ba && ew <= bw);
-  /* continuous control keeps BDF (its tolerance-convergence contract) */
+  /* continuous control: BDF (its tolerance-convergence contract), on the
+   * structured Newton matrix (test_travel_numerics, test_travel_gmres) */
   in.control.sample_rate = 0.0;
   o.t_end = 0.5;
   lv_travel_result cont;
   run(&in, &o, &cont);
-  assert_int_equal(cont.integrator, LV_TRAVEL_INTEGRATOR_BDF);
+  assert_int_equal(cont.integrator, LV_TRAVEL_INTEGRATOR_BDF_STRUCT);
   lv_travel_result_free(&cont);
   lv_travel_result_free(&ref);
   lv_travel_result_free(&bdf);

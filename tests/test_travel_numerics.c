@@ -110,37 +110,38 @@ static double max_abs(const double *a, size_t n) {
   return m;
 }
 
-/* Tolerance convergence: the car acceleration at rtol 1e-6 and 1e-8 against
- * a 1e-10 reference; the error must fall with the tolerance (by > 10 for
- * a factor 100, BDF5 error ~ tol) and be small against the signal.
+/* Tolerance convergence of the default method (bdf-structured for every
+ * lift under continuous control): the car acceleration at rtol 1e-6 and
+ * 1e-8 against a 1e-10 reference; the error must fall with the tolerance
+ * (by > 10 for a factor 100, BDF5 error ~ tol) and be small against the
+ * signal. On the 1:1 lab rig and on the 2:1 one (24 states at N = 1).
  * Output rate: dense output does not touch the steps, so the samples at
  * 2048 Hz equal every 8th sample at 16384 Hz (to rounding). */
-static void test_time_convergence(void **state) {
-  (void)state;
-  lv_installation in;
-  lv_installation_default(&in);
+static void time_convergence(const lv_installation *in, const char *label) {
   lv_travel_options o = lv_travel_options_default();
   o.t_end = 4.0; /* start, acceleration, the first part of the cruise */
   lv_travel_result r6, r8, r10, rfast;
   o.rtol = 1e-6;
-  run(&in, &o, &r6);
+  run(in, &o, &r6);
   o.rtol = 1e-8;
-  run(&in, &o, &r8);
+  run(in, &o, &r8);
+  assert_int_equal(r8.integrator, LV_TRAVEL_INTEGRATOR_BDF_STRUCT);
   o.rtol = 1e-10;
-  run(&in, &o, &r10);
+  run(in, &o, &r10);
   const double e6 = max_diff(r6.a_car, r6.n, r10.a_car, 1);
   const double e8 = max_diff(r8.a_car, r8.n, r10.a_car, 1);
   const double amp = max_abs(r10.a_car, r10.n);
-  print_message("a_car error: rtol 1e-6 %.3g, 1e-8 %.3g m/s^2 (signal %.3g)\n", e6, e8, amp);
+  print_message("%s: a_car error: rtol 1e-6 %.3g, 1e-8 %.3g m/s^2 (signal %.3g)\n", label, e6, e8,
+                amp);
   assert_true(e8 < e6 / 10.0);
   assert_true(e8 < 1e-4 * amp);
   o.rtol = 1e-8;
   o.rate = 16384.0;
-  run(&in, &o, &rfast);
+  run(in, &o, &rfast);
   assert_int_equal(rfast.n, 8 * (r8.n - 1) + 1);
   const double er = max_diff(r8.a_car, r8.n, rfast.a_car, 8);
   const double et = max_diff(r8.torque, r8.n, rfast.torque, 8);
-  print_message("rate 2048 vs 16384: a_car %.3g m/s^2, torque %.3g N m\n", er, et);
+  print_message("%s: rate 2048 vs 16384: a_car %.3g m/s^2, torque %.3g N m\n", label, er, et);
   assert_true(er < 1e-12 * amp);
   assert_true(et < 1e-12 * max_abs(r8.torque, r8.n));
   lv_travel_result_free(&r6);
@@ -149,10 +150,17 @@ static void test_time_convergence(void **state) {
   lv_travel_result_free(&rfast);
 }
 
-/* Convergence in N: the car acceleration with N = 1, 3, 7 (2, 4, 8
- * elements per side) against N = 15; the differences must shrink with N
- * (spatial error O(h^2); the low modes that carry the car response converge
- * first), and N = 7 is within 2 % of the signal. */
+static void test_time_convergence(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_installation_default(&in);
+  time_convergence(&in, "1:1 lab");
+  lv_error err = {0};
+  if (lv_installation_load(test_source_path("examples/lab-2to1.yaml"), &in, &err) != LV_OK)
+    fail_msg("lab-2to1.yaml: %s", err.message);
+  time_convergence(&in, "2:1 lab");
+}
+
 static void test_masses_convergence(void **state) {
   (void)state;
   lv_installation in;

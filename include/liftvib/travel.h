@@ -57,7 +57,7 @@ typedef enum {
 
 /* Time integrators (docs/model-travel.md, "Time integration"). */
 typedef enum {
-  LV_TRAVEL_INTEGRATOR_AUTO = 0, /* = BDF */
+  LV_TRAVEL_INTEGRATOR_AUTO = 0, /* chosen by model and controller (lv_travel_options) */
   LV_TRAVEL_INTEGRATOR_BDF,      /* CVODE BDF, dense direct Newton (the original method) */
   LV_TRAVEL_INTEGRATOR_ERK,      /* ARKODE explicit Runge-Kutta (ARK4(3)6L explicit table),
                                     step capped at its stability limit; N <= 2 only; the
@@ -85,9 +85,10 @@ typedef struct {
   bool energy;   /* keep the energy columns (always computed for the summary); default true */
   int max_order; /* highest BDF order 1..5; 0 = automatic: 5, but 2 (A-stable) for the LPM
                     with N > 2 */
-  /* default AUTO: bdf-structured for the LPM with N > 2; else erk with a
-   * discrete controller (control.sample_rate > 0), bdf with continuous ones.
-   * The DPM has bdf and erk only. */
+  /* default AUTO: for the LPM with continuous controllers bdf-structured;
+   * with a discrete controller (control.sample_rate > 0) erk for N <= 2,
+   * dirk-structured for N > 2. The DPM has bdf and erk only (erk with a
+   * discrete controller, else bdf). */
   lv_travel_integrator integrator;
   /* outputs: accelerations from a right-hand-side evaluation at each output
    * state (the original way) instead of the dense output's time derivative;

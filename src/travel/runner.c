@@ -250,11 +250,13 @@ static bool needs_prec(lv_travel_integrator k) {
 /* AUTO with continuous controllers is BDF: the explicit method is
  * stability-capped, so its error does not fall with rtol (docs/model-travel.md,
  * "Time integration"), which the tolerance-convergence contract of the
- * default method requires. For a small model the original dense Newton
- * solver (a 13-15 state dense LU is cheap); for a large one with a
- * structured preconditioner modified Newton on that O(N) matrix with the
- * drive coupling (the LPM with N = 50: same steps as dense Newton, 30x
- * faster; twice as fast as GMRES on it). With discrete controllers and a
+ * default method requires. With a structured preconditioner modified Newton
+ * on that O(N) matrix with the drive coupling, for every size: the LPM with
+ * N = 50 takes the same steps as with dense Newton, 30x faster, twice as fast
+ * as GMRES; at N = 1 it needs no difference Jacobian and no dense LU, 16-21 %
+ * fewer instructions (1:1 and 2:1 lab rigs), at the same accuracy (its error
+ * against a tight reference 0.14-1.5 times dense BDF's, docs/model-travel.md).
+ * Without one (the DPM), the dense Newton solver. With discrete controllers and a
  * small model it is ERK: the integration restarts at every controller
  * sample, where a multistep BDF begins again at order 1 (5-7 steps per
  * sample) and the one-step ERK simply continues; its step is then set by
@@ -275,7 +277,8 @@ static lv_travel_integrator resolve_integrator(const lv_installation *inst,
   if (info->large && ops->prec_setup)
     return discrete ? LV_TRAVEL_INTEGRATOR_DIRK_STRUCT : LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
   if (info->large) return LV_TRAVEL_INTEGRATOR_BDF;
-  return discrete && ops->max_frequency ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
+  if (discrete && ops->max_frequency) return LV_TRAVEL_INTEGRATOR_ERK;
+  return ops->prec_setup && !discrete ? LV_TRAVEL_INTEGRATOR_BDF_STRUCT : LV_TRAVEL_INTEGRATOR_BDF;
 }
 
 /* The model's preconditioner behind the integrator's callbacks (user: the
