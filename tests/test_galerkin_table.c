@@ -192,10 +192,10 @@ static void test_passenger_five(void **state) {
  * veerings narrower than the coarse step: "mode identity ambiguous" for
  * n >= 6 before the rank check of track()); office 45.0..47.25 m (the end
  * of the travel, where a car-side mode climbs to 5 kHz, above the former
- * 192 candidates for n >= 7). NOT covered: passenger 6.8..7.3 m with n = 11, 12
- * (a pair at 308/314 Hz whose coupling, 2.0e-3, sits on the diabatic decision's
- * threshold CPL_CRIT: the decision flips inside the window, a jump no grid
- * resolves; docs/model-travel-dpm.md section 5). The whole travels are built by
+ * 192 candidates for n >= 7). Passenger 6.8..7.3 m with n = 11, 12 holds a pair
+ * at 308/314 Hz whose coupling, 2.0e-3, sits on the diabatic decision's
+ * threshold CPL_CRIT: it failed (the decision flipped inside the window)
+ * until the decision was taken once per crossing (pair_diabatic). The whole travels are built by
  * tests/cli/simulate_dpm.sh (lab n = 12) and tests/test_galerkin_travel.c. */
 static void test_all_counts(void **state) {
   (void)state;
@@ -211,7 +211,7 @@ static void test_all_counts(void **state) {
     double lo, hi;
     int nmax;
   } cs[] = {{"lab", &lab, 0.75, 1.0, 12},      {"passenger", &pas, 9.8, 10.4, 12},
-            {"passenger", &pas, 6.8, 7.3, 10}, {"passenger", &pas, 4.9, 5.6, 12},
+            {"passenger", &pas, 6.8, 7.3, 12}, {"passenger", &pas, 4.9, 5.6, 12},
             {"office", &off, 45.0, 47.25, 12}};
   for (size_t c = 0; c < sizeof cs / sizeof cs[0]; c++)
     for (int n = 1; n <= cs[c].nmax; n++) {

@@ -20,6 +20,7 @@
  * steps. Replaces the general network solve (Wittrick-Williams count,
  * Brent, SVD null space) for the one network the DPM covers. */
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
 #include <gsl/gsl_roots.h>
 #include <math.h>
 
@@ -216,4 +217,53 @@ void gk_chain_shape(const gk_chain *ch, double omega, double coef[4], double *de
   const double f = (coord[best] < 0.0 ? -1.0 : 1.0) / sqrt(mm);
   for (int k = 0; k < 4; k++) coef[k] *= f;
   *delta = -u[1] * f;
+}
+
+typedef struct {
+  const lv_installation *inst;
+  double car_rope0, lt;
+  size_t k1, k2;
+} approach;
+
+/* (w2^2 - w1^2) / (2 w1 w2) of modes k1 < k2 at rho */
+static double separation(double rho, void *p) {
+  const approach *a = p;
+  gk_chain ch;
+  const double lc = a->car_rope0 - rho;
+  gk_chain_init(&ch, a->inst, lc, a->lt - lc);
+  const double w1 = gk_chain_root(&ch, a->k1, 0.0), w2 = gk_chain_root(&ch, a->k2, w1);
+  return (w2 * w2 - w1 * w1) / (2.0 * w1 * w2);
+}
+
+double gk_chain_closest_approach(const lv_installation *inst, double car_rope0, size_t k1,
+                                 size_t k2, double lo, double x0, double hi, double *rho_star) {
+  approach a = {inst, car_rope0, inst->rope.length, k1, k2};
+  gsl_function F = {separation, &a};
+  double flo = separation(lo, &a), fhi = separation(hi, &a), x = x0, fx = separation(x0, &a);
+  /* a start below both ends: else the least of a few samples */
+  for (int i = 1; i < 32 && !(fx < flo && fx < fhi); i++) {
+    const double xi = lo + (hi - lo) * (double)i / 32.0, fi = separation(xi, &a);
+    if (fi < fx) x = xi, fx = fi;
+  }
+  *rho_star = x;
+  if (!(fx < flo && fx < fhi)) {
+    *rho_star = flo < fhi ? lo : hi;
+    return -1.0;
+  }
+  gsl_min_fminimizer *s = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+  if (!s) return -1.0;
+  double best = fx;
+  if (gsl_min_fminimizer_set_with_values(s, &F, x, fx, lo, flo, hi, fhi) == GSL_SUCCESS) {
+    for (int it = 0; it < 200; it++) {
+      if (gsl_min_fminimizer_iterate(s) != GSL_SUCCESS) break;
+      const double l = gsl_min_fminimizer_x_lower(s), u = gsl_min_fminimizer_x_upper(s);
+      /* rho to 1e-12 of the rope: the separation at its minimum is then
+       * exact to ~(1e-12 l_t / width)^2 of itself */
+      if (gsl_min_test_interval(l, u, 1e-12 * a.lt, 0.0) == GSL_SUCCESS) break;
+    }
+    *rho_star = gsl_min_fminimizer_x_minimum(s);
+    best = gsl_min_fminimizer_f_minimum(s);
+  }
+  gsl_min_fminimizer_free(s);
+  return best;
 }

@@ -30,6 +30,18 @@ double gk_chain_root(const gk_chain *ch, size_t k, double guess);
  * (counterweight span from the counterweight, car span from the sheave), and
  * the rim displacement delta = r theta; sign as lv_modal_sign_factor. */
 void gk_chain_shape(const gk_chain *ch, double omega, double coef[4], double *delta);
+/* Closest approach of elastic modes k1 < k2 over the sheave coordinate rho
+ * in [lo, hi] (car side l_c = car_rope0 - rho, the rope's length fixed):
+ * the least relative separation (w2^2 - w1^2) / (2 w1 w2) (the coupling of
+ * a near-crossing pair at its crossing point, about its relative gap there),
+ * found by GSL's Brent minimiser from x0; *rho_star its position. Returns
+ * a negative value when the least separation on [lo, hi] lies at an end
+ * (no closest approach inside). The eigenvalue curves of the chain never
+ * cross (simple spectrum), so modes k1, k2 are the same two curves
+ * everywhere and the result does not depend on x0 (beyond the minimiser's
+ * tolerance) as long as [lo, hi] holds one approach. */
+double gk_chain_closest_approach(const lv_installation *inst, double car_rope0, size_t k1,
+                                 size_t k2, double lo, double x0, double hi, double *rho_star);
 
 /* Offsets into the flat vector of tabulated quantities. Per side s (0 car,
  * 1 counterweight), m elastic modes: vectors A = int psi, AX = int chi,

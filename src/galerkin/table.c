@@ -27,6 +27,7 @@
 #define BAND 0.15     /* candidates: every mode within +-15 % of a tracked frequency
                           (widened where a partner window reaches beyond it) */
 #define MAX_NODES 8193
+#define CROSS_CACHE 256
 
 /* One mode sampled in the elongation representation of docs/model-travel-dpm.md. */
 typedef struct {
@@ -71,6 +72,9 @@ typedef struct {
   double last_min;          /* least overlap of a tracked mode with its reference, last track */
   bool soft;                /* a lost mode is not an error (follow() bisects the step) */
   size_t k1[LV_GALERKIN_MAX_MODES]; /* candidate each tracked mode followed, last track */
+  /* closest approaches found (pair_diabatic): ranks, position, coupling */
+  struct { size_t r1, r2; double rho, cpl; } cross[CROSS_CACHE];
+  size_t ncross;
 } builder;
 
 static void chain_at(builder *b, double rho) {
@@ -279,20 +283,71 @@ static double pair_coupling(const builder *b, const shape *c1, const shape *c2, 
          (c1->omega * c2->omega);
 }
 
+/* Whether the near-crossing pair (c1, c2) at rho is passed diabatically:
+ * its coupling at the crossing point below CPL_CRIT. ONE decision per
+ * crossing, the same at every point of the window: the coupling at a point
+ * (pair_coupling) varies by a few per cent through a window, and a pair
+ * whose coupling is near the threshold (passenger lift: 308/314 Hz, office
+ * lift: 301/306 Hz, both 2.0e-3) had its decision flip inside the window, a
+ * jump no grid resolves. Far from the threshold (outside CPL_NEAR of it)
+ * the point's value decides (it cannot cross the threshold within a
+ * window); near it, the coupling at the closest approach of the pair's two
+ * eigenvalue curves (gk_chain_closest_approach: ranks are invariant along
+ * the travel, the chain's spectrum being simple), searched around the
+ * crossing point estimated from the pair's 2 x 2 model (the side states'
+ * detuning and its slope, the car-side rope harmonics rising as 1 / l_c and
+ * the counterweight-side ones falling as 1 / l_w). That value is a property
+ * of the crossing, not of the point (to the minimiser's tolerance). */
+#define CPL_NEAR 2.0
+static bool pair_diabatic(builder *b, const shape *c1, const shape *c2, double rho, double *ph0) {
+  const double lc = b->car_rope0 - rho, lw = b->lt - lc;
+  const double cpl = pair_coupling(b, c1, c2, lc, ph0);
+  if (cpl < CPL_CRIT / CPL_NEAR) return true;
+  if (!(cpl < CPL_CRIT * CPL_NEAR)) return false;
+  const size_t r1 = c1->rank < c2->rank ? c1->rank : c2->rank;
+  const size_t r2 = c1->rank < c2->rank ? c2->rank : c1->rank;
+  if (r1 == 0 || r1 == r2) return cpl < CPL_CRIT;
+  const double w1 = c1->omega, w2 = c2->omega;
+  /* detuning of the car-side state against the counterweight-side one
+   * (relative; phi0 is the car-side state's angle) and its slope in rho */
+  const double det = (w1 * w1 - w2 * w2) * cos(2.0 * *ph0) / (w1 * w2);
+  const double slope = 2.0 * (1.0 / lc + 1.0 / lw);
+  const double est = rho - det / slope, reach = 0.5 * fabs(rho - est) + 5.0 * cpl / slope;
+  const double margin = 1e-3 * b->lt;
+  const double lo = fmax(est - reach, b->car_rope0 - b->lt + margin);
+  const double hi = fmin(est + reach, b->car_rope0 - margin);
+  for (size_t i = 0; i < b->ncross; i++)
+    if (b->cross[i].r1 == r1 && b->cross[i].r2 == r2 && b->cross[i].rho >= lo &&
+        b->cross[i].rho <= hi)
+      return b->cross[i].cpl < CPL_CRIT;
+  if (!(hi > lo)) return cpl < CPL_CRIT;
+  double rs;
+  const double cs = gk_chain_closest_approach(b->inst, b->car_rope0, r1, r2, lo,
+                                              fmin(fmax(est, lo), hi), hi, &rs);
+  if (!(cs > 0.0)) return cpl < CPL_CRIT; /* no crossing within reach */
+  if (b->ncross < CROSS_CACHE) {
+    b->cross[b->ncross].r1 = r1;
+    b->cross[b->ncross].r2 = r2;
+    b->cross[b->ncross].rho = rs;
+    b->cross[b->ncross].cpl = cs;
+    b->ncross++;
+  }
+  return cs < CPL_CRIT;
+}
+
 /* Weight and diabatic state of the pair (k1, k2) for the reference of
  * overlaps o: *w = 0 outside the window gnone (relative gap); else (*dc, *ds) is the rotated
  * (side-localised) state nearest to the reference in the sign-fixed frame
  * (sg1 phi_k1, phi_k2). */
-static void pair_state(const builder *b, const shape *c1, const shape *c2, double o1, double o2,
-                       double lc, double gnone, double *w, double *dc, double *ds) {
+static void pair_state(builder *b, const shape *c1, const shape *c2, double o1, double o2,
+                       double rho, double gnone, double *w, double *dc, double *ds) {
   const double gap = fabs(c2->omega - c1->omega) / c1->omega;
   *w = smooth_step((gnone - gap) / ((1.0 - GAP_FULL_SHARE) * gnone));
   *dc = 1.0;
   *ds = 0.0;
   if (*w == 0.0) return;
   double ph0;
-  const double cpl = pair_coupling(b, c1, c2, lc, &ph0);
-  if (!(cpl < CPL_CRIT)) *w = 0.0;
+  if (!pair_diabatic(b, c1, c2, rho, &ph0)) *w = 0.0;
   if (*w == 0.0) return;
   const double sg1 = o1 < 0.0 ? -1.0 : 1.0;
   /* reference direction in the plane of (sg1 phi_k1, phi_k2) */
@@ -358,7 +413,7 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
       for (size_t k = 0; k < b->ncand; k++) {
         if (k == k1 || cand[k].rank < rlo || cand[k].rank > rhi) continue;
         double ph;
-        if (pair_coupling(b, &cand[k1], &cand[k], lc, &ph) < CPL_CRIT) continue;
+        if (pair_diabatic(b, &cand[k1], &cand[k], rho, &ph)) continue;
         b->last_min = 0.0;
         if (b->soft) return LV_ERR_NUMERIC;
         return lv_error_set(err, LV_ERR_NUMERIC,
@@ -375,7 +430,7 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
       be[k] = 0.0;
       if (k == k1) continue;
       double w, dc, ds;
-      pair_state(b, &cand[k1], &cand[k], o[k1], o[k], lc, gnone, &w, &dc, &ds);
+      pair_state(b, &cand[k1], &cand[k], o[k1], o[k], rho, gnone, &w, &dc, &ds);
       if (w == 0.0) continue;
       al += w * (dc - 1.0);
       be[k] = w * ds;
@@ -976,10 +1031,11 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
     group_scales(t, scale);
     errv = 0.0;
     size_t nsplit = 0;
-    double hsplit = INFINITY;
+    double hsplit = INFINITY, xworst = NAN;
     for (size_t i = 0; i + 1 < g.n; i++) {
       hermite(t, i, 0.5, scratch, NULL);
       g.merr[i] = rel_error(L, scale, scratch, g.pval + g.mid[i] * len);
+      if (g.merr[i] > errv) xworst = 0.5 * (g.x[i] + g.x[i + 1]);
       errv = fmax(errv, g.merr[i]);
       if (g.merr[i] > tol) {
         nsplit++;
@@ -991,7 +1047,8 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
     if (g.n + nsplit > MAX_NODES || 0.5 * hsplit < hmin) {
       st = lv_error_set(err, LV_ERR_NUMERIC,
                         "galerkin: modal table error %.2g above %.2g with %zu nodes (finest "
-                        "interval %.3g m)", errv, tol, g.n, hsplit);
+                        "interval %.3g m; largest error at rho = %.6g m)", errv, tol, g.n, hsplit,
+                        xworst);
       break;
     }
     st = refine(&b, L, &g, tol, nsplit, &agree, err);
