@@ -63,6 +63,59 @@ static void check_example(const char *file, size_t nmodes) {
   assert_true(cerr < 1e-9);
 }
 
+/* The side modes with the sheave rim held (gk_chain_side_root, the basis's
+ * rope modes) against the general network solver on the installation with
+ * the sheave inertia raised 1e12 times (the rim held to ~1e-12): its
+ * elastic spectrum is the union of the two sides' spectra, so the first
+ * nmodes of the two side lists merged by frequency equal its modes 1..nmodes
+ * (bound 1e-9: the held rim's residual motion and both solvers' rounding;
+ * observed in the printout). */
+static void check_sides(const char *file, size_t nmodes) {
+  lv_installation in;
+  lv_error e = {0};
+  if (lv_installation_load(test_source_path(file), &in, &e) != LV_OK) fail_msg("%s", e.message);
+  lv_installation held = in;
+  held.sheave.inertia *= 1e12;
+  unsigned long long s = 29ULL;
+  double werr = 0.0;
+  for (int p = 0; p < 4; p++) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = (double)(s >> 11) / 9007199254740992.0;
+    const double lt = in.rope.length, lc = lt * (0.03 + 0.94 * u);
+    lv_position pos;
+    lv_network net;
+    if (lv_position_from_car_rope(&held, lc, &pos, &e) != LV_OK ||
+        lv_network_build(&held, &pos, &net, &e) != LV_OK)
+      fail_msg("%s", e.message);
+    lv_modal_options o = lv_modal_options_default();
+    o.count = nmodes + 1;
+    o.shapes = false;
+    o.no_modal_mass = true;
+    lv_modes md;
+    if (lv_modal_solve(&net, &o, &md, &e) != LV_OK) fail_msg("%s", e.message);
+    gk_chain ch;
+    gk_chain_init(&ch, &in, pos.car_rope, pos.counterweight_rope);
+    size_t r[2] = {1, 1};
+    for (size_t k = 1; k <= nmodes; k++) {
+      const double wc = gk_chain_side_root(&ch, 0, r[0]), ww = gk_chain_side_root(&ch, 1, r[1]);
+      const int sd = ww < wc ? 1 : 0;
+      const double w = sd ? ww : wc, wd = 2.0 * M_PI * md.frequency_hz[k];
+      r[sd]++;
+      werr = fmax(werr, fabs(w - wd) / wd);
+    }
+    lv_modal_modes_free(&md);
+  }
+  printf("%s: %zu held-rim side modes, frequency error %.3g\n", file, nmodes, werr);
+  assert_true(werr < 1e-9);
+}
+
+static void test_sides(void **state) {
+  (void)state;
+  check_sides("examples/lab-1to1.yaml", 40);
+  check_sides("examples/passenger-1to1.yaml", 120);
+  check_sides("examples/office-45m-1to1.yaml", 120);
+}
+
 static void test_lab(void **state) {
   (void)state;
   check_example("examples/lab-1to1.yaml", 40);
@@ -83,6 +136,7 @@ int main(void) {
       cmocka_unit_test(test_lab),
       cmocka_unit_test(test_passenger),
       cmocka_unit_test(test_office),
+      cmocka_unit_test(test_sides),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

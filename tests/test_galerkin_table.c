@@ -84,21 +84,20 @@ static double random_error(const lv_galerkin_table *t, double lo, double hi, int
 }
 
 /* The lab rig with n = 4 elastic modes (5 before issue 17 counted the rigid
- * body): its car-side rope modes cross counterweight-side
- * ones at near-crossings passed diabatically, where the blend of the side
- * states switches on within a few centimetres (section 5). The refinement
- * is local: the spacing varies by a factor >= 16 (the near-crossing windows
- * need millimetres, the rest keeps the initial 1 % of the rope) and the
- * grid has far fewer nodes than the uniform grid of the same tolerance
- * (7297 nodes: bound 2000). Every inserted node is tracked to the same
- * states from both neighbours (overlap 1 to rounding; 0.999 excludes any
- * change of identity, sign or diabatic state, which gives <= 0.75). At 300
- * random positions the interpolant agrees with the direct computation
- * within 2 x the tolerance: the refinement bounds the error at every
- * interval midpoint, where the quintic Hermite error kernel u^3 (1-u)^3 is
- * largest, but the node derivatives' own error (same order h^6) may put
- * an interval's maximum off the midpoint; a factor 2 allows that
- * (observed: well below 1 x). */
+ * body): its car-side rope modes cross counterweight-side ones. The basis
+ * holds them as side modes with the sheave rim held (section 5, "Basis"),
+ * smooth in rho, so the near-crossings need no refinement: no interval is
+ * bisected below half the initial spacing (before the side modes, the
+ * tracked eigenvectors with their diabatic blend windows needed intervals
+ * down to 0.67 mm, 854 nodes), and the grid has at most twice n = 2's
+ * nodes. Every inserted node is tracked to the same states from both
+ * neighbours (overlap 1 to rounding; 0.999 excludes any change of
+ * identity, sign or diabatic state, which gives <= 0.75). At 300 random
+ * positions the interpolant agrees with the direct computation within 2 x
+ * the tolerance: the refinement bounds the error at every interval
+ * midpoint, where the quintic Hermite error kernel u^3 (1-u)^3 is largest,
+ * but the node derivatives' own error (same order h^6) may put an
+ * interval's maximum off the midpoint; a factor 2 allows that. */
 static void test_lab_five(void **state) {
   (void)state;
   lv_installation in;
@@ -114,9 +113,8 @@ static void test_lab_five(void **state) {
          "random-position error %.3g\n",
          info.nodes, info.max_interp_error, hmin, hmax, hmax / hmin, agree, err);
   assert_true(info.max_interp_error <= TOL);
-  assert_true(hmax / hmin >= 16.0);
-  assert_true(hmax >= 0.005 * in.rope.length);
-  assert_true(info.nodes < 2000);
+  assert_true(hmin >= 0.25 * hmax);
+  assert_true(info.nodes <= 2 * 59);
   assert_true(agree > 0.999);
   assert_true(err <= 2.0 * TOL);
   lv_galerkin_table_free(t);
@@ -179,24 +177,39 @@ static void test_passenger_five(void **state) {
   lv_galerkin_table_free(t);
 }
 
+/* The simulation's table range (src/galerkin/dpm_model.c: the travel plus
+ * a margin of 5 % of it or 1 % of the rope, both sides at least 0.5 % of
+ * the rope). */
+static void sim_range(const lv_installation *in, double *lo, double *hi) {
+  const double lt = in->rope.length;
+  const double d = in->travel.from_car_rope - in->travel.to_car_rope;
+  const double margin = fmax(0.05 * fabs(d), 0.01 * lt);
+  *lo = fmax(fmin(0.0, d) - margin, in->travel.from_car_rope - 0.995 * lt);
+  *hi = fmin(fmax(0.0, d) + margin, in->travel.from_car_rope - 0.005 * lt);
+}
+
 /* Every mode count n = 1..12 (elastic modes) on the three plain 1:1
- * examples: the table builds with its error control converged (midpoint
- * error below the tolerance, every inserted node tracked alike from both
- * neighbours), and at random positions the interpolant equals the direct
- * modal solves within 2 x the tolerance (as above). To keep the test short
- * each table spans a window of the travel where the tracking is hardest:
- * lab rho 0.75..1.0 m (car-side rope modes crossing counterweight-side ones,
- * passed diabatically); passenger 9.8..10.4 m (a strongly coupled veering of
- * its modes 5-6 at 124 Hz, 25 cm wide, followed by the eigenvector through
- * bisected tracking steps), 6.8..7.3 m and 4.9..5.6 m (strongly coupled
- * veerings narrower than the coarse step: "mode identity ambiguous" for
- * n >= 6 before the rank check of track()); office 45.0..47.25 m (the end
- * of the travel, where a car-side mode climbs to 5 kHz, above the former
- * 192 candidates for n >= 7). Passenger 6.8..7.3 m with n = 11, 12 holds a pair
- * at 308/314 Hz whose coupling, 2.0e-3, sits on the diabatic decision's
- * threshold CPL_CRIT: it failed (the decision flipped inside the window)
- * until the decision was taken once per crossing (pair_diabatic). The whole travels are built by
- * tests/cli/simulate_dpm.sh (lab n = 12) and tests/test_galerkin_travel.c. */
+ * examples (the other 1:1 examples, with compensation ropes or a diverting
+ * pulley, are not plain 1:1: lv_galerkin_supports excludes them by design),
+ * over the simulation's whole range: the table builds with its error
+ * control converged (midpoint error below the tolerance, every inserted
+ * node tracked alike from both neighbours), and at random positions the
+ * interpolant equals the direct modal solves (the tracked eigenvectors and
+ * the held-rim side modes computed at that position, gk_table_direct)
+ * within 2 x the tolerance (as above). Before the side-mode basis
+ * (section 5, "Basis") the passenger and office lifts failed for n = 10..12
+ * (a near-crossing pair whose coupling sat on the diabatic threshold, then
+ * hundreds of near-crossings of the climbing car-side modes at the top:
+ * 16 k nodes and 53 s for office n = 10). Then the windows where the
+ * tracking of the eigenvectors was hardest: lab rho 0.75..1.0 m;
+ * passenger 9.8..10.4 m (a strongly coupled veering of its modes 5-6 at
+ * 124 Hz, 25 cm wide), 6.8..7.3 m and 4.9..5.6 m (strongly coupled
+ * veerings narrower than the coarse step; a pair at 308/314 Hz whose
+ * coupling, 2.0e-3, sits on the diabatic decision's threshold CPL_CRIT,
+ * decided once per crossing: pair_diabatic); office 45.0..47.25 m (the end
+ * of the travel). The tracked eigenvectors are the two body modes
+ * (n >= 2), so these windows now test their tracking among the rope
+ * modes. */
 static void test_all_counts(void **state) {
   (void)state;
   lv_installation lab, pas, off;
@@ -205,16 +218,18 @@ static void test_all_counts(void **state) {
   if (lv_installation_load(test_source_path("examples/passenger-1to1.yaml"), &pas, &e) != LV_OK ||
       lv_installation_load(test_source_path("examples/office-45m-1to1.yaml"), &off, &e) != LV_OK)
     fail_msg("load: %s", e.message);
-  const struct {
+  struct {
     const char *name;
     const lv_installation *in;
     double lo, hi;
-    int nmax;
-  } cs[] = {{"lab", &lab, 0.75, 1.0, 12},      {"passenger", &pas, 9.8, 10.4, 12},
-            {"passenger", &pas, 6.8, 7.3, 12}, {"passenger", &pas, 4.9, 5.6, 12},
-            {"office", &off, 45.0, 47.25, 12}};
+    int np;
+  } cs[] = {{"lab", &lab, 0, 0, 24},          {"passenger", &pas, 0, 0, 24},
+            {"office", &off, 0, 0, 24},       {"lab", &lab, 0.75, 1.0, 12},
+            {"passenger", &pas, 9.8, 10.4, 12}, {"passenger", &pas, 6.8, 7.3, 12},
+            {"passenger", &pas, 4.9, 5.6, 12}, {"office", &off, 45.0, 47.25, 12}};
+  for (int c = 0; c < 3; c++) sim_range(cs[c].in, &cs[c].lo, &cs[c].hi);
   for (size_t c = 0; c < sizeof cs / sizeof cs[0]; c++)
-    for (int n = 1; n <= cs[c].nmax; n++) {
+    for (int n = 1; n <= LV_GALERKIN_MAX_MODES; n++) {
       lv_galerkin_table *t = NULL;
       if (lv_galerkin_table_build(cs[c].in, n, cs[c].in->travel.from_car_rope, cs[c].lo, cs[c].hi,
                                   TOL, &t, &e) != LV_OK)
@@ -223,7 +238,7 @@ static void test_all_counts(void **state) {
       lv_galerkin_table_get_info(t, &info);
       double agree;
       gk_table_grid(t, NULL, NULL, &agree);
-      const double err = random_error(t, cs[c].lo, cs[c].hi, 12);
+      const double err = random_error(t, cs[c].lo, cs[c].hi, cs[c].np);
       printf("%s %g..%g n = %2d: %4zu nodes, midpoint error %.3g, random-position error %.3g, "
              "agree %.9f\n", cs[c].name, cs[c].lo, cs[c].hi, n, info.nodes, info.max_interp_error,
              err, agree);

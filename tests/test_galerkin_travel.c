@@ -254,14 +254,18 @@ static void test_veering_table(void **state) {
   lv_galerkin_table_free(t);
 }
 
-/* The n = 5 table of the lab rig across the near-crossing of the car-side
- * first rope mode (tracked mode 3) with the counterweight-side third one
- * (0.2 Hz apart at 755 Hz near l_c = 2.15 m): the table meets its
- * tolerance, and on both sides of the crossing, outside the mixing window
- * (frequency gap > 5 %), the tracked frequencies equal directly computed
- * DPM frequencies (1e-5: table tolerance with margin), with mode 3 below its
- * partner at l_c = 2.3 m and above it at 2.0 m: identity kept through the
- * crossing (diabatic), the frequency rank changed. */
+/* The n = 4 table of the lab rig across the near-crossing of the car-side
+ * first rope mode with the counterweight-side third one (0.2 Hz apart at
+ * 755 Hz near l_c = 2.15 m). Basis mode 3 is the car-side side mode of rank 2
+ * with the sheave rim held (docs/model-travel-dpm.md section 5, "Basis"):
+ * the table meets its tolerance, and on both sides of the crossing its
+ * frequency equals a natural frequency of the general network solver
+ * (src/modal, a second method) on the installation with the sheave inertia
+ * raised 1e9 times (rim held to ~1e-9; bound 1e-5, the table tolerance
+ * with margin as above; observed 3.4e-10 and 2.5e-9; the frequencies of
+ * the actual installation's modes differ by more), whose rank rises
+ * through the crossing: the basis keeps the side state's identity while
+ * its frequency rank changes (no tracking, no decision). */
 static void test_near_crossing_table(void **state) {
   (void)state;
   lv_installation in;
@@ -274,9 +278,11 @@ static void test_near_crossing_table(void **state) {
     fail_msg("table: %s", e.message);
   lv_galerkin_table_info info;
   lv_galerkin_table_get_info(t, &info);
-  printf("n = 5 table: %zu nodes, error %.3g, %zu solves\n", info.nodes, info.max_interp_error,
+  printf("n = 4 table: %zu nodes, error %.3g, %zu solves\n", info.nodes, info.max_interp_error,
          info.solves);
   assert_true(info.max_interp_error <= 1e-6);
+  lv_installation held = in;
+  held.sheave.inertia *= 1e9;
   const double lc[] = {2.3, 2.0};
   size_t rank[2];
   for (int i = 0; i < 2; i++) {
@@ -285,18 +291,19 @@ static void test_near_crossing_table(void **state) {
     lv_position pos;
     lv_network net;
     lv_modes md;
-    assert_int_equal(lv_position_from_car_rope(&in, lc[i], &pos, &e), LV_OK);
-    assert_int_equal(lv_network_build(&in, &pos, &net, &e), LV_OK);
+    assert_int_equal(lv_position_from_car_rope(&held, lc[i], &pos, &e), LV_OK);
+    assert_int_equal(lv_network_build(&held, &pos, &net, &e), LV_OK);
     lv_modal_options mo = lv_modal_options_default();
     mo.count = 10;
     mo.shapes = false;
     assert_int_equal(lv_modal_solve(&net, &mo, &md, &e), LV_OK);
     rank[i] = 0;
+    double best = INFINITY;
     for (size_t k = 1; k < md.n_modes; k++)
-      if (fabs(md.frequency_hz[k] - f[2]) <= 1e-5 * f[2]) rank[i] = k;
-    printf("l_c %.2f: tracked mode 3 %.4f Hz = direct mode %zu (%.4f Hz)\n", lc[i], f[2], rank[i],
-           md.frequency_hz[rank[i]]);
-    assert_true(rank[i] > 0);
+      if (fabs(md.frequency_hz[k] - f[2]) < best) best = fabs(md.frequency_hz[k] - f[2]), rank[i] = k;
+    printf("l_c %.2f: basis mode 3 %.9f Hz, held-rim direct mode %zu %.9f Hz (rel %.2g)\n", lc[i],
+           f[2], rank[i], md.frequency_hz[rank[i]], best / f[2]);
+    assert_true(best <= 1e-5 * f[2]);
     lv_modal_modes_free(&md);
   }
   assert_true(rank[1] > rank[0]);

@@ -267,3 +267,37 @@ double gk_chain_closest_approach(const lv_installation *inst, double car_rope0, 
   gsl_min_fminimizer_free(s);
   return best;
 }
+
+/* The side problem with the sheave rim held (docs/model-travel-dpm.md,
+ * section 5, "Basis"): a rope of length l fixed at the sheave, u = sin(g s)
+ * (s from the sheave), its end mass M free: M omega^2 u(l) = EA u'(l), i.e.
+ * g l + atan(M omega / Z) = (p - 1/2) pi for side mode p >= 1 (the left
+ * side strictly increasing in omega, so one root in
+ * ((p - 1) pi, (p - 1/2) pi] of g l). */
+typedef struct {
+  double l, mass, c, z, target;
+} side_eq;
+
+static double side_residual(double omega, void *p) {
+  const side_eq *e = p;
+  return omega * e->l / e->c + atan(e->mass * omega / e->z) - e->target;
+}
+
+double gk_chain_side_root(const gk_chain *ch, int side, size_t p) {
+  side_eq e = {side == 0 ? ch->l[1] : ch->l[0], side == 0 ? ch->m[2] : ch->m[0], ch->c, ch->z,
+               ((double)p - 0.5) * M_PI};
+  double lo = ((double)p - 1.0) * M_PI * ch->c / e.l, hi = e.target * ch->c / e.l;
+  gsl_function F = {side_residual, &e};
+  gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (sv && side_residual(lo, &e) < 0.0 && side_residual(hi, &e) >= 0.0 &&
+      gsl_root_fsolver_set(sv, &F, lo, hi) == GSL_SUCCESS) {
+    for (int it = 0; it < 100; it++) {
+      if (gsl_root_fsolver_iterate(sv) != GSL_SUCCESS) break;
+      lo = gsl_root_fsolver_x_lower(sv);
+      hi = gsl_root_fsolver_x_upper(sv);
+      if (gsl_root_test_interval(lo, hi, 0.0, 4e-16) == GSL_SUCCESS) break;
+    }
+  }
+  gsl_root_fsolver_free(sv);
+  return 0.5 * (lo + hi);
+}

@@ -45,6 +45,11 @@ struct lv_galerkin_table {
   shape *tr;               /* [node * m] tracked shapes at the nodes */
   double hmin, hmax;       /* finest and coarsest interval, m */
   double agree;            /* least overlap of a node's two trackings (node_eval) */
+  /* basis: modes 0..me-1 the tracked eigenvectors, me..m-1 the side modes
+   * with the rim held, side cside[j] (0 car, 1 counterweight), rank cp[j] */
+  size_t me;
+  int cside[LV_GALERKIN_MAX_MODES];
+  size_t cp[LV_GALERKIN_MAX_MODES];
   lv_galerkin_table_info info;
   /* what the direct computation needs */
   lv_installation inst;
@@ -55,7 +60,10 @@ struct lv_galerkin_table {
 typedef struct {
   const lv_installation *inst;
   double car_rope0, lt;
-  size_t m, ncand;          /* tracked modes; candidates in the pool */
+  size_t m, ncand;          /* tracked modes (the eigenvectors); candidates in the pool */
+  size_t mt;                /* all modes: m tracked, then the side modes */
+  const int *cside;         /* side modes' side and rank (lv_galerkin_table.cside, cp) */
+  const size_t *cp;
   shape *pool;              /* [cap] candidate shapes, ascending frequency */
   size_t *rank;             /* [cap] their ranks (elastic mode k of the chain at pool_rho) */
   double *pool_o, *pool_be; /* [cap] track()'s overlaps and partner weights */
@@ -597,6 +605,34 @@ static lv_status follow(builder *b, const shape *ref, const shape *ref2, double 
   return st;
 }
 
+/* Side mode j (j >= b->m) at rho: side cside[j], rank cp[j], the sheave rim
+ * held (chain.c, gk_chain_side_root): u = N sin(g s) on its side (s from
+ * the sheave), zero on the other side and at the rim, unit modal mass
+ * (its rope's mass and its end mass; the Galerkin mass integrals P, E of
+ * docs/model-travel-dpm.md section 2). A closed form, smooth in rho: no
+ * tracking, no crossing (section 5, "Basis"). */
+static void side_mode(builder *b, size_t j, double rho, shape *out) {
+  const int sd = b->cside[j];
+  chain_at(b, rho);
+  const gk_chain *ch = &b->chain;
+  const double om = gk_chain_side_root(ch, sd, b->cp[j]);
+  const double l = sd == 0 ? ch->l[1] : ch->l[0], mass = sd == 0 ? ch->m[2] : ch->m[0];
+  const double g = om / ch->c, gl = g * l;
+  const double mm = mass * sin(gl) * sin(gl) + ch->mu * (0.5 * l - 0.25 * sin(2.0 * gl) / g);
+  const double nrm = 1.0 / sqrt(mm);
+  memset(out, 0, sizeof *out);
+  for (int q = 0; q < GQ; q++) {
+    const double x = g * l * b->xq[q];
+    out->psi[sd][q] = nrm * sin(x);
+    out->dpsi[sd][q] = nrm * gl * cos(x);
+  }
+  out->psi1[sd] = nrm * sin(gl);
+  out->delta = 0.0;
+  out->omega = om;
+  out->rank = 0;
+  b->pool_rho = NAN; /* the chain no longer matches the pool */
+}
+
 /* Tracked shapes at rho, followed from the reference ref at ref_x (NULL at
  * the first node: the lowest modes), and the integrals there. When ref2
  * is given (the node on the other side of an inserted node, at ref2_x), the
@@ -648,6 +684,11 @@ static lv_status node_eval(builder *b, const gk_layout *L, double rho, const sha
    * rope a mode is followed to itself or its near-crossing partner */
   if (st == LV_OK) st = pool_track(b, tracked, NULL, rho - b->hfd, lo, false, false, err);
   if (st == LV_OK) st = pool_track(b, tracked, NULL, rho + b->hfd, hi, false, false, err);
+  for (size_t j = b->m; st == LV_OK && j < b->mt; j++) {
+    side_mode(b, j, rho, &tracked[j]);
+    side_mode(b, j, rho - b->hfd, &lo[j]);
+    side_mode(b, j, rho + b->hfd, &hi[j]);
+  }
   if (st == LV_OK) integrals(b, L, rho, tracked, lo, hi, v);
   return st;
 }
@@ -935,7 +976,10 @@ static void builder_init(builder *b, const lv_galerkin_table *t, const lv_instal
   b->inst = inst;
   b->car_rope0 = t->car_rope0;
   b->lt = inst->rope.length;
-  b->m = t->L.m;
+  b->m = t->me;
+  b->mt = t->L.m;
+  b->cside = t->cside;
+  b->cp = t->cp;
   b->xq = t->xq;
   b->wq = t->wq;
   b->hfd = 1e-5 * b->lt;
@@ -948,6 +992,30 @@ static void builder_free(builder *b) {
   free(b->rank);
   free(b->pool_o);
   free(b->pool_be);
+}
+
+/* The basis (docs/model-travel-dpm.md section 5, "Basis"): the lowest
+ * GK_BODY_MODES stationary modes (the two body modes: car and counterweight
+ * on their ropes), followed as eigenvectors; the other n - 2 the lowest side
+ * modes with the rim held at rho0 (the table's first position), rank >= 2
+ * on each side (rank 1 is a body mode with the rim held, which the
+ * eigenvectors cover), car and counterweight side merged by frequency. */
+#define GK_BODY_MODES 2
+static void choose_basis(lv_galerkin_table *t, const lv_installation *inst, double rho0) {
+  const size_t m = t->L.m;
+  t->me = m < GK_BODY_MODES ? m : GK_BODY_MODES;
+  gk_chain ch;
+  const double lc = t->car_rope0 - rho0;
+  gk_chain_init(&ch, inst, lc, inst->rope.length - lc);
+  size_t p[2] = {2, 2};
+  double w[2] = {gk_chain_side_root(&ch, 0, 2), gk_chain_side_root(&ch, 1, 2)};
+  for (size_t j = t->me; j < m; j++) {
+    const int sd = w[1] < w[0] ? 1 : 0;
+    t->cside[j] = sd;
+    t->cp[j] = p[sd];
+    p[sd]++;
+    w[sd] = gk_chain_side_root(&ch, sd, p[sd]);
+  }
 }
 
 lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double car_rope0,
@@ -983,6 +1051,7 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
   }
   for (size_t q = 0; q < GQ; q++) gsl_integration_glfixed_point(0.0, 1.0, q, &t->xq[q], &t->wq[q], gl);
   gsl_integration_glfixed_table_free(gl);
+  choose_basis(t, inst, rho_min);
   builder b;
   builder_init(&b, t, inst);
   const size_t len = L->len, m = L->m;
@@ -1121,14 +1190,14 @@ lv_status gk_table_direct(const lv_galerkin_table *t, double rho, double *val, l
   if (i < 0) return lv_error_set(err, LV_ERR_INPUT, "galerkin: rho %g m outside the table", rho);
   builder b;
   builder_init(&b, t, &t->inst);
-  shape *tr = malloc(b.m * sizeof *tr);
+  shape *tr = malloc(b.mt * sizeof *tr);
   lv_status st = LV_OK;
   if (!tr) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
   double agree = 1.0;
   /* as an inserted node: tracked from the interval's left node, checked
    * against its right one */
   if (st == LV_OK)
-    st = node_eval(&b, &t->L, rho, t->tr + (size_t)i * b.m, t->x[i], t->tr + (size_t)(i + 1) * b.m,
+    st = node_eval(&b, &t->L, rho, t->tr + (size_t)i * b.mt, t->x[i], t->tr + (size_t)(i + 1) * b.mt,
                    t->x[i + 1], tr, val, &agree, err);
   if (st == LV_OK && agree < 0.9)
     st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: mode identity ambiguous at rho = %g m", rho);
