@@ -1,6 +1,6 @@
 #!/bin/bash
 # liftvib simulate --model dpm: summary JSON names the model, CSV columns as
-# for the LPM, bad --modes (0, 13) rejected with exit 2, n = 12 runs, --compare writes the figure
+# for the LPM, bad --modes (0, 13) rejected with exit 2, n = 12 runs (lab, passenger, office), --compare writes the figure
 # with DPM n = 5 on the lab rig; --integrator erk|bdf accepted for the DPM (the
 # solver object names it), the structured kinds (LPM only) exit 2 naming the option.
 set -euo pipefail
@@ -44,4 +44,11 @@ if grep -q 'instead' "$OUT/cmp.txt"; then exit 1; fi
 # the largest documented count, 12 elastic modes, over the whole lab travel's table
 "$BIN" simulate --model dpm --modes 12 --duration 0.05 --json "$OUT/n12.json" > /dev/null
 grep -q '"dpm_modes": 12' "$OUT/n12.json"
+# and on the passenger and office lifts (their tables over the whole travel: n = 10..12
+# failed before the held-rim side modes of the table's basis)
+for ex in passenger-1to1 office-45m-1to1; do
+  "$BIN" simulate "$SRC/examples/$ex.yaml" --model dpm --modes 12 --duration 0.05 \
+    --json "$OUT/n12-$ex.json" > /dev/null
+  grep -q '"dpm_modes": 12' "$OUT/n12-$ex.json"
+done
 echo ok
