@@ -26,6 +26,7 @@ void bench_travel_lpm(void);
 void bench_travel_network(void);
 void bench_identify(void);
 void bench_galerkin(void);
+void bench_galerkin_table(void);
 void bench_study(void);
 
 #endif

@@ -86,3 +86,45 @@ void bench_galerkin(void) {
     one(&in, "passenger", 5);
   }
 }
+
+/* The modal table alone (issue 17, docs/model-travel-dpm.md section 8): lab
+ * rig n = 2, 5, 12 and the passenger lift n = 5, 12 elastic modes, on the
+ * simulation's range at the default tolerance; nodes, candidate-pool
+ * solves and CPU seconds (best of 3; on a loaded machine compare callgrind
+ * instruction counts of lv_galerkin_table_build instead). */
+static void table_one(const lv_installation *in, const char *name, int modes) {
+  double lo, hi, best = INFINITY;
+  table_range(in, &lo, &hi);
+  lv_galerkin_table_info info = {0};
+  lv_error e = {0};
+  for (int rep = 0; rep < REPS; rep++) {
+    lv_galerkin_table *t = NULL;
+    const double c0 = bench_cpu();
+    const lv_status st = lv_galerkin_table_build(in, modes, in->travel.from_car_rope, lo, hi, 1e-6,
+                                                 &t, &e);
+    const double c1 = bench_cpu();
+    if (st != LV_OK) {
+      printf("galerkin table %-9s n = %2d: failed after %.2f s CPU: %s\n", name, modes, c1 - c0,
+             e.message);
+      return;
+    }
+    best = fmin(best, c1 - c0);
+    lv_galerkin_table_get_info(t, &info);
+    lv_galerkin_table_free(t);
+  }
+  printf("galerkin table %-9s n = %2d: %5zu nodes, %6zu solves, error %.2g, %.3f s CPU\n", name,
+         modes, info.nodes, info.solves, info.max_interp_error, best);
+}
+
+void bench_galerkin_table(void) {
+  lv_installation in;
+  lv_installation_default(&in);
+  table_one(&in, "lab", 2);
+  table_one(&in, "lab", 5);
+  table_one(&in, "lab", 12);
+  lv_error e = {0};
+  if (lv_installation_load("examples/passenger-1to1.yaml", &in, &e) == LV_OK) {
+    table_one(&in, "passenger", 5);
+    table_one(&in, "passenger", 12);
+  }
+}

@@ -34,6 +34,7 @@ static const struct {
     {"travel_network", bench_travel_network},
     {"identify", bench_identify},
     {"galerkin", bench_galerkin},
+    {"galerkin_table", bench_galerkin_table},
     {"study", bench_study},
 };
 
