@@ -1,10 +1,11 @@
 /* Table of the modal quantities of the DPM Galerkin travel model over the
- * travel: at each grid position the stationary 1:1 modes (exact DPM, in
- * closed form for the plain 1:1 system: chain.c), tracked by their mass-weighted overlap with the
- * neighbouring position (weakly coupled near-crossings of car-side and
- * counterweight-side rope modes passed diabatically, section 5 of the
- * doc), their rho-derivatives by central differences of the
- * tracked shapes, and the shape integrals by Gauss-Legendre quadrature.
+ * travel. The basis (docs/model-travel-dpm.md section 5, "Basis"): the two
+ * body modes, at each grid position the stationary 1:1 modes (exact DPM, in
+ * closed form for the plain 1:1 system: chain.c), tracked by their
+ * mass-weighted overlap with the neighbouring position; and for n >= 3 the
+ * rope modes as side modes with the sheave rim held (closed form, smooth in
+ * rho: no tracking, no near-crossings). Their rho-derivatives by central
+ * differences of the shapes, the shape integrals by Gauss-Legendre quadrature.
  * Between grid points every quantity is a quintic Hermite polynomial with
  * sixth-order node derivatives (sextic through seven neighbouring nodes);
  * the error is measured at every interval midpoint against a direct
@@ -250,22 +251,21 @@ static double smooth_step(double x) {
 #define GAP_NONE 0.05
 #define GAP_SPACING 0.4
 #define GAP_FULL_SHARE 0.3
-/* Relative coupling (closest-approach gap) below which a near-crossing is
- * passed diabatically (lab rig: 2.6e-4 to 1.2e-3), above which the
- * eigenvector is followed (passenger lift: 2.0e-3 to 3.9e-2; the threshold
- * sits between the two). A decision, not a blend: with a partial weight
+/* Relative coupling (closest-approach gap) below which a near-crossing of a
+ * tracked eigenvector is passed diabatically, above which the eigenvector is
+ * followed. Observed with the rope modes tracked as eigenvectors (before the
+ * side modes): lab rig 2.6e-4 to 1.2e-3, passenger lift 2.0e-3 to 3.9e-2;
+ * the threshold sits between the two. A decision, not a blend: with a partial weight
  * (the former smooth step from 2e-3 to 4e-3) the tracked state through a
  * crossing is a mixture of the eigenvector and the side state nearest the
  * reference, and where the eigenvector passes 45 degrees that choice flips
  * (passenger n = 9, a pair at 244/249 Hz with coupling 3.0e-3: the two
  * neighbours of a node tracked the mode to states with overlap 0.73). The
  * coupling is nearly constant through a crossing (that pair: 3.02e-3 all
- * through its window), so the decision is the same across it; should it
- * change inside a window, the table's error control reports the jump (no
- * refinement resolves it) and the build fails with a message: the passenger
- * lift's pair at 308/314 Hz (coupling 2.0e-3, n >= 11 near rho = 6.95 m)
- * does exactly that. The open defect of this design (docs/model-travel-dpm.md,
- * section 5, "All counts"). */
+ * through its window); but a pair ON the threshold had its decision flip
+ * inside the window (the passenger lift's pair at 308/314 Hz, coupling
+ * 2.0e-3), a jump no refinement resolves: hence the decision once per
+ * crossing (pair_diabatic). */
 #define CPL_CRIT 2e-3
 
 /* Kinetic share of the car-side rope of two shapes (the side-localisation
