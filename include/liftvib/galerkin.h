@@ -56,8 +56,9 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
                                   lv_galerkin_table **table, lv_error *err);
 void lv_galerkin_table_free(lv_galerkin_table *table);
 void lv_galerkin_table_get_info(const lv_galerkin_table *table, lv_galerkin_table_info *info);
-/* Frequencies (Hz) of the tracked elastic modes at rho, interpolated
- * (m values), and their values computed directly (NULL to skip). */
+/* Frequencies (Hz) of the m basis shapes at rho (the tracked body modes'
+ * natural frequencies, then the held-rim side modes': docs/model-travel-dpm.md
+ * section 5), interpolated, and their values computed directly (NULL to skip). */
 lv_status lv_galerkin_table_frequencies(const lv_galerkin_table *table, double rho,
                                         double *interp_hz, double *direct_hz, lv_error *err);
 
