@@ -116,6 +116,52 @@ static void test_sides(void **state) {
   check_sides("examples/office-45m-1to1.yaml", 120);
 }
 
+/* The closest approach of two eigenvalue curves (gk_chain_closest_approach,
+ * the per-crossing diabatic decision of the table): the passenger lift's
+ * modes 11 and 12 near rho = 7.08 m (the 308/314 Hz pair whose coupling sits
+ * at the threshold 2e-3). From three starting points across the window the
+ * minimiser finds the same value (1e-12 relative; the separation is a
+ * difference of frequencies, each exact to ~4e-16, so its rounding is
+ * ~2e-13 of it) and position (1e-6 m: at a flat minimum the position is
+ * fixed only to about the square root of the value's rounding times the
+ * approach's width, ~8 mm; observed 1.7e-8 m):
+ * the decision is a property of the crossing, not of the point asking; and
+ * the value is the least separation of a brute-force scan of 20001 points
+ * over +-2 mm around it (not below it; above it by at most the scan's
+ * quadratic miss, bound 1e-9 relative). */
+static void test_closest_approach(void **state) {
+  (void)state;
+  lv_installation in;
+  lv_error e = {0};
+  if (lv_installation_load(test_source_path("examples/passenger-1to1.yaml"), &in, &e) != LV_OK)
+    fail_msg("%s", e.message);
+  const double l0 = in.travel.from_car_rope, lt = in.rope.length;
+  const double x0[3] = {6.96, 7.08, 7.24};
+  double rs[3], cs[3];
+  for (int i = 0; i < 3; i++) {
+    cs[i] = gk_chain_closest_approach(&in, l0, 11, 12, 6.95, x0[i], 7.25, &rs[i]);
+    printf("from %.2f m: closest approach at rho = %.12f m, separation %.15g\n", x0[i], rs[i], cs[i]);
+    assert_true(cs[i] > 0.0);
+  }
+  for (int i = 1; i < 3; i++) {
+    assert_true(fabs(rs[i] - rs[0]) < 1e-6);
+    assert_true(fabs(cs[i] - cs[0]) < 1e-12 * cs[0]);
+  }
+  double smin = INFINITY;
+  for (int k = 0; k <= 20000; k++) {
+    const double rho = rs[0] - 2e-3 + 4e-3 * k / 20000.0;
+    gk_chain ch;
+    gk_chain_init(&ch, &in, l0 - rho, lt - l0 + rho);
+    const double w1 = gk_chain_root(&ch, 11, 0.0), w2 = gk_chain_root(&ch, 12, w1);
+    smin = fmin(smin, (w2 * w2 - w1 * w1) / (2.0 * w1 * w2));
+  }
+  printf("scan minimum %.15g (%.2g above)\n", smin, smin / cs[0] - 1.0);
+  assert_true(smin >= cs[0] * (1.0 - 1e-12));
+  assert_true(smin <= cs[0] * (1.0 + 1e-9));
+  /* the pair's coupling at its crossing, about the threshold (docs) */
+  assert_true(cs[0] > 1.5e-3 && cs[0] < 2.5e-3);
+}
+
 static void test_lab(void **state) {
   (void)state;
   check_example("examples/lab-1to1.yaml", 40);
@@ -137,6 +183,7 @@ int main(void) {
       cmocka_unit_test(test_passenger),
       cmocka_unit_test(test_office),
       cmocka_unit_test(test_sides),
+      cmocka_unit_test(test_closest_approach),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
