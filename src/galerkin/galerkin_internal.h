@@ -77,9 +77,10 @@ static inline size_t gk_w(const gk_layout *L) { return 2 * L->side_len + L->m; }
  * the table range; returns -1 outside it). */
 int gk_table_eval(const lv_galerkin_table *t, double rho, double *val, double *der);
 const gk_layout *gk_table_layout(const lv_galerkin_table *t);
-/* All tabulated quantities computed directly at rho (stationary modes there,
- * tracked from the nodes around rho as an inserted node would be): the
- * reference the interpolation is checked against. */
+/* All tabulated quantities computed directly at rho (the body modes: the
+ * stationary modes there, tracked from the nodes around rho as an inserted
+ * node would be; the held-rim side modes at rho): the reference the
+ * interpolation is checked against. */
 lv_status gk_table_direct(const lv_galerkin_table *t, double rho, double *val, lv_error *err);
 /* The adaptive grid: finest and coarsest interval (m) and the least overlap
  * of the two trackings of an inserted node from its neighbours (1: the
