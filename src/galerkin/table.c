@@ -1,10 +1,11 @@
 /* Table of the modal quantities of the DPM Galerkin travel model over the
- * travel: at each grid position the stationary 1:1 modes (exact DPM, in
- * closed form for the plain 1:1 system: chain.c), tracked by their mass-weighted overlap with the
- * neighbouring position (weakly coupled near-crossings of car-side and
- * counterweight-side rope modes passed diabatically, section 5 of the
- * doc), their rho-derivatives by central differences of the
- * tracked shapes, and the shape integrals by Gauss-Legendre quadrature.
+ * travel. The basis (docs/model-travel-dpm.md section 5, "Basis"): the two
+ * body modes, at each grid position the stationary 1:1 modes (exact DPM, in
+ * closed form for the plain 1:1 system: chain.c), tracked by their
+ * mass-weighted overlap with the neighbouring position; and for n >= 3 the
+ * rope modes as side modes with the sheave rim held (closed form, smooth in
+ * rho: no tracking, no near-crossings). Their rho-derivatives by central
+ * differences of the shapes, the shape integrals by Gauss-Legendre quadrature.
  * Between grid points every quantity is a quintic Hermite polynomial with
  * sixth-order node derivatives (sextic through seven neighbouring nodes);
  * the error is measured at every interval midpoint against a direct
@@ -27,6 +28,7 @@
 #define BAND 0.15     /* candidates: every mode within +-15 % of a tracked frequency
                           (widened where a partner window reaches beyond it) */
 #define MAX_NODES 8193
+#define CROSS_CACHE 256
 
 /* One mode sampled in the elongation representation of docs/model-travel-dpm.md. */
 typedef struct {
@@ -44,6 +46,11 @@ struct lv_galerkin_table {
   shape *tr;               /* [node * m] tracked shapes at the nodes */
   double hmin, hmax;       /* finest and coarsest interval, m */
   double agree;            /* least overlap of a node's two trackings (node_eval) */
+  /* basis: modes 0..me-1 the tracked eigenvectors, me..m-1 the side modes
+   * with the rim held, side cside[j] (0 car, 1 counterweight), rank cp[j] */
+  size_t me;
+  int cside[LV_GALERKIN_MAX_MODES];
+  size_t cp[LV_GALERKIN_MAX_MODES];
   lv_galerkin_table_info info;
   /* what the direct computation needs */
   lv_installation inst;
@@ -54,7 +61,10 @@ struct lv_galerkin_table {
 typedef struct {
   const lv_installation *inst;
   double car_rope0, lt;
-  size_t m, ncand;          /* tracked modes; candidates in the pool */
+  size_t m, ncand;          /* tracked modes (the eigenvectors); candidates in the pool */
+  size_t mt;                /* all modes: m tracked, then the side modes */
+  const int *cside;         /* side modes' side and rank (lv_galerkin_table.cside, cp) */
+  const size_t *cp;
   shape *pool;              /* [cap] candidate shapes, ascending frequency */
   size_t *rank;             /* [cap] their ranks (elastic mode k of the chain at pool_rho) */
   double *pool_o, *pool_be; /* [cap] track()'s overlaps and partner weights */
@@ -71,6 +81,9 @@ typedef struct {
   double last_min;          /* least overlap of a tracked mode with its reference, last track */
   bool soft;                /* a lost mode is not an error (follow() bisects the step) */
   size_t k1[LV_GALERKIN_MAX_MODES]; /* candidate each tracked mode followed, last track */
+  /* closest approaches found (pair_diabatic): ranks, position, coupling */
+  struct { size_t r1, r2; double rho, cpl; } cross[CROSS_CACHE];
+  size_t ncross;
 } builder;
 
 static void chain_at(builder *b, double rho) {
@@ -238,22 +251,21 @@ static double smooth_step(double x) {
 #define GAP_NONE 0.05
 #define GAP_SPACING 0.4
 #define GAP_FULL_SHARE 0.3
-/* Relative coupling (closest-approach gap) below which a near-crossing is
- * passed diabatically (lab rig: 2.6e-4 to 1.2e-3), above which the
- * eigenvector is followed (passenger lift: 2.0e-3 to 3.9e-2; the threshold
- * sits between the two). A decision, not a blend: with a partial weight
+/* Relative coupling (closest-approach gap) below which a near-crossing of a
+ * tracked eigenvector is passed diabatically, above which the eigenvector is
+ * followed. Observed with the rope modes tracked as eigenvectors (before the
+ * side modes): lab rig 2.6e-4 to 1.2e-3, passenger lift 2.0e-3 to 3.9e-2;
+ * the threshold sits between the two. A decision, not a blend: with a partial weight
  * (the former smooth step from 2e-3 to 4e-3) the tracked state through a
  * crossing is a mixture of the eigenvector and the side state nearest the
  * reference, and where the eigenvector passes 45 degrees that choice flips
  * (passenger n = 9, a pair at 244/249 Hz with coupling 3.0e-3: the two
  * neighbours of a node tracked the mode to states with overlap 0.73). The
  * coupling is nearly constant through a crossing (that pair: 3.02e-3 all
- * through its window), so the decision is the same across it; should it
- * change inside a window, the table's error control reports the jump (no
- * refinement resolves it) and the build fails with a message: the passenger
- * lift's pair at 308/314 Hz (coupling 2.0e-3, n >= 11 near rho = 6.95 m)
- * does exactly that. The open defect of this design (docs/model-travel-dpm.md,
- * section 5, "All counts"). */
+ * through its window); but a pair ON the threshold had its decision flip
+ * inside the window (the passenger lift's pair at 308/314 Hz, coupling
+ * 2.0e-3), a jump no refinement resolves: hence the decision once per
+ * crossing (pair_diabatic). */
 #define CPL_CRIT 2e-3
 
 /* Kinetic share of the car-side rope of two shapes (the side-localisation
@@ -279,20 +291,71 @@ static double pair_coupling(const builder *b, const shape *c1, const shape *c2, 
          (c1->omega * c2->omega);
 }
 
+/* Whether the near-crossing pair (c1, c2) at rho is passed diabatically:
+ * its coupling at the crossing point below CPL_CRIT. ONE decision per
+ * crossing, the same at every point of the window: the coupling at a point
+ * (pair_coupling) varies by a few per cent through a window, and a pair
+ * whose coupling is near the threshold (passenger lift: 308/314 Hz, office
+ * lift: 301/306 Hz, both 2.0e-3) had its decision flip inside the window, a
+ * jump no grid resolves. Far from the threshold (outside CPL_NEAR of it)
+ * the point's value decides (it cannot cross the threshold within a
+ * window); near it, the coupling at the closest approach of the pair's two
+ * eigenvalue curves (gk_chain_closest_approach: ranks are invariant along
+ * the travel, the chain's spectrum being simple), searched around the
+ * crossing point estimated from the pair's 2 x 2 model (the side states'
+ * detuning and its slope, the car-side rope harmonics rising as 1 / l_c and
+ * the counterweight-side ones falling as 1 / l_w). That value is a property
+ * of the crossing, not of the point (to the minimiser's tolerance). */
+#define CPL_NEAR 2.0
+static bool pair_diabatic(builder *b, const shape *c1, const shape *c2, double rho, double *ph0) {
+  const double lc = b->car_rope0 - rho, lw = b->lt - lc;
+  const double cpl = pair_coupling(b, c1, c2, lc, ph0);
+  if (cpl < CPL_CRIT / CPL_NEAR) return true;
+  if (!(cpl < CPL_CRIT * CPL_NEAR)) return false;
+  const size_t r1 = c1->rank < c2->rank ? c1->rank : c2->rank;
+  const size_t r2 = c1->rank < c2->rank ? c2->rank : c1->rank;
+  if (r1 == 0 || r1 == r2) return cpl < CPL_CRIT;
+  const double w1 = c1->omega, w2 = c2->omega;
+  /* detuning of the car-side state against the counterweight-side one
+   * (relative; phi0 is the car-side state's angle) and its slope in rho */
+  const double det = (w1 * w1 - w2 * w2) * cos(2.0 * *ph0) / (w1 * w2);
+  const double slope = 2.0 * (1.0 / lc + 1.0 / lw);
+  const double est = rho - det / slope, reach = 0.5 * fabs(rho - est) + 5.0 * cpl / slope;
+  const double margin = 1e-3 * b->lt;
+  const double lo = fmax(est - reach, b->car_rope0 - b->lt + margin);
+  const double hi = fmin(est + reach, b->car_rope0 - margin);
+  for (size_t i = 0; i < b->ncross; i++)
+    if (b->cross[i].r1 == r1 && b->cross[i].r2 == r2 && b->cross[i].rho >= lo &&
+        b->cross[i].rho <= hi)
+      return b->cross[i].cpl < CPL_CRIT;
+  if (!(hi > lo)) return cpl < CPL_CRIT;
+  double rs;
+  const double cs = gk_chain_closest_approach(b->inst, b->car_rope0, r1, r2, lo,
+                                              fmin(fmax(est, lo), hi), hi, &rs);
+  if (!(cs > 0.0)) return cpl < CPL_CRIT; /* no crossing within reach */
+  if (b->ncross < CROSS_CACHE) {
+    b->cross[b->ncross].r1 = r1;
+    b->cross[b->ncross].r2 = r2;
+    b->cross[b->ncross].rho = rs;
+    b->cross[b->ncross].cpl = cs;
+    b->ncross++;
+  }
+  return cs < CPL_CRIT;
+}
+
 /* Weight and diabatic state of the pair (k1, k2) for the reference of
  * overlaps o: *w = 0 outside the window gnone (relative gap); else (*dc, *ds) is the rotated
  * (side-localised) state nearest to the reference in the sign-fixed frame
  * (sg1 phi_k1, phi_k2). */
-static void pair_state(const builder *b, const shape *c1, const shape *c2, double o1, double o2,
-                       double lc, double gnone, double *w, double *dc, double *ds) {
+static void pair_state(builder *b, const shape *c1, const shape *c2, double o1, double o2,
+                       double rho, double gnone, double *w, double *dc, double *ds) {
   const double gap = fabs(c2->omega - c1->omega) / c1->omega;
   *w = smooth_step((gnone - gap) / ((1.0 - GAP_FULL_SHARE) * gnone));
   *dc = 1.0;
   *ds = 0.0;
   if (*w == 0.0) return;
   double ph0;
-  const double cpl = pair_coupling(b, c1, c2, lc, &ph0);
-  if (!(cpl < CPL_CRIT)) *w = 0.0;
+  if (!pair_diabatic(b, c1, c2, rho, &ph0)) *w = 0.0;
   if (*w == 0.0) return;
   const double sg1 = o1 < 0.0 ? -1.0 : 1.0;
   /* reference direction in the plane of (sg1 phi_k1, phi_k2) */
@@ -358,7 +421,7 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
       for (size_t k = 0; k < b->ncand; k++) {
         if (k == k1 || cand[k].rank < rlo || cand[k].rank > rhi) continue;
         double ph;
-        if (pair_coupling(b, &cand[k1], &cand[k], lc, &ph) < CPL_CRIT) continue;
+        if (pair_diabatic(b, &cand[k1], &cand[k], rho, &ph)) continue;
         b->last_min = 0.0;
         if (b->soft) return LV_ERR_NUMERIC;
         return lv_error_set(err, LV_ERR_NUMERIC,
@@ -375,7 +438,7 @@ static lv_status track(builder *b, const shape *ref, shape *cand, double rho, sh
       be[k] = 0.0;
       if (k == k1) continue;
       double w, dc, ds;
-      pair_state(b, &cand[k1], &cand[k], o[k1], o[k], lc, gnone, &w, &dc, &ds);
+      pair_state(b, &cand[k1], &cand[k], o[k1], o[k], rho, gnone, &w, &dc, &ds);
       if (w == 0.0) continue;
       al += w * (dc - 1.0);
       be[k] = w * ds;
@@ -542,6 +605,34 @@ static lv_status follow(builder *b, const shape *ref, const shape *ref2, double 
   return st;
 }
 
+/* Side mode j (j >= b->m) at rho: side cside[j], rank cp[j], the sheave rim
+ * held (chain.c, gk_chain_side_root): u = N sin(g s) on its side (s from
+ * the sheave), zero on the other side and at the rim, unit modal mass
+ * (its rope's mass and its end mass; the Galerkin mass integrals P, E of
+ * docs/model-travel-dpm.md section 2). A closed form, smooth in rho: no
+ * tracking, no crossing (section 5, "Basis"). */
+static void side_mode(builder *b, size_t j, double rho, shape *out) {
+  const int sd = b->cside[j];
+  chain_at(b, rho);
+  const gk_chain *ch = &b->chain;
+  const double om = gk_chain_side_root(ch, sd, b->cp[j]);
+  const double l = sd == 0 ? ch->l[1] : ch->l[0], mass = sd == 0 ? ch->m[2] : ch->m[0];
+  const double g = om / ch->c, gl = g * l;
+  const double mm = mass * sin(gl) * sin(gl) + ch->mu * (0.5 * l - 0.25 * sin(2.0 * gl) / g);
+  const double nrm = 1.0 / sqrt(mm);
+  memset(out, 0, sizeof *out);
+  for (int q = 0; q < GQ; q++) {
+    const double x = g * l * b->xq[q];
+    out->psi[sd][q] = nrm * sin(x);
+    out->dpsi[sd][q] = nrm * gl * cos(x);
+  }
+  out->psi1[sd] = nrm * sin(gl);
+  out->delta = 0.0;
+  out->omega = om;
+  out->rank = 0;
+  b->pool_rho = NAN; /* the chain no longer matches the pool */
+}
+
 /* Tracked shapes at rho, followed from the reference ref at ref_x (NULL at
  * the first node: the lowest modes), and the integrals there. When ref2
  * is given (the node on the other side of an inserted node, at ref2_x), the
@@ -593,6 +684,11 @@ static lv_status node_eval(builder *b, const gk_layout *L, double rho, const sha
    * rope a mode is followed to itself or its near-crossing partner */
   if (st == LV_OK) st = pool_track(b, tracked, NULL, rho - b->hfd, lo, false, false, err);
   if (st == LV_OK) st = pool_track(b, tracked, NULL, rho + b->hfd, hi, false, false, err);
+  for (size_t j = b->m; st == LV_OK && j < b->mt; j++) {
+    side_mode(b, j, rho, &tracked[j]);
+    side_mode(b, j, rho - b->hfd, &lo[j]);
+    side_mode(b, j, rho + b->hfd, &hi[j]);
+  }
   if (st == LV_OK) integrals(b, L, rho, tracked, lo, hi, v);
   return st;
 }
@@ -880,7 +976,10 @@ static void builder_init(builder *b, const lv_galerkin_table *t, const lv_instal
   b->inst = inst;
   b->car_rope0 = t->car_rope0;
   b->lt = inst->rope.length;
-  b->m = t->L.m;
+  b->m = t->me;
+  b->mt = t->L.m;
+  b->cside = t->cside;
+  b->cp = t->cp;
   b->xq = t->xq;
   b->wq = t->wq;
   b->hfd = 1e-5 * b->lt;
@@ -893,6 +992,30 @@ static void builder_free(builder *b) {
   free(b->rank);
   free(b->pool_o);
   free(b->pool_be);
+}
+
+/* The basis (docs/model-travel-dpm.md section 5, "Basis"): the lowest
+ * GK_BODY_MODES stationary modes (the two body modes: car and counterweight
+ * on their ropes), followed as eigenvectors; the other n - 2 the lowest side
+ * modes with the rim held at rho0 (the table's first position), rank >= 2
+ * on each side (rank 1 is a body mode with the rim held, which the
+ * eigenvectors cover), car and counterweight side merged by frequency. */
+#define GK_BODY_MODES 2
+static void choose_basis(lv_galerkin_table *t, const lv_installation *inst, double rho0) {
+  const size_t m = t->L.m;
+  t->me = m < GK_BODY_MODES ? m : GK_BODY_MODES;
+  gk_chain ch;
+  const double lc = t->car_rope0 - rho0;
+  gk_chain_init(&ch, inst, lc, inst->rope.length - lc);
+  size_t p[2] = {2, 2};
+  double w[2] = {gk_chain_side_root(&ch, 0, 2), gk_chain_side_root(&ch, 1, 2)};
+  for (size_t j = t->me; j < m; j++) {
+    const int sd = w[1] < w[0] ? 1 : 0;
+    t->cside[j] = sd;
+    t->cp[j] = p[sd];
+    p[sd]++;
+    w[sd] = gk_chain_side_root(&ch, sd, p[sd]);
+  }
 }
 
 lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double car_rope0,
@@ -928,6 +1051,7 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
   }
   for (size_t q = 0; q < GQ; q++) gsl_integration_glfixed_point(0.0, 1.0, q, &t->xq[q], &t->wq[q], gl);
   gsl_integration_glfixed_table_free(gl);
+  choose_basis(t, inst, rho_min);
   builder b;
   builder_init(&b, t, inst);
   const size_t len = L->len, m = L->m;
@@ -976,10 +1100,11 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
     group_scales(t, scale);
     errv = 0.0;
     size_t nsplit = 0;
-    double hsplit = INFINITY;
+    double hsplit = INFINITY, xworst = NAN;
     for (size_t i = 0; i + 1 < g.n; i++) {
       hermite(t, i, 0.5, scratch, NULL);
       g.merr[i] = rel_error(L, scale, scratch, g.pval + g.mid[i] * len);
+      if (g.merr[i] > errv) xworst = 0.5 * (g.x[i] + g.x[i + 1]);
       errv = fmax(errv, g.merr[i]);
       if (g.merr[i] > tol) {
         nsplit++;
@@ -991,7 +1116,8 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
     if (g.n + nsplit > MAX_NODES || 0.5 * hsplit < hmin) {
       st = lv_error_set(err, LV_ERR_NUMERIC,
                         "galerkin: modal table error %.2g above %.2g with %zu nodes (finest "
-                        "interval %.3g m)", errv, tol, g.n, hsplit);
+                        "interval %.3g m; largest error at rho = %.6g m)", errv, tol, g.n, hsplit,
+                        xworst);
       break;
     }
     st = refine(&b, L, &g, tol, nsplit, &agree, err);
@@ -1064,14 +1190,14 @@ lv_status gk_table_direct(const lv_galerkin_table *t, double rho, double *val, l
   if (i < 0) return lv_error_set(err, LV_ERR_INPUT, "galerkin: rho %g m outside the table", rho);
   builder b;
   builder_init(&b, t, &t->inst);
-  shape *tr = malloc(b.m * sizeof *tr);
+  shape *tr = malloc(b.mt * sizeof *tr);
   lv_status st = LV_OK;
   if (!tr) st = lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
   double agree = 1.0;
   /* as an inserted node: tracked from the interval's left node, checked
    * against its right one */
   if (st == LV_OK)
-    st = node_eval(&b, &t->L, rho, t->tr + (size_t)i * b.m, t->x[i], t->tr + (size_t)(i + 1) * b.m,
+    st = node_eval(&b, &t->L, rho, t->tr + (size_t)i * b.mt, t->x[i], t->tr + (size_t)(i + 1) * b.mt,
                    t->x[i + 1], tr, val, &agree, err);
   if (st == LV_OK && agree < 0.9)
     st = lv_error_set(err, LV_ERR_NUMERIC, "galerkin: mode identity ambiguous at rho = %g m", rho);
