@@ -40,11 +40,11 @@ void gk_chain_shape(const gk_chain *ch, double omega, double coef[4], double *de
  * cross (simple spectrum), so modes k1, k2 are the same two curves
  * everywhere and the result does not depend on x0 (beyond the minimiser's
  * tolerance) as long as [lo, hi] holds one approach. */
+double gk_chain_closest_approach(const lv_installation *inst, double car_rope0, size_t k1,
+                                 size_t k2, double lo, double x0, double hi, double *rho_star);
 /* Natural frequency (rad/s) of side mode p >= 1 with the sheave rim held:
  * side 0 the car side (rope l_c, car mass), 1 the counterweight side. */
 double gk_chain_side_root(const gk_chain *ch, int side, size_t p);
-double gk_chain_closest_approach(const lv_installation *inst, double car_rope0, size_t k1,
-                                 size_t k2, double lo, double x0, double hi, double *rho_star);
 
 /* Offsets into the flat vector of tabulated quantities. Per side s (0 car,
  * 1 counterweight), m elastic modes: vectors A = int psi, AX = int chi,
