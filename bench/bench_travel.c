@@ -3,7 +3,7 @@
  * memory) with the explicit method and with the original BDF method (the
  * baseline), a discrete-controller run, N = 50 and N = 8 runs with the
  * dense and the structured Newton solvers (bdf-structured is the default
- * for N > 2), and separately the
+ * with continuous controllers, for every N since issue 13), and separately the
  * time to write the 16384 Hz CSV. Issue 4 targets (one core): N = 1 >= 200x
  * real time, N = 50 >= 10x, CSV < 1 s. The machine is shared: each short
  * case is the best of 3 runs. */
@@ -60,6 +60,9 @@ void bench_travel_lpm(void) {
   one(&in, LV_TRAVEL_INTEGRATOR_BDF, 1, 16384.0, 0.0, 3, "default travel, bdf (baseline)", NULL);
   one(&in, LV_TRAVEL_INTEGRATOR_ERK, 1, 2048.0, 0.0, 3, "default travel at 2048 Hz, erk", NULL);
   one(&in, LV_TRAVEL_INTEGRATOR_BDF, 1, 2048.0, 0.0, 3, "default travel at 2048 Hz, bdf", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_AUTO, 1, 16384.0, 0.0, 3, "default travel, default method", NULL);
+  one(&in, LV_TRAVEL_INTEGRATOR_AUTO, 1, 2048.0, 0.0, 3, "default travel at 2048 Hz, default method",
+      NULL);
   /* discrete speed and current controllers at 8 kHz: a restart per sample */
   lv_installation dis = in;
   dis.control.sample_rate = 8000.0;
