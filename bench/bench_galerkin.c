@@ -24,13 +24,17 @@ static void table_range(const lv_installation *in, double *lo, double *hi) {
   *lo = fmax(*lo, in->travel.from_car_rope - 0.995 * lt);
 }
 
-static void one(const lv_installation *in, const char *name, int modes) {
+static void one_with(const lv_installation *in, const char *name, int modes, double qs,
+                     lv_travel_integrator integ) {
   lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
   o.modes = modes;
+  o.quasi_static = qs;
+  o.integrator = integ;
   lv_error e = {0};
   const char *csv = "bench_galerkin_tmp.csv";
   double best = INFINITY, best_csv = INFINITY, best_tab = INFINITY, sim = 0.0;
   long steps = 0, rhs = 0;
+  size_t nqs = 0;
   double eres = 0.0;
   lv_galerkin_table_info info = {0};
   for (int rep = 0; rep < REPS; rep++) {
@@ -50,6 +54,7 @@ static void one(const lv_installation *in, const char *name, int modes) {
     best_csv = fmin(best_csv, w2 - w1);
     sim = r.t[r.n - 1];
     steps = r.summary.steps;
+    nqs = r.summary.quasi_static_modes;
     rhs = r.summary.rhs_evals;
     eres = r.summary.energy_residual_rel;
     lv_travel_result_free(&r);
@@ -65,13 +70,18 @@ static void one(const lv_installation *in, const char *name, int modes) {
     }
     lv_galerkin_table_free(t);
   }
-  printf("galerkin %-9s n = %d: %6.2f s at 2048 Hz with CSV in %6.3f s wall: %6.1fx real "
-         "time (%ld steps, %ld RHS, energy residual %.2g)\n",
-         name, modes, sim, best, sim / best, steps, rhs, eres);
+  printf("galerkin %-9s n = %d (%zu quasi-static, %s): %6.2f s at 2048 Hz with CSV in %6.3f s "
+         "wall: %6.1fx real time (%ld steps, %ld RHS, energy residual %.2g)\n",
+         name, modes, nqs, lv_travel_integrator_name(integ), sim, best, sim / best, steps, rhs,
+         eres);
   printf("    of which table %.3f s (%zu nodes, error %.2g, %zu modal solves), CSV %.3f s, "
          "integration and output %.3f s (%.1fx real time)\n",
          best_tab, info.nodes, info.max_interp_error, info.solves, best_csv,
          best - best_tab - best_csv, sim / (best - best_tab - best_csv));
+}
+
+static void one(const lv_installation *in, const char *name, int modes) {
+  one_with(in, name, modes, LV_TRAVEL_QUASI_STATIC_DEFAULT, LV_TRAVEL_INTEGRATOR_AUTO);
 }
 
 void bench_galerkin(void) {
@@ -80,6 +90,10 @@ void bench_galerkin(void) {
   one(&in, "lab", 1);
   one(&in, "lab", 2);
   one(&in, "lab", 5);
+  /* the alternatives for n = 5 (docs/model-travel-dpm.md section 8): the exact model
+   * (every mode dynamic) and the quasi-static rule, each with BDF */
+  one_with(&in, "lab", 5, 0.0, LV_TRAVEL_INTEGRATOR_AUTO);
+  one_with(&in, "lab", 5, 3.0, LV_TRAVEL_INTEGRATOR_AUTO);
   lv_error e = {0};
   if (lv_installation_load("examples/passenger-1to1.yaml", &in, &e) == LV_OK) {
     one(&in, "passenger", 2);

@@ -66,11 +66,14 @@ typedef enum {
                                      structured preconditioner */
   LV_TRAVEL_INTEGRATOR_BDF_STRUCT, /* CVODE BDF, modified Newton whose matrix is that structured
                                      O(N) approximation: the fast choice for many nodes */
-  LV_TRAVEL_INTEGRATOR_DIRK_STRUCT /* ARKODE DIRK (one-step, L-stable ESDIRK), modified Newton on
+  LV_TRAVEL_INTEGRATOR_DIRK_STRUCT, /* ARKODE DIRK (one-step, L-stable ESDIRK), modified Newton on
                                       the same structured matrix: restarts at discrete
                                       controller samples without losing its order */
+  LV_TRAVEL_INTEGRATOR_DIRK /* the same ESDIRK with the dense direct Newton solver (any model;
+                               measured on the DPM, docs/model-travel-dpm.md section 8) */
 } lv_travel_integrator;
 #define LV_TRAVEL_ERK_MAX_MASSES 2
+#define LV_TRAVEL_QUASI_STATIC_DEFAULT 0.0
 
 typedef struct {
   lv_travel_model model; /* default LPM */
@@ -78,6 +81,12 @@ typedef struct {
   int modes;     /* DPM: elastic modes n in 1..LV_GALERKIN_MAX_MODES (the thesis's Galerkin
                     terms; the rigid-body coordinate is always in); default 2 */
   double table_tol; /* DPM: relative interpolation error bound of the modal table; 1e-6 */
+  /* DPM: factor F of the quasi-static rule (docs/model-travel-dpm.md section 8): a tracked
+   * mode whose lowest frequency over the travel exceeds F times the highest excitation
+   * frequency (the ripple orders at the rated speed, the controller's sample rate, the
+   * highest dynamic mode) follows its static condition instead of its own dynamics;
+   * 0: every mode dynamic (the exact model). Default LV_TRAVEL_QUASI_STATIC_DEFAULT. */
+  double quasi_static;
   double rate;   /* Hz, output sampling rate (dense output); default 2048 */
   double rtol;   /* relative tolerance; default LV_TRAVEL_DEFAULT_RTOL */
   bool ripple;   /* include the installation's torque ripple; default true */
@@ -138,6 +147,8 @@ typedef struct {
   /* modal damping table (0 nodes: none applied) */
   size_t modal_nodes;
   double modal_interp_error; /* relative, outside the near-crossing intervals */
+  /* DPM: tracked modes treated quasi-statically (options.quasi_static) */
+  size_t quasi_static_modes;
 } lv_travel_summary;
 
 /* Model-specific columns after the extras below, at most this many. */

@@ -87,6 +87,17 @@ typedef struct {
   size_t cm_modes;
   double *mem;               /* scratch */
   double *val, *der, *M, *Mr, *Ma, *h, *f, *work;
+  /* quasi-static fast modes (docs/model-travel-dpm.md section 8): nf > 0
+   * makes gk_mech_accel_reduced integrate rho and the ns slow modes only */
+  size_t ns, nf;
+  size_t slow[LV_GALERKIN_MAX_MODES], fast[LV_GALERKIN_MAX_MODES];
+  double *qs_mem;            /* scratch of the reduction */
+  /* the constraint a_F = c0(rho) + D(rho) a_S as a quintic Hermite on the
+   * table's nodes (zn nodes zx; per node nf (1 + ns) values, then their
+   * first and second rho-derivatives) */
+  size_t zn, zhint;
+  const double *zx;
+  double *zt;
 } gk_mech;
 
 typedef struct {
@@ -101,6 +112,29 @@ void gk_mech_free(gk_mech *mc);
 /* qdd from Lagrange's equations; en may be NULL. Returns 0, -1 outside the table. */
 int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, double *qdd,
                   gk_energy *en);
+/* Pieces of gk_mech_accel (mech.c) for the reduction (quasi_static.c):
+ * the assembly at (q, qd, tau) (evaluated: mc->val, mc->der already hold the
+ * table at q[0]), rhs = f - h after it, and the end bodies' accelerations
+ * from the full q, qd, qdd into en. */
+int gk_mech_assemble_at(gk_mech *mc, const double *q, const double *qd, double tau,
+                        bool want_deriv, gk_energy *en, bool evaluated);
+void gk_mech_forces_minus_h(gk_mech *mc, const double *qd, double *rhs);
+void gk_mech_body_accel(gk_mech *mc, const double *q, const double *qd, const double *qdd,
+                        gk_energy *en);
+/* Quasi-static fast modes: fast[k] true for the tracked modes k (0-based)
+ * that follow the static condition of their own rows, dV/da_F = 0 at the
+ * current rho and slow modes (a holonomic constraint a_F = Z(rho, a_S)),
+ * the others stay dynamic. None fast: the exact model. */
+lv_status gk_mech_set_fast(gk_mech *mc, const bool *fast, lv_error *err);
+/* Static equilibrium of the constrained system at rho: s = [rho, a_S],
+ * the holding torque. */
+int gk_mech_static_reduced(gk_mech *mc, double rho, double *s, double *torque);
+/* Lagrange's equations of the constrained system (the full ones projected
+ * on the constraint's tangent space, so it is a Lagrangian system and the
+ * energy identity holds): sdd from (s, sd); the full q, qd, qdd (nd each)
+ * are filled too (any may be NULL); en as gk_mech_accel. */
+int gk_mech_accel_reduced(gk_mech *mc, const double *s, const double *sd, double tau, double *sdd,
+                          double *q, double *qd, double *qdd, gk_energy *en);
 /* Energies and the end-body velocities only. */
 int gk_mech_energy(gk_mech *mc, const double *q, const double *qd, gk_energy *en);
 /* Static equilibrium at rho: q[0] = rho, q[1..m]; holding torque. */

@@ -56,7 +56,11 @@ lv_status gk_mech_init(gk_mech *mc, const lv_installation *inst, const lv_galerk
 void gk_mech_free(gk_mech *mc) {
   if (!mc) return;
   free(mc->mem);
+  free(mc->qs_mem);
+  free(mc->zt);
   mc->mem = NULL;
+  mc->qs_mem = NULL;
+  mc->zt = NULL;
 }
 
 static double dot(const double *x, const double *y, size_t n) {
@@ -99,15 +103,15 @@ static gk_side_view view(const gk_layout *L, const double *v, int s) {
 /* Fills M, Mr = dM/drho, Ma[j] = dM/da_j and the generalised forces
  * f = Q - dV/dq (without the velocity terms h) at (q, qd); en may be NULL.
  * want_deriv = false skips Mr and Ma (mass matrix only). */
-static int assemble(gk_mech *mc, const double *q, const double *qd, double tau, bool want_deriv,
-                    gk_energy *en) {
+int gk_mech_assemble_at(gk_mech *mc, const double *q, const double *qd, double tau,
+                       bool want_deriv, gk_energy *en, bool evaluated) {
   const gk_layout *L = &mc->L;
   const size_t m = L->m, nd = mc->nd;
   const double rho = q[0], rd = qd[0];
   const double *a = q + 1, *ad = qd + 1;
   for (int s = 0; s < 2; s++)
     if (!(mc->l0[s] - mc->kappa[s] * rho > 0.0)) return -1;
-  if (gk_table_eval(mc->tab, rho, mc->val, mc->der) != 0) return -1;
+  if (!evaluated && gk_table_eval(mc->tab, rho, mc->val, mc->der) != 0) return -1;
   double *M = mc->M, *Mr = mc->Mr, *Ma = mc->Ma, *f = mc->f;
   memset(M, 0, nd * nd * sizeof *M);
   if (want_deriv) {
@@ -240,18 +244,21 @@ static int assemble(gk_mech *mc, const double *q, const double *qd, double tau, 
 }
 
 
-int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, double *qdd,
-                  gk_energy *en) {
+static int assemble(gk_mech *mc, const double *q, const double *qd, double tau, bool want_deriv,
+                    gk_energy *en) {
+  return gk_mech_assemble_at(mc, q, qd, tau, want_deriv, en, false);
+}
+
+/* rhs = f - h after an assembly with derivatives,
+ * h = Mdot qd - (1/2) [qd' dM/dq_i qd]_i. */
+void gk_mech_forces_minus_h(gk_mech *mc, const double *qd, double *rhs) {
   const size_t m = mc->L.m, nd = mc->nd;
-  if (assemble(mc, q, qd, tau, true, en) != 0) return -1;
-  /* h = Mdot qd - (1/2) [qd' dM/dq_i qd]_i */
   double *Md = mc->work + nd; /* nd x nd scratch (work has nd + nd^2) */
   for (size_t i = 0; i < nd * nd; i++) {
     double s = mc->Mr[i] * qd[0];
     for (size_t j = 0; j < m; j++) s += mc->Ma[j * nd * nd + i] * qd[1 + j];
     Md[i] = s;
   }
-  double *rhs = qdd;
   for (size_t i = 0; i < nd; i++) {
     double h = 0.0;
     for (size_t k = 0; k < nd; k++) h += Md[i * nd + k] * qd[k];
@@ -259,21 +266,34 @@ int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, do
     h -= 0.5 * quad(Di, qd, qd, nd);
     rhs[i] = mc->f[i] - h;
   }
-  /* M is destroyed by the factorisation: copy it to Md */
-  memcpy(Md, mc->M, nd * nd * sizeof *Md);
-  if (trv_chol_solve(Md, nd, rhs) != 0) return -1;
-  if (en) {
-    const gk_layout *L = &mc->L;
-    for (int s = 0; s < 2; s++) {
-      const gk_side_view v = view(L, mc->val, s), d = view(L, mc->der, s);
-      const double kap = mc->kappa[s];
-      const double G1 = kap - dot(v.EX, q + 1, m);
-      const double acc = qdd[0] * G1 - qd[0] * (dot(d.EX, q + 1, m) * qd[0] + dot(v.EX, qd + 1, m)) -
-                         dot(v.E, qdd + 1, m) - qd[0] * dot(d.E, qd + 1, m);
-      if (s == 0) en->a_car = acc;
-      else en->a_cw = acc;
-    }
+}
+
+/* The end bodies' accelerations (up) from the full q, qd, qdd. */
+void gk_mech_body_accel(gk_mech *mc, const double *q, const double *qd, const double *qdd,
+                       gk_energy *en) {
+  const gk_layout *L = &mc->L;
+  const size_t m = L->m;
+  for (int s = 0; s < 2; s++) {
+    const gk_side_view v = view(L, mc->val, s), d = view(L, mc->der, s);
+    const double kap = mc->kappa[s];
+    const double G1 = kap - dot(v.EX, q + 1, m);
+    const double acc = qdd[0] * G1 - qd[0] * (dot(d.EX, q + 1, m) * qd[0] + dot(v.EX, qd + 1, m)) -
+                       dot(v.E, qdd + 1, m) - qd[0] * dot(d.E, qd + 1, m);
+    if (s == 0) en->a_car = acc;
+    else en->a_cw = acc;
   }
+}
+
+int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, double *qdd,
+                  gk_energy *en) {
+  const size_t nd = mc->nd;
+  if (assemble(mc, q, qd, tau, true, en) != 0) return -1;
+  gk_mech_forces_minus_h(mc, qd, qdd);
+  /* M is destroyed by the factorisation: copy it to the scratch */
+  double *Md = mc->work + nd;
+  memcpy(Md, mc->M, nd * nd * sizeof *Md);
+  if (trv_chol_solve(Md, nd, qdd) != 0) return -1;
+  if (en) gk_mech_body_accel(mc, q, qd, qdd, en);
   return 0;
 }
 

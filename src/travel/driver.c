@@ -100,7 +100,8 @@ lv_status trv_run_integrate(const trv_run *r, lv_travel_result *res, lv_error *e
    * one-step DIRK likewise (its "restart" at a sample only refreshes the
    * dense output's slope, integrator.c). */
   const bool restart_at_segments =
-      r->kind != LV_TRAVEL_INTEGRATOR_ERK && r->kind != LV_TRAVEL_INTEGRATOR_DIRK_STRUCT;
+      r->kind != LV_TRAVEL_INTEGRATOR_ERK && r->kind != LV_TRAVEL_INTEGRATOR_DIRK_STRUCT &&
+      r->kind != LV_TRAVEL_INTEGRATOR_DIRK;
   const double *t_seg = d->prof->t_seg;
   for (;;) {
     /* next stop: segment boundary, sample instant or the end */

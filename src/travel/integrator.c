@@ -83,12 +83,14 @@ const char *trv_integ_method(int kind) {
   case LV_TRAVEL_INTEGRATOR_DIRK_STRUCT:
     return "ARKODE ESDIRK, ARK4(3)6L implicit table, modified Newton with the structured O(N) "
            "Newton matrix";
+  case LV_TRAVEL_INTEGRATOR_DIRK: return "ARKODE ESDIRK, ARK4(3)6L implicit table, dense Newton";
   default: return "unknown";
   }
 }
 
 const char *trv_integ_flag_name(const trv_integ *ig, int flag) {
-  if (ig->kind == LV_TRAVEL_INTEGRATOR_ERK || ig->kind == LV_TRAVEL_INTEGRATOR_DIRK_STRUCT)
+  if (ig->kind == LV_TRAVEL_INTEGRATOR_ERK || ig->kind == LV_TRAVEL_INTEGRATOR_DIRK_STRUCT ||
+      ig->kind == LV_TRAVEL_INTEGRATOR_DIRK)
     return "ARKODE error";
   return CVodeGetReturnFlagName(flag);
 }
@@ -213,7 +215,9 @@ static bool uses_prec(int kind) {
   return kind == LV_TRAVEL_INTEGRATOR_BDF_GMRES || kind == LV_TRAVEL_INTEGRATOR_BDF_STRUCT ||
          kind == LV_TRAVEL_INTEGRATOR_DIRK_STRUCT;
 }
-static bool is_dirk(int kind) { return kind == LV_TRAVEL_INTEGRATOR_DIRK_STRUCT; }
+static bool is_dirk(int kind) {
+  return kind == LV_TRAVEL_INTEGRATOR_DIRK_STRUCT || kind == LV_TRAVEL_INTEGRATOR_DIRK;
+}
 static bool is_cvode(int kind) {
   return kind == LV_TRAVEL_INTEGRATOR_BDF || (uses_prec(kind) && !is_dirk(kind));
 }
@@ -316,15 +320,26 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
   } else if (is_dirk(kind)) {
     ig->mem = ARKStepCreate(NULL, integ_rhs, t0, ig->y, ig->sctx);
     if (!ig->mem) return lv_error_set(err, LV_ERR_NOMEM, "%s: ARKODE allocation", name);
-    if (ode->prec_create(ode->user) != 0)
-      return lv_error_set(err, LV_ERR_NOMEM, "%s: preconditioner", name);
-    ig->prec_made = true;
-    ig->LS = pn_create(ig->sctx);
+    if (uses_prec(kind)) {
+      if (ode->prec_create(ode->user) != 0)
+        return lv_error_set(err, LV_ERR_NOMEM, "%s: preconditioner", name);
+      ig->prec_made = true;
+      ig->LS = pn_create(ig->sctx);
+    } else {
+      /* dense Newton with ARKODE's difference-quotient Jacobian, as CVODE's */
+      ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
+      ig->LS = ig->A ? trv_lapack_dense(ig->A, ig->sctx) : NULL;
+      /* stage predictor from the last step's interpolant instead of the trivial
+       * one: 4.3 instead of 12 Newton iterations per step on the DPM (lab n = 5),
+       * convergence failures 1 instead of ~9 k (docs/model-travel-dpm.md section 8) */
+      ARKStepSetPredictorMethod(ig->mem, 1);
+    }
     ok = ig->LS && ARKStepSVtolerances(ig->mem, rtol, ig->atol) == ARK_SUCCESS &&
          ARKStepSetUserData(ig->mem, ig) == ARK_SUCCESS &&
          ARKStepSetTableNum(ig->mem, DIRK_TABLE, ARKODE_ERK_NONE) == ARK_SUCCESS &&
-         ARKStepSetLinearSolver(ig->mem, ig->LS, NULL) == ARK_SUCCESS &&
-         ARKStepSetPreconditioner(ig->mem, integ_psetup, integ_psolve) == ARK_SUCCESS &&
+         ARKStepSetLinearSolver(ig->mem, ig->LS, ig->A) == ARK_SUCCESS &&
+         (!uses_prec(kind) ||
+          ARKStepSetPreconditioner(ig->mem, integ_psetup, integ_psolve) == ARK_SUCCESS) &&
          ARKStepSetInterpolantType(ig->mem, ARK_INTERP_HERMITE) == ARK_SUCCESS &&
          ARKStepSetInterpolantDegree(ig->mem, ERK_INTERP_DEGREE) == ARK_SUCCESS &&
          ARKStepSetMaxNumSteps(ig->mem, 100000000L) == ARK_SUCCESS &&
@@ -498,7 +513,8 @@ void trv_integ_stats(trv_integ *ig, lv_travel_summary *s) {
     ARKStepGetNumRhsEvals(ig->mem, &fe, &fi);
     now[1] = fe + fi;
     ARKStepGetNumLinRhsEvals(ig->mem, &now[2]);
-    ARKStepGetNumPrecEvals(ig->mem, &now[3]);
+    if (uses_prec(ig->kind)) ARKStepGetNumPrecEvals(ig->mem, &now[3]);
+    else ARKStepGetNumJacEvals(ig->mem, &now[3]);
     ARKStepGetNumNonlinSolvIters(ig->mem, &now[4]);
     ARKStepGetNumNonlinSolvConvFails(ig->mem, &now[5]);
     ARKStepGetNumErrTestFails(ig->mem, &now[6]);
@@ -509,7 +525,9 @@ void trv_integ_stats(trv_integ *ig, lv_travel_summary *s) {
     }
     s->steps += d[0];
     s->rhs_evals += d[1] + d[2];
-    (void)d[3]; /* set-up calls, most of them keeping the matrix: the rebuilds below */
+    /* structured: set-up calls, most of them keeping the matrix (the rebuilds
+     * below); dense: the difference-quotient Jacobians */
+    if (!uses_prec(ig->kind)) s->jac_evals += d[3];
     s->newton_iters += d[4];
     s->newton_fails += d[5];
     s->error_test_fails += d[6];

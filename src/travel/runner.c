@@ -39,6 +39,7 @@ lv_travel_options lv_travel_options_for(lv_travel_model model) {
   o.masses = 1;
   o.modes = 2;
   o.table_tol = 1e-6;
+  o.quasi_static = LV_TRAVEL_QUASI_STATIC_DEFAULT;
   o.rate = LV_TRAVEL_DEFAULT_RATE;
   o.rtol = LV_TRAVEL_DEFAULT_RTOL;
   o.ripple = true;
@@ -225,6 +226,7 @@ const char *lv_travel_integrator_name(lv_travel_integrator m) {
   case LV_TRAVEL_INTEGRATOR_BDF_GMRES: return "bdf-gmres";
   case LV_TRAVEL_INTEGRATOR_BDF_STRUCT: return "bdf-structured";
   case LV_TRAVEL_INTEGRATOR_DIRK_STRUCT: return "dirk-structured";
+  case LV_TRAVEL_INTEGRATOR_DIRK: return "dirk";
   }
   return "unknown";
 }
@@ -233,7 +235,7 @@ bool lv_travel_integrator_parse(const char *name, lv_travel_integrator *m) {
   const lv_travel_integrator all[] = {LV_TRAVEL_INTEGRATOR_AUTO, LV_TRAVEL_INTEGRATOR_BDF,
                                       LV_TRAVEL_INTEGRATOR_ERK, LV_TRAVEL_INTEGRATOR_BDF_GMRES,
                                       LV_TRAVEL_INTEGRATOR_BDF_STRUCT,
-                                      LV_TRAVEL_INTEGRATOR_DIRK_STRUCT};
+                                      LV_TRAVEL_INTEGRATOR_DIRK_STRUCT, LV_TRAVEL_INTEGRATOR_DIRK};
   for (size_t k = 0; k < sizeof all / sizeof all[0]; k++)
     if (name && strcmp(name, lv_travel_integrator_name(all[k])) == 0) {
       *m = all[k];
@@ -313,7 +315,7 @@ static lv_status check_options(const lv_travel_options *o, const trv_model_ops *
     return lv_error_set(err, LV_ERR_INPUT, "travel: rtol %g must be in [1e-13, 1e-2]", o->rtol);
   if (o->max_order < 0 || o->max_order > 5)
     return lv_error_set(err, LV_ERR_INPUT, "travel: BDF order %d must be in 0..5", o->max_order);
-  if ((int)o->integrator < 0 || (int)o->integrator > (int)LV_TRAVEL_INTEGRATOR_DIRK_STRUCT)
+  if ((int)o->integrator < 0 || (int)o->integrator > (int)LV_TRAVEL_INTEGRATOR_DIRK)
     return lv_error_at(err, LV_ERR_INPUT, "", 0, "integrator", "unknown integrator %d",
                        (int)o->integrator);
   if (o->integrator == LV_TRAVEL_INTEGRATOR_ERK && !ops->max_frequency)

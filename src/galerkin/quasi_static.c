@@ -1,0 +1,407 @@
+/* Quasi-static fast modes of the DPM Galerkin model (docs/model-travel-dpm.md
+ * section 8): the tracked modes far above every excitation follow the
+ * static condition of their own rows, dV/da_F = 0 at the current rho and
+ * slow modes, i.e. the holonomic constraint
+ *
+ *     a_F = Z(rho, a_S),   Kt_FF Z = b_F - Kt_FS a_S,
+ *     Kt = sum_s EA / l_s K_s,  b = sum_s (mu g l_s A_s + M_s g E_s),
+ *
+ * (static correction / the leading order of the singular perturbation in
+ * omega_excitation / omega_k). The reduced system is Lagrange's on that
+ * constraint: with q = Q(s), qd = J sd, qdd = J sdd + Jdot sd,
+ *
+ *     (J' M J) sdd = J' (f - h - M Jdot sd),
+ *
+ * the full equations projected on the tangent space (the constraint force
+ * does no work), so the energy identity holds as for the full model and the
+ * fast modes keep their quasi-static inertia (J' M J). What is neglected is
+ * the fast modes' dynamic deviation from Z, w'' + omega_k^2 w = -Zdd, of
+ * relative size (omega_e / omega_k)^2 at an excitation omega_e.
+ * Z = c0(rho) + D(rho) a_S is linear in the slow modes; c0 = Kt_FF^-1 b_F
+ * and D = -Kt_FF^-1 Kt_FS and their first two rho-derivatives are computed
+ * at the table's nodes (the second from central differences of the table's
+ * exact first derivative; its quintic Hermite is C2) and interpolated by
+ * their own quintic Hermite, so J and Jdot are the exact derivatives of the
+ * Z used (the Lagrangian structure needs that, not Z's closeness to the
+ * minimiser) and a right-hand side costs one table evaluation. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "galerkin_internal.h"
+#include "travel/runner.h"
+
+/* Step of the central difference of the table's derivative (m): far below
+ * the table's finest intervals on the lab rig's near-crossings (~1 um),
+ * where the rounding of the difference is ~1e-9 of the derivative. */
+#define D2_STEP 1e-8
+
+typedef struct {
+  double *q, *qd, *qdd, *r, *J, *MJ, *Mr, *jd;
+  double *Kff, *Kt, *Kt1, *Kt2, *b, *b1, *b2;
+  double *vp, *dp, *vm, *dm;
+  double *z, *c1, *z2, *D, *D1, *tmp, *zv;
+} qs_view;
+
+static qs_view qs_layout(const gk_mech *mc) {
+  const size_t m = mc->L.m, nd = mc->nd, nr = 1 + mc->ns, nf = mc->nf, ns = mc->ns;
+  qs_view v;
+  double *p = mc->qs_mem;
+  v.q = p; p += nd;
+  v.qd = p; p += nd;
+  v.qdd = p; p += nd;
+  v.r = p; p += nd;
+  v.J = p; p += nd * nr;
+  v.MJ = p; p += nd * nr;
+  v.Mr = p; p += nr * nr;
+  v.jd = p; p += nf;
+  v.Kff = p; p += nf * nf;
+  v.Kt = p; p += m * m;
+  v.Kt1 = p; p += m * m;
+  v.Kt2 = p; p += m * m;
+  v.b = p; p += m;
+  v.b1 = p; p += m;
+  v.b2 = p; p += m;
+  v.vp = p; p += mc->L.len;
+  v.dp = p; p += mc->L.len;
+  v.vm = p; p += mc->L.len;
+  v.dm = p; p += mc->L.len;
+  v.z = p; p += nf;
+  v.c1 = p; p += nf;
+  v.z2 = p; p += nf;
+  v.D = p; p += nf * ns;
+  v.D1 = p; p += nf * ns;
+  v.tmp = p; p += nf;
+  v.zv = p; p += 3 * nf * (1 + ns);
+  return v;
+}
+
+/* In-place Cholesky of the n x n SPD matrix a (lower triangle), and the
+ * solve with it (the fast block is factorised once for 3 (1 + ns)
+ * right-hand sides). */
+static int chol(double *a, size_t n) {
+  for (size_t j = 0; j < n; j++) {
+    double d = a[j * n + j];
+    for (size_t k = 0; k < j; k++) d -= a[j * n + k] * a[j * n + k];
+    if (!(d > 0.0)) return -1;
+    d = sqrt(d);
+    a[j * n + j] = d;
+    for (size_t i = j + 1; i < n; i++) {
+      double s = a[i * n + j];
+      for (size_t k = 0; k < j; k++) s -= a[i * n + k] * a[j * n + k];
+      a[i * n + j] = s / d;
+    }
+  }
+  return 0;
+}
+static void chol_solve(const double *a, size_t n, double *b) {
+  for (size_t i = 0; i < n; i++) {
+    double s = b[i];
+    for (size_t k = 0; k < i; k++) s -= a[i * n + k] * b[k];
+    b[i] = s / a[i * n + i];
+  }
+  for (size_t i = n; i-- > 0;) {
+    double s = b[i];
+    for (size_t k = i + 1; k < n; k++) s -= a[k * n + i] * b[k];
+    b[i] = s / a[i * n + i];
+  }
+}
+
+/* Kt, b and their first and second rho-derivatives at rho (the table at rho
+ * in mc->val, mc->der; at rho +- D2_STEP in v, one-sided at the table's
+ * ends). */
+static int stiffness_and_load(gk_mech *mc, double rho, qs_view *v) {
+  const gk_layout *L = &mc->L;
+  const size_t m = L->m;
+  double step = 2.0 * D2_STEP;
+  if (gk_table_eval(mc->tab, rho + D2_STEP, v->vp, v->dp) != 0) {
+    memcpy(v->dp, mc->der, L->len * sizeof *v->dp);
+    step = D2_STEP;
+  }
+  if (gk_table_eval(mc->tab, rho - D2_STEP, v->vm, v->dm) != 0) {
+    memcpy(v->dm, mc->der, L->len * sizeof *v->dm);
+    step -= D2_STEP;
+  }
+  if (!(step > 0.0)) return -1;
+  memset(v->Kt, 0, 3 * m * m * sizeof *v->Kt); /* Kt, Kt1, Kt2 are contiguous */
+  memset(v->b, 0, 3 * m * sizeof *v->b);       /* b, b1, b2 */
+  const double mu = mc->mu, g = mc->g, ea = mc->ea, h2 = 1.0 / step;
+  for (int s = 0; s < 2; s++) {
+    const double kap = mc->kappa[s], l = mc->l0[s] - kap * rho, Ms = mc->mass[s];
+    const size_t oa = gk_vec(L, s, GK_A), oe = gk_vec(L, s, GK_E), ok = gk_mat(L, s, GK_K);
+    for (size_t j = 0; j < m; j++) {
+      const double A = mc->val[oa + j], A1 = mc->der[oa + j];
+      const double A2 = (v->dp[oa + j] - v->dm[oa + j]) * h2;
+      const double E1 = mc->der[oe + j], E2 = (v->dp[oe + j] - v->dm[oe + j]) * h2;
+      v->b[j] += mu * g * l * A + Ms * g * mc->val[oe + j];
+      v->b1[j] += mu * g * (-kap * A + l * A1) + Ms * g * E1;
+      v->b2[j] += mu * g * (-2.0 * kap * A1 + l * A2) + Ms * g * E2;
+      for (size_t k = 0; k < m; k++) {
+        const size_t i = ok + j * m + k;
+        const double K = mc->val[i], K1 = mc->der[i], K2 = (v->dp[i] - v->dm[i]) * h2;
+        v->Kt[j * m + k] += ea / l * K;
+        v->Kt1[j * m + k] += ea * (kap * K / (l * l) + K1 / l);
+        v->Kt2[j * m + k] += ea * (2.0 * K / (l * l * l) + 2.0 * kap * K1 / (l * l) + K2 / l);
+      }
+    }
+  }
+  return 0;
+}
+
+/* c0, D and their first and second rho-derivatives at a node rho into out
+ * (P = nf (1 + ns) values each: c0 then D row-major, three blocks). */
+static int constraint_at(gk_mech *mc, double rho, qs_view *v, double *out) {
+  const size_t m = mc->L.m, ns = mc->ns, nf = mc->nf, P = nf * (1 + ns);
+  const size_t *S = mc->slow, *F = mc->fast;
+  if (gk_table_eval(mc->tab, rho, mc->val, mc->der) != 0) return -1;
+  if (stiffness_and_load(mc, rho, v) != 0) return -1;
+  for (size_t i = 0; i < nf; i++)
+    for (size_t k = 0; k < nf; k++) v->Kff[i * nf + k] = v->Kt[F[i] * m + F[k]];
+  if (chol(v->Kff, nf) != 0) return -1;
+  /* column 0: c0 (load b); columns 1..ns: D (load -Kt_FS); each with its derivatives
+   * from Kff x = g, Kff x' = g' - Kff' x, Kff x'' = g'' - Kff'' x - 2 Kff' x' */
+  for (size_t c = 0; c <= ns; c++) {
+    double *x0 = v->tmp, x1[LV_GALERKIN_MAX_MODES], x2[LV_GALERKIN_MAX_MODES];
+    for (size_t i = 0; i < nf; i++)
+      x0[i] = c == 0 ? v->b[F[i]] : -v->Kt[F[i] * m + S[c - 1]];
+    chol_solve(v->Kff, nf, x0);
+    for (size_t i = 0; i < nf; i++) {
+      double r = c == 0 ? v->b1[F[i]] : -v->Kt1[F[i] * m + S[c - 1]];
+      for (size_t k = 0; k < nf; k++) r -= v->Kt1[F[i] * m + F[k]] * x0[k];
+      x1[i] = r;
+    }
+    chol_solve(v->Kff, nf, x1);
+    for (size_t i = 0; i < nf; i++) {
+      double r = c == 0 ? v->b2[F[i]] : -v->Kt2[F[i] * m + S[c - 1]];
+      for (size_t k = 0; k < nf; k++)
+        r -= v->Kt2[F[i] * m + F[k]] * x0[k] + 2.0 * v->Kt1[F[i] * m + F[k]] * x1[k];
+      x2[i] = r;
+    }
+    chol_solve(v->Kff, nf, x2);
+    for (size_t i = 0; i < nf; i++) {
+      const size_t o = c == 0 ? i : nf + i * ns + (c - 1);
+      out[o] = x0[i];
+      out[P + o] = x1[i];
+      out[2 * P + o] = x2[i];
+    }
+  }
+  return 0;
+}
+
+lv_status gk_mech_set_fast(gk_mech *mc, const bool *fast, lv_error *err) {
+  const size_t m = mc->L.m;
+  mc->ns = mc->nf = 0;
+  for (size_t k = 0; k < m; k++) {
+    if (fast[k]) mc->fast[mc->nf++] = k;
+    else mc->slow[mc->ns++] = k;
+  }
+  free(mc->qs_mem);
+  free(mc->zt);
+  mc->qs_mem = mc->zt = NULL;
+  if (mc->nf == 0) return LV_OK;
+  const size_t nd = mc->nd, nr = 1 + mc->ns, nf = mc->nf, ns = mc->ns, P = nf * (1 + ns);
+  const size_t need = 4 * nd + 2 * nd * nr + nr * nr + nf + nf * nf + 3 * m * m + 3 * m +
+                      4 * mc->L.len + 4 * nf + 2 * nf * ns + 3 * P;
+  mc->qs_mem = calloc(need, sizeof(double));
+  mc->zn = gk_table_nodes(mc->tab, &mc->zx);
+  mc->zt = malloc(mc->zn * 3 * P * sizeof *mc->zt);
+  mc->zhint = 0;
+  if (!mc->qs_mem || !mc->zt) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
+  qs_view v = qs_layout(mc);
+  for (size_t i = 0; i < mc->zn; i++)
+    if (constraint_at(mc, mc->zx[i], &v, mc->zt + i * 3 * P) != 0)
+      return lv_error_set(err, LV_ERR_NUMERIC,
+                          "galerkin: quasi-static modes: fast stiffness not positive definite at "
+                          "rho = %g m", mc->zx[i]);
+  return LV_OK;
+}
+
+/* The constraint's quintic Hermite at rho: values, first and second
+ * derivatives (3 P) into out; -1 outside the nodes. */
+static int constraint_eval(gk_mech *mc, double rho, double *out) {
+  const size_t n = mc->zn, P = mc->nf * (1 + mc->ns);
+  const double *x = mc->zx;
+  if (!(rho >= x[0] && rho <= x[n - 1])) return -1;
+  size_t i = mc->zhint < n - 1 ? mc->zhint : 0;
+  if (!(rho >= x[i] && rho <= x[i + 1])) {
+    size_t lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+      const size_t mid = (lo + hi) / 2;
+      if (rho < x[mid]) hi = mid;
+      else lo = mid;
+    }
+    i = lo;
+    mc->zhint = i;
+  }
+  const double h = x[i + 1] - x[i], t = (rho - x[i]) / h, t2 = t * t, t3 = t2 * t;
+  const double t4 = t3 * t, t5 = t4 * t;
+  /* basis: value at 0 and 1, h * slope at 0 and 1, h^2 * curvature at 0 and 1 */
+  const double B[3][6] = {
+      {1 - 10 * t3 + 15 * t4 - 6 * t5, 10 * t3 - 15 * t4 + 6 * t5, t - 6 * t3 + 8 * t4 - 3 * t5,
+       -4 * t3 + 7 * t4 - 3 * t5, 0.5 * (t2 - 3 * t3 + 3 * t4 - t5), 0.5 * (t3 - 2 * t4 + t5)},
+      {-30 * t2 + 60 * t3 - 30 * t4, 30 * t2 - 60 * t3 + 30 * t4, 1 - 18 * t2 + 32 * t3 - 15 * t4,
+       -12 * t2 + 28 * t3 - 15 * t4, 0.5 * (2 * t - 9 * t2 + 12 * t3 - 5 * t4),
+       0.5 * (3 * t2 - 8 * t3 + 5 * t4)},
+      {-60 * t + 180 * t2 - 120 * t3, 60 * t - 180 * t2 + 120 * t3, -36 * t + 96 * t2 - 60 * t3,
+       -24 * t + 84 * t2 - 60 * t3, 0.5 * (2 - 18 * t + 36 * t2 - 20 * t3),
+       0.5 * (6 * t - 24 * t2 + 20 * t3)}};
+  const double *a = mc->zt + i * 3 * P, *b = a + 3 * P;
+  const double sc[3] = {1.0, 1.0 / h, 1.0 / (h * h)};
+  for (int d = 0; d < 3; d++)
+    for (size_t p = 0; p < P; p++)
+      out[d * P + p] = sc[d] * (B[d][0] * a[p] + B[d][1] * b[p] +
+                                h * (B[d][2] * a[P + p] + B[d][3] * b[P + p]) +
+                                h * h * (B[d][4] * a[2 * P + p] + B[d][5] * b[2 * P + p]));
+  return 0;
+}
+
+/* The full state from s (and sd): q, qd into v, J = dq/ds, the fast rows of
+ * Jdot sd into v->jd, dZ/drho into v->c1. */
+static int expand(gk_mech *mc, const double *s, const double *sd, qs_view *v) {
+  const size_t nd = mc->nd, ns = mc->ns, nf = mc->nf, nr = 1 + ns, P = nf * (1 + ns);
+  const size_t *S = mc->slow, *F = mc->fast;
+  if (constraint_eval(mc, s[0], v->zv) != 0) return -1;
+  const double *c0 = v->zv, *D = c0 + nf, *c0d = c0 + P, *Dd = D + P, *c0dd = c0 + 2 * P;
+  const double *Ddd = D + 2 * P, rd = sd[0];
+  memset(v->J, 0, nd * nr * sizeof *v->J);
+  v->q[0] = s[0];
+  v->qd[0] = rd;
+  v->J[0] = 1.0;
+  for (size_t j = 0; j < ns; j++) {
+    v->q[1 + S[j]] = s[1 + j];
+    v->qd[1 + S[j]] = sd[1 + j];
+    v->J[(1 + S[j]) * nr + 1 + j] = 1.0;
+  }
+  for (size_t i = 0; i < nf; i++) {
+    double z = c0[i], c1 = c0d[i], z2 = c0dd[i], dd = 0.0, zd = 0.0;
+    for (size_t j = 0; j < ns; j++) {
+      z += D[i * ns + j] * s[1 + j];
+      c1 += Dd[i * ns + j] * s[1 + j];
+      z2 += Ddd[i * ns + j] * s[1 + j];
+      zd += D[i * ns + j] * sd[1 + j];
+      dd += Dd[i * ns + j] * sd[1 + j];
+      v->J[(1 + F[i]) * nr + 1 + j] = D[i * ns + j];
+    }
+    v->J[(1 + F[i]) * nr] = c1;
+    v->c1[i] = c1;
+    v->q[1 + F[i]] = z;
+    v->qd[1 + F[i]] = zd + c1 * rd;
+    v->jd[i] = z2 * rd * rd + 2.0 * rd * dd;
+  }
+  return 0;
+}
+
+/* Mred = J' M J and rr = J' r into v->Mr and out. */
+static void project(const gk_mech *mc, qs_view *v, const double *r, double *out) {
+  const size_t nd = mc->nd, nr = 1 + mc->ns;
+  const double *M = mc->M;
+  for (size_t a = 0; a < nd; a++)
+    for (size_t c = 0; c < nr; c++) {
+      double t = 0.0;
+      for (size_t b = 0; b < nd; b++) t += M[a * nd + b] * v->J[b * nr + c];
+      v->MJ[a * nr + c] = t;
+    }
+  for (size_t c = 0; c < nr; c++) {
+    double t = 0.0;
+    for (size_t a = 0; a < nd; a++) t += v->J[a * nr + c] * r[a];
+    out[c] = t;
+    for (size_t e = 0; e < nr; e++) {
+      double u = 0.0;
+      for (size_t a = 0; a < nd; a++) u += v->J[a * nr + c] * v->MJ[a * nr + e];
+      v->Mr[c * nr + e] = u;
+    }
+  }
+}
+
+int gk_mech_accel_reduced(gk_mech *mc, const double *s, const double *sd, double tau, double *sdd,
+                          double *q_out, double *qd_out, double *qdd_out, gk_energy *en) {
+  const size_t nd = mc->nd, nf = mc->nf, nr = 1 + mc->ns;
+  const size_t *F = mc->fast;
+  qs_view v = qs_layout(mc);
+  if (expand(mc, s, sd, &v) != 0) return -1;
+  if (gk_mech_assemble_at(mc, v.q, v.qd, tau, true, en, false) != 0) return -1;
+  gk_mech_forces_minus_h(mc, v.qd, v.r);
+  for (size_t a = 0; a < nd; a++)
+    for (size_t i = 0; i < nf; i++) v.r[a] -= mc->M[a * nd + 1 + F[i]] * v.jd[i];
+  project(mc, &v, v.r, sdd);
+  if (trv_chol_solve(v.Mr, nr, sdd) != 0) return -1;
+  /* full accelerations qdd = J sdd + Jdot sd */
+  for (size_t a = 0; a < nd; a++) {
+    double t = 0.0;
+    for (size_t c = 0; c < nr; c++) t += v.J[a * nr + c] * sdd[c];
+    v.qdd[a] = t;
+  }
+  for (size_t i = 0; i < nf; i++) v.qdd[1 + F[i]] += v.jd[i];
+  if (en) gk_mech_body_accel(mc, v.q, v.qd, v.qdd, en);
+  if (q_out) memcpy(q_out, v.q, nd * sizeof *q_out);
+  if (qd_out) memcpy(qd_out, v.qd, nd * sizeof *qd_out);
+  if (qdd_out) memcpy(qdd_out, v.qdd, nd * sizeof *qdd_out);
+  return 0;
+}
+
+/* V is quadratic in a: V = a' Kt a / 2 - b' a + (terms in rho). On the
+ * constraint a = P a_S + p0 (P: identity on S, D on F; p0: c0 on F) its
+ * minimum over a_S is (P' Kt P) a_S = P' (b - Kt p0); the holding torque
+ * makes the reduced rho force J_0' f vanish. */
+int gk_mech_static_reduced(gk_mech *mc, double rho, double *s, double *torque) {
+  const gk_layout *L = &mc->L;
+  const size_t m = L->m, ns = mc->ns, nf = mc->nf;
+  const size_t *S = mc->slow, *F = mc->fast;
+  qs_view v = qs_layout(mc);
+  if (gk_table_eval(mc->tab, rho, mc->val, mc->der) != 0) return -1;
+  if (constraint_eval(mc, rho, v.zv) != 0) return -1;
+  const double *c0 = v.zv, *D = c0 + nf;
+  memset(v.Kt, 0, m * m * sizeof *v.Kt);
+  memset(v.b, 0, m * sizeof *v.b);
+  for (int k = 0; k < 2; k++) {
+    const double l = mc->l0[k] - mc->kappa[k] * rho;
+    for (size_t j = 0; j < m; j++) {
+      v.b[j] += mc->mu * mc->g * l * mc->val[gk_vec(L, k, GK_A) + j] +
+                mc->mass[k] * mc->g * mc->val[gk_vec(L, k, GK_E) + j];
+      for (size_t i = 0; i < m; i++)
+        v.Kt[j * m + i] += mc->ea / l * mc->val[gk_mat(L, k, GK_K) + j * m + i];
+    }
+  }
+  /* P (m x ns) and p0 (m) in v.J (as scratch) and v.r */
+  double *Pm = v.J, *p0 = v.r, *A = v.Mr; /* scratch */
+  double rhs_s[LV_GALERKIN_MAX_MODES];
+  memset(Pm, 0, m * ns * sizeof *Pm);
+  memset(p0, 0, m * sizeof *p0);
+  for (size_t j = 0; j < ns; j++) Pm[S[j] * ns + j] = 1.0;
+  for (size_t i = 0; i < nf; i++) {
+    p0[F[i]] = c0[i];
+    for (size_t j = 0; j < ns; j++) Pm[F[i] * ns + j] = D[i * ns + j];
+  }
+  double KP[LV_GALERKIN_MAX_MODES * LV_GALERKIN_MAX_MODES], g[LV_GALERKIN_MAX_MODES];
+  for (size_t a = 0; a < m; a++) {
+    double t = v.b[a];
+    for (size_t b = 0; b < m; b++) t -= v.Kt[a * m + b] * p0[b];
+    g[a] = t;
+    for (size_t j = 0; j < ns; j++) {
+      double u = 0.0;
+      for (size_t b = 0; b < m; b++) u += v.Kt[a * m + b] * Pm[b * ns + j];
+      KP[a * ns + j] = u;
+    }
+  }
+  for (size_t j = 0; j < ns; j++) {
+    double t = 0.0;
+    for (size_t a = 0; a < m; a++) t += Pm[a * ns + j] * g[a];
+    rhs_s[j] = t;
+    for (size_t k = 0; k < ns; k++) {
+      double u = 0.0;
+      for (size_t a = 0; a < m; a++) u += Pm[a * ns + j] * KP[a * ns + k];
+      A[j * ns + k] = u;
+    }
+  }
+  if (ns > 0 && trv_chol_solve(A, ns, rhs_s) != 0) return -1;
+  s[0] = rho;
+  for (size_t j = 0; j < ns; j++) s[1 + j] = rhs_s[j];
+  /* the holding torque at rest: the reduced rho force with tau = 0 */
+  double sd0[LV_GALERKIN_MAX_MODES + 1] = {0.0};
+  if (expand(mc, s, sd0, &v) != 0) return -1;
+  if (gk_mech_assemble_at(mc, v.q, v.qd, 0.0, false, NULL, false) != 0) return -1;
+  double f0 = mc->f[0];
+  for (size_t i = 0; i < nf; i++) f0 += v.c1[i] * mc->f[1 + F[i]];
+  *torque = -f0 * mc->radius;
+  return 0;
+}
