@@ -20,6 +20,15 @@
 #include "liftvib/galerkin.h"
 #include "liftvib/uff.h"
 
+/* apart: one string literal may hold at most 4095 characters */
+static const char *HELP_DPM =
+    "\nDPM time integration:\n"
+    "  --quasi-static F        dpm: a tracked mode whose lowest frequency over the travel is\n"
+    "                          above F times the highest excitation (ripple orders at the\n"
+    "                          rated speed, control sample rate, dynamic modes) follows its\n"
+    "                          static condition instead of its dynamics (default 3; 0: every\n"
+    "                          mode dynamic, the exact model; docs/model-travel-dpm.md s. 8)\n";
+
 static const char *HELP =
     "usage: liftvib simulate [FILE] [options]\n"
     "\n"
@@ -60,7 +69,8 @@ static const char *HELP =
     "                          control); or erk (explicit Runge-Kutta at its stability\n"
     "                          limit, N <= 2 only, ~2x faster for the 5-DOF model; the\n"
     "                          default for N <= 2 with discrete control,\n"
-    "                          control.sample_rate > 0). --model dpm: bdf or erk\n"
+    "                          control.sample_rate > 0); dirk (ESDIRK, dense Newton).\n"
+    "                          --model dpm: bdf, erk or dirk\n"
     "                          (default: erk with discrete control, else bdf)\n"
     "  --no-ripple             leave the installation's torque ripple out\n"
     "  --no-modal-damping      point dampers only (guides, sheave): leave out the modal\n"
@@ -217,6 +227,7 @@ static int simulate_compare(const lv_installation *inst, const lv_travel_options
 int cmd_simulate(int argc, char **argv) {
   if (cli_wants_help(argc, argv)) {
     fputs(HELP, stdout);
+    fputs(HELP_DPM, stdout);
     return CLI_OK;
   }
   static const struct option longopts[] = {
@@ -225,7 +236,7 @@ int cmd_simulate(int argc, char **argv) {
       {"csv", required_argument, NULL, 'c'},     {"json", required_argument, NULL, 'j'},
       {"plot", required_argument, NULL, 'p'},    {"rtol", required_argument, NULL, 't'},
       {"bdf-order", required_argument, NULL, 'o'}, {"no-ripple", no_argument, NULL, 'R'},
-      {"integrator", required_argument, NULL, 'I'},
+      {"integrator", required_argument, NULL, 'I'}, {"quasi-static", required_argument, NULL, 'Q'},
       {"duration", required_argument, NULL, 'd'}, {"digits", required_argument, NULL, 'D'},
       {"compare", required_argument, NULL, 'C'},
       {"no-modal-damping", no_argument, NULL, 'P'}, {"quiet", no_argument, NULL, 'q'},
@@ -235,7 +246,7 @@ int cmd_simulate(int argc, char **argv) {
   lv_travel_options opt = lv_travel_options_default();
   const char *csv = NULL, *json = NULL, *plot = NULL;
   long digits = LV_CSV_DEFAULT_DIGITS, lval;
-  bool modes_given = false, quiet = false;
+  bool modes_given = false, quiet = false, qs_given = false;
   lv_ride_units units = LV_RIDE_UNITS_SI;
   double cli_limits[LV_RIDE_LIMIT_COUNT] = {0};
   const char *compare = NULL;
@@ -255,6 +266,11 @@ int cmd_simulate(int argc, char **argv) {
       if (!cli_parse_int("simulate", "--modes", optarg, 1, LV_GALERKIN_MAX_MODES, &lval))
         return CLI_BAD_INPUT;
       opt.modes = (int)lval;
+      break;
+    case 'Q':
+      qs_given = true;
+      if (!cli_parse_double("simulate", "--quasi-static", optarg, 0.0, 1e6, &opt.quasi_static))
+        return CLI_BAD_INPUT;
       break;
     case 'C': compare = optarg; break;
     case 'n':
@@ -276,8 +292,8 @@ int cmd_simulate(int argc, char **argv) {
     case 'I':
       if (!lv_travel_integrator_parse(optarg, &opt.integrator)) {
         cli_error("simulate",
-                  "--integrator: expected bdf, bdf-gmres, bdf-structured, dirk-structured or "
-                  "erk, got '%s'",
+                  "--integrator: expected bdf, bdf-gmres, bdf-structured, dirk-structured, "
+                  "dirk or erk, got '%s'",
                   optarg);
         return CLI_BAD_INPUT;
       }
@@ -314,10 +330,16 @@ int cmd_simulate(int argc, char **argv) {
     cli_error("simulate", "--modes applies to --model dpm");
     return CLI_BAD_INPUT;
   }
+  if (qs_given && !dpm && !compare) {
+    cli_error("simulate", "--quasi-static applies to --model dpm");
+    return CLI_BAD_INPUT;
+  }
   if ((dpm || compare) && opt.integrator != LV_TRAVEL_INTEGRATOR_AUTO &&
-      opt.integrator != LV_TRAVEL_INTEGRATOR_BDF && opt.integrator != LV_TRAVEL_INTEGRATOR_ERK) {
+      opt.integrator != LV_TRAVEL_INTEGRATOR_BDF && opt.integrator != LV_TRAVEL_INTEGRATOR_ERK &&
+      opt.integrator != LV_TRAVEL_INTEGRATOR_DIRK) {
     cli_error("simulate",
-              "--integrator %s needs the LPM's structured preconditioner; with %s use bdf or erk",
+              "--integrator %s needs the LPM's structured preconditioner; with %s use bdf, erk "
+              "or dirk",
               lv_travel_integrator_name(opt.integrator), dpm ? "--model dpm" : "--compare");
     return CLI_BAD_INPUT;
   }

@@ -73,7 +73,7 @@ typedef enum {
                                measured on the DPM, docs/model-travel-dpm.md section 8) */
 } lv_travel_integrator;
 #define LV_TRAVEL_ERK_MAX_MASSES 2
-#define LV_TRAVEL_QUASI_STATIC_DEFAULT 0.0
+#define LV_TRAVEL_QUASI_STATIC_DEFAULT 3.0
 
 typedef struct {
   lv_travel_model model; /* default LPM */

@@ -169,13 +169,21 @@ static int dpm_accel(void *mv, const double *q, const double *qd, double tau, do
 
 /* The accelerations come from the mechanics at (q, qd, tau) (the sample
  * needs the assembly's end-body quantities anyway), so the dense output's
- * qdd is not used. */
+ * qdd is not used, except by the reduced system (below). */
 static void dpm_sample(void *mv, const double *q, const double *qd, const double *qdd, double tau,
                        trv_sample *s) {
   (void)qdd;
   dpm *m = mv;
   gk_energy en;
-  if (m->reduced) {
+  if (m->reduced && qdd) {
+    /* the reduced system's sample from the dense output's accelerations: one
+     * assembly without dM/dq and no solve (12 % of the lab n = 5 integration's
+     * instructions; lab n = 5: a_car, a_cw equal those from the right-hand
+     * side to 1.0e-6 / 1.3e-6 of the vibration RMS, the BDF interpolant's
+     * error, below the model's 2.4e-5 against the exact model) */
+    gk_mech_sample_reduced(&m->mech, q, qd, qdd, tau, &en);
+    m->qdd[0] = qdd[0];
+  } else if (m->reduced) {
     double sdd[LV_GALERKIN_MAX_MODES + 1];
     gk_mech_accel_reduced(&m->mech, q, qd, tau, sdd, m->q, m->qd, m->qdd, &en);
   } else {

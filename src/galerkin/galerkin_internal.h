@@ -126,6 +126,11 @@ void gk_mech_body_accel(gk_mech *mc, const double *q, const double *qd, const do
  * current rho and slow modes (a holonomic constraint a_F = Z(rho, a_S)),
  * the others stay dynamic. None fast: the exact model. */
 lv_status gk_mech_set_fast(gk_mech *mc, const bool *fast, lv_error *err);
+/* One output sample of the constrained system from the dense output's
+ * accelerations sdd: energies and end-body values into en (one assembly
+ * without the mass matrix's derivatives, no solve). */
+int gk_mech_sample_reduced(gk_mech *mc, const double *s, const double *sd, const double *sdd,
+                           double tau, gk_energy *en);
 /* Static equilibrium of the constrained system at rho: s = [rho, a_S],
  * the holding torque. */
 int gk_mech_static_reduced(gk_mech *mc, double rho, double *s, double *torque);

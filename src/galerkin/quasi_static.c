@@ -339,6 +339,22 @@ int gk_mech_accel_reduced(gk_mech *mc, const double *s, const double *sd, double
   return 0;
 }
 
+int gk_mech_sample_reduced(gk_mech *mc, const double *s, const double *sd, const double *sdd,
+                           double tau, gk_energy *en) {
+  const size_t nd = mc->nd, nf = mc->nf, nr = 1 + mc->ns;
+  qs_view v = qs_layout(mc);
+  if (expand(mc, s, sd, &v) != 0) return -1;
+  if (gk_mech_assemble_at(mc, v.q, v.qd, tau, false, en, false) != 0) return -1;
+  for (size_t a = 0; a < nd; a++) {
+    double t = 0.0;
+    for (size_t c = 0; c < nr; c++) t += v.J[a * nr + c] * sdd[c];
+    v.qdd[a] = t;
+  }
+  for (size_t i = 0; i < nf; i++) v.qdd[1 + mc->fast[i]] += v.jd[i];
+  gk_mech_body_accel(mc, v.q, v.qd, v.qdd, en);
+  return 0;
+}
+
 /* V is quadratic in a: V = a' Kt a / 2 - b' a + (terms in rho). On the
  * constraint a = P a_S + p0 (P: identity on S, D on F; p0: c0 on F) its
  * minimum over a_S is (P' Kt P) a_S = P' (b - Kt p0); the holding torque

@@ -59,6 +59,8 @@ void lv_travel_summary_json(lv_json *j, const lv_travel_result *res) {
   const bool dpm = res->model == LV_TRAVEL_MODEL_DPM;
   lv_json_kv_string(j, "model", lv_travel_model_name(res->model));
   lv_json_kv_int(j, dpm ? "dpm_modes" : "lpm_masses", dpm ? res->modes : res->masses);
+  /* of those, the quasi-static ones (docs/model-travel-dpm.md section 8) */
+  if (dpm) lv_json_kv_int(j, "dpm_quasi_static_modes", (long long)s->quasi_static_modes);
   lv_json_kv_number(j, "rate_hz", res->rate);
   lv_json_kv_int(j, "samples", (long long)res->n);
   lv_json_kv_number(j, "duration", res->n ? res->t[res->n - 1] : 0.0);
