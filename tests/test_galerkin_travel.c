@@ -121,7 +121,9 @@ static void test_cruise(void **state) {
  * reference acceleration (observed ~1e-4: the start transient is carried by
  * the two lowest modes, which both models resolve to ~1e-4 in frequency).
  * With modal damping on, n = 2, 5 and 8 elastic modes (n = 5, 8 carry the
- * rope modes and their near-crossings; they must keep the agreement). */
+ * rope modes and their near-crossings; they must keep the agreement), with
+ * the default quasi-static rope modes (docs/model-travel-dpm.md section 8)
+ * and n = 5 exact (every mode dynamic). */
 static void test_against_lpm(void **state) {
   (void)state;
   lv_installation in;
@@ -136,12 +138,14 @@ static void test_against_lpm(void **state) {
     lv_travel_result rl, rd;
     lv_error e = {0};
     if (lv_travel_simulate(&in, &lo, &rl, &e) != LV_OK) fail_msg("lpm: %s", e.message);
-    static const int counts[3] = {2, 5, 8};
-    for (int c = 0; c < (modal ? 3 : 1); c++) {
+    /* n = 5 twice: with the default quasi-static rope modes and exact */
+    static const int counts[4] = {2, 5, 8, 5};
+    for (int c = 0; c < (modal ? 4 : 1); c++) {
       lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
       o.modes = counts[c];
       o.t_end = 3.0;
       o.modal_damping = modal;
+      if (c == 3) o.quasi_static = 0.0;
       run(&in, &o, &rd);
       assert_int_equal(rl.n, rd.n);
       for (int body = 0; body < 2; body++) {
@@ -152,8 +156,9 @@ static void test_against_lpm(void **state) {
           sd += (x[k] - y[k]) * (x[k] - y[k]);
           ss += (x[k] - ref) * (x[k] - ref);
         }
-        printf("n = %d, modal damping %s, %s: rms difference / rms vibration = %.2e\n", o.modes,
-               modal ? "on" : "off", body ? "counterweight" : "car", sqrt(sd / ss));
+        printf("n = %d%s, modal damping %s, %s: rms difference / rms vibration = %.2e\n", o.modes,
+               c == 3 ? " exact" : "", modal ? "on" : "off", body ? "counterweight" : "car",
+               sqrt(sd / ss));
         if (!(sqrt(sd / ss) < 0.05)) fail_msg("DPM and LPM differ by %.3f", sqrt(sd / ss));
       }
       lv_travel_result_free(&rd);
@@ -317,28 +322,33 @@ static void test_lab_five(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
-  lv_travel_result r[2];
-  for (int k = 0; k < 2; k++) {
+  /* n = 2, n = 5 (default: its rope modes quasi-static) and n = 5 exact */
+  lv_travel_result r[3];
+  for (int k = 0; k < 3; k++) {
     lv_travel_options o = lv_travel_options_for(LV_TRAVEL_MODEL_DPM);
     o.modes = k ? 5 : 2;
+    if (k == 2) o.quasi_static = 0.0;
     run(&in, &o, &r[k]);
-    printf("lab n = %d: energy %.3g\n", o.modes, r[k].summary.energy_residual_rel);
+    printf("lab n = %d%s: energy %.3g\n", o.modes, k == 2 ? " exact" : "",
+           r[k].summary.energy_residual_rel);
     assert_true(r[k].summary.energy_residual_rel < 1e-6);
   }
-  assert_int_equal(r[0].n, r[1].n);
-  for (int body = 0; body < 2; body++) {
-    double sd = 0.0, ss = 0.0;
-    for (size_t k = 0; k < r[0].n; k++) {
-      const double x = body ? r[0].a_cw[k] : r[0].a_car[k], y = body ? r[1].a_cw[k] : r[1].a_car[k];
-      const double ref = body ? -r[1].a_ref[k] : r[1].a_ref[k];
-      sd += (x - y) * (x - y);
-      ss += (y - ref) * (y - ref);
+  for (int c = 1; c < 3; c++) {
+    assert_int_equal(r[0].n, r[c].n);
+    for (int body = 0; body < 2; body++) {
+      double sd = 0.0, ss = 0.0;
+      for (size_t k = 0; k < r[0].n; k++) {
+        const double x = body ? r[0].a_cw[k] : r[0].a_car[k], y = body ? r[c].a_cw[k] : r[c].a_car[k];
+        const double ref = body ? -r[c].a_ref[k] : r[c].a_ref[k];
+        sd += (x - y) * (x - y);
+        ss += (y - ref) * (y - ref);
+      }
+      printf("lab %s: rms(n=2 - n=5%s) / rms(vibration n=5) = %.3g\n",
+             body ? "counterweight" : "car", c == 2 ? " exact" : "", sqrt(sd / ss));
+      assert_true(sqrt(sd / ss) < 5e-3);
     }
-    printf("lab %s: rms(n=2 - n=5) / rms(vibration n=5) = %.3g\n", body ? "counterweight" : "car",
-           sqrt(sd / ss));
-    assert_true(sqrt(sd / ss) < 5e-3);
   }
-  for (int k = 0; k < 2; k++) lv_travel_result_free(&r[k]);
+  for (int k = 0; k < 3; k++) lv_travel_result_free(&r[k]);
 }
 
 /* n = 2 against n = 5 (elastic modes) on the realistic example (passenger lift): the

@@ -41,6 +41,22 @@ grep -q 'DPM n = 2' "$OUT/cmp.txt"
 # the lab rig's n = 5 table passes the rope-mode near-crossings: no fallback to n = 3
 grep -q 'DPM n = 5' "$OUT/cmp.txt"
 if grep -q 'instead' "$OUT/cmp.txt"; then exit 1; fi
+# quasi-static rope modes (docs/model-travel-dpm.md section 8): n = 5 on the lab rig has
+# three by default, none with --quasi-static 0; a negative factor or the LPM exit 2;
+# the ESDIRK with dense Newton is accepted for the DPM
+"$BIN" simulate --model dpm --modes 5 --duration 0.05 --json "$OUT/qs.json" > /dev/null
+grep -q '"dpm_quasi_static_modes": 3' "$OUT/qs.json"
+"$BIN" simulate --model dpm --modes 5 --duration 0.05 --quasi-static 0 --integrator dirk \
+  --json "$OUT/qs0.json" > /dev/null
+grep -q '"dpm_quasi_static_modes": 0' "$OUT/qs0.json"
+grep -q '"integrator": "dirk"' "$OUT/qs0.json"
+for bad in "--model dpm --quasi-static -1" "--quasi-static 2"; do
+  set +e
+  "$BIN" simulate $bad --duration 0.05 > /dev/null 2> "$OUT/err.txt"; rc=$?
+  set -e
+  [ "$rc" -eq 2 ]
+  grep -q 'quasi-static' "$OUT/err.txt"
+done
 # the largest documented count, 12 elastic modes, over the whole lab travel's table
 "$BIN" simulate --model dpm --modes 12 --duration 0.05 --json "$OUT/n12.json" > /dev/null
 grep -q '"dpm_modes": 12' "$OUT/n12.json"
