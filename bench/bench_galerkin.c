@@ -1,5 +1,6 @@
 /* DPM Galerkin travel: the default 1:1 travel (lab rig, ripple on) with
- * n = 1, 2 and 5 elastic modes and the passenger lift with n = 2 and 5, output at
+ * n = 1, 2 and 5 elastic modes (n = 5 also with every mode dynamic, by BDF
+ * and by the dense ESDIRK) and the passenger lift with n = 2 and 5, output at
  * 2048 Hz and the CSV written, all timed together (best of 3 wall-clock
  * runs); and the pieces: the modal table alone (built as the simulation
  * builds it) and the CSV writing alone. Target: >= 100x real time
@@ -90,10 +91,11 @@ void bench_galerkin(void) {
   one(&in, "lab", 1);
   one(&in, "lab", 2);
   one(&in, "lab", 5);
-  /* the alternatives for n = 5 (docs/model-travel-dpm.md section 8): the exact model
-   * (every mode dynamic) and the quasi-static rule, each with BDF */
+  /* the alternatives for n = 5 (docs/model-travel-dpm.md section 8; the default above has
+   * the rope modes quasi-static): the exact model (every mode dynamic) with BDF and with
+   * the dense ESDIRK */
   one_with(&in, "lab", 5, 0.0, LV_TRAVEL_INTEGRATOR_AUTO);
-  one_with(&in, "lab", 5, 3.0, LV_TRAVEL_INTEGRATOR_AUTO);
+  one_with(&in, "lab", 5, 0.0, LV_TRAVEL_INTEGRATOR_DIRK);
   lv_error e = {0};
   if (lv_installation_load("examples/passenger-1to1.yaml", &in, &e) == LV_OK) {
     one(&in, "passenger", 2);
