@@ -76,8 +76,12 @@ static double drive_excitation_hz(const lv_installation *inst, bool ripple) {
  * lowest frequency exceeds factor times the highest excitation, which is
  * the drive's (drive_excitation_hz) or the highest frequency any dynamic
  * mode reaches (the dynamic modes load the fast ones through the coupling
- * terms). Its neglected dynamics are then of relative size 1 / factor^2 or
- * less. Once one mode is fast, every mode above it is. */
+ * terms). What the reduction drops is a fast mode's dynamic response:
+ * forced at omega_e by the modal force f_k (unit modal mass) its
+ * acceleration is f_k r^2 / (1 - r^2), r = omega_e / omega_k, at most
+ * f_k / (factor^2 - 1) (1/8 of f_k for the default 3) at the highest line
+ * and less at the lower ones. Once one mode is fast, every mode above it
+ * is. */
 static int fast_modes(const lv_galerkin_table *tab, const lv_installation *inst, bool ripple,
                       double factor, bool *fast) {
   const size_t m = gk_table_layout(tab)->m;
