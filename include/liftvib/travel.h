@@ -96,7 +96,7 @@ typedef struct {
                     with N > 2 */
   /* default AUTO: bdf-structured for the LPM with N > 2; else erk with a
    * discrete controller (control.sample_rate > 0), bdf with continuous ones.
-   * The DPM has bdf and erk only. */
+   * The DPM has bdf, erk and dirk. */
   lv_travel_integrator integrator;
   /* outputs: accelerations from a right-hand-side evaluation at each output
    * state (the original way) instead of the dense output's time derivative;
