@@ -87,6 +87,7 @@ typedef struct {
   size_t cm_modes;
   double *mem;               /* scratch */
   double *val, *der, *M, *Mr, *Ma, *h, *f, *work;
+  double val_rho;            /* rho of val, der (NAN: none): gk_mech_table_at */
   /* quasi-static fast modes (docs/model-travel-dpm.md section 8): nf > 0
    * makes gk_mech_accel_reduced integrate rho and the ns slow modes only */
   size_t ns, nf;
@@ -112,6 +113,9 @@ void gk_mech_free(gk_mech *mc);
 /* qdd from Lagrange's equations; en may be NULL. Returns 0, -1 outside the table. */
 int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, double *qdd,
                   gk_energy *en);
+/* The table at rho into mc->val, mc->der (cached by rho); -1 outside it.
+ * Every write of mc->val goes through it. */
+int gk_mech_table_at(gk_mech *mc, double rho);
 /* Pieces of gk_mech_accel (mech.c) for the reduction (quasi_static.c):
  * the assembly at (q, qd, tau) (evaluated: mc->val, mc->der already hold the
  * table at q[0]), rhs = f - h after it, and the end bodies' accelerations

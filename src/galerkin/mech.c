@@ -38,6 +38,7 @@ lv_status gk_mech_init(gk_mech *mc, const lv_installation *inst, const lv_galerk
   mc->cm_on = modal_damping ? 1.0 : 0.0;
   mc->inst = inst;
   mc->cm_modes = lv_travel_modal_count(inst, m);
+  mc->val_rho = NAN;
   const size_t need = 2 * mc->L.len + nd * nd * (2 + m) + 3 * nd + nd * nd;
   mc->mem = calloc(need, sizeof(double));
   if (!mc->mem) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
@@ -51,6 +52,17 @@ lv_status gk_mech_init(gk_mech *mc, const lv_installation *inst, const lv_galerk
   mc->f = p; p += nd;
   mc->work = p; p += nd + nd * nd;
   return LV_OK;
+}
+
+/* The table at rho into mc->val, mc->der, kept for the next call at the
+ * same rho: the difference-quotient Jacobian perturbs every state but
+ * rho in turn (12 of 13 columns of lab n = 5 with quasi-static modes). */
+int gk_mech_table_at(gk_mech *mc, double rho) {
+  if (rho == mc->val_rho) return 0;
+  mc->val_rho = NAN;
+  if (gk_table_eval(mc->tab, rho, mc->val, mc->der) != 0) return -1;
+  mc->val_rho = rho;
+  return 0;
 }
 
 void gk_mech_free(gk_mech *mc) {
@@ -111,7 +123,7 @@ int gk_mech_assemble_at(gk_mech *mc, const double *q, const double *qd, double t
   const double *a = q + 1, *ad = qd + 1;
   for (int s = 0; s < 2; s++)
     if (!(mc->l0[s] - mc->kappa[s] * rho > 0.0)) return -1;
-  if (!evaluated && gk_table_eval(mc->tab, rho, mc->val, mc->der) != 0) return -1;
+  if (!evaluated && gk_mech_table_at(mc, rho) != 0) return -1;
   double *M = mc->M, *Mr = mc->Mr, *Ma = mc->Ma, *f = mc->f;
   memset(M, 0, nd * nd * sizeof *M);
   if (want_deriv) {
@@ -304,7 +316,7 @@ int gk_mech_energy(gk_mech *mc, const double *q, const double *qd, gk_energy *en
 int gk_mech_static(gk_mech *mc, double rho, double *q, double *torque) {
   const gk_layout *L = &mc->L;
   const size_t m = L->m;
-  if (gk_table_eval(mc->tab, rho, mc->val, mc->der) != 0) return -1;
+  if (gk_mech_table_at(mc, rho) != 0) return -1;
   /* (sum_s EA/l K_s) a = sum_s (mu g l A_s + M_s g E_s) */
   double *Kt = mc->Mr, *b = mc->h; /* scratch */
   memset(Kt, 0, m * m * sizeof *Kt);

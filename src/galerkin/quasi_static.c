@@ -153,7 +153,7 @@ static int stiffness_and_load(gk_mech *mc, double rho, qs_view *v) {
 static int constraint_at(gk_mech *mc, double rho, qs_view *v, double *out) {
   const size_t m = mc->L.m, ns = mc->ns, nf = mc->nf, P = nf * (1 + ns);
   const size_t *S = mc->slow, *F = mc->fast;
-  if (gk_table_eval(mc->tab, rho, mc->val, mc->der) != 0) return -1;
+  if (gk_mech_table_at(mc, rho) != 0) return -1;
   if (stiffness_and_load(mc, rho, v) != 0) return -1;
   for (size_t i = 0; i < nf; i++)
     for (size_t k = 0; k < nf; k++) v->Kff[i * nf + k] = v->Kt[F[i] * m + F[k]];
@@ -364,7 +364,7 @@ int gk_mech_static_reduced(gk_mech *mc, double rho, double *s, double *torque) {
   const size_t m = L->m, ns = mc->ns, nf = mc->nf;
   const size_t *S = mc->slow, *F = mc->fast;
   qs_view v = qs_layout(mc);
-  if (gk_table_eval(mc->tab, rho, mc->val, mc->der) != 0) return -1;
+  if (gk_mech_table_at(mc, rho) != 0) return -1;
   if (constraint_eval(mc, rho, v.zv) != 0) return -1;
   const double *c0 = v.zv, *D = c0 + nf;
   memset(v.Kt, 0, m * m * sizeof *v.Kt);
