@@ -81,12 +81,18 @@ static void test_rule(void **state) {
 }
 
 /* Against the exact model (lab n = 5, default ripple, first 3 s, both at
- * rtol 1e-10): the reduction neglects the rope modes' dynamic response and
- * nothing else (their static deflection carries no acceleration), so its
- * error is that response, i.e. the difference exact n = 5 - exact n = 2
- * (bound 1.05 x it, observed equal to 3 digits); and below 1e-4 of the vibration RMS (observed 3e-5, the DPM -
- * LPM agreement being 4e-5 to 6e-5). The energy identity holds as for the
- * full model (observed 1.1e-11). */
+ * rtol 1e-10): the reduction neglects the rope modes' dynamic response, so
+ * its error is below 1e-4 of the vibration RMS (observed 2.7e-5 car, 3.4e-6
+ * counterweight; the DPM - LPM agreement being 4e-5 to 6e-5) and of the size
+ * of the rope modes' whole share, exact n = 5 - exact n = 2 (2.7e-5, 2.4e-6).
+ * With the table's held-rim side modes (docs/model-travel-dpm.md section 5)
+ * that share is no longer the dynamic response alone: the side modes are not
+ * stiffness-orthogonal to the body modes, so their static deflection follows
+ * the body modes (the D a_S of the constraint), which n = 2 lacks and the
+ * reduction keeps; the error is compared with the share only in size
+ * (within a factor 2), and that it is the dynamic response is
+ * test_error_law's r^2 growth. The energy identity holds as for the full
+ * model (observed 7.9e-12). */
 static void test_against_exact(void **state) {
   (void)state;
   lv_installation in;
@@ -103,7 +109,7 @@ static void test_against_exact(void **state) {
     const double share = rms(&e2, &ex, body, 0.0, 3.0);
     printf("%s: quasi-static - exact %.3e, exact n = 2 - n = 5 %.3e of the vibration RMS\n",
            body ? "counterweight" : "car", err / vib, share / vib);
-    assert_true(err <= 1.05 * share);
+    assert_true(err <= 2.0 * share && err >= 0.5 * share);
     assert_true(err < 1e-4 * vib);
   }
   lv_travel_result_free(&ex);
@@ -116,11 +122,14 @@ static void test_against_exact(void **state) {
  * omega_k) in the body acceleration, beyond its static deflection, which
  * the reduction keeps. One line at 47 and at 94 Hz (orders 8, 16), factor 1
  * so that the rope modes are quasi-static in both, cruise window 2-3.5 s
- * (lowest rope mode 240-265 Hz there): the error must (a) equal the rope
- * modes' share exact n = 5 - exact n = 2 (within 5 %: nothing else is
- * neglected) and (b) grow from 47 to 94 Hz by the predicted factor, 4.0
- * (r -> 0) to 4.6 (r = 94 / 240), observed 4.45; bound [3.6, 5.4], which
- * excludes an error of order r (2) or r^4 (16). */
+ * (lowest rope mode 240-265 Hz there): the error must (a) be of the size of
+ * the rope modes' share exact n = 5 - exact n = 2 (within a factor 2: with
+ * the side-mode basis the share also holds their static deflection, see
+ * test_against_exact; observed 1.06) and (b) grow from 47 to 94 Hz by the
+ * predicted factor of a dynamic response, 4.0 (r -> 0) to 4.6 (r = 94 / 240);
+ * bound [3.6, 5.4], which excludes an error of order r (2) or r^4 (16) and
+ * an r-independent part beside it (a neglected static term would hold the
+ * ratio near 1). */
 static void test_error_law(void **state) {
   (void)state;
   double err[2];
@@ -136,7 +145,7 @@ static void test_error_law(void **state) {
     const double share = rms(&e2, &ex, 0, 2.0, 3.5);
     printf("line %s Hz: car error %.4e m/s^2, rope-mode share %.4e\n", c ? "94" : "47", err[c],
            share);
-    assert_true(fabs(err[c] / share - 1.0) < 0.05);
+    assert_true(err[c] <= 2.0 * share && err[c] >= 0.5 * share);
     lv_travel_result_free(&ex);
     lv_travel_result_free(&e2);
     lv_travel_result_free(&q);
