@@ -50,13 +50,16 @@ find_library(MATH_LIB m REQUIRED)
 # One library: every src/<module>/*.c belongs to it (see docs/architecture.md).
 file(GLOB LIFTVIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.c)
 add_library(liftvib STATIC ${LIFTVIB_SOURCES})
-# The vector kernels run on the integrators' small state vectors (15-200
-# entries) millions of times per travel: GCC's -O2 (very cheap vectoriser
-# cost model) leaves their element-wise loops scalar, as it would need a
+# Hot element-wise loops run millions of times per travel: the vector
+# kernels on the integrators' small state vectors (15-200 entries) and the
+# DPM table's Hermite interpolation of all its quantities. GCC's -O2 (very
+# cheap vectoriser cost model) leaves them scalar, as they would need a
 # run-time alias check; let it vectorise them with the check. Element-wise
-# operations only, so the results are bit-identical (tests/test_nvector_fast.c).
+# operations only (no reductions are reassociated without -ffast-math), so
+# the results are bit-identical (tests/test_nvector_fast.c).
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/nvector_fast.c PROPERTIES
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/nvector_fast.c
+    ${PROJECT_SOURCE_DIR}/src/galerkin/table.c PROPERTIES
     COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-ftree-loop-vectorize;-fvect-cost-model=dynamic>")
 endif()
 target_include_directories(liftvib
