@@ -9,21 +9,10 @@
 #include <stdio.h>
 
 #include "bench.h"
+#include "galerkin/galerkin_internal.h"
 #include "liftvib/liftvib.h"
 
 #define REPS 3
-
-/* The simulation's table range (src/galerkin/dpm_model.c: the travel plus a
- * margin, both sides at least 0.5 % of the rope). */
-static void table_range(const lv_installation *in, double *lo, double *hi) {
-  const double lt = in->rope.length;
-  const double d = in->travel.from_car_rope - in->travel.to_car_rope;
-  const double margin = fmax(0.05 * fabs(d), 0.01 * lt);
-  *lo = fmin(0.0, d) - margin;
-  *hi = fmax(0.0, d) + margin;
-  *hi = fmin(*hi, in->travel.from_car_rope - 0.005 * lt);
-  *lo = fmax(*lo, in->travel.from_car_rope - 0.995 * lt);
-}
 
 static void one_with(const lv_installation *in, const char *name, int modes, double qs,
                      lv_travel_integrator integ) {
@@ -60,7 +49,7 @@ static void one_with(const lv_installation *in, const char *name, int modes, dou
     eres = r.summary.energy_residual_rel;
     lv_travel_result_free(&r);
     double lo, hi;
-    table_range(in, &lo, &hi);
+    gk_dpm_table_range(in, &lo, &hi);
     lv_galerkin_table *t = NULL;
     w0 = bench_now();
     st = lv_galerkin_table_build(in, modes, in->travel.from_car_rope, lo, hi, o.table_tol, &t, &e);
@@ -110,7 +99,7 @@ void bench_galerkin(void) {
  * instruction counts of lv_galerkin_table_build instead). */
 static void table_one(const lv_installation *in, const char *name, int modes) {
   double lo, hi, best = INFINITY;
-  table_range(in, &lo, &hi);
+  gk_dpm_table_range(in, &lo, &hi);
   lv_galerkin_table_info info = {0};
   lv_error e = {0};
   for (int rep = 0; rep < REPS; rep++) {

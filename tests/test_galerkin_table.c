@@ -177,17 +177,6 @@ static void test_passenger_five(void **state) {
   lv_galerkin_table_free(t);
 }
 
-/* The simulation's table range (src/galerkin/dpm_model.c: the travel plus
- * a margin of 5 % of it or 1 % of the rope, both sides at least 0.5 % of
- * the rope). */
-static void sim_range(const lv_installation *in, double *lo, double *hi) {
-  const double lt = in->rope.length;
-  const double d = in->travel.from_car_rope - in->travel.to_car_rope;
-  const double margin = fmax(0.05 * fabs(d), 0.01 * lt);
-  *lo = fmax(fmin(0.0, d) - margin, in->travel.from_car_rope - 0.995 * lt);
-  *hi = fmin(fmax(0.0, d) + margin, in->travel.from_car_rope - 0.005 * lt);
-}
-
 /* Every mode count n = 1..12 (elastic modes) on the three plain 1:1
  * examples (the other 1:1 examples, with compensation ropes or a diverting
  * pulley, are not plain 1:1: lv_galerkin_supports excludes them by design),
@@ -227,7 +216,7 @@ static void test_all_counts(void **state) {
             {"office", &off, 0, 0, 24},       {"lab", &lab, 0.75, 1.0, 12},
             {"passenger", &pas, 9.8, 10.4, 12}, {"passenger", &pas, 6.8, 7.3, 12},
             {"passenger", &pas, 4.9, 5.6, 12}, {"office", &off, 45.0, 47.25, 12}};
-  for (int c = 0; c < 3; c++) sim_range(cs[c].in, &cs[c].lo, &cs[c].hi);
+  for (int c = 0; c < 3; c++) gk_dpm_table_range(cs[c].in, &cs[c].lo, &cs[c].hi);
   for (size_t c = 0; c < sizeof cs / sizeof cs[0]; c++)
     for (int n = 1; n <= LV_GALERKIN_MAX_MODES; n++) {
       lv_galerkin_table *t = NULL;

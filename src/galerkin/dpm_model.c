@@ -17,8 +17,7 @@ typedef struct {
   double q[LV_GALERKIN_MAX_MODES + 1], qd[LV_GALERKIN_MAX_MODES + 1]; /* full, of sample */
 } dpm;
 
-/* The table range: the travel plus a margin for overshoot and vibration. */
-static void table_range(const lv_installation *inst, double *lo, double *hi) {
+void gk_dpm_table_range(const lv_installation *inst, double *lo, double *hi) {
   const double lt = inst->rope.length;
   const double d = inst->has_travel ? inst->travel.from_car_rope - inst->travel.to_car_rope : 0.0;
   const double margin = fmax(0.05 * fabs(d), 0.01 * lt);
@@ -128,7 +127,7 @@ static lv_status dpm_create(const lv_installation *inst, const lv_travel_options
   dpm *m = calloc(1, sizeof *m);
   if (!m) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
   double lo, hi;
-  table_range(inst, &lo, &hi);
+  gk_dpm_table_range(inst, &lo, &hi);
   lv_status st = lv_galerkin_table_build(inst, opt->modes, l0, lo, hi, opt->table_tol, &m->tab, err);
   if (st == LV_OK) st = gk_mech_init(&m->mech, inst, m->tab, l0, opt->modal_damping, err);
   bool fast[LV_GALERKIN_MAX_MODES];

@@ -76,6 +76,10 @@ static inline size_t gk_w(const gk_layout *L) { return 2 * L->side_len + L->m; }
 /* Values and rho-derivatives of all tabulated quantities at rho (clamped to
  * the table range; returns -1 outside it). */
 int gk_table_eval(const lv_galerkin_table *t, double rho, double *val, double *der);
+/* The range of rho a travel simulation tabulates (dpm_model.c): the travel
+ * plus a margin for overshoot and vibration, both sides at least 0.5 % of
+ * the rope long. */
+void gk_dpm_table_range(const lv_installation *inst, double *lo, double *hi);
 const gk_layout *gk_table_layout(const lv_galerkin_table *t);
 /* All tabulated quantities computed directly at rho (the body modes: the
  * stationary modes there, tracked from the nodes around rho as an inserted
@@ -132,6 +136,10 @@ int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, do
 /* The table at rho into mc->val, mc->der (cached by rho); -1 outside it.
  * Every write of mc->val goes through it. */
 int gk_mech_table_at(gk_mech *mc, double rho);
+/* The stiffness sum_s EA / l_s K_s (m x m) and the load
+ * b = sum_s (mu g l_s A_s + M_s g E_s) at rho, from the table values already
+ * evaluated there (gk_mech_table_at): V = a' Kt a / 2 - b' a + (terms in rho). */
+void gk_mech_stiffness_load(const gk_mech *mc, double rho, double *Kt, double *b);
 /* Pieces of gk_mech_accel (mech.c) for the reduction (quasi_static.c):
  * the assembly at (q, qd, tau) (evaluated: mc->val, mc->der already hold the
  * table at q[0]), rhs = f - h after it, and the end bodies' accelerations
