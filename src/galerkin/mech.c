@@ -313,12 +313,9 @@ int gk_mech_energy(gk_mech *mc, const double *q, const double *qd, gk_energy *en
   return assemble(mc, q, qd, 0.0, false, en);
 }
 
-int gk_mech_static(gk_mech *mc, double rho, double *q, double *torque) {
+void gk_mech_stiffness_load(const gk_mech *mc, double rho, double *Kt, double *b) {
   const gk_layout *L = &mc->L;
   const size_t m = L->m;
-  if (gk_mech_table_at(mc, rho) != 0) return -1;
-  /* (sum_s EA/l K_s) a = sum_s (mu g l A_s + M_s g E_s) */
-  double *Kt = mc->Mr, *b = mc->h; /* scratch */
   memset(Kt, 0, m * m * sizeof *Kt);
   memset(b, 0, m * sizeof *b);
   for (int s = 0; s < 2; s++) {
@@ -329,6 +326,13 @@ int gk_mech_static(gk_mech *mc, double rho, double *q, double *torque) {
       for (size_t k = 0; k < m; k++) Kt[j * m + k] += mc->ea / l * v.K[j * m + k];
     }
   }
+}
+
+int gk_mech_static(gk_mech *mc, double rho, double *q, double *torque) {
+  const size_t m = mc->L.m;
+  if (gk_mech_table_at(mc, rho) != 0) return -1;
+  double *Kt = mc->Mr, *b = mc->h; /* scratch */
+  gk_mech_stiffness_load(mc, rho, Kt, b);
   if (trv_chol_solve(Kt, m, b) != 0) return -1;
   q[0] = rho;
   memcpy(q + 1, b, m * sizeof *q);

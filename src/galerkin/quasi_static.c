@@ -367,17 +367,7 @@ int gk_mech_static_reduced(gk_mech *mc, double rho, double *s, double *torque) {
   if (gk_mech_table_at(mc, rho) != 0) return -1;
   if (constraint_eval(mc, rho, v.zv) != 0) return -1;
   const double *c0 = v.zv, *D = c0 + nf;
-  memset(v.Kt, 0, m * m * sizeof *v.Kt);
-  memset(v.b, 0, m * sizeof *v.b);
-  for (int k = 0; k < 2; k++) {
-    const double l = mc->l0[k] - mc->kappa[k] * rho;
-    for (size_t j = 0; j < m; j++) {
-      v.b[j] += mc->mu * mc->g * l * mc->val[gk_vec(L, k, GK_A) + j] +
-                mc->mass[k] * mc->g * mc->val[gk_vec(L, k, GK_E) + j];
-      for (size_t i = 0; i < m; i++)
-        v.Kt[j * m + i] += mc->ea / l * mc->val[gk_mat(L, k, GK_K) + j * m + i];
-    }
-  }
+  gk_mech_stiffness_load(mc, rho, v.Kt, v.b);
   /* P (m x ns) and p0 (m) in v.J (as scratch) and v.r */
   double *Pm = v.J, *p0 = v.r, *A = v.Mr; /* scratch */
   double rhs_s[LV_GALERKIN_MAX_MODES];
