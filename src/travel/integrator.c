@@ -259,6 +259,13 @@ static int integ_psolve(double t, N_Vector y, N_Vector fy, N_Vector r, N_Vector 
   return ig->ode.prec_solve(t, y, fy, r, z, gamma, delta, lr, ig->ode.user);
 }
 
+/* Dense Newton: the ny x ny matrix (ARKODE's or CVODE's difference-quotient
+ * Jacobian goes into it) and its LAPACK LU solver; NULL when out of memory. */
+static SUNLinearSolver dense_newton(trv_integ *ig, sunindextype ny) {
+  ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
+  return ig->A ? trv_lapack_dense(ig->A, ig->sctx) : NULL;
+}
+
 lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
                            const trv_ode *ode, const double *y0, double t0, double rtol,
                            const double *atol, lv_error *err) {
@@ -305,8 +312,7 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
     } else if (kind == LV_TRAVEL_INTEGRATOR_BDF_STRUCT) {
       ig->LS = pn_create(ig->sctx);
     } else {
-      ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
-      ig->LS = ig->A ? trv_lapack_dense(ig->A, ig->sctx) : NULL;
+      ig->LS = dense_newton(ig, ny);
     }
     ok = ig->LS && CVodeInit(ig->mem, integ_rhs, t0, ig->y) == CV_SUCCESS &&
          CVodeSVtolerances(ig->mem, rtol, ig->atol) == CV_SUCCESS &&
@@ -327,8 +333,7 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
       ig->LS = pn_create(ig->sctx);
     } else {
       /* dense Newton with ARKODE's difference-quotient Jacobian, as CVODE's */
-      ig->A = SUNDenseMatrix(ny, ny, ig->sctx);
-      ig->LS = ig->A ? trv_lapack_dense(ig->A, ig->sctx) : NULL;
+      ig->LS = dense_newton(ig, ny);
       /* stage predictor from the last step's interpolant instead of the trivial
        * one: 4.3 instead of 12 Newton iterations per step on the DPM (lab n = 5),
        * convergence failures 1 instead of ~9 k (docs/model-travel-dpm.md section 8) */

@@ -15,7 +15,6 @@
 
 typedef struct {
   lapack_int *piv;
-  sunindextype n;
   sunindextype last_flag;
 } lud_content;
 
@@ -67,8 +66,7 @@ SUNLinearSolver trv_lapack_dense(SUNMatrix A, SUNContext sctx) {
   lud_content *c = calloc(1, sizeof *c);
   S->content = c;
   if (c) {
-    c->n = SUNDenseMatrix_Rows(A);
-    c->piv = malloc((size_t)c->n * sizeof *c->piv);
+    c->piv = malloc((size_t)SUNDenseMatrix_Rows(A) * sizeof *c->piv);
   }
   if (!c || !c->piv) {
     lud_free(S);

@@ -276,11 +276,10 @@ static lv_travel_integrator resolve_integrator(const lv_installation *inst,
                                                const trv_model_info *info) {
   if (o->integrator != LV_TRAVEL_INTEGRATOR_AUTO) return o->integrator;
   const bool discrete = inst->control.sample_rate > 0.0;
-  if (info->large && ops->prec_setup)
-    return discrete ? LV_TRAVEL_INTEGRATOR_DIRK_STRUCT : LV_TRAVEL_INTEGRATOR_BDF_STRUCT;
-  if (info->large) return LV_TRAVEL_INTEGRATOR_BDF;
-  if (discrete && ops->max_frequency) return LV_TRAVEL_INTEGRATOR_ERK;
-  return ops->prec_setup && !discrete ? LV_TRAVEL_INTEGRATOR_BDF_STRUCT : LV_TRAVEL_INTEGRATOR_BDF;
+  if (!discrete) return ops->prec_setup ? LV_TRAVEL_INTEGRATOR_BDF_STRUCT : LV_TRAVEL_INTEGRATOR_BDF;
+  if (info->large)
+    return ops->prec_setup ? LV_TRAVEL_INTEGRATOR_DIRK_STRUCT : LV_TRAVEL_INTEGRATOR_BDF;
+  return ops->max_frequency ? LV_TRAVEL_INTEGRATOR_ERK : LV_TRAVEL_INTEGRATOR_BDF;
 }
 
 /* The model's preconditioner behind the integrator's callbacks (user: the
