@@ -76,6 +76,9 @@ static inline size_t gk_w(const gk_layout *L) { return 2 * L->side_len + L->m; }
 /* Values and rho-derivatives of all tabulated quantities at rho (clamped to
  * the table range; returns -1 outside it). */
 int gk_table_eval(const lv_galerkin_table *t, double rho, double *val, double *der);
+/* All values, and the rho-derivatives of E and EX only (both sides; the
+ * rest of der is not written). */
+int gk_table_eval_ends(const lv_galerkin_table *t, double rho, double *val, double *der);
 /* The range of rho a travel simulation tabulates (dpm_model.c): the travel
  * plus a margin for overshoot and vibration, both sides at least 0.5 % of
  * the rope long. */
@@ -108,6 +111,7 @@ typedef struct {
   double *mem;               /* scratch */
   double *val, *der, *M, *Mr, *Ma, *h, *f, *work;
   double val_rho;            /* rho of val, der (NAN: none): gk_mech_table_at */
+  bool der_ends;             /* der holds E's and EX's derivatives only (gk_mech_table_at_ends) */
   /* quasi-static fast modes (docs/model-travel-dpm.md section 8): nf > 0
    * makes gk_mech_accel_reduced integrate rho and the ns slow modes only */
   size_t ns, nf;
@@ -136,16 +140,23 @@ int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, do
 /* The table at rho into mc->val, mc->der (cached by rho); -1 outside it.
  * Every write of mc->val goes through it. */
 int gk_mech_table_at(gk_mech *mc, double rho);
+/* The same with only the rho-derivatives of E and EX (the rest of mc->der
+ * is not valid until the next gk_mech_table_at): what an output sample reads. */
+int gk_mech_table_at_ends(gk_mech *mc, double rho);
 /* The stiffness sum_s EA / l_s K_s (m x m) and the load
  * b = sum_s (mu g l_s A_s + M_s g E_s) at rho, from the table values already
  * evaluated there (gk_mech_table_at): V = a' Kt a / 2 - b' a + (terms in rho). */
 void gk_mech_stiffness_load(const gk_mech *mc, double rho, double *Kt, double *b);
+/* What an assembly computes: the mass matrix, the energies and the end
+ * bodies' velocities (an output sample), plus the generalised forces
+ * (statics), plus the mass matrix's derivatives Mr = dM/drho and the row 0
+ * of each dM/da_j, its only non-zero row and column (a right-hand side). */
+typedef enum { GK_ASSEMBLE_SAMPLE, GK_ASSEMBLE_FORCES, GK_ASSEMBLE_FULL } gk_assembly;
 /* Pieces of gk_mech_accel (mech.c) for the reduction (quasi_static.c):
- * the assembly at (q, qd, tau) (evaluated: mc->val, mc->der already hold the
- * table at q[0]), rhs = f - h after it, and the end bodies' accelerations
- * from the full q, qd, qdd into en. */
+ * the assembly at (q, qd, tau), rhs = f - h after a full one, and the end
+ * bodies' accelerations from the full q, qd, qdd into en. */
 int gk_mech_assemble_at(gk_mech *mc, const double *q, const double *qd, double tau,
-                        bool want_deriv, gk_energy *en, bool evaluated);
+                        gk_assembly kind, gk_energy *en);
 void gk_mech_forces_minus_h(gk_mech *mc, const double *qd, double *rhs);
 void gk_mech_body_accel(gk_mech *mc, const double *q, const double *qd, const double *qdd,
                         gk_energy *en);
@@ -168,12 +179,7 @@ int gk_mech_static_reduced(gk_mech *mc, double rho, double *s, double *torque);
  * are filled too (any may be NULL); en as gk_mech_accel. */
 int gk_mech_accel_reduced(gk_mech *mc, const double *s, const double *sd, double tau, double *sdd,
                           double *q, double *qd, double *qdd, gk_energy *en);
-/* Energies and the end-body velocities only. */
-int gk_mech_energy(gk_mech *mc, const double *q, const double *qd, gk_energy *en);
 /* Static equilibrium at rho: q[0] = rho, q[1..m]; holding torque. */
 int gk_mech_static(gk_mech *mc, double rho, double *q, double *torque);
-/* Mass matrix (nd x nd) and generalised force at rest, for the linearisation. */
-int gk_mech_mass(gk_mech *mc, const double *q, double *mass);
-int gk_mech_force_at_rest(gk_mech *mc, const double *q, double tau, double *f);
 
 #endif

@@ -319,7 +319,7 @@ int gk_mech_accel_reduced(gk_mech *mc, const double *s, const double *sd, double
   const size_t *F = mc->fast;
   qs_view v = qs_layout(mc);
   if (expand(mc, s, sd, &v) != 0) return -1;
-  if (gk_mech_assemble_at(mc, v.q, v.qd, tau, true, en, false) != 0) return -1;
+  if (gk_mech_assemble_at(mc, v.q, v.qd, tau, GK_ASSEMBLE_FULL, en) != 0) return -1;
   gk_mech_forces_minus_h(mc, v.qd, v.r);
   for (size_t a = 0; a < nd; a++)
     for (size_t i = 0; i < nf; i++) v.r[a] -= mc->M[a * nd + 1 + F[i]] * v.jd[i];
@@ -344,7 +344,7 @@ int gk_mech_sample_reduced(gk_mech *mc, const double *s, const double *sd, const
   const size_t nd = mc->nd, nf = mc->nf, nr = 1 + mc->ns;
   qs_view v = qs_layout(mc);
   if (expand(mc, s, sd, &v) != 0) return -1;
-  if (gk_mech_assemble_at(mc, v.q, v.qd, tau, false, en, false) != 0) return -1;
+  if (gk_mech_assemble_at(mc, v.q, v.qd, tau, GK_ASSEMBLE_SAMPLE, en) != 0) return -1;
   for (size_t a = 0; a < nd; a++) {
     double t = 0.0;
     for (size_t c = 0; c < nr; c++) t += v.J[a * nr + c] * sdd[c];
@@ -405,7 +405,7 @@ int gk_mech_static_reduced(gk_mech *mc, double rho, double *s, double *torque) {
   /* the holding torque at rest: the reduced rho force with tau = 0 */
   double sd0[LV_GALERKIN_MAX_MODES + 1] = {0.0};
   if (expand(mc, s, sd0, &v) != 0) return -1;
-  if (gk_mech_assemble_at(mc, v.q, v.qd, 0.0, false, NULL, false) != 0) return -1;
+  if (gk_mech_assemble_at(mc, v.q, v.qd, 0.0, GK_ASSEMBLE_FORCES, NULL) != 0) return -1;
   double f0 = mc->f[0];
   for (size_t i = 0; i < nf; i++) f0 += v.c1[i] * mc->f[1 + F[i]];
   *torque = -f0 * mc->radius;
