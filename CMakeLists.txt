@@ -59,7 +59,7 @@ add_library(liftvib STATIC ${LIFTVIB_SOURCES})
 # the results are bit-identical (tests/test_nvector_fast.c).
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/nvector_fast.c
-    ${PROJECT_SOURCE_DIR}/src/galerkin/table.c PROPERTIES
+    ${PROJECT_SOURCE_DIR}/src/galerkin/table.c ${PROJECT_SOURCE_DIR}/src/galerkin/spline5.c PROPERTIES
     COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-ftree-loop-vectorize;-fvect-cost-model=dynamic>")
 endif()
 target_include_directories(liftvib

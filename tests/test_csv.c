@@ -67,6 +67,15 @@ static void test_format_matches_snprintf(void **state) {
     check_format(x, 1 + (int)(rnd(&s) % 17));
     check_format(x, LV_CSV_DEFAULT_DIGITS);
   }
+  /* Either side of every decade and binade the fast path handles: the
+   * decade is first guessed from the binary exponent (one too small at most). */
+  for (int k = -25; k <= 40; k++) {
+    const double p10 = pow(10.0, k), p2 = ldexp(1.0, k);
+    const double around[] = {p10, nextafter(p10, 0.0), nextafter(p10, INFINITY), p2,
+                             nextafter(p2, 0.0), nextafter(p2, INFINITY)};
+    for (size_t i = 0; i < sizeof around / sizeof around[0]; i++)
+      for (int d = 1; d <= 17; d++) check_format(around[i], d);
+  }
   /* Exact ties at every digit count: k + 0.5 scaled by powers of two stay exact. */
   for (int k = 0; k < 2000; k++)
     for (int d = 1; d <= 6; d++) check_format((k + 0.5) * pow(10, d - 4), d);

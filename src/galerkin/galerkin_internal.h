@@ -76,9 +76,6 @@ static inline size_t gk_w(const gk_layout *L) { return 2 * L->side_len + L->m; }
 /* Values and rho-derivatives of all tabulated quantities at rho (clamped to
  * the table range; returns -1 outside it). */
 int gk_table_eval(const lv_galerkin_table *t, double rho, double *val, double *der);
-/* All values, and the rho-derivatives of E and EX only (both sides; the
- * rest of der is not written). */
-int gk_table_eval_ends(const lv_galerkin_table *t, double rho, double *val, double *der);
 /* The range of rho a travel simulation tabulates (dpm_model.c): the travel
  * plus a margin for overshoot and vibration, both sides at least 0.5 % of
  * the rope long. */
@@ -96,6 +93,50 @@ void gk_table_grid(const lv_galerkin_table *t, double *h_min, double *h_max, dou
 /* Number of nodes; *x receives their positions (ascending). */
 size_t gk_table_nodes(const lv_galerkin_table *t, const double **x);
 
+/* Quintic Hermite interpolation of node data (spline5.c): n nodes x, len
+ * quantities per node, node i's values at val + i stride (first and second
+ * derivatives likewise in der, dd). */
+typedef struct {
+  size_t n, len, stride;
+  const double *x, *val, *der, *dd;
+} gk_spline5;
+/* A point: its interval and the weights of the six node data for the value
+ * and the first and second derivative. */
+typedef struct {
+  size_t i;
+  double w[3][6];
+} gk_spline5_point;
+/* The point at x (*hint: the last interval, may be NULL); -1 outside the nodes. */
+int gk_spline5_locate(const gk_spline5 *s, double x, size_t *hint, gk_spline5_point *p);
+/* Derivative d (0..2) of the quantities [lo, hi) at p into out[lo..hi). */
+void gk_spline5_apply(const gk_spline5 *s, const gk_spline5_point *p, int d, size_t lo, size_t hi,
+                      double *restrict out);
+/* The table's node data (node-major, gk_layout.len per node). */
+void gk_table_node_data(const lv_galerkin_table *t, const double **val, const double **der,
+                        const double **dd);
+
+/* The Lagrangian's coefficients, functions of rho (coef.c; docs/model-travel-dpm.md
+ * section 2, "Coefficient form"):
+ *   M_rr = alpha + beta.a + a' G a,   M_rk = gamma_k + (Dl' a)_k,   M_jk = Mb_jk,
+ *   V = V0 - b.a + a' Kt a / 2,
+ * alpha, V0 in closed form (gk_coef_closed), the rest tabulated at the
+ * table's nodes: vectors (m each) E and EX of the car side and of the
+ * counterweight side (leading: an output sample needs only their
+ * derivatives), beta, gamma, b (GC_LOAD), the frequencies W (rad/s); the
+ * symmetric G, Mb, Kt and Dl (m x m, row-major, Dl[j m + k]). */
+enum { GC_E_CAR, GC_EX_CAR, GC_E_CW, GC_EX_CW, GC_BETA, GC_GAMMA, GC_LOAD, GC_W, GC_NVEC };
+enum { GC_G, GC_DL, GC_MB, GC_KT, GC_NMAT };
+static inline size_t gc_vec(size_t m, int which) { return (size_t)which * m; }
+static inline size_t gc_mat(size_t m, int which) {
+  return GC_NVEC * m + (size_t)which * m * m;
+}
+
+typedef struct {
+  size_t m, len;             /* modes; GC_NVEC m + GC_NMAT m^2 */
+  double *mem, *val, *der, *dd; /* node data */
+  gk_spline5 sp;
+} gk_coef;
+
 /* The mechanics at one state. */
 typedef struct {
   const lv_galerkin_table *tab;
@@ -109,9 +150,12 @@ typedef struct {
   const lv_installation *inst; /* damping values; modes 0..cm_modes-1 get modal damping */
   size_t cm_modes;
   double *mem;               /* scratch */
-  double *val, *der, *M, *Mr, *Ma, *h, *f, *work;
-  double val_rho;            /* rho of val, der (NAN: none): gk_mech_table_at */
-  bool der_ends;             /* der holds E's and EX's derivatives only (gk_mech_table_at_ends) */
+  gk_coef coef;
+  double *cv, *cd;           /* coefficients and their rho-derivatives at cv_rho */
+  double *M, *Mr, *Ma, *h, *f, *work;
+  double cv_rho;             /* rho of cv, cd (NAN: none): gk_mech_coef_at */
+  bool cd_ends;              /* cd holds the end bodies' E and EX only (gk_mech_coef_at_ends) */
+  size_t chint;              /* the coefficients' last interval */
   /* quasi-static fast modes (docs/model-travel-dpm.md section 8): nf > 0
    * makes gk_mech_accel_reduced integrate rho and the ns slow modes only */
   size_t ns, nf;
@@ -137,16 +181,24 @@ void gk_mech_free(gk_mech *mc);
 /* qdd from Lagrange's equations; en may be NULL. Returns 0, -1 outside the table. */
 int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, double *qdd,
                   gk_energy *en);
-/* The table at rho into mc->val, mc->der (cached by rho); -1 outside it.
- * Every write of mc->val goes through it. */
-int gk_mech_table_at(gk_mech *mc, double rho);
-/* The same with only the rho-derivatives of E and EX (the rest of mc->der
- * is not valid until the next gk_mech_table_at): what an output sample reads. */
-int gk_mech_table_at_ends(gk_mech *mc, double rho);
-/* The stiffness sum_s EA / l_s K_s (m x m) and the load
- * b = sum_s (mu g l_s A_s + M_s g E_s) at rho, from the table values already
- * evaluated there (gk_mech_table_at): V = a' Kt a / 2 - b' a + (terms in rho). */
-void gk_mech_stiffness_load(const gk_mech *mc, double rho, double *Kt, double *b);
+/* The coefficients at rho into mc->cv, mc->cd (cached by rho); -1 outside
+ * the table. Every write of mc->cv goes through it. */
+int gk_mech_coef_at(gk_mech *mc, double rho);
+/* The same with only the end bodies' derivatives (the rest of mc->cd is not
+ * valid until the next gk_mech_coef_at): what an output sample reads. */
+int gk_mech_coef_at_ends(gk_mech *mc, double rho);
+/* The coefficient form (coef.c): built from the table's node data with
+ * mc's parameters; the coefficients at rho (der: all, or with ends_only
+ * only the leading E and EX of both sides), *hint as gk_spline5_locate;
+ * node i's data (len values each); alpha, V0 and their rho-derivatives. */
+lv_status gk_coef_build(gk_coef *c, const gk_mech *mc, lv_error *err);
+void gk_coef_free(gk_coef *c);
+int gk_coef_eval(const gk_coef *c, double rho, size_t *hint, double *val, double *der,
+                 bool ends_only);
+void gk_coef_node(const gk_coef *c, size_t i, const double **val, const double **der,
+                  const double **dd);
+void gk_coef_closed(const gk_mech *mc, double rho, double *alpha, double *dalpha, double *v0,
+                    double *dv0);
 /* What an assembly computes: the mass matrix, the energies and the end
  * bodies' velocities (an output sample), plus the generalised forces
  * (statics), plus the mass matrix's derivatives Mr = dM/drho and the row 0

@@ -2,9 +2,10 @@
  * derivatives, Lagrange's equations, gravity, strain and dampers
  * (docs/model-travel-dpm.md, sections 2-4 and 6; the modal damping rule shared
  * with the LPM: docs/model-damping.md). q = [rho, a_1..a_m].
- * Every coefficient is a spline of rho (table.c) and its exact derivative,
- * so the discrete model is a Lagrangian system and the energy identity
- * d(T + V)/dt = tau omega - dissipation holds exactly. */
+ * Every coefficient is a spline of rho (coef.c, from the table of table.c)
+ * and its exact derivative, so the discrete model is a Lagrangian system
+ * and the energy identity d(T + V)/dt = tau omega - dissipation holds
+ * exactly. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -38,13 +39,16 @@ lv_status gk_mech_init(gk_mech *mc, const lv_installation *inst, const lv_galerk
   mc->cm_on = modal_damping ? 1.0 : 0.0;
   mc->inst = inst;
   mc->cm_modes = lv_travel_modal_count(inst, m);
-  mc->val_rho = NAN;
-  const size_t need = 2 * mc->L.len + 2 * nd * nd + m * nd + 3 * nd + nd * nd;
+  mc->cv_rho = NAN;
+  lv_status st = gk_coef_build(&mc->coef, mc, err);
+  if (st != LV_OK) return st;
+  const size_t cl = mc->coef.len;
+  const size_t need = 2 * cl + 2 * nd * nd + m * nd + 3 * nd + nd * nd;
   mc->mem = calloc(need, sizeof(double));
   if (!mc->mem) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
   double *p = mc->mem;
-  mc->val = p; p += mc->L.len;
-  mc->der = p; p += mc->L.len;
+  mc->cv = p; p += cl;
+  mc->cd = p; p += cl;
   mc->M = p; p += nd * nd;
   mc->Mr = p; p += nd * nd;
   mc->Ma = p; p += m * nd;
@@ -54,29 +58,30 @@ lv_status gk_mech_init(gk_mech *mc, const lv_installation *inst, const lv_galerk
   return LV_OK;
 }
 
-/* The table at rho into mc->val, mc->der, kept for the next call at the
- * same rho: the difference-quotient Jacobian perturbs every state but
+/* The coefficients at rho into mc->cv, mc->cd, kept for the next call at
+ * the same rho: the difference-quotient Jacobian perturbs every state but
  * rho in turn (12 of 13 columns of lab n = 5 with quasi-static modes). */
-int gk_mech_table_at(gk_mech *mc, double rho) {
-  if (rho == mc->val_rho && !mc->der_ends) return 0;
-  mc->val_rho = NAN;
-  if (gk_table_eval(mc->tab, rho, mc->val, mc->der) != 0) return -1;
-  mc->val_rho = rho;
-  mc->der_ends = false;
+int gk_mech_coef_at(gk_mech *mc, double rho) {
+  if (rho == mc->cv_rho && !mc->cd_ends) return 0;
+  mc->cv_rho = NAN;
+  if (gk_coef_eval(&mc->coef, rho, &mc->chint, mc->cv, mc->cd, false) != 0) return -1;
+  mc->cv_rho = rho;
+  mc->cd_ends = false;
   return 0;
 }
 
-int gk_mech_table_at_ends(gk_mech *mc, double rho) {
-  if (rho == mc->val_rho) return 0;
-  mc->val_rho = NAN;
-  if (gk_table_eval_ends(mc->tab, rho, mc->val, mc->der) != 0) return -1;
-  mc->val_rho = rho;
-  mc->der_ends = true;
+int gk_mech_coef_at_ends(gk_mech *mc, double rho) {
+  if (rho == mc->cv_rho) return 0;
+  mc->cv_rho = NAN;
+  if (gk_coef_eval(&mc->coef, rho, &mc->chint, mc->cv, mc->cd, true) != 0) return -1;
+  mc->cv_rho = rho;
+  mc->cd_ends = true;
   return 0;
 }
 
 void gk_mech_free(gk_mech *mc) {
   if (!mc) return;
+  gk_coef_free(&mc->coef);
   free(mc->mem);
   free(mc->qs_mem);
   free(mc->zt);
@@ -91,157 +96,39 @@ static double dot(const double *x, const double *y, size_t n) {
   return s;
 }
 
-/* x' A y for an m x m matrix A (row-major). */
-static double quad(const double *A, const double *x, const double *y, size_t m) {
+/* x' A y for an n x n matrix A (row-major). */
+static double quad(const double *A, const double *x, const double *y, size_t n) {
   double s = 0.0;
-  for (size_t j = 0; j < m; j++) {
-    double r = 0.0;
-    for (size_t k = 0; k < m; k++) r += A[j * m + k] * y[k];
-    s += x[j] * r;
-  }
+  for (size_t j = 0; j < n; j++) s += x[j] * dot(A + j * n, y, n);
   return s;
 }
 
+/* The coefficients of one evaluation (values or rho-derivatives). */
 typedef struct {
-  const double *A, *AX, *E, *EX, *P, *C, *D, *DX, *PX, *XX, *K;
-} gk_side_view;
+  const double *E[2], *EX[2], *beta, *gamma, *load, *W, *G, *Dl, *Mb, *Kt;
+} coef_view;
 
-static gk_side_view view(const gk_layout *L, const double *v, int s) {
-  gk_side_view w;
-  w.A = v + gk_vec(L, s, GK_A);
-  w.AX = v + gk_vec(L, s, GK_AX);
-  w.E = v + gk_vec(L, s, GK_E);
-  w.EX = v + gk_vec(L, s, GK_EX);
-  w.P = v + gk_mat(L, s, GK_P);
-  w.C = v + gk_mat(L, s, GK_C);
-  w.D = v + gk_mat(L, s, GK_D);
-  w.DX = v + gk_mat(L, s, GK_DX);
-  w.PX = v + gk_mat(L, s, GK_PX);
-  w.XX = v + gk_mat(L, s, GK_XX);
-  w.K = v + gk_mat(L, s, GK_K);
-  return w;
+static coef_view cview(size_t m, const double *c) {
+  return (coef_view){.E = {c + gc_vec(m, GC_E_CAR), c + gc_vec(m, GC_E_CW)},
+                     .EX = {c + gc_vec(m, GC_EX_CAR), c + gc_vec(m, GC_EX_CW)},
+                     .beta = c + gc_vec(m, GC_BETA),
+                     .gamma = c + gc_vec(m, GC_GAMMA),
+                     .load = c + gc_vec(m, GC_LOAD),
+                     .W = c + gc_vec(m, GC_W),
+                     .G = c + gc_mat(m, GC_G),
+                     .Dl = c + gc_mat(m, GC_DL),
+                     .Mb = c + gc_mat(m, GC_MB),
+                     .Kt = c + gc_mat(m, GC_KT)};
 }
 
-/* One side's products with the modal amplitudes a, each matrix read once:
- * the rows K a, C a, XX a, DX a, the columns a' D, a' PX, a' DX, and from
- * them the quadratic forms (C and XX are symmetric, K too). */
-typedef struct {
-  double Ka[LV_GALERKIN_MAX_MODES], Ca[LV_GALERKIN_MAX_MODES], XXa[LV_GALERKIN_MAX_MODES];
-  double DXa[LV_GALERKIN_MAX_MODES], aDX[LV_GALERKIN_MAX_MODES];
-  double aD[LV_GALERKIN_MAX_MODES], aPX[LV_GALERKIN_MAX_MODES];
-  double Aa, AXa, Ea, EXa, aKa, aCa, aXXa, aDXa;
-} side_products;
-
-static void products(const gk_side_view *v, const double *a, size_t m, side_products *p) {
-  for (size_t k = 0; k < m; k++) p->aD[k] = p->aPX[k] = p->aDX[k] = 0.0;
+/* y = X a (rows) and z = X' a (columns) of an m x m matrix; z may be NULL. */
+static void mat_vec(const double *X, const double *a, size_t m, double *y, double *z) {
+  if (z)
+    for (size_t k = 0; k < m; k++) z[k] = 0.0;
   for (size_t j = 0; j < m; j++) {
-    const double *K = v->K + j * m, *C = v->C + j * m, *XX = v->XX + j * m, *DX = v->DX + j * m;
-    const double *D = v->D + j * m, *PX = v->PX + j * m, aj = a[j];
-    double ka = 0.0, ca = 0.0, xa = 0.0, da = 0.0;
-    for (size_t k = 0; k < m; k++) {
-      ka += K[k] * a[k];
-      ca += C[k] * a[k];
-      xa += XX[k] * a[k];
-      da += DX[k] * a[k];
-      p->aD[k] += aj * D[k];
-      p->aPX[k] += aj * PX[k];
-      p->aDX[k] += aj * DX[k];
-    }
-    p->Ka[j] = ka, p->Ca[j] = ca, p->XXa[j] = xa, p->DXa[j] = da;
-  }
-  p->Aa = dot(v->A, a, m), p->AXa = dot(v->AX, a, m);
-  p->Ea = dot(v->E, a, m), p->EXa = dot(v->EX, a, m);
-  p->aKa = dot(p->Ka, a, m), p->aCa = dot(p->Ca, a, m);
-  p->aXXa = dot(p->XXa, a, m), p->aDXa = dot(p->DXa, a, m);
-}
-
-/* a' X a for the four rho-derivative matrices C, DX, XX, K in one pass. */
-static void deriv_quads(const gk_side_view *d, const double *a, size_t m, double out[4]) {
-  double s[4] = {0.0, 0.0, 0.0, 0.0};
-  for (size_t j = 0; j < m; j++) {
-    double r[4] = {0.0, 0.0, 0.0, 0.0};
-    for (size_t k = 0; k < m; k++) {
-      r[0] += d->C[j * m + k] * a[k];
-      r[1] += d->DX[j * m + k] * a[k];
-      r[2] += d->XX[j * m + k] * a[k];
-      r[3] += d->K[j * m + k] * a[k];
-    }
-    for (int i = 0; i < 4; i++) s[i] += a[j] * r[i];
-  }
-  for (int i = 0; i < 4; i++) out[i] = s[i];
-}
-
-/* One side's share of the mass matrix (docs/model-travel-dpm.md section 3). */
-static void side_mass(const gk_mech *mc, int s, const gk_side_view *v, const side_products *p,
-                      double rho, double *M) {
-  const size_t m = mc->L.m, nd = mc->nd;
-  const double kap = mc->kappa[s], l = mc->l0[s] - kap * rho, Ms = mc->mass[s], mu = mc->mu;
-  const double G1 = kap - p->EXa;
-  M[0] += mu * (l + 2.0 * p->Aa - 2.0 * kap * l * p->AXa + p->aCa / l - 2.0 * kap * p->aDXa +
-                l * p->aXXa) +
-          Ms * G1 * G1;
-  for (size_t k = 0; k < m; k++) {
-    const double mrk = -mu * (kap * l * v->A[k] + kap * p->aD[k] - l * p->aPX[k]) - Ms * G1 * v->E[k];
-    M[1 + k] += mrk;
-    M[(1 + k) * nd] += mrk;
-    for (size_t j = 0; j < m; j++)
-      M[(1 + j) * nd + 1 + k] += mu * l * v->P[j * m + k] + Ms * v->E[j] * v->E[k];
-  }
-}
-
-/* One side's potential forces and guide damper and friction into f; the
- * end body's velocity vend (up) and the damper force fguide along it. */
-static void side_forces(const gk_mech *mc, int s, const gk_side_view *v, const gk_side_view *d,
-                        const side_products *p, double aKda, const double *a, double rho,
-                        double fguide, double *f) {
-  const size_t m = mc->L.m;
-  const double kap = mc->kappa[s], l = mc->l0[s] - kap * rho, Ms = mc->mass[s];
-  const double mu = mc->mu, g = mc->g, ea = mc->ea;
-  const double G1 = kap - p->EXa;
-  const double dAa = dot(d->A, a, m), dEa = dot(d->E, a, m);
-  const double dvdrho = -mu * g * (-kap * l - kap * p->Aa + l * dAa) - Ms * g * (-kap + dEa) +
-                        0.5 * ea * (kap * p->aKa / (l * l) + aKda / l);
-  f[0] += -dvdrho - fguide * G1;
-  for (size_t k = 0; k < m; k++) {
-    const double dvda = -mu * g * l * v->A[k] - Ms * g * v->E[k] + ea / l * p->Ka[k];
-    f[1 + k] += -dvda + fguide * v->E[k];
-  }
-}
-
-/* One side's share of dM/drho (Mr, full) and of dM/da_j, whose only
- * non-zero row and column are 0: row 0 of each, Ma[j * nd + c]. */
-static void side_mass_derivs(const gk_mech *mc, int s, const gk_side_view *v,
-                             const gk_side_view *d, const side_products *p, const double dq[4],
-                             const double *a, double rho, double *Mr, double *Ma) {
-  const size_t m = mc->L.m, nd = mc->nd;
-  const double kap = mc->kappa[s], l = mc->l0[s] - kap * rho, Ms = mc->mass[s], mu = mc->mu;
-  const double G1 = kap - p->EXa;
-  const double dAa = dot(d->A, a, m), dAXa = dot(d->AX, a, m), dEXa = dot(d->EX, a, m);
-  const double aCda = dq[0], aDXda = dq[1], aXXda = dq[2];
-  Mr[0] += mu * (-kap + 2.0 * dAa + 2.0 * p->AXa - 2.0 * kap * l * dAXa + aCda / l +
-                 kap * p->aCa / (l * l) - 2.0 * kap * aDXda - kap * p->aXXa + l * aXXda) -
-           2.0 * Ms * G1 * dEXa;
-  for (size_t k = 0; k < m; k++) {
-    double sdd = 0.0, spd = 0.0;
-    for (size_t j = 0; j < m; j++) {
-      sdd += a[j] * d->D[j * m + k];
-      spd += a[j] * d->PX[j * m + k];
-    }
-    const double r = -mu * (-v->A[k] + kap * l * d->A[k] + kap * sdd + kap * p->aPX[k] - l * spd) -
-                     Ms * (-dEXa * v->E[k] + G1 * d->E[k]);
-    Mr[1 + k] += r;
-    Mr[(1 + k) * nd] += r;
-    for (size_t j = 0; j < m; j++)
-      Mr[(1 + j) * nd + 1 + k] += mu * (-kap * v->P[j * m + k] + l * d->P[j * m + k]) +
-                                  Ms * (d->E[j] * v->E[k] + v->E[j] * d->E[k]);
-  }
-  for (size_t j = 0; j < m; j++) {
-    double *Mj = Ma + j * nd;
-    Mj[0] += mu * (2.0 * v->A[j] - 2.0 * kap * l * v->AX[j] + 2.0 * p->Ca[j] / l -
-                   2.0 * kap * (p->DXa[j] + p->aDX[j]) + 2.0 * l * p->XXa[j]) -
-             2.0 * Ms * G1 * v->EX[j];
-    for (size_t k = 0; k < m; k++)
-      Mj[1 + k] += -mu * (kap * v->D[j * m + k] - l * v->PX[j * m + k]) + Ms * v->EX[j] * v->E[k];
+    if (y) y[j] = dot(X + j * m, a, m);
+    if (z)
+      for (size_t k = 0; k < m; k++) z[k] += a[j] * X[j * m + k];
   }
 }
 
@@ -249,79 +136,92 @@ static void side_mass_derivs(const gk_mech *mc, int s, const gk_side_view *v,
  * point dampers' modal share (docs/model-damping.md), from the interpolated
  * frequency W and the mode's body values E; its sheave value is
  * delta = -M_rk / M_rr of the undeformed state (the mode is mass-orthogonal
- * to the rigid-body mode). */
-static void modal_damping(const gk_mech *mc, double rho, const double *ad, double *f,
-                          gk_energy *en) {
-  const gk_layout *L = &mc->L;
-  const double *W = mc->val + gk_w(L), mu = mc->mu;
-  double mrr0 = mc->m_sheave;
-  for (int s = 0; s < 2; s++) mrr0 += mu * (mc->l0[s] - mc->kappa[s] * rho) + mc->mass[s];
+ * to the rigid-body mode): -gamma_k / alpha. */
+static void modal_damping(const gk_mech *mc, const coef_view *v, double alpha, const double *ad,
+                          double *f, gk_energy *en) {
   for (size_t k = 0; k < mc->cm_modes; k++) {
-    double mrk0 = 0.0;
-    for (int s = 0; s < 2; s++) {
-      const double l = mc->l0[s] - mc->kappa[s] * rho;
-      mrk0 -= mc->kappa[s] * (mu * l * mc->val[gk_vec(L, s, GK_A) + k] +
-                              mc->mass[s] * mc->val[gk_vec(L, s, GK_E) + k]);
-    }
-    const double delta = -mrk0 / mrr0;
-    const double ck = lv_travel_modal_excess(mc->inst, W[k], delta,
-                                             delta - mc->val[gk_vec(L, 0, GK_E) + k],
-                                             -delta - mc->val[gk_vec(L, 1, GK_E) + k]);
+    const double delta = -v->gamma[k] / alpha;
+    const double ck = lv_travel_modal_excess(mc->inst, v->W[k], delta, delta - v->E[0][k],
+                                             -delta - v->E[1][k]);
     if (f) f[1 + k] -= ck * ad[k];
     if (en) en->dissipation += ck * ad[k] * ad[k];
   }
 }
 
-/* The table at rho for an assembly of this kind: a sample reads only the
- * rho-derivatives of E and EX (the end bodies' accelerations). */
-static int table_for(gk_mech *mc, double rho, gk_assembly kind) {
-  return kind == GK_ASSEMBLE_SAMPLE ? gk_mech_table_at_ends(mc, rho) : gk_mech_table_at(mc, rho);
+/* The coefficients at rho for an assembly of this kind: a sample reads only
+ * the rho-derivatives of E and EX (the end bodies' accelerations). */
+static int coef_for(gk_mech *mc, double rho, gk_assembly kind) {
+  return kind == GK_ASSEMBLE_SAMPLE ? gk_mech_coef_at_ends(mc, rho) : gk_mech_coef_at(mc, rho);
+}
+
+/* dM/drho (Mr, full) and row 0 of each dM/da_j (Ma[j nd + c]), its only
+ * non-zero row and column: d(a' G a)/da_j = 2 (G a)_j (G symmetric). */
+static void mass_derivs(gk_mech *mc, const coef_view *v, const coef_view *d, const double *a,
+                        const double *Ga, double dalpha) {
+  const size_t m = mc->L.m, nd = mc->nd;
+  double *Mr = mc->Mr, *Ma = mc->Ma, Dd[LV_GALERKIN_MAX_MODES];
+  mat_vec(d->Dl, a, m, NULL, Dd);
+  Mr[0] = dalpha + dot(d->beta, a, m) + quad(d->G, a, a, m);
+  for (size_t k = 0; k < m; k++) {
+    Mr[1 + k] = Mr[(1 + k) * nd] = d->gamma[k] + Dd[k];
+    for (size_t j = 0; j < m; j++) Mr[(1 + j) * nd + 1 + k] = d->Mb[j * m + k];
+  }
+  for (size_t j = 0; j < m; j++) {
+    Ma[j * nd] = v->beta[j] + 2.0 * Ga[j];
+    memcpy(Ma + j * nd + 1, v->Dl + j * m, m * sizeof *Ma);
+  }
 }
 
 int gk_mech_assemble_at(gk_mech *mc, const double *q, const double *qd, double tau,
                         gk_assembly kind, gk_energy *en) {
-  const gk_layout *L = &mc->L;
-  const size_t m = L->m, nd = mc->nd;
+  const size_t m = mc->L.m, nd = mc->nd;
   const double rho = q[0], rd = qd[0];
   const double *a = q + 1, *ad = qd + 1;
   for (int s = 0; s < 2; s++)
     if (!(mc->l0[s] - mc->kappa[s] * rho > 0.0)) return -1;
-  if (table_for(mc, rho, kind) != 0) return -1;
-  const bool forces = kind != GK_ASSEMBLE_SAMPLE, derivs = kind == GK_ASSEMBLE_FULL;
-  double *M = mc->M, *f = forces ? mc->f : NULL;
-  memset(M, 0, nd * nd * sizeof *M);
-  if (derivs) {
-    memset(mc->Mr, 0, nd * nd * sizeof *mc->Mr);
-    memset(mc->Ma, 0, m * nd * sizeof *mc->Ma);
+  if (coef_for(mc, rho, kind) != 0) return -1;
+  const coef_view v = cview(m, mc->cv), d = cview(m, mc->cd);
+  double alpha, dalpha, v0, dv0;
+  gk_coef_closed(mc, rho, &alpha, &dalpha, &v0, &dv0);
+  double Ga[LV_GALERKIN_MAX_MODES], Da[LV_GALERKIN_MAX_MODES], Ka[LV_GALERKIN_MAX_MODES];
+  mat_vec(v.G, a, m, Ga, NULL);
+  mat_vec(v.Dl, a, m, NULL, Da);
+  mat_vec(v.Kt, a, m, Ka, NULL);
+  double *M = mc->M;
+  M[0] = alpha + dot(v.beta, a, m) + dot(Ga, a, m);
+  for (size_t k = 0; k < m; k++) {
+    M[1 + k] = M[(1 + k) * nd] = v.gamma[k] + Da[k];
+    memcpy(M + (1 + k) * nd + 1, v.Mb + k * m, m * sizeof *M);
   }
-  M[0] = mc->m_sheave;
+  const bool forces = kind != GK_ASSEMBLE_SAMPLE;
+  double *f = forces ? mc->f : NULL;
   if (f) {
-    memset(f, 0, nd * sizeof *f);
-    f[0] = tau / mc->radius - mc->c_sheave * rd;
+    /* f = Q - dV/dq: dV/drho = V0' - b'.a + a' Kt' a / 2, dV/da = -b + Kt a */
+    f[0] = tau / mc->radius - mc->c_sheave * rd - dv0 + dot(d.load, a, m) -
+           0.5 * quad(d.Kt, a, a, m);
+    for (size_t k = 0; k < m; k++) f[1 + k] = v.load[k] - Ka[k];
   }
   if (en) memset(en, 0, sizeof *en);
   for (int s = 0; s < 2; s++) {
-    const gk_side_view v = view(L, mc->val, s), d = view(L, mc->der, s);
-    side_products p;
-    products(&v, a, m, &p);
-    side_mass(mc, s, &v, &p, rho, M);
-    const double vend = rd * (mc->kappa[s] - p.EXa) - dot(v.E, ad, m);
+    /* the end body: velocity (up), guide damper and friction along it */
+    const double G1 = mc->kappa[s] - dot(v.EX[s], a, m);
+    const double vend = rd * G1 - dot(v.E[s], ad, m);
     const double fguide = mc->damper[s] * vend + lv_guide_friction_force(mc->friction[s], vend);
-    double dq[4];
-    if (forces) deriv_quads(&d, a, m, dq);
-    if (f) side_forces(mc, s, &v, &d, &p, dq[3], a, rho, fguide, f);
-    if (derivs) side_mass_derivs(mc, s, &v, &d, &p, dq, a, rho, mc->Mr, mc->Ma);
+    if (f) {
+      f[0] -= fguide * G1;
+      for (size_t k = 0; k < m; k++) f[1 + k] += fguide * v.E[s][k];
+    }
     if (en) {
-      const double l = mc->l0[s] - mc->kappa[s] * rho;
-      en->gravity += -mc->mu * mc->g * (0.5 * l * l + l * p.Aa) - mc->mass[s] * mc->g * (l + p.Ea);
-      en->strain += 0.5 * mc->ea * p.aKa / l;
       en->dissipation += fguide * vend;
       if (s == 0) en->v_car = vend;
       else en->v_cw = vend;
     }
   }
-  if (mc->cm_on != 0.0) modal_damping(mc, rho, ad, f, en);
+  if (kind == GK_ASSEMBLE_FULL) mass_derivs(mc, &v, &d, a, Ga, dalpha);
+  if (mc->cm_on != 0.0) modal_damping(mc, &v, alpha, ad, f, en);
   if (en) {
+    en->gravity = v0 - dot(v.load, a, m);
+    en->strain = 0.5 * dot(Ka, a, m);
     en->dissipation += mc->c_sheave * rd * rd;
     en->kinetic = 0.5 * quad(M, qd, qd, nd);
   }
@@ -354,15 +254,14 @@ void gk_mech_forces_minus_h(gk_mech *mc, const double *qd, double *rhs) {
 
 /* The end bodies' accelerations (up) from the full q, qd, qdd. */
 void gk_mech_body_accel(gk_mech *mc, const double *q, const double *qd, const double *qdd,
-                       gk_energy *en) {
-  const gk_layout *L = &mc->L;
-  const size_t m = L->m;
+                        gk_energy *en) {
+  const size_t m = mc->L.m;
+  const coef_view v = cview(m, mc->cv), d = cview(m, mc->cd);
   for (int s = 0; s < 2; s++) {
-    const gk_side_view v = view(L, mc->val, s), d = view(L, mc->der, s);
-    const double kap = mc->kappa[s];
-    const double G1 = kap - dot(v.EX, q + 1, m);
-    const double acc = qdd[0] * G1 - qd[0] * (dot(d.EX, q + 1, m) * qd[0] + dot(v.EX, qd + 1, m)) -
-                       dot(v.E, qdd + 1, m) - qd[0] * dot(d.E, qd + 1, m);
+    const double G1 = mc->kappa[s] - dot(v.EX[s], q + 1, m);
+    const double acc = qdd[0] * G1 -
+                       qd[0] * (dot(d.EX[s], q + 1, m) * qd[0] + dot(v.EX[s], qd + 1, m)) -
+                       dot(v.E[s], qdd + 1, m) - qd[0] * dot(d.E[s], qd + 1, m);
     if (s == 0) en->a_car = acc;
     else en->a_cw = acc;
   }
@@ -381,26 +280,13 @@ int gk_mech_accel(gk_mech *mc, const double *q, const double *qd, double tau, do
   return 0;
 }
 
-void gk_mech_stiffness_load(const gk_mech *mc, double rho, double *Kt, double *b) {
-  const gk_layout *L = &mc->L;
-  const size_t m = L->m;
-  memset(Kt, 0, m * m * sizeof *Kt);
-  memset(b, 0, m * sizeof *b);
-  for (int s = 0; s < 2; s++) {
-    const gk_side_view v = view(L, mc->val, s);
-    const double l = mc->l0[s] - mc->kappa[s] * rho;
-    for (size_t j = 0; j < m; j++) {
-      b[j] += mc->mu * mc->g * l * v.A[j] + mc->mass[s] * mc->g * v.E[j];
-      for (size_t k = 0; k < m; k++) Kt[j * m + k] += mc->ea / l * v.K[j * m + k];
-    }
-  }
-}
-
 int gk_mech_static(gk_mech *mc, double rho, double *q, double *torque) {
   const size_t m = mc->L.m;
-  if (gk_mech_table_at(mc, rho) != 0) return -1;
+  if (gk_mech_coef_at(mc, rho) != 0) return -1;
+  /* V = V0 - b.a + a' Kt a / 2 is least at Kt a = b */
   double *Kt = mc->Mr, *b = mc->h; /* scratch */
-  gk_mech_stiffness_load(mc, rho, Kt, b);
+  memcpy(Kt, mc->cv + gc_mat(m, GC_KT), m * m * sizeof *Kt);
+  memcpy(b, mc->cv + gc_vec(m, GC_LOAD), m * sizeof *b);
   if (trv_chol_solve(Kt, m, b) != 0) return -1;
   q[0] = rho;
   memcpy(q + 1, b, m * sizeof *q);

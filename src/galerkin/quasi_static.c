@@ -19,11 +19,11 @@
  * relative size (omega_e / omega_k)^2 at an excitation omega_e.
  * Z = c0(rho) + D(rho) a_S is linear in the slow modes; c0 = Kt_FF^-1 b_F
  * and D = -Kt_FF^-1 Kt_FS and their first two rho-derivatives are computed
- * at the table's nodes (the second from central differences of the table's
- * exact first derivative; its quintic Hermite is C2) and interpolated by
- * their own quintic Hermite, so J and Jdot are the exact derivatives of the
- * Z used (the Lagrangian structure needs that, not Z's closeness to the
- * minimiser) and a right-hand side costs one table evaluation. */
+ * at the table's nodes (from the node data of Kt and b, coef.c: values and
+ * exact first and second derivatives) and interpolated by their own quintic
+ * Hermite, so J and Jdot are the exact derivatives of the Z used (the
+ * Lagrangian structure needs that, not Z's closeness to the minimiser) and
+ * a right-hand side costs one evaluation of it. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,15 +31,9 @@
 #include "galerkin_internal.h"
 #include "travel/runner.h"
 
-/* Step of the central difference of the table's derivative (m): far below
- * the table's finest intervals on the lab rig's near-crossings (~1 um),
- * where the rounding of the difference is ~1e-9 of the derivative. */
-#define D2_STEP 1e-8
-
 typedef struct {
   double *q, *qd, *qdd, *r, *J, *MJ, *Mr, *jd;
-  double *Kff, *Kt, *Kt1, *Kt2, *b, *b1, *b2;
-  double *vp, *dp, *vm, *dm;
+  double *Kff, *Kt, *b;
   double *z, *c1, *z2, *D, *D1, *tmp, *zv;
 } qs_view;
 
@@ -57,15 +51,7 @@ static qs_view qs_layout(const gk_mech *mc) {
   v.jd = p; p += nf;
   v.Kff = p; p += nf * nf;
   v.Kt = p; p += m * m;
-  v.Kt1 = p; p += m * m;
-  v.Kt2 = p; p += m * m;
   v.b = p; p += m;
-  v.b1 = p; p += m;
-  v.b2 = p; p += m;
-  v.vp = p; p += mc->L.len;
-  v.dp = p; p += mc->L.len;
-  v.vm = p; p += mc->L.len;
-  v.dm = p; p += mc->L.len;
   v.z = p; p += nf;
   v.c1 = p; p += nf;
   v.z2 = p; p += nf;
@@ -107,74 +93,37 @@ static void chol_solve(const double *a, size_t n, double *b) {
   }
 }
 
-/* Kt, b and their first and second rho-derivatives at rho (the table at rho
- * in mc->val, mc->der; at rho +- D2_STEP in v, one-sided at the table's
- * ends). */
-static int stiffness_and_load(gk_mech *mc, double rho, qs_view *v) {
-  const gk_layout *L = &mc->L;
-  const size_t m = L->m;
-  double step = 2.0 * D2_STEP;
-  if (gk_table_eval(mc->tab, rho + D2_STEP, v->vp, v->dp) != 0) {
-    memcpy(v->dp, mc->der, L->len * sizeof *v->dp);
-    step = D2_STEP;
-  }
-  if (gk_table_eval(mc->tab, rho - D2_STEP, v->vm, v->dm) != 0) {
-    memcpy(v->dm, mc->der, L->len * sizeof *v->dm);
-    step -= D2_STEP;
-  }
-  if (!(step > 0.0)) return -1;
-  memset(v->Kt, 0, 3 * m * m * sizeof *v->Kt); /* Kt, Kt1, Kt2 are contiguous */
-  memset(v->b, 0, 3 * m * sizeof *v->b);       /* b, b1, b2 */
-  const double mu = mc->mu, g = mc->g, ea = mc->ea, h2 = 1.0 / step;
-  for (int s = 0; s < 2; s++) {
-    const double kap = mc->kappa[s], l = mc->l0[s] - kap * rho, Ms = mc->mass[s];
-    const size_t oa = gk_vec(L, s, GK_A), oe = gk_vec(L, s, GK_E), ok = gk_mat(L, s, GK_K);
-    for (size_t j = 0; j < m; j++) {
-      const double A = mc->val[oa + j], A1 = mc->der[oa + j];
-      const double A2 = (v->dp[oa + j] - v->dm[oa + j]) * h2;
-      const double E1 = mc->der[oe + j], E2 = (v->dp[oe + j] - v->dm[oe + j]) * h2;
-      v->b[j] += mu * g * l * A + Ms * g * mc->val[oe + j];
-      v->b1[j] += mu * g * (-kap * A + l * A1) + Ms * g * E1;
-      v->b2[j] += mu * g * (-2.0 * kap * A1 + l * A2) + Ms * g * E2;
-      for (size_t k = 0; k < m; k++) {
-        const size_t i = ok + j * m + k;
-        const double K = mc->val[i], K1 = mc->der[i], K2 = (v->dp[i] - v->dm[i]) * h2;
-        v->Kt[j * m + k] += ea / l * K;
-        v->Kt1[j * m + k] += ea * (kap * K / (l * l) + K1 / l);
-        v->Kt2[j * m + k] += ea * (2.0 * K / (l * l * l) + 2.0 * kap * K1 / (l * l) + K2 / l);
-      }
-    }
-  }
-  return 0;
-}
-
-/* c0, D and their first and second rho-derivatives at a node rho into out
- * (P = nf (1 + ns) values each: c0 then D row-major, three blocks). */
-static int constraint_at(gk_mech *mc, double rho, qs_view *v, double *out) {
+/* c0, D and their first and second rho-derivatives at node `node` into out
+ * (P = nf (1 + ns) values each: c0 then D row-major, three blocks), from
+ * the node data of Kt and b and their derivatives (Kt1, Kt2, b1, b2). */
+static int constraint_at(gk_mech *mc, size_t node, qs_view *v, double *out) {
   const size_t m = mc->L.m, ns = mc->ns, nf = mc->nf, P = nf * (1 + ns);
   const size_t *S = mc->slow, *F = mc->fast;
-  if (gk_mech_table_at(mc, rho) != 0) return -1;
-  if (stiffness_and_load(mc, rho, v) != 0) return -1;
+  const double *cv, *c1, *c2;
+  gk_coef_node(&mc->coef, node, &cv, &c1, &c2);
+  const size_t ok = gc_mat(m, GC_KT), ob = gc_vec(m, GC_LOAD);
+  const double *Kt = cv + ok, *Kt1 = c1 + ok, *Kt2 = c2 + ok;
+  const double *b = cv + ob, *b1 = c1 + ob, *b2 = c2 + ob;
   for (size_t i = 0; i < nf; i++)
-    for (size_t k = 0; k < nf; k++) v->Kff[i * nf + k] = v->Kt[F[i] * m + F[k]];
+    for (size_t k = 0; k < nf; k++) v->Kff[i * nf + k] = Kt[F[i] * m + F[k]];
   if (chol(v->Kff, nf) != 0) return -1;
   /* column 0: c0 (load b); columns 1..ns: D (load -Kt_FS); each with its derivatives
    * from Kff x = g, Kff x' = g' - Kff' x, Kff x'' = g'' - Kff'' x - 2 Kff' x' */
   for (size_t c = 0; c <= ns; c++) {
     double *x0 = v->tmp, x1[LV_GALERKIN_MAX_MODES], x2[LV_GALERKIN_MAX_MODES];
     for (size_t i = 0; i < nf; i++)
-      x0[i] = c == 0 ? v->b[F[i]] : -v->Kt[F[i] * m + S[c - 1]];
+      x0[i] = c == 0 ? b[F[i]] : -Kt[F[i] * m + S[c - 1]];
     chol_solve(v->Kff, nf, x0);
     for (size_t i = 0; i < nf; i++) {
-      double r = c == 0 ? v->b1[F[i]] : -v->Kt1[F[i] * m + S[c - 1]];
-      for (size_t k = 0; k < nf; k++) r -= v->Kt1[F[i] * m + F[k]] * x0[k];
+      double r = c == 0 ? b1[F[i]] : -Kt1[F[i] * m + S[c - 1]];
+      for (size_t k = 0; k < nf; k++) r -= Kt1[F[i] * m + F[k]] * x0[k];
       x1[i] = r;
     }
     chol_solve(v->Kff, nf, x1);
     for (size_t i = 0; i < nf; i++) {
-      double r = c == 0 ? v->b2[F[i]] : -v->Kt2[F[i] * m + S[c - 1]];
+      double r = c == 0 ? b2[F[i]] : -Kt2[F[i] * m + S[c - 1]];
       for (size_t k = 0; k < nf; k++)
-        r -= v->Kt2[F[i] * m + F[k]] * x0[k] + 2.0 * v->Kt1[F[i] * m + F[k]] * x1[k];
+        r -= Kt2[F[i] * m + F[k]] * x0[k] + 2.0 * Kt1[F[i] * m + F[k]] * x1[k];
       x2[i] = r;
     }
     chol_solve(v->Kff, nf, x2);
@@ -200,8 +149,8 @@ lv_status gk_mech_set_fast(gk_mech *mc, const bool *fast, lv_error *err) {
   mc->qs_mem = mc->zt = NULL;
   if (mc->nf == 0) return LV_OK;
   const size_t nd = mc->nd, nr = 1 + mc->ns, nf = mc->nf, ns = mc->ns, P = nf * (1 + ns);
-  const size_t need = 4 * nd + 2 * nd * nr + nr * nr + nf + nf * nf + 3 * m * m + 3 * m +
-                      4 * mc->L.len + 4 * nf + 2 * nf * ns + 3 * P;
+  const size_t need = 4 * nd + 2 * nd * nr + nr * nr + nf + nf * nf + m * m + m + 4 * nf +
+                      2 * nf * ns + 3 * P;
   mc->qs_mem = calloc(need, sizeof(double));
   mc->zn = gk_table_nodes(mc->tab, &mc->zx);
   mc->zt = malloc(mc->zn * 3 * P * sizeof *mc->zt);
@@ -209,7 +158,7 @@ lv_status gk_mech_set_fast(gk_mech *mc, const bool *fast, lv_error *err) {
   if (!mc->qs_mem || !mc->zt) return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
   qs_view v = qs_layout(mc);
   for (size_t i = 0; i < mc->zn; i++)
-    if (constraint_at(mc, mc->zx[i], &v, mc->zt + i * 3 * P) != 0)
+    if (constraint_at(mc, i, &v, mc->zt + i * 3 * P) != 0)
       return lv_error_set(err, LV_ERR_NUMERIC,
                           "galerkin: quasi-static modes: fast stiffness not positive definite at "
                           "rho = %g m", mc->zx[i]);
@@ -219,39 +168,12 @@ lv_status gk_mech_set_fast(gk_mech *mc, const bool *fast, lv_error *err) {
 /* The constraint's quintic Hermite at rho: values, first and second
  * derivatives (3 P) into out; -1 outside the nodes. */
 static int constraint_eval(gk_mech *mc, double rho, double *out) {
-  const size_t n = mc->zn, P = mc->nf * (1 + mc->ns);
-  const double *x = mc->zx;
-  if (!(rho >= x[0] && rho <= x[n - 1])) return -1;
-  size_t i = mc->zhint < n - 1 ? mc->zhint : 0;
-  if (!(rho >= x[i] && rho <= x[i + 1])) {
-    size_t lo = 0, hi = n - 1;
-    while (hi - lo > 1) {
-      const size_t mid = (lo + hi) / 2;
-      if (rho < x[mid]) hi = mid;
-      else lo = mid;
-    }
-    i = lo;
-    mc->zhint = i;
-  }
-  const double h = x[i + 1] - x[i], t = (rho - x[i]) / h, t2 = t * t, t3 = t2 * t;
-  const double t4 = t3 * t, t5 = t4 * t;
-  /* basis: value at 0 and 1, h * slope at 0 and 1, h^2 * curvature at 0 and 1 */
-  const double B[3][6] = {
-      {1 - 10 * t3 + 15 * t4 - 6 * t5, 10 * t3 - 15 * t4 + 6 * t5, t - 6 * t3 + 8 * t4 - 3 * t5,
-       -4 * t3 + 7 * t4 - 3 * t5, 0.5 * (t2 - 3 * t3 + 3 * t4 - t5), 0.5 * (t3 - 2 * t4 + t5)},
-      {-30 * t2 + 60 * t3 - 30 * t4, 30 * t2 - 60 * t3 + 30 * t4, 1 - 18 * t2 + 32 * t3 - 15 * t4,
-       -12 * t2 + 28 * t3 - 15 * t4, 0.5 * (2 * t - 9 * t2 + 12 * t3 - 5 * t4),
-       0.5 * (3 * t2 - 8 * t3 + 5 * t4)},
-      {-60 * t + 180 * t2 - 120 * t3, 60 * t - 180 * t2 + 120 * t3, -36 * t + 96 * t2 - 60 * t3,
-       -24 * t + 84 * t2 - 60 * t3, 0.5 * (2 - 18 * t + 36 * t2 - 20 * t3),
-       0.5 * (6 * t - 24 * t2 + 20 * t3)}};
-  const double *a = mc->zt + i * 3 * P, *b = a + 3 * P;
-  const double sc[3] = {1.0, 1.0 / h, 1.0 / (h * h)};
-  for (int d = 0; d < 3; d++)
-    for (size_t p = 0; p < P; p++)
-      out[d * P + p] = sc[d] * (B[d][0] * a[p] + B[d][1] * b[p] +
-                                h * (B[d][2] * a[P + p] + B[d][3] * b[P + p]) +
-                                h * h * (B[d][4] * a[2 * P + p] + B[d][5] * b[2 * P + p]));
+  const size_t P = mc->nf * (1 + mc->ns);
+  const gk_spline5 sp = {.n = mc->zn, .len = P, .stride = 3 * P, .x = mc->zx,
+                         .val = mc->zt, .der = mc->zt + P, .dd = mc->zt + 2 * P};
+  gk_spline5_point pt;
+  if (gk_spline5_locate(&sp, rho, &mc->zhint, &pt) != 0) return -1;
+  for (int d = 0; d < 3; d++) gk_spline5_apply(&sp, &pt, d, 0, P, out + d * P);
   return 0;
 }
 
@@ -360,14 +282,14 @@ int gk_mech_sample_reduced(gk_mech *mc, const double *s, const double *sd, const
  * minimum over a_S is (P' Kt P) a_S = P' (b - Kt p0); the holding torque
  * makes the reduced rho force J_0' f vanish. */
 int gk_mech_static_reduced(gk_mech *mc, double rho, double *s, double *torque) {
-  const gk_layout *L = &mc->L;
-  const size_t m = L->m, ns = mc->ns, nf = mc->nf;
+  const size_t m = mc->L.m, ns = mc->ns, nf = mc->nf;
   const size_t *S = mc->slow, *F = mc->fast;
   qs_view v = qs_layout(mc);
-  if (gk_mech_table_at(mc, rho) != 0) return -1;
+  if (gk_mech_coef_at(mc, rho) != 0) return -1;
   if (constraint_eval(mc, rho, v.zv) != 0) return -1;
   const double *c0 = v.zv, *D = c0 + nf;
-  gk_mech_stiffness_load(mc, rho, v.Kt, v.b);
+  memcpy(v.Kt, mc->cv + gc_mat(m, GC_KT), m * m * sizeof *v.Kt);
+  memcpy(v.b, mc->cv + gc_vec(m, GC_LOAD), m * sizeof *v.b);
   /* P (m x ns) and p0 (m) in v.J (as scratch) and v.r */
   double *Pm = v.J, *p0 = v.r, *A = v.Mr; /* scratch */
   double rhs_s[LV_GALERKIN_MAX_MODES];

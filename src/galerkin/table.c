@@ -45,10 +45,6 @@ struct lv_galerkin_table {
   double *val, *der, *dd;  /* [node * len]: values, first, second rho-derivatives */
   shape *tr;               /* [node * m] tracked shapes at the nodes */
   double hmin, hmax;       /* finest and coarsest interval, m */
-  /* the quantities not zero at every node, as nrun ranges [run[2r], run[2r+1]):
-   * the others (a held-rim side mode's on the other side, where it is zero)
-   * are zero everywhere, interpolant included, and are not interpolated */
-  size_t nrun, *run;
   double agree;            /* least overlap of a node's two trackings (node_eval) */
   /* basis: modes 0..me-1 the tracked eigenvectors, me..m-1 the side modes
    * with the rim held, side cside[j] (0 car, 1 counterweight), rank cp[j] */
@@ -755,128 +751,28 @@ static void node_derivs(size_t n, const double *x, const double *val, size_t len
   }
 }
 
-/* Quintic Hermite interpolant on interval i (values, first and second
- * derivatives at both nodes) at u in [0, 1] and its exact rho-derivative:
- * the weights, and their application to the quantities [lo, hi). */
-typedef struct {
-  const double *f0, *f1, *d0, *d1, *s0, *s1;
-  double a0, a1, b0, b1, c0, c1;  /* value */
-  double p0, q0, q1, r0, r1;      /* rho-derivative */
-} hermite_weights;
-
-static hermite_weights hermite_at(const lv_galerkin_table *t, size_t i, double u) {
-  const size_t len = t->L.len;
-  const double h = t->x[i + 1] - t->x[i];
-  hermite_weights w;
-  w.f0 = t->val + i * len, w.f1 = w.f0 + len, w.d0 = t->der + i * len, w.d1 = w.d0 + len;
-  w.s0 = t->dd + i * len, w.s1 = w.s0 + len;
-  const double u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
-  w.a0 = 1.0 - 10.0 * u3 + 15.0 * u4 - 6.0 * u5, w.a1 = 1.0 - w.a0;
-  w.b0 = (u - 6.0 * u3 + 8.0 * u4 - 3.0 * u5) * h, w.b1 = (-4.0 * u3 + 7.0 * u4 - 3.0 * u5) * h;
-  w.c0 = 0.5 * (u2 - 3.0 * u3 + 3.0 * u4 - u5) * h * h, w.c1 = 0.5 * (u3 - 2.0 * u4 + u5) * h * h;
-  w.p0 = (-30.0 * u2 + 60.0 * u3 - 30.0 * u4) / h;
-  w.q0 = 1.0 - 18.0 * u2 + 32.0 * u3 - 15.0 * u4, w.q1 = -12.0 * u2 + 28.0 * u3 - 15.0 * u4;
-  w.r0 = (u - 4.5 * u2 + 6.0 * u3 - 2.5 * u4) * h, w.r1 = (1.5 * u2 - 4.0 * u3 + 2.5 * u4) * h;
-  return w;
+/* The quintic Hermite interpolant of the node data (spline5.c): values,
+ * first and second derivatives at both nodes of each interval, so it is
+ * C2 and its rho-derivative is exact. */
+static gk_spline5 spline(const lv_galerkin_table *t) {
+  return (gk_spline5){.n = t->nodes, .len = t->L.len, .stride = t->L.len, .x = t->x,
+                      .val = t->val, .der = t->der, .dd = t->dd};
 }
 
-/* (The weights are copied to locals: a store through val could alias *w
- * as far as the compiler knows, which would keep the loop from being
- * vectorised.) */
-static void hermite_values(const hermite_weights *w, size_t lo, size_t hi, double *restrict val) {
-  const double *f0 = w->f0, *f1 = w->f1, *d0 = w->d0, *d1 = w->d1, *s0 = w->s0, *s1 = w->s1;
-  const double a0 = w->a0, a1 = w->a1, b0 = w->b0, b1 = w->b1, c0 = w->c0, c1 = w->c1;
-  for (size_t k = lo; k < hi; k++)
-    val[k] = a0 * f0[k] + a1 * f1[k] + b0 * d0[k] + b1 * d1[k] + c0 * s0[k] + c1 * s1[k];
-}
-
-static void hermite_derivs(const hermite_weights *w, size_t lo, size_t hi, double *restrict der) {
-  const double *f0 = w->f0, *f1 = w->f1, *d0 = w->d0, *d1 = w->d1, *s0 = w->s0, *s1 = w->s1;
-  const double p0 = w->p0, q0 = w->q0, q1 = w->q1, r0 = w->r0, r1 = w->r1;
-  for (size_t k = lo; k < hi; k++)
-    der[k] = p0 * (f0[k] - f1[k]) + q0 * d0[k] + q1 * d1[k] + r0 * s0[k] + r1 * s1[k];
-}
-
-/* All quantities (der may be NULL): the non-zero ranges interpolated, the
- * rest set to zero. Before the ranges are known (t->run NULL, while the
- * table is built) every quantity is interpolated. */
-static void hermite(const lv_galerkin_table *t, size_t i, double u, double *val, double *der) {
-  const hermite_weights w = hermite_at(t, i, u);
-  if (!t->run) {
-    hermite_values(&w, 0, t->L.len, val);
-    if (der) hermite_derivs(&w, 0, t->L.len, der);
-    return;
-  }
-  size_t end = 0;
-  for (size_t r = 0; r < t->nrun; r++) {
-    const size_t lo = t->run[2 * r], hi = t->run[2 * r + 1];
-    memset(val + end, 0, (lo - end) * sizeof *val);
-    hermite_values(&w, lo, hi, val);
-    if (der) {
-      memset(der + end, 0, (lo - end) * sizeof *der);
-      hermite_derivs(&w, lo, hi, der);
-    }
-    end = hi;
-  }
-  memset(val + end, 0, (t->L.len - end) * sizeof *val);
-  if (der) memset(der + end, 0, (t->L.len - end) * sizeof *der);
-}
-
-/* The ranges of quantities that are not zero at every node (values and
- * both derivatives): run pairs into t->run. */
-static bool find_runs(lv_galerkin_table *t) {
-  const size_t len = t->L.len;
-  t->run = malloc((len + 1) * sizeof *t->run); /* at most len / 2 + 1 ranges */
-  if (!t->run) return false;
-  t->nrun = 0;
-  bool open = false;
-  for (size_t k = 0; k < len; k++) {
-    bool nz = false;
-    for (size_t i = 0; i < t->nodes && !nz; i++)
-      nz = t->val[i * len + k] != 0.0 || t->der[i * len + k] != 0.0 || t->dd[i * len + k] != 0.0;
-    if (nz && !open) t->run[2 * t->nrun] = k;
-    if (!nz && open) t->run[2 * t->nrun++ + 1] = k;
-    open = nz;
-  }
-  if (open) t->run[2 * t->nrun++ + 1] = len;
-  return true;
-}
-
-/* Interval i with x_i <= rho <= x_{i+1} by bisection (O(log nodes); the
- * Hermite evaluation over all quantities costs far more), or -1 outside
- * the table (with a rounding margin at the ends). */
+/* Interval i with x_i <= rho <= x_{i+1}, or -1 outside the table (with a
+ * rounding margin at the ends). */
 static long find_interval(const lv_galerkin_table *t, double rho) {
-  const double *x = t->x;
-  const size_t n = t->nodes;
-  if (!(rho >= x[0] - 1e-9 * (x[1] - x[0])) || !(rho <= x[n - 1] + 1e-9 * (x[n - 1] - x[n - 2])))
-    return -1;
-  size_t lo = 0, hi = n - 1; /* x[lo] <= rho < x[hi] unless rho is at an end */
-  while (hi - lo > 1) {
-    const size_t mid = lo + (hi - lo) / 2;
-    if (rho >= x[mid]) lo = mid;
-    else hi = mid;
-  }
-  return (long)lo;
+  const gk_spline5 sp = spline(t);
+  gk_spline5_point p;
+  return gk_spline5_locate(&sp, rho, NULL, &p) == 0 ? (long)p.i : -1;
 }
 
 int gk_table_eval(const lv_galerkin_table *t, double rho, double *val, double *der) {
-  const long i = find_interval(t, rho);
-  if (i < 0) return -1;
-  const double h = t->x[i + 1] - t->x[i];
-  hermite(t, (size_t)i, (rho - t->x[i]) / h, val, der);
-  return 0;
-}
-
-int gk_table_eval_ends(const lv_galerkin_table *t, double rho, double *val, double *der) {
-  const long i = find_interval(t, rho);
-  if (i < 0) return -1;
-  const double h = t->x[i + 1] - t->x[i];
-  hermite(t, (size_t)i, (rho - t->x[i]) / h, val, NULL);
-  const hermite_weights w = hermite_at(t, (size_t)i, (rho - t->x[i]) / h);
-  for (int s = 0; s < 2; s++) { /* E and EX are adjacent */
-    const size_t lo = gk_vec(&t->L, s, GK_E);
-    hermite_derivs(&w, lo, lo + 2 * t->L.m, der);
-  }
+  const gk_spline5 sp = spline(t);
+  gk_spline5_point p;
+  if (gk_spline5_locate(&sp, rho, NULL, &p) != 0) return -1;
+  gk_spline5_apply(&sp, &p, 0, 0, t->L.len, val);
+  if (der) gk_spline5_apply(&sp, &p, 1, 0, t->L.len, der);
   return 0;
 }
 
@@ -1184,7 +1080,7 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
     size_t nsplit = 0;
     double hsplit = INFINITY, xworst = NAN;
     for (size_t i = 0; i + 1 < g.n; i++) {
-      hermite(t, i, 0.5, scratch, NULL);
+      gk_table_eval(t, 0.5 * (g.x[i] + g.x[i + 1]), scratch, NULL);
       g.merr[i] = rel_error(L, scale, scratch, g.pval + g.mid[i] * len);
       if (g.merr[i] > errv) xworst = 0.5 * (g.x[i] + g.x[i + 1]);
       errv = fmax(errv, g.merr[i]);
@@ -1222,11 +1118,6 @@ lv_status lv_galerkin_table_build(const lv_installation *inst, int modes, double
   t->der = g.der;
   t->dd = g.dd;
   g.x = g.val = g.der = g.dd = NULL;
-  if (!find_runs(t)) {
-    grid_free(&g);
-    lv_galerkin_table_free(t);
-    return lv_error_set(err, LV_ERR_NOMEM, "galerkin: out of memory");
-  }
   double hmn = INFINITY, hmx = 0.0;
   for (size_t i = 0; i + 1 < t->nodes; i++) {
     hmn = fmin(hmn, t->x[i + 1] - t->x[i]);
@@ -1254,7 +1145,6 @@ void lv_galerkin_table_free(lv_galerkin_table *t) {
   free(t->der);
   free(t->dd);
   free(t->tr);
-  free(t->run);
   free(t);
 }
 
@@ -1266,6 +1156,13 @@ void gk_table_grid(const lv_galerkin_table *t, double *h_min, double *h_max, dou
   if (h_min) *h_min = t->hmin;
   if (h_max) *h_max = t->hmax;
   if (agree) *agree = t->agree;
+}
+
+void gk_table_node_data(const lv_galerkin_table *t, const double **val, const double **der,
+                        const double **dd) {
+  *val = t->val;
+  *der = t->der;
+  *dd = t->dd;
 }
 
 size_t gk_table_nodes(const lv_galerkin_table *t, const double **x) {

@@ -43,8 +43,19 @@ static int format_slow(char *buf, double x, int digits) {
 
 /* Decimal significand n (digits digits) and exponent e with |x| ~ n * 10^(e - digits + 1),
  * correctly rounded half-to-even. Returns 0 when the fast path does not apply. */
+/* floor(log10(ax)) or one less, from the binary exponent (log10(ax) lies in
+ * [b log10 2, (b + 1) log10 2) for ax in [2^b, 2^(b+1))), without a call to
+ * log10: decompose corrects it by one step when it is one too small. */
+static int decade_guess(double ax) {
+  int b;
+  frexp(ax, &b); /* ax = f 2^b, f in [0.5, 1) */
+  const double x = (double)(b - 1) * 0.30102999566398120;
+  const int t = (int)x; /* floor, without libm's */
+  return t > x ? t - 1 : t;
+}
+
 static int decompose(double ax, int digits, uint64_t *n_out, int *e_out) {
-  int e = (int)floor(log10(ax));
+  int e = decade_guess(ax);
   for (int iter = 0; iter < 4; iter++) {
     int k = digits - 1 - e;
     if (k > 22 || k < -22) return 0;
@@ -62,8 +73,8 @@ static int decompose(double ax, int digits, uint64_t *n_out, int *e_out) {
       e--;
       continue;
     }
-    double n = floor(q);
-    double frac = q - n; /* exact: q < 2^53 */
+    double n = (double)(uint64_t)q; /* floor: 0 < q < 2^53 */
+    double frac = q - n;            /* exact */
     /* |residual| <= ulp(q)/2 while frac is a multiple of ulp(q): only frac == 0.5 needs r. */
     if (frac > 0.5 || (frac == 0.5 && (r > 0 || (r == 0 && fmod(n, 2.0) != 0.0)))) n += 1.0;
     uint64_t in = (uint64_t)n;
@@ -108,11 +119,18 @@ int lv_csv_format_double(char *buf, double x, int digits) {
   int e;
   if (!decompose(fabs(x), digits, &n, &e)) return format_slow(buf, x, digits);
 
+  /* the digits, two at a time (half the 64-bit divisions) */
+  static const char k_pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233"
+                                "34353637383940414243444546474849505152535455565758596061626364656667"
+                                "6869707172737475767778798081828384858687888990919293949596979899";
   char d[20];
-  for (int i = digits - 1; i >= 0; i--) {
-    d[i] = (char)('0' + (int)(n % 10));
-    n /= 10;
+  int left = digits;
+  for (; left >= 2; left -= 2) {
+    const unsigned r = (unsigned)(n % 100);
+    n /= 100;
+    memcpy(d + left - 2, k_pairs + 2 * r, 2);
   }
+  if (left == 1) d[0] = (char)('0' + (int)n);
   int nz = digits; /* significant digits left after dropping trailing zeros */
   while (nz > 1 && d[nz - 1] == '0') nz--;
 
