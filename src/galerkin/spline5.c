@@ -9,6 +9,19 @@
 
 #include "galerkin_internal.h"
 
+/* gk_spline5_apply is the DPM travel's hottest loop (six streams of node
+ * data per quantity, for every right-hand side and output sample): on
+ * x86-64 GCC builds an AVX2 clone of it too, chosen at load time by the CPU
+ * (ifunc); no FMA, so both clones give the same bits. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__has_attribute)
+#if __has_attribute(target_clones)
+#define SPLINE5_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+#endif
+#ifndef SPLINE5_CLONES
+#define SPLINE5_CLONES
+#endif
+
 /* Interval i with x_i <= x <= x_{i+1}: the hint if it holds x, else by
  * bisection; -1 outside the nodes (with a rounding margin at the ends). */
 static long locate(const gk_spline5 *s, double x, size_t *hint) {
@@ -56,6 +69,7 @@ int gk_spline5_locate(const gk_spline5 *s, double x, size_t *hint, gk_spline5_po
   return 0;
 }
 
+SPLINE5_CLONES
 void gk_spline5_apply(const gk_spline5 *s, const gk_spline5_point *p, int d, size_t lo, size_t hi,
                       double *restrict out) {
   const size_t st = s->stride, o = p->i * st;
