@@ -287,15 +287,19 @@ lv_status trv_integ_create(trv_integ *ig, int kind, int max_order, double h_max,
   if (SUNContext_Create(NULL, &ig->sctx) != 0)
     return lv_error_set(err, LV_ERR_NOMEM, "%s: SUNDIALS context", name);
   ig->y = N_VNew_Serial(ny, ig->sctx);
-  ig->yout = N_VNew_Serial(ny, ig->sctx);
-  ig->ydout = N_VNew_Serial(ny, ig->sctx);
-  ig->atol = N_VNew_Serial(ny, ig->sctx);
-  if (!ig->y || !ig->yout || !ig->ydout || !ig->atol)
-    return lv_error_set(err, LV_ERR_NOMEM, "%s: SUNDIALS vectors", name);
+  if (!ig->y) return lv_error_set(err, LV_ERR_NOMEM, "%s: SUNDIALS vectors", name);
   /* fused vector operations (one pass for a linear combination instead of
-   * a chain of pairwise sums); the integrators' vectors are clones of y */
+   * a chain of pairwise sums); the integrators' vectors are clones of y, and
+   * so are the dense output's (CVodeGetDky's linear combination of the
+   * Nordsieck history: without them a chain of N_VScale and N_VLinearSum of
+   * Debian's unoptimised serial vectors, 10 % of the lab DPM n = 5 run) */
   N_VEnableFusedOps_Serial(ig->y, SUNTRUE);
   lv_nvec_use_fast_kernels(ig->y);
+  ig->yout = N_VClone(ig->y);
+  ig->ydout = N_VClone(ig->y);
+  ig->atol = N_VClone(ig->y);
+  if (!ig->yout || !ig->ydout || !ig->atol)
+    return lv_error_set(err, LV_ERR_NOMEM, "%s: SUNDIALS vectors", name);
   memcpy(N_VGetArrayPointer(ig->y), y0, nys * sizeof *y0);
   memcpy(N_VGetArrayPointer(ig->atol), atol, nys * sizeof *atol);
   int ok = 1;
