@@ -1,6 +1,8 @@
-/* Internal interface of the DPM Galerkin travel model: the table of modal
- * quantities (table.c), the mechanics (mech.c) and the driver (simulate.c).
- * Notation: docs/model-travel-dpm.md. */
+/* Internal interface of the DPM Galerkin travel model: the closed-form 1:1
+ * modes (chain.c), the table of modal quantities (table.c), its quintic
+ * Hermite (spline5.c), the Lagrangian's coefficients (coef.c), the mechanics
+ * (mech.c), the quasi-static rope modes (quasi_static.c) and the model of the
+ * travel runner (dpm_model.c). Notation: docs/model-travel-dpm.md. */
 #ifndef LIFTVIB_GALERKIN_INTERNAL_H
 #define LIFTVIB_GALERKIN_INTERNAL_H
 
@@ -123,7 +125,8 @@ void gk_table_node_data(const lv_galerkin_table *t, const double **val, const do
  * table's nodes: vectors (m each) E and EX of the car side and of the
  * counterweight side (leading: an output sample needs only their
  * derivatives), beta, gamma, b (GC_LOAD), the frequencies W (rad/s); the
- * symmetric G, Mb, Kt and Dl (m x m, row-major, Dl[j m + k]). */
+ * symmetric G, Mb, Kt and the unsymmetric Dl (m x m each, row-major;
+ * (Dl' a)_k = sum_j a_j Dl[j m + k]). */
 enum { GC_E_CAR, GC_EX_CAR, GC_E_CW, GC_EX_CW, GC_BETA, GC_GAMMA, GC_LOAD, GC_W, GC_NVEC };
 enum { GC_G, GC_DL, GC_MB, GC_KT, GC_NMAT };
 static inline size_t gc_vec(size_t m, int which) { return (size_t)which * m; }
