@@ -80,11 +80,15 @@ static void test_rule(void **state) {
   assert_string_equal(e.key, "quasi_static");
 }
 
-/* Against the exact model (lab n = 5, default ripple, first 3 s, both at
- * rtol 1e-10): the reduction neglects the rope modes' dynamic response, so
- * its error is below 1e-4 of the vibration RMS (observed 2.7e-5 car, 3.4e-6
+/* Against the exact model (lab n = 5, default ripple, first 3 s, all at
+ * rtol 1e-12): the reduction neglects the rope modes' dynamic response, so
+ * its error is below 1e-4 of the vibration RMS (observed 2.7e-5 car, 3.3e-6
  * counterweight; the DPM - LPM agreement being 4e-5 to 6e-5) and of the size
- * of the rope modes' whole share, exact n = 5 - exact n = 2 (2.7e-5, 2.4e-6).
+ * of the rope modes' whole share, exact n = 5 - exact n = 2 (2.6e-5, 2.4e-6).
+ * Why rtol 1e-12 (here and below): at 1e-10 the exact n = 5 is itself 2.1e-5
+ * of the car's vibration RMS from its 1e-12 run over these 3 s, as large as
+ * what is measured (at 1e-10 the figures moved by 25 % with the coefficient
+ * form of the Lagrangian, which changes the model by 3e-8 of that RMS).
  * With the table's held-rim side modes (docs/model-travel-dpm.md section 5)
  * that share is no longer the dynamic response alone: the side modes are not
  * stiffness-orthogonal to the body modes, so their static deflection follows
@@ -92,15 +96,15 @@ static void test_rule(void **state) {
  * reduction keeps; the error is compared with the share only in size
  * (within a factor 2), and that it is the dynamic response is
  * test_error_law's r^2 growth. The energy identity holds as for the full
- * model (observed 7.9e-12). */
+ * model (observed 3.5e-13). */
 static void test_against_exact(void **state) {
   (void)state;
   lv_installation in;
   lv_installation_default(&in);
   lv_travel_result ex, e2, q;
-  run(&in, 5, 0.0, 1e-10, 3.0, &ex);
-  run(&in, 2, 0.0, 1e-10, 3.0, &e2);
-  run(&in, 5, LV_TRAVEL_QUASI_STATIC_DEFAULT, 1e-10, 3.0, &q);
+  run(&in, 5, 0.0, 1e-12, 3.0, &ex);
+  run(&in, 2, 0.0, 1e-12, 3.0, &e2);
+  run(&in, 5, LV_TRAVEL_QUASI_STATIC_DEFAULT, 1e-12, 3.0, &q);
   assert_int_equal(q.summary.quasi_static_modes, 3);
   printf("quasi-static energy residual %.3g\n", q.summary.energy_residual_rel);
   assert_true(q.summary.energy_residual_rel < 1e-6);
@@ -126,7 +130,8 @@ static void test_against_exact(void **state) {
  * the rope modes' share exact n = 5 - exact n = 2 (within a factor 2: with
  * the side-mode basis the share also holds their static deflection, see
  * test_against_exact; observed 1.06) and (b) grow from 47 to 94 Hz by the
- * predicted factor of a dynamic response, 4.0 (r -> 0) to 4.6 (r = 94 / 240);
+ * predicted factor of a dynamic response, 4.0 (r -> 0) to 4.6 (r = 94 / 240;
+ * observed 4.31);
  * bound [3.6, 5.4], which excludes an error of order r (2) or r^4 (16) and
  * an r-independent part beside it (a neglected static term would hold the
  * ratio near 1). */
@@ -137,9 +142,9 @@ static void test_error_law(void **state) {
     lv_installation in;
     one_line(&in, c ? 16.0 : 8.0);
     lv_travel_result ex, e2, q;
-    run(&in, 5, 0.0, 1e-10, 3.5, &ex);
-    run(&in, 2, 0.0, 1e-10, 3.5, &e2);
-    run(&in, 5, 1.0, 1e-10, 3.5, &q);
+    run(&in, 5, 0.0, 1e-12, 3.5, &ex);
+    run(&in, 2, 0.0, 1e-12, 3.5, &e2);
+    run(&in, 5, 1.0, 1e-12, 3.5, &q);
     assert_int_equal(q.summary.quasi_static_modes, 3);
     err[c] = rms(&q, &ex, 0, 2.0, 3.5);
     const double share = rms(&e2, &ex, 0, 2.0, 3.5);
@@ -164,9 +169,9 @@ static void test_resonance(void **state) {
   lv_installation in;
   one_line(&in, 42.0);
   lv_travel_result ex, q, d;
-  run(&in, 5, 0.0, 1e-10, 3.5, &ex);
-  run(&in, 5, 0.9, 1e-10, 3.5, &q);
-  run(&in, 5, LV_TRAVEL_QUASI_STATIC_DEFAULT, 1e-10, 3.5, &d);
+  run(&in, 5, 0.0, 1e-12, 3.5, &ex);
+  run(&in, 5, 0.9, 1e-12, 3.5, &q);
+  run(&in, 5, LV_TRAVEL_QUASI_STATIC_DEFAULT, 1e-12, 3.5, &d);
   assert_int_equal(q.summary.quasi_static_modes, 3);
   assert_int_equal(d.summary.quasi_static_modes, 0);
   const double vib = rms(&ex, NULL, 0, 2.0, 3.5), err = rms(&q, &ex, 0, 2.0, 3.5);
