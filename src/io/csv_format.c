@@ -47,8 +47,10 @@ static int format_slow(char *buf, double x, int digits) {
  * [b log10 2, (b + 1) log10 2) for ax in [2^b, 2^(b+1))), without a call to
  * log10: decompose corrects it by one step when it is one too small. */
 static int decade_guess(double ax) {
-  int b;
-  frexp(ax, &b); /* ax = f 2^b, f in [0.5, 1) */
+  uint64_t bits;
+  memcpy(&bits, &ax, sizeof bits);
+  int b = (int)((bits >> 52) & 0x7ff) - 1022; /* ax = f 2^b, f in [0.5, 1) */
+  if (b == -1022) frexp(ax, &b);              /* subnormal */
   const double x = (double)(b - 1) * 0.30102999566398120;
   const int t = (int)x; /* floor, without libm's */
   return t > x ? t - 1 : t;
