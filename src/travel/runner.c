@@ -162,15 +162,18 @@ void lv_travel_result_free(lv_travel_result *res) {
 
 /* One block for all columns. A long 16384 Hz run holds tens of MB: in 4 kB
  * pages their first-touch faults cost as much as the whole integration
- * (measured 80 ms for 34 MB), so large blocks are 2 MB aligned and offered
- * to transparent huge pages. */
+ * (measured 80 ms for 34 MB), so blocks of a huge page or more are 2 MB
+ * aligned and offered to transparent huge pages. (From one huge page on:
+ * the lab DPM travel's 5.9 MB took 1350 faults, ~30 us each on a
+ * virtual machine, 0.04 s of a 0.1 s run; the alignment wastes < 2 MB of
+ * address space.) */
 #define HUGE_PAGE ((size_t)2 << 20)
 static lv_status alloc_result(lv_travel_result *r, size_t n, bool energy,
                               const trv_model_info *info, lv_error *err) {
   const size_t ncols = N_COLS + info->n_extra;
   const size_t bytes = ncols * n * sizeof(double);
   double *block = NULL;
-  if (bytes >= 4 * HUGE_PAGE) {
+  if (bytes >= HUGE_PAGE) {
     void *p = NULL;
     if (posix_memalign(&p, HUGE_PAGE, bytes) == 0) block = p;
 #ifdef MADV_HUGEPAGE
