@@ -43,9 +43,10 @@ static int format_slow(char *buf, double x, int digits) {
 
 /* Decimal significand n (digits digits) and exponent e with |x| ~ n * 10^(e - digits + 1),
  * correctly rounded half-to-even. Returns 0 when the fast path does not apply. */
-/* floor(log10(ax)) or one less, from the binary exponent (log10(ax) lies in
- * [b log10 2, (b + 1) log10 2) for ax in [2^b, 2^(b+1))), without a call to
- * log10: decompose corrects it by one step when it is one too small. */
+/* floor(log10(ax)) or one less, from the binary exponent b of
+ * ax = f 2^b, f in [0.5, 1) (log10(ax) lies in [(b - 1) log10 2, b log10 2)),
+ * without a call to log10: decompose corrects it by one step when it is
+ * one too small. */
 static int decade_guess(double ax) {
   uint64_t bits;
   memcpy(&bits, &ax, sizeof bits);
