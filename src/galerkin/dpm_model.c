@@ -175,7 +175,6 @@ static int dpm_accel(void *mv, const double *q, const double *qd, double tau, do
  * qdd is not used, except by the reduced system (below). */
 static void dpm_sample(void *mv, const double *q, const double *qd, const double *qdd, double tau,
                        trv_sample *s) {
-  (void)qdd;
   dpm *m = mv;
   gk_energy en;
   if (m->reduced && qdd) {
